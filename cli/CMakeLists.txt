@@ -1,0 +1,16 @@
+# cli — the `toonalgo` command: main.cpp dispatches, one cmd_<name>.cpp per subcommand.
+add_executable(toonalgo_cli
+    main.cpp
+    args.cpp
+    progress_bar.cpp
+    stats.cpp
+    demo_report.cpp
+    cmd_convert.cpp
+    cmd_demo.cpp
+    cmd_info.cpp
+    cmd_render.cpp
+)
+set_target_properties(toonalgo_cli PROPERTIES OUTPUT_NAME toonalgo)
+target_compile_definitions(toonalgo_cli PRIVATE TOONALGO_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
+target_link_libraries(toonalgo_cli PRIVATE toonalgo toonalgo_io nlohmann_json::nlohmann_json)
+install(TARGETS toonalgo_cli ${KDE_INSTALL_TARGETS_DEFAULT_ARGS})

@@ -1,0 +1,75 @@
+// toonalgo info — what a drawing holds.
+#include "args.h"
+#include "commands.h"
+
+#include "toonalgo/core/arc_length.h"
+#include "toonalgo/core/components.h"
+#include "toonalgo/core/validate.h"
+#include "toonalgo/io/graph_file.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <set>
+
+namespace toonalgo::cli {
+
+int runInfo(const Argv& argv)
+{
+    Args a("info", "IN [--json]", "Prints counts: strokes, vertices, nodes by valence, components, canvas, labels, layers.");
+    a.positionals("IN", 1, 1, "the drawing (.json, .svg, .scap)");
+    a.flag("--json", "print a JSON object instead of text");
+    if (!a.parse(argv)) return 0;
+    const StrokeGraph g = loadGraph(a.inputs()[0]);
+
+    std::map<int, int> valence;
+    for (const Node& n : g.nodes()) ++valence[n.valence()];
+    std::set<std::string> labels, layers;
+    double length = 0, vertices = 0;
+    int closed = 0, timed = 0;
+    for (const Stroke& s : g.strokes()) {
+        length += strokeLength(s);
+        vertices += s.size();
+        closed += s.closed;
+        timed += s.hasTime();
+        if (!s.label.empty()) labels.insert(s.label);
+        if (!s.layer.empty()) layers.insert(s.layer);
+    }
+    const Components comp = connectedComponents(g);
+    const std::vector<std::string> problems = findProblems(g);
+
+    nlohmann::ordered_json j;
+    j["canvas"] = {{"width", g.canvasWidth}, {"height", g.canvasHeight}};
+    j["strokes"] = g.strokeCount();
+    j["closed_strokes"] = closed;
+    j["strokes_with_time"] = timed;
+    j["vertices"] = vertices;
+    j["total_length_px"] = length;
+    j["nodes"] = g.nodeCount();
+    nlohmann::ordered_json byValence = nlohmann::ordered_json::object();
+    for (const auto& [v, c] : valence) byValence[std::to_string(v)] = c;
+    j["nodes_by_valence"] = byValence;
+    j["components"] = comp.count;
+    j["labels"] = labels;
+    j["layers"] = layers;
+    j["problems"] = problems;
+    if (a.has("--json")) {
+        std::cout << j.dump(2) << "\n";
+        return 0;
+    }
+    std::printf("canvas      %g x %g px\n", g.canvasWidth, g.canvasHeight);
+    std::printf("strokes     %d (%d closed, %d with time), %g vertices, %.1f px total length\n", g.strokeCount(), closed,
+                timed, vertices, length);
+    std::printf("nodes       %d:", g.nodeCount());
+    for (const auto& [v, c] : valence)
+        std::printf(" %d %s", c, v == 1 ? "endpoints" : v == 2 ? "valence-2" : ("valence-" + std::to_string(v)).c_str());
+    std::printf("\ncomponents  %d\n", comp.count);
+    std::printf("labels      %zu\nlayers      %zu\n", labels.size(), layers.size());
+    std::printf("problems    %zu\n", problems.size());
+    for (const std::string& p : problems) std::printf("  %s\n", p.c_str());
+    return 0;
+}
+
+}  // namespace toonalgo::cli

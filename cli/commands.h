@@ -1,0 +1,37 @@
+// cli/commands.h — the `toonalgo` subcommands, one file each (cmd_<name>.cpp).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace toonalgo::cli {
+
+using Argv = std::vector<std::string>;
+
+int runRender(const Argv& args);
+int runConvert(const Argv& args);
+int runInfo(const Argv& args);
+int runDemo(const Argv& args);
+
+struct Command {
+    const char* name;
+    const char* summary;
+    int (*run)(const Argv&);
+};
+
+// The table main() dispatches on; a toolset adds its line here.
+inline const std::vector<Command>& commands()
+{
+    static const std::vector<Command> table = {
+        {"render", "render drawings to PNG (overlays, onion skins, contact sheets)", runRender},
+        {"convert", "convert between toonalgo-graph JSON, SVG and .scap", runConvert},
+        {"info", "counts of a drawing: strokes, nodes by valence, canvas", runInfo},
+        {"demo", "run every toolset on the bundled samples and write an HTML report", runDemo},
+    };
+    return table;
+}
+
+// Refuses to write over one of the inputs (the brief: inputs are never damaged).
+void refuseOverwrite(const std::string& output, const std::vector<std::string>& inputs);
+
+}  // namespace toonalgo::cli

@@ -1,0 +1,26 @@
+# libtoonalgo — the Qt-free core: the stroke graph (core/) and its renderer (render/).
+# Toolsets get one folder each (vectorize/, segment/, inbetween/, denoise/) as their issues land.
+add_library(toonalgo STATIC
+    core/arc_length.cpp
+    core/atomic_file.cpp
+    core/bounds.cpp
+    core/build_nodes.cpp
+    core/color.cpp
+    core/components.cpp
+    core/graph_edit.cpp
+    core/resample.cpp
+    core/smooth.cpp
+    core/spatial_index.cpp
+    core/stroke_graph.cpp
+    core/transform.cpp
+    core/validate.cpp
+    render/raster.cpp
+    render/render.cpp
+)
+add_library(ToonAlgo::core ALIAS toonalgo)
+target_include_directories(toonalgo PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
+# Never Qt: Krita 5 and OpenToonz load this through Qt5 processes.
+target_link_libraries(toonalgo PUBLIC Eigen3::Eigen OpenCV::core OpenCV::imgproc OpenCV::imgcodecs Boost::boost)
+target_precompile_headers(toonalgo PRIVATE <Eigen/Core> <Eigen/Geometry> <opencv2/core.hpp> <vector> <string> <algorithm>)

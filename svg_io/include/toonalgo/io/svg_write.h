@@ -1,0 +1,25 @@
+// toonalgo/io/svg_write.h — stroke graph → SVG.
+//
+// One <path> per stroke (centerline, fill="none", round caps and joins, the stroke's mean width),
+// grouped by layer (Inkscape layers) and label (groups). The graph is kept losslessly in
+// data-toonalgo-* attributes (ids, node ids, per-vertex widths, times and pressures, node positions,
+// stroke order), so writeSvg → readSvg reproduces the JSON graph exactly. With `outlines`, each
+// stroke is instead a filled shape of its exact variable-width outline, for tools that ignore the
+// metadata (the centerline then travels in data-toonalgo-points).
+#pragma once
+
+#include "toonalgo/core/stroke_graph.h"
+
+#include <string>
+
+namespace toonalgo {
+
+struct SvgWriteOptions {
+    bool outlines = false;
+    bool metadata = true;  // the data-toonalgo-* attributes
+    std::string defaultColor = "#1a1a1a";
+};
+
+std::string writeSvg(const StrokeGraph& graph, const SvgWriteOptions& options = {});
+
+}  // namespace toonalgo

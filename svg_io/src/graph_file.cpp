@@ -1,0 +1,50 @@
+#include "toonalgo/io/graph_file.h"
+
+#include "toonalgo/core/atomic_file.h"
+#include "toonalgo/core/error.h"
+#include "toonalgo/io/json_graph.h"
+#include "toonalgo/io/scap.h"
+
+#include <algorithm>
+#include <cctype>
+
+namespace toonalgo {
+
+GraphFormat formatFromPath(const std::string& path)
+{
+    const size_t dot = path.find_last_of('.');
+    std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    if (ext == "json") return GraphFormat::Json;
+    if (ext == "svg") return GraphFormat::Svg;
+    if (ext == "scap") return GraphFormat::Scap;
+    throw Error(path + ": unknown file type '." + ext + "' (expected .json, .svg or .scap)");
+}
+
+StrokeGraph loadGraph(const std::string& path, const SvgReadOptions& svg)
+{
+    const GraphFormat format = formatFromPath(path);
+    const std::string bytes = readFile(path);
+    if (bytes.find_first_not_of(" \t\r\n") == std::string::npos) throw Error(path + ": the file is empty");
+    try {
+        switch (format) {
+        case GraphFormat::Json: return readJsonGraph(bytes);
+        case GraphFormat::Svg: return readSvg(bytes, svg);
+        case GraphFormat::Scap: return readScap(bytes);
+        }
+    } catch (const Error& e) {
+        throw Error(path + ": " + e.what());
+    }
+    throw Error(path + ": unsupported format");
+}
+
+void saveGraph(const std::string& path, const StrokeGraph& graph, const SvgWriteOptions& svg)
+{
+    switch (formatFromPath(path)) {
+    case GraphFormat::Json: writeFileAtomically(path, writeJsonGraph(graph)); return;
+    case GraphFormat::Svg: writeFileAtomically(path, writeSvg(graph, svg)); return;
+    case GraphFormat::Scap: writeFileAtomically(path, writeScap(graph)); return;
+    }
+}
+
+}  // namespace toonalgo

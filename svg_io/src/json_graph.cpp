@@ -1,0 +1,233 @@
+// The toonalgo-graph v1 reader and writer (manuals/toonalgo-graph.md).
+#include "toonalgo/io/json_graph.h"
+
+#include "toonalgo/core/build_nodes.h"
+#include "toonalgo/core/error.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <unordered_map>
+#include <unordered_set>
+
+namespace toonalgo {
+namespace {
+
+using json = nlohmann::json;
+using ojson = nlohmann::ordered_json;
+
+constexpr const char* kFormat = "toonalgo-graph";
+constexpr int kVersion = 1;
+
+[[noreturn]] void fail(const std::string& field, const std::string& what) { throw Error(field + ": " + what); }
+
+double number(const json& v, const std::string& field)
+{
+    if (!v.is_number()) fail(field, "expected a number");
+    const double x = v.get<double>();
+    if (!std::isfinite(x)) fail(field, "not a finite number");
+    return x;
+}
+
+int integer(const json& v, const std::string& field)
+{
+    if (!v.is_number_integer()) fail(field, "expected an integer");
+    const auto x = v.get<long long>();
+    if (x < 0 || x > 2147483647LL) fail(field, "id out of range (0 to 2147483647)");
+    return static_cast<int>(x);
+}
+
+std::string text(const json& v, const std::string& field)
+{
+    if (!v.is_string()) fail(field, "expected a string");
+    return v.get<std::string>();
+}
+
+std::vector<double> numbers(const json& v, const std::string& field, size_t expected)
+{
+    if (v.is_number()) return std::vector<double>(expected, number(v, field));  // one value for all vertices
+    if (!v.is_array()) fail(field, "expected an array of numbers");
+    if (v.size() != expected)
+        fail(field, "has " + std::to_string(v.size()) + " values for " + std::to_string(expected) + " points");
+    std::vector<double> out;
+    out.reserve(v.size());
+    for (size_t i = 0; i < v.size(); ++i) out.push_back(number(v[i], field + "[" + std::to_string(i) + "]"));
+    return out;
+}
+
+Stroke readStroke(const json& js, const std::string& field)
+{
+    if (!js.is_object()) fail(field, "expected an object");
+    Stroke s;
+    if (!js.contains("points")) fail(field, "missing 'points'");
+    const json& pts = js["points"];
+    if (!pts.is_array() || pts.empty()) fail(field + ".points", "expected a non-empty array of [x, y]");
+    s.points.reserve(pts.size());
+    for (size_t i = 0; i < pts.size(); ++i) {
+        const std::string pf = field + ".points[" + std::to_string(i) + "]";
+        const json& p = pts[i];
+        if (!p.is_array() || p.size() != 2) fail(pf, "expected [x, y]");
+        s.points.emplace_back(number(p[0], pf + "[0]"), number(p[1], pf + "[1]"));
+    }
+    const size_t n = s.points.size();
+    if (js.contains("closed")) {
+        if (!js["closed"].is_boolean()) fail(field + ".closed", "expected true or false");
+        s.closed = js["closed"].get<bool>();
+    }
+    if (s.closed && n < 3) fail(field, "a closed stroke needs at least 3 points");
+    if (!s.closed && n < 2) fail(field, "an open stroke needs at least 2 points");
+    s.width = js.contains("width") ? numbers(js["width"], field + ".width", n) : std::vector<double>(n, 1.0);
+    for (double w : s.width)
+        if (w < 0) fail(field + ".width", "widths must not be negative");
+    if (js.contains("time")) s.time = numbers(js["time"], field + ".time", n);
+    if (js.contains("pressure")) s.pressure = numbers(js["pressure"], field + ".pressure", n);
+    if (js.contains("label")) s.label = text(js["label"], field + ".label");
+    if (js.contains("layer")) s.layer = text(js["layer"], field + ".layer");
+    if (js.contains("color")) s.color = text(js["color"], field + ".color");
+    return s;
+}
+
+}  // namespace
+
+StrokeGraph readJsonGraph(std::string_view input)
+{
+    json doc;
+    try {
+        doc = json::parse(input.begin(), input.end());
+    } catch (const json::parse_error& e) {
+        std::string what = e.what();
+        const size_t cut = what.find("] ");
+        if (cut != std::string::npos) what = what.substr(cut + 2);
+        throw Error("malformed JSON: " + what);
+    }
+    if (!doc.is_object()) throw Error("not a toonalgo-graph document: expected a JSON object");
+    if (!doc.contains("format")) fail("format", "missing (expected \"toonalgo-graph\")");
+    if (text(doc["format"], "format") != kFormat) fail("format", "expected \"toonalgo-graph\", found \"" + doc["format"].get<std::string>() + "\"");
+    if (!doc.contains("version")) fail("version", "missing");
+    if (!doc["version"].is_number_integer() || doc["version"].get<long long>() != kVersion)
+        fail("version", "unsupported version " + doc["version"].dump() + " (this reader knows version 1)");
+    if (!doc.contains("canvas") || !doc["canvas"].is_object()) fail("canvas", "missing {\"width\": W, \"height\": H}");
+    const double cw = number(doc["canvas"].value("width", json()), "canvas.width");
+    const double ch = number(doc["canvas"].value("height", json()), "canvas.height");
+    if (cw <= 0 || ch <= 0) fail("canvas", "width and height must be positive");
+    if (!doc.contains("strokes") || !doc["strokes"].is_array()) fail("strokes", "missing array");
+
+    const json& jstrokes = doc["strokes"];
+    std::vector<Stroke> strokes;
+    strokes.reserve(jstrokes.size());
+    std::unordered_set<int> strokeIds;
+    bool allHaveIds = true;
+    for (size_t i = 0; i < jstrokes.size(); ++i) {
+        const std::string field = "strokes[" + std::to_string(i) + "]";
+        strokes.push_back(readStroke(jstrokes[i], field));
+        if (jstrokes[i].contains("id")) {
+            strokes.back().id = integer(jstrokes[i]["id"], field + ".id");
+            if (!strokeIds.insert(strokes.back().id).second) fail(field + ".id", "duplicate stroke id " + std::to_string(strokes.back().id));
+        } else {
+            allHaveIds = false;
+        }
+    }
+    if (!allHaveIds) {
+        // Strokes without ids get fresh ones after the largest given id.
+        int next = 0;
+        for (int id : strokeIds) next = std::max(next, id + 1);
+        for (size_t i = 0; i < jstrokes.size(); ++i)
+            if (!jstrokes[i].contains("id")) strokes[i].id = next++;
+    }
+
+    const double diagonal = std::hypot(cw, ch);
+    if (!doc.contains("nodes")) return graphFromStrokes(std::move(strokes), cw, ch, 1e-6 * diagonal, true);
+
+    // Explicit nodes: strokes refer to them by id.
+    const json& jnodes = doc["nodes"];
+    if (!jnodes.is_array()) fail("nodes", "expected an array");
+    StrokeGraph g;
+    g.canvasWidth = cw;
+    g.canvasHeight = ch;
+    std::unordered_map<int, int> nodeIndex;
+    for (size_t i = 0; i < jnodes.size(); ++i) {
+        const std::string field = "nodes[" + std::to_string(i) + "]";
+        const json& jn = jnodes[i];
+        if (!jn.is_object()) fail(field, "expected an object");
+        if (!jn.contains("id")) fail(field, "missing 'id'");
+        const int id = integer(jn["id"], field + ".id");
+        if (nodeIndex.count(id)) fail(field + ".id", "duplicate node id " + std::to_string(id));
+        const Vec2 pos(number(jn.value("x", json()), field + ".x"), number(jn.value("y", json()), field + ".y"));
+        const int index = g.addNode(pos, id);
+        if (jn.contains("salient")) {
+            if (!jn["salient"].is_boolean()) fail(field + ".salient", "expected true or false");
+            g.node(index).salient = jn["salient"].get<bool>();
+        }
+        nodeIndex[id] = index;
+    }
+    const double snap = std::max(1e-3 * diagonal, 1e-9);
+    for (size_t i = 0; i < strokes.size(); ++i) {
+        const std::string field = "strokes[" + std::to_string(i) + "]";
+        const json& js = jstrokes[i];
+        Stroke& s = strokes[i];
+        auto nodeRef = [&](const char* key) {
+            if (!js.contains(key)) fail(field, std::string("missing '") + key + "' (the document has nodes)");
+            const int id = integer(js[key], field + "." + key);
+            auto it = nodeIndex.find(id);
+            if (it == nodeIndex.end()) fail(field + "." + key, "no node with id " + std::to_string(id));
+            return it->second;
+        };
+        s.from = nodeRef("from");
+        s.to = nodeRef("to");
+        if (s.closed && s.from != s.to) fail(field, "a closed stroke must have from == to");
+        // The ends must lie on their nodes; tiny offsets (rounding in hand-made files) are snapped.
+        const Vec2 first = s.points.front();
+        const Vec2 last = s.closed ? s.points.front() : s.points.back();
+        if ((first - g.node(s.from).pos).norm() > snap)
+            fail(field, "first point is " + std::to_string((first - g.node(s.from).pos).norm()) + " px away from its node " + std::to_string(g.node(s.from).id));
+        if ((last - g.node(s.to).pos).norm() > snap)
+            fail(field, "last point is " + std::to_string((last - g.node(s.to).pos).norm()) + " px away from its node " + std::to_string(g.node(s.to).id));
+        s.points.front() = g.node(s.from).pos;
+        if (!s.closed) s.points.back() = g.node(s.to).pos;
+        const int id = s.id;
+        g.addStroke(std::move(s), id);
+    }
+    return g;
+}
+
+std::string writeJsonGraph(const StrokeGraph& g)
+{
+    // One node or stroke per line: diff-friendly and still compact.
+    std::string out = "{\"format\": \"toonalgo-graph\", \"version\": 1,\n";
+    ojson canvas;
+    canvas["width"] = g.canvasWidth;
+    canvas["height"] = g.canvasHeight;
+    out += " \"canvas\": " + canvas.dump() + ",\n \"nodes\": [";
+    for (int i = 0; i < g.nodeCount(); ++i) {
+        const Node& n = g.node(i);
+        ojson jn;
+        jn["id"] = n.id;
+        jn["x"] = n.pos.x();
+        jn["y"] = n.pos.y();
+        if (n.salient) jn["salient"] = true;
+        out += (i ? ",\n  " : "\n  ") + jn.dump();
+    }
+    out += g.nodeCount() ? "\n ],\n \"strokes\": [" : "],\n \"strokes\": [";
+    for (int i = 0; i < g.strokeCount(); ++i) {
+        const Stroke& s = g.stroke(i);
+        ojson js;
+        js["id"] = s.id;
+        js["from"] = g.node(s.from).id;
+        js["to"] = g.node(s.to).id;
+        js["closed"] = s.closed;
+        ojson pts = ojson::array();
+        for (const Vec2& p : s.points) pts.push_back({p.x(), p.y()});
+        js["points"] = std::move(pts);
+        js["width"] = s.width;
+        if (s.hasTime()) js["time"] = s.time;
+        if (s.hasPressure()) js["pressure"] = s.pressure;
+        if (!s.label.empty()) js["label"] = s.label;
+        if (!s.layer.empty()) js["layer"] = s.layer;
+        if (!s.color.empty()) js["color"] = s.color;
+        out += (i ? ",\n  " : "\n  ") + js.dump();
+    }
+    out += g.strokeCount() ? "\n ]}\n" : "]}\n";
+    return out;
+}
+
+}  // namespace toonalgo

@@ -1,0 +1,509 @@
+// SVG → stroke graph (see svg_read.h for what is supported).
+#include "toonalgo/io/svg_read.h"
+
+#include "number_format.h"
+#include "svg_path.h"
+#include "toonalgo/core/build_nodes.h"
+#include "toonalgo/core/color.h"
+#include "toonalgo/core/error.h"
+
+#include <pugixml.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <unordered_map>
+
+namespace toonalgo {
+namespace {
+
+using detail::FlatSubpath;
+using Affine = Eigen::Affine2d;
+
+std::string localName(const char* name)
+{
+    const char* colon = std::strrchr(name, ':');
+    return colon ? colon + 1 : name;
+}
+
+std::string trim(std::string s)
+{
+    const auto notSpace = [](unsigned char c) { return !std::isspace(c); };
+    s.erase(s.begin(), std::find_if(s.begin(), s.end(), notSpace));
+    s.erase(std::find_if(s.rbegin(), s.rend(), notSpace).base(), s.end());
+    return s;
+}
+
+// Numbers separated by whitespace and/or commas ("points", "viewBox", data-toonalgo-* arrays).
+std::vector<double> numberList(const std::string& text, const std::string& what)
+{
+    std::vector<double> out;
+    const char* p = text.c_str();
+    while (*p) {
+        while (*p && (std::isspace(static_cast<unsigned char>(*p)) || *p == ',')) ++p;
+        if (!*p) break;
+        char* end = nullptr;
+        const double v = std::strtod(p, &end);
+        if (end == p || !std::isfinite(v)) throw Error(what + ": '" + text.substr(0, 40) + "' is not a list of numbers");
+        out.push_back(v);
+        p = end;
+    }
+    return out;
+}
+
+// A CSS length in px (user units). percentBase: what 100% means.
+std::optional<double> parseLength(const std::string& raw, double dpi, double percentBase)
+{
+    const std::string s = trim(raw);
+    if (s.empty()) return std::nullopt;
+    char* end = nullptr;
+    const double v = std::strtod(s.c_str(), &end);
+    if (end == s.c_str() || !std::isfinite(v)) return std::nullopt;
+    std::string unit = trim(end);
+    std::transform(unit.begin(), unit.end(), unit.begin(), [](unsigned char c) { return std::tolower(c); });
+    if (unit.empty() || unit == "px") return v;
+    if (unit == "pt") return v * dpi / 72.0;
+    if (unit == "pc") return v * dpi / 6.0;
+    if (unit == "in") return v * dpi;
+    if (unit == "mm") return v * dpi / 25.4;
+    if (unit == "cm") return v * dpi / 2.54;
+    if (unit == "q") return v * dpi / 101.6;
+    if (unit == "em") return v * 16.0;
+    if (unit == "ex") return v * 8.0;
+    if (unit == "%") return v * percentBase / 100.0;
+    return std::nullopt;
+}
+
+// transform="matrix(…) translate(…) scale(…) rotate(a [cx cy]) skewX(a) skewY(a)", composed left to right.
+Affine parseTransform(const std::string& text)
+{
+    Affine result = Affine::Identity();
+    size_t pos = 0;
+    while (true) {
+        while (pos < text.size() && (std::isspace(static_cast<unsigned char>(text[pos])) || text[pos] == ',')) ++pos;
+        if (pos >= text.size()) break;
+        const size_t open = text.find('(', pos);
+        const size_t close = text.find(')', pos);
+        if (open == std::string::npos || close == std::string::npos || close < open)
+            throw Error("malformed transform '" + text + "'");
+        const std::string name = trim(text.substr(pos, open - pos));
+        const std::vector<double> a = numberList(text.substr(open + 1, close - open - 1), "transform");
+        Affine t = Affine::Identity();
+        auto need = [&](size_t lo, size_t hi) {
+            if (a.size() < lo || a.size() > hi) throw Error("malformed transform '" + text + "': " + name + " takes " + std::to_string(lo) + (lo == hi ? "" : "–" + std::to_string(hi)) + " numbers");
+        };
+        if (name == "matrix") {
+            need(6, 6);
+            t.matrix() << a[0], a[2], a[4], a[1], a[3], a[5], 0, 0, 1;
+        } else if (name == "translate") {
+            need(1, 2);
+            t.translate(Eigen::Vector2d(a[0], a.size() > 1 ? a[1] : 0.0));
+        } else if (name == "scale") {
+            need(1, 2);
+            t.scale(Eigen::Vector2d(a[0], a.size() > 1 ? a[1] : a[0]));
+        } else if (name == "rotate") {
+            if (a.size() != 1 && a.size() != 3) throw Error("malformed transform '" + text + "': rotate takes 1 or 3 numbers");
+            const Eigen::Vector2d c = a.size() == 3 ? Eigen::Vector2d(a[1], a[2]) : Eigen::Vector2d(0, 0);
+            t.translate(c);
+            t.rotate(a[0] * M_PI / 180.0);
+            t.translate(-c);
+        } else if (name == "skewX") {
+            need(1, 1);
+            t.matrix()(0, 1) = std::tan(a[0] * M_PI / 180.0);
+        } else if (name == "skewY") {
+            need(1, 1);
+            t.matrix()(1, 0) = std::tan(a[0] * M_PI / 180.0);
+        } else {
+            throw Error("malformed transform '" + text + "': unknown '" + name + "'");
+        }
+        result = result * t;
+        pos = close + 1;
+    }
+    return result;
+}
+
+// Largest stretch of the linear part (so a tolerance in px maps to user units conservatively).
+double maxScale(const Affine& a)
+{
+    Eigen::JacobiSVD<Eigen::Matrix2d> svd(a.linear());
+    return std::max(svd.singularValues()(0), 1e-12);
+}
+
+struct Style {
+    Affine ctm = Affine::Identity();
+    bool strokeNone = true;  // SVG's initial stroke is none
+    bool strokeCurrent = false;
+    Rgba stroke{0, 0, 0, 1};
+    double strokeWidth = 1.0;  // user units
+    Rgba color{0, 0, 0, 1};
+    bool fillNone = false;
+    std::string layer;
+    std::string label;
+};
+
+struct Loose {
+    Stroke stroke;
+    long order = -1;  // data-toonalgo-order, −1 when absent
+};
+
+class SvgReader {
+public:
+    SvgReader(const SvgReadOptions& opt) : opt_(opt) {}
+
+    StrokeGraph read(std::string_view text)
+    {
+        pugi::xml_document doc;
+        const pugi::xml_parse_result res = doc.load_buffer(text.data(), text.size(), pugi::parse_default | pugi::parse_ws_pcdata_single);
+        if (!res) throw Error(std::string("malformed SVG: ") + res.description() + " at byte " + std::to_string(res.offset));
+        const pugi::xml_node root = doc.document_element();
+        if (!root || localName(root.name()) != "svg")
+            throw Error(std::string("not an SVG document (root element is <") + (root ? root.name() : "nothing") + ">)");
+        setupViewport(root);
+        Style style;
+        style.ctm = viewBoxTransform_;
+        if (applyStyle(root, style)) walk(root, style);  // the root's own paint is inherited too
+        return build(root);
+    }
+
+private:
+    void setupViewport(const pugi::xml_node& root)
+    {
+        std::optional<std::array<double, 4>> vb;
+        if (auto a = root.attribute("viewBox")) {
+            const std::vector<double> v = numberList(a.value(), "viewBox");
+            if (v.size() != 4 || v[2] <= 0 || v[3] <= 0) throw Error("malformed SVG: viewBox must be 'x y width height' with positive size");
+            vb = std::array<double, 4>{v[0], v[1], v[2], v[3]};
+        }
+        auto dimension = [&](const char* name, int axis) -> double {
+            const pugi::xml_attribute a = root.attribute(name);
+            const double base = vb ? (*vb)[2 + axis] : 0.0;
+            if (a) {
+                const std::string s = trim(a.value());
+                if (!s.empty() && s.back() == '%') return vb ? base : 0.0;  // relative to an unknown viewport
+                const auto v = parseLength(s, opt_.dpi, base);
+                if (!v || *v <= 0) throw Error(std::string("malformed SVG: ") + name + "='" + a.value() + "' is not a positive length");
+                return *v;
+            }
+            return base;
+        };
+        width_ = dimension("width", 0);
+        height_ = dimension("height", 1);
+        viewBoxTransform_ = Affine::Identity();
+        if (vb) {
+            if (width_ <= 0) width_ = (*vb)[2];
+            if (height_ <= 0) height_ = (*vb)[3];
+            const double sx = width_ / (*vb)[2], sy = height_ / (*vb)[3];
+            std::string par = trim(root.attribute("preserveAspectRatio").as_string("xMidYMid meet"));
+            Eigen::Vector2d scale(sx, sy), offset(0, 0);
+            if (par.rfind("none", 0) != 0) {
+                const bool slice = par.find("slice") != std::string::npos;
+                const double s = slice ? std::max(sx, sy) : std::min(sx, sy);
+                scale = Eigen::Vector2d(s, s);
+                auto align = [&](const std::string& minKey, const std::string& midKey, double extra) {
+                    if (par.find(minKey) != std::string::npos) return 0.0;
+                    if (par.find(midKey) != std::string::npos) return 0.5 * extra;
+                    return extra;  // *Max
+                };
+                offset.x() = align("xMin", "xMid", width_ - s * (*vb)[2]);
+                offset.y() = align("YMin", "YMid", height_ - s * (*vb)[3]);
+            }
+            viewBoxTransform_.translate(offset);
+            viewBoxTransform_.scale(scale);
+            viewBoxTransform_.translate(Eigen::Vector2d(-(*vb)[0], -(*vb)[1]));
+        }
+    }
+
+    // Presentation attributes, then style="…" declarations (which win).
+    std::map<std::string, std::string> properties(const pugi::xml_node& el) const
+    {
+        static const char* names[] = {"stroke", "stroke-width", "color", "display", "visibility", "fill"};
+        std::map<std::string, std::string> props;
+        for (const char* n : names)
+            if (auto a = el.attribute(n)) props[n] = trim(a.value());
+        if (auto st = el.attribute("style")) {
+            std::stringstream ss(st.value());
+            std::string decl;
+            while (std::getline(ss, decl, ';')) {
+                const size_t colon = decl.find(':');
+                if (colon == std::string::npos) continue;
+                std::string key = trim(decl.substr(0, colon));
+                std::string value = trim(decl.substr(colon + 1));
+                const size_t important = value.find("!important");
+                if (important != std::string::npos) value = trim(value.substr(0, important));
+                props[key] = value;
+            }
+        }
+        return props;
+    }
+
+    bool applyStyle(const pugi::xml_node& el, Style& s) const
+    {
+        const auto props = properties(el);
+        auto get = [&](const char* k) -> const std::string* {
+            auto it = props.find(k);
+            return it == props.end() || it->second == "inherit" ? nullptr : &it->second;
+        };
+        if (const auto* v = get("display"); v && *v == "none") return false;
+        if (const auto* v = get("visibility"); v && (*v == "hidden" || *v == "collapse")) return false;
+        if (const auto* v = get("color"))
+            if (auto c = parseColor(*v)) s.color = *c;
+        if (const auto* v = get("stroke")) {
+            bool none = false;
+            if (*v == "currentColor") { s.strokeNone = false; s.strokeCurrent = true; }
+            else if (auto c = parseColor(*v, &none)) { s.strokeNone = false; s.strokeCurrent = false; s.stroke = *c; }
+            else if (none) s.strokeNone = true;
+            else if (v->rfind("url(", 0) == 0) { s.strokeNone = false; s.strokeCurrent = false; s.stroke = {0, 0, 0, 1}; }
+        }
+        if (const auto* v = get("fill")) {
+            bool none = false;
+            parseColor(*v, &none);
+            s.fillNone = none;
+        }
+        if (const auto* v = get("stroke-width")) {
+            const double diag = std::sqrt(0.5 * (width_ * width_ + height_ * height_));
+            if (auto w = parseLength(*v, opt_.dpi, diag); w && *w >= 0) s.strokeWidth = *w;
+        }
+        if (auto t = el.attribute("transform")) s.ctm = s.ctm * parseTransform(t.value());
+        const std::string mode = el.attribute("inkscape:groupmode").as_string();
+        if (mode == "layer") {
+            const char* label = el.attribute("inkscape:label").as_string(el.attribute("id").as_string());
+            s.layer = label;
+        }
+        if (auto l = el.attribute("data-toonalgo-label")) s.label = l.value();
+        return true;
+    }
+
+    void walk(const pugi::xml_node& parent, const Style& parentStyle)
+    {
+        for (pugi::xml_node el = parent.first_child(); el; el = el.next_sibling()) {
+            if (el.type() != pugi::node_element) continue;
+            const std::string name = localName(el.name());
+            static const char* skipped[] = {"defs", "symbol", "clipPath", "mask", "marker", "pattern", "linearGradient",
+                                            "radialGradient", "metadata", "title", "desc", "style", "script", "text",
+                                            "foreignObject", "namedview", "filter", "image"};
+            if (std::any_of(std::begin(skipped), std::end(skipped), [&](const char* s) { return name == s; })) continue;
+            Style style = parentStyle;
+            if (!applyStyle(el, style)) continue;
+            if (name == "g" || name == "svg" || name == "a" || name == "switch") {
+                walk(el, style);
+                continue;
+            }
+            shape(el, name, style);
+        }
+    }
+
+    double length(const pugi::xml_node& el, const char* name, double base = 0.0) const
+    {
+        const pugi::xml_attribute a = el.attribute(name);
+        if (!a) return 0.0;
+        const auto v = parseLength(a.value(), opt_.dpi, base);
+        if (!v) throw Error("malformed SVG: <" + std::string(el.name()) + "> " + name + "='" + a.value() + "' is not a length");
+        return *v;
+    }
+
+    void shape(const pugi::xml_node& el, const std::string& name, const Style& st)
+    {
+        const bool stroked = !st.strokeNone;
+        const bool meta = el.attribute("data-toonalgo-id");  // ours: taken whatever its paint
+        if (!meta && !stroked && !(opt_.includeUnstroked && !st.fillNone)) return;
+        const double tol = opt_.tolerance / maxScale(st.ctm);
+        std::vector<FlatSubpath> subpaths;
+        if (name == "path") {
+            try {
+                subpaths = detail::flattenPathData(el.attribute("d").as_string(), tol);
+            } catch (const Error& e) {
+                const std::string id = el.attribute("id").as_string();
+                throw Error(std::string(e.what()) + (id.empty() ? "" : " (path id '" + id + "')"));
+            }
+        } else if (name == "line") {
+            subpaths.push_back({{Vec2(length(el, "x1", width_), length(el, "y1", height_)),
+                                 Vec2(length(el, "x2", width_), length(el, "y2", height_))}, false});
+        } else if (name == "polyline" || name == "polygon") {
+            const std::vector<double> v = numberList(el.attribute("points").as_string(), "<" + name + "> points");
+            FlatSubpath sp;
+            for (size_t i = 0; i + 1 < v.size(); i += 2) sp.points.emplace_back(v[i], v[i + 1]);
+            sp.closed = name == "polygon";
+            if (sp.closed && sp.points.size() > 1 && (sp.points.back() - sp.points.front()).norm() < 1e-12) sp.points.pop_back();
+            subpaths.push_back(std::move(sp));
+        } else if (name == "rect") {
+            subpaths.push_back(rect(el, tol));
+        } else if (name == "circle") {
+            const double r = length(el, "r", width_);
+            if (r > 0) subpaths.push_back({detail::flattenEllipse(Vec2(length(el, "cx", width_), length(el, "cy", height_)), r, r, tol), true});
+        } else if (name == "ellipse") {
+            const double rx = length(el, "rx", width_), ry = length(el, "ry", height_);
+            if (rx > 0 && ry > 0)
+                subpaths.push_back({detail::flattenEllipse(Vec2(length(el, "cx", width_), length(el, "cy", height_)), rx, ry, tol), true});
+        } else {
+            return;  // unknown element: ignored
+        }
+
+        const double widthScale = std::sqrt(std::abs(st.ctm.linear().determinant()));
+        const Rgba paint = st.strokeCurrent ? st.color : st.stroke;
+        const long order = el.attribute("data-toonalgo-order").as_llong(-1);
+        auto makeStroke = [&](const FlatSubpath& sp) {
+            Loose loose;
+            Stroke& s = loose.stroke;
+            s.closed = sp.closed;
+            for (const Vec2& p : sp.points) s.points.push_back(st.ctm * p);
+            s.width.assign(s.points.size(), stroked ? st.strokeWidth * widthScale : opt_.defaultWidth);
+            s.color = stroked ? formatColor(paint) : std::string();
+            s.layer = st.layer;
+            s.label = st.label;
+            loose.order = order;
+            return loose;
+        };
+        if (meta) {
+            // One stroke per element; its centerline is in d, or in data-toonalgo-points (outlines).
+            Loose loose = makeStroke(subpaths.empty() ? FlatSubpath() : subpaths.front());
+            readMetadata(el, st, widthScale, loose.stroke);
+            if (loose.stroke.points.size() < (loose.stroke.closed ? 3u : 2u))
+                throw Error("malformed SVG: path '" + std::string(el.attribute("id").as_string()) + "' has too few points");
+            tagged_.push_back(std::move(loose));
+            return;
+        }
+        for (const FlatSubpath& sp : subpaths)
+            if (sp.points.size() >= (sp.closed ? 3u : 2u)) loose_.push_back(makeStroke(sp));
+    }
+
+    FlatSubpath rect(const pugi::xml_node& el, double tol) const
+    {
+        const double x = length(el, "x", width_), y = length(el, "y", height_);
+        const double w = length(el, "width", width_), h = length(el, "height", height_);
+        if (w <= 0 || h <= 0) return {};
+        double rx = length(el, "rx", width_), ry = length(el, "ry", height_);
+        if (!el.attribute("rx")) rx = ry;
+        if (!el.attribute("ry")) ry = rx;
+        rx = std::min(std::max(rx, 0.0), w / 2);
+        ry = std::min(std::max(ry, 0.0), h / 2);
+        FlatSubpath sp;
+        sp.closed = true;
+        if (rx <= 0 || ry <= 0) {
+            sp.points = {Vec2(x, y), Vec2(x + w, y), Vec2(x + w, y + h), Vec2(x, y + h)};
+            return sp;
+        }
+        Polyline& p = sp.points;
+        p.emplace_back(x + rx, y);
+        p.emplace_back(x + w - rx, y);
+        detail::flattenArc(p.back(), rx, ry, 0, false, true, Vec2(x + w, y + ry), tol, p);
+        p.emplace_back(x + w, y + h - ry);
+        detail::flattenArc(p.back(), rx, ry, 0, false, true, Vec2(x + w - rx, y + h), tol, p);
+        p.emplace_back(x + rx, y + h);
+        detail::flattenArc(p.back(), rx, ry, 0, false, true, Vec2(x, y + h - ry), tol, p);
+        p.emplace_back(x, y + ry);
+        detail::flattenArc(p.back(), rx, ry, 0, false, true, Vec2(x + rx, y), tol, p);
+        p.pop_back();  // back at the start
+        // Drop repeated vertices where a corner arc meets a straight side of zero length.
+        p.erase(std::unique(p.begin(), p.end(), [](const Vec2& a, const Vec2& b) { return (a - b).norm() < 1e-12; }), p.end());
+        return sp;
+    }
+
+    // Exact per-vertex data written by writeSvg (svg_write.cpp).
+    void readMetadata(const pugi::xml_node& el, const Style& st, double widthScale, Stroke& s) const
+    {
+        const std::string where = "path '" + std::string(el.attribute("id").as_string()) + "'";
+        s.id = el.attribute("data-toonalgo-id").as_int();
+        if (auto pts = el.attribute("data-toonalgo-points")) {
+            const std::vector<double> v = numberList(pts.value(), where + " data-toonalgo-points");
+            if (v.size() < 4 || v.size() % 2) throw Error("malformed SVG: " + where + " data-toonalgo-points needs x y pairs");
+            s.points.clear();
+            for (size_t i = 0; i < v.size(); i += 2) s.points.push_back(st.ctm * Vec2(v[i], v[i + 1]));
+        }
+        const size_t n = s.points.size();
+        auto array = [&](const char* attr, std::vector<double>& dst, double scale) {
+            const pugi::xml_attribute a = el.attribute(attr);
+            if (!a) return false;
+            std::vector<double> v = numberList(a.value(), where + " " + attr);
+            if (v.size() != n)
+                throw Error("malformed SVG: " + where + " " + attr + " has " + std::to_string(v.size()) + " values for " + std::to_string(n) + " points");
+            if (scale != 1.0)
+                for (double& x : v) x *= scale;
+            dst = std::move(v);
+            return true;
+        };
+        array("data-toonalgo-width", s.width, widthScale);
+        array("data-toonalgo-time", s.time, 1.0);
+        array("data-toonalgo-pressure", s.pressure, 1.0);
+        s.color = el.attribute("data-toonalgo-color").as_string();
+        s.from = el.attribute("data-toonalgo-from").as_int(-1);
+        s.to = el.attribute("data-toonalgo-to").as_int(-1);
+        if (auto c = el.attribute("data-toonalgo-closed")) s.closed = c.as_bool();
+        if (s.width.size() != s.points.size()) s.width.assign(s.points.size(), st.strokeWidth * widthScale);
+    }
+
+    StrokeGraph build(const pugi::xml_node& root)
+    {
+        const double tolerance = 1e-6 * std::hypot(width_, height_);
+        const pugi::xml_attribute nodesAttr = root.attribute("data-toonalgo-nodes");
+        if (!nodesAttr || tagged_.empty()) {
+            std::vector<Stroke> strokes;
+            for (auto& l : tagged_) loose_.push_back(std::move(l));
+            for (auto& l : loose_) strokes.push_back(std::move(l.stroke));
+            return graphFromStrokes(std::move(strokes), width_, height_, tolerance);
+        }
+        // A ToonAlgo document: nodes and strokes by id, in their original order.
+        StrokeGraph g;
+        g.canvasWidth = width_;
+        g.canvasHeight = height_;
+        std::unordered_map<int, int> nodeIndex;
+        std::stringstream ss(nodesAttr.value());
+        std::string item;
+        while (std::getline(ss, item, ';')) {
+            if (trim(item).empty()) continue;
+            std::istringstream is(item);
+            long long id;
+            std::string xs, ys, flag;
+            if (!(is >> id >> xs >> ys)) throw Error("malformed SVG: data-toonalgo-nodes entry '" + trim(item) + "'");
+            is >> flag;
+            const Vec2 p = viewBoxTransform_ * Vec2(std::strtod(xs.c_str(), nullptr), std::strtod(ys.c_str(), nullptr));
+            const int index = g.addNode(p, static_cast<int>(id));
+            g.node(index).salient = flag == "s";
+            nodeIndex[static_cast<int>(id)] = index;
+        }
+        std::stable_sort(tagged_.begin(), tagged_.end(), [](const Loose& a, const Loose& b) { return a.order < b.order; });
+        for (Loose& l : tagged_) {
+            Stroke& s = l.stroke;
+            auto from = nodeIndex.find(s.from), to = nodeIndex.find(s.to);
+            if (from == nodeIndex.end() || to == nodeIndex.end())
+                throw Error("malformed SVG: stroke " + std::to_string(s.id) + " refers to a node missing from data-toonalgo-nodes");
+            s.from = from->second;
+            s.to = to->second;
+            const int id = s.id;
+            if (g.findStroke(id) >= 0) throw Error("malformed SVG: duplicate data-toonalgo-id " + std::to_string(id));
+            g.addStroke(std::move(s), id);
+        }
+        // Paths added by other tools: new strokes whose ends snap onto existing nodes.
+        for (Loose& l : loose_) {
+            Stroke& s = l.stroke;
+            auto nodeNear = [&](const Vec2& p) {
+                for (int i = 0; i < g.nodeCount(); ++i)
+                    if ((g.node(i).pos - p).norm() <= tolerance) return i;
+                return g.addNode(p);
+            };
+            s.from = nodeNear(s.points.front());
+            s.to = s.closed ? s.from : nodeNear(s.points.back());
+            g.addStroke(std::move(s));
+        }
+        return g;
+    }
+
+    SvgReadOptions opt_;
+    double width_ = 0, height_ = 0;
+    Affine viewBoxTransform_ = Affine::Identity();
+    std::vector<Loose> tagged_;
+    std::vector<Loose> loose_;
+};
+
+}  // namespace
+
+StrokeGraph readSvg(std::string_view text, const SvgReadOptions& options)
+{
+    if (!(options.tolerance > 0)) throw Error("SVG flattening tolerance must be positive");
+    return SvgReader(options).read(text);
+}
+
+}  // namespace toonalgo

@@ -1,0 +1,28 @@
+# QtTest suite through CTest (ECMAddTests). Tests never time anything: speed lives in bench/.
+set(CMAKE_AUTOMOC ON)
+# Test code compares against plain string literals; KDE's strict string casts only add noise here.
+remove_definitions(-DQT_NO_CAST_FROM_ASCII -DQT_NO_CAST_TO_ASCII -DQT_NO_CAST_FROM_BYTEARRAY -DQT_USE_QSTRINGBUILDER)
+find_program(RSVG_CONVERT rsvg-convert REQUIRED)
+
+add_library(toonalgo_testsupport INTERFACE)
+target_include_directories(toonalgo_testsupport INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(toonalgo_testsupport INTERFACE
+    TOONALGO_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    TOONALGO_SAMPLES="${PROJECT_SOURCE_DIR}/samples"
+    TOONALGO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    TOONALGO_CLI="$<TARGET_FILE:toonalgo_cli>"
+    RSVG_CONVERT="${RSVG_CONVERT}")
+target_link_libraries(toonalgo_testsupport INTERFACE toonalgo toonalgo_io Qt6::Test)
+
+ecm_add_tests(
+    test_stroke_graph.cpp
+    test_graph_edit.cpp
+    test_spatial_index.cpp
+    test_json_io.cpp
+    test_svg_read.cpp
+    test_svg_roundtrip.cpp
+    test_render.cpp
+    test_cli.cpp
+    LINK_LIBRARIES toonalgo_testsupport
+)
+add_dependencies(test_cli toonalgo_cli)

@@ -1,0 +1,151 @@
+// The toonalgo command: bad input gives one "error:" line and a non-zero exit, never a crash or a
+// partial file; inputs are never overwritten; --stats and --help work; the README's commands exist.
+#include "test_support.h"
+
+#include <QDir>
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QRegularExpression>
+#include <QTemporaryDir>
+#include <QTest>
+
+using toonalgo::test::run;
+
+namespace {
+
+const QString cli = QStringLiteral(TOONALGO_CLI);
+const QString data = QStringLiteral(TOONALGO_TEST_DATA);
+const QString samples = QStringLiteral(TOONALGO_SAMPLES);
+
+}  // namespace
+
+class TestCli : public QObject {
+    Q_OBJECT
+private Q_SLOTS:
+    void badInputGivesOneErrorLine_data()
+    {
+        QTest::addColumn<QString>("file");
+        QTest::addColumn<QString>("expected");
+        QTest::newRow("truncated json") << "bad/truncated.json" << "malformed JSON";
+        QTest::newRow("wrong version") << "bad/wrong_version.json" << "unsupported version 2";
+        QTest::newRow("NaN") << "bad/nan.json" << "malformed JSON";
+        QTest::newRow("bad point") << "bad/bad_point.json" << "strokes[0].points[1][1]: expected a number";
+        QTest::newRow("broken path") << "bad/broken_path.svg" << "broken path data at character";
+        QTest::newRow("truncated svg") << "bad/truncated.svg" << "malformed SVG";
+        QTest::newRow("empty json") << "bad/empty.json" << "the file is empty";
+        QTest::newRow("empty svg") << "bad/empty.svg" << "the file is empty";
+        QTest::newRow("unclosed scap") << "bad/unclosed.scap" << "not closed";
+        QTest::newRow("missing file") << "bad/does-not-exist.json" << "cannot read";
+    }
+    void badInputGivesOneErrorLine()
+    {
+        QFETCH(QString, file);
+        QFETCH(QString, expected);
+        QTemporaryDir dir;
+        for (const QStringList& args : {QStringList{"convert", data + "/" + file, "-o", dir.path() + "/out.json"},
+                                        QStringList{"render", data + "/" + file, "-o", dir.path() + "/out.png"},
+                                        QStringList{"info", data + "/" + file}}) {
+            const auto r = run(cli, args);
+            QCOMPARE(r.exitCode, 1);
+            QVERIFY2(r.err.startsWith("error: ") && r.err.count('\n') == 1, qPrintable(r.err));
+            QVERIFY2(r.err.contains(expected), qPrintable(r.err));
+            QVERIFY(QDir(dir.path()).entryList(QDir::Files).isEmpty());  // no partial output, no temp file
+        }
+    }
+
+    void usageErrorsExitTwo()
+    {
+        QCOMPARE(run(cli, {"frobnicate"}).exitCode, 2);
+        QCOMPARE(run(cli, {"render", samples + "/tabler/star.svg"}).exitCode, 2);  // no -o
+        const auto r = run(cli, {"render", samples + "/tabler/star.svg", "-o", "/tmp/x.png", "--scale", "abc"});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY(r.err.contains("--scale expects a number"));
+        QCOMPARE(run(cli, {"convert", samples + "/tabler/star.svg", "-o", "/tmp/x.pdf"}).exitCode, 1);
+    }
+
+    void everySubcommandHasHelp()
+    {
+        for (const char* c : {"render", "convert", "info", "demo"}) {
+            const auto r = run(cli, {c, "--help"});
+            QCOMPARE(r.exitCode, 0);
+            QVERIFY(r.out.startsWith(QString("usage: toonalgo ") + c));
+        }
+    }
+
+    void neverOverwritesTheInput()
+    {
+        QTemporaryDir dir;
+        const QString in = dir.path() + "/drawing.json";
+        QVERIFY(run(cli, {"convert", samples + "/tabler/cat.svg", "-o", in}).exitCode == 0);
+        QFile f(in);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QByteArray before = f.readAll();
+        f.close();
+        const auto r = run(cli, {"convert", in, "-o", dir.path() + "/./drawing.json"});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY(r.err.contains("refusing to overwrite the input"));
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QCOMPARE(f.readAll(), before);
+    }
+
+    void statsAndRoundTripThroughTheCommand()
+    {
+        QTemporaryDir dir;
+        const QString svg = dir.path() + "/phone.svg", json = dir.path() + "/phone.json", back = dir.path() + "/back.json";
+        QCOMPARE(run(cli, {"convert", samples + "/strokestrip/phone.scap", "-o", json}).exitCode, 0);
+        QCOMPARE(run(cli, {"convert", json, "-o", svg, "--stats", dir.path() + "/stats.json"}).exitCode, 0);
+        QCOMPARE(run(cli, {"convert", svg, "-o", back}).exitCode, 0);
+        QFile a(json), b(back), s(dir.path() + "/stats.json");
+        QVERIFY(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly) && s.open(QIODevice::ReadOnly));
+        QCOMPARE(b.readAll(), a.readAll());  // JSON → SVG → JSON byte for byte
+        const QJsonObject stats = QJsonDocument::fromJson(s.readAll()).object();
+        QCOMPARE(stats["command"].toString(), QString("convert"));
+        QCOMPARE(stats["counts"].toObject()["input_strokes"].toInt(), 119);
+        QVERIFY(stats["stages_ms"].toObject().contains("read"));
+        QVERIFY(stats["stages_ms"].toObject().contains("write"));
+
+        const auto info = run(cli, {"info", json, "--json"});
+        QCOMPARE(info.exitCode, 0);
+        QCOMPARE(QJsonDocument::fromJson(info.out.toUtf8()).object()["strokes"].toInt(), 119);
+        QCOMPARE(run(cli, {"render", json, "-o", dir.path() + "/p.png", "--scale", "2", "--nodes"}).exitCode, 0);
+        QCOMPARE(run(cli, {"render", json, svg, "-o", dir.path() + "/onion.png", "--onion", "1"}).exitCode, 0);
+        QVERIFY(QFile::exists(dir.path() + "/onion.png"));
+    }
+
+    void demoWritesItsReport()
+    {
+        QTemporaryDir dir;
+        const auto r = run(cli, {"demo", "-o", dir.path() + "/demo"});
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY(r.out.contains("index.html"));
+        QFile html(dir.path() + "/demo/index.html");
+        QVERIFY(html.open(QIODevice::ReadOnly));
+        const QString page = QString::fromUtf8(html.readAll());
+        // Every picture the page shows exists.
+        QRegularExpression img("src=\"([^\"]+)\"");
+        int images = 0;
+        for (auto it = img.globalMatch(page); it.hasNext(); ++images) QVERIFY(QFile::exists(dir.path() + "/demo/" + it.next().captured(1)));
+        QVERIFY(images >= 10);
+    }
+
+    void readmeOpensWithTheTwoCommands()
+    {
+        QFile readme(QStringLiteral(TOONALGO_SOURCE_DIR) + "/README.md");
+        QVERIFY(readme.open(QIODevice::ReadOnly));
+        const QString text = QString::fromUtf8(readme.readAll());
+        QRegularExpression block("```(?:sh|bash)?\\n(.*?)```", QRegularExpression::DotMatchesEverythingOption);
+        const auto m = block.match(text);
+        QVERIFY(m.hasMatch());
+        const QStringList cmds = m.captured(1).trimmed().split('\n');
+        QCOMPARE(cmds.size(), 2);
+        QVERIFY(cmds[0].contains("scripts/demo.sh") && cmds[1].contains("scripts/test.sh"));
+        QVERIFY(QFileInfo(QStringLiteral(TOONALGO_SOURCE_DIR) + "/scripts/demo.sh").isFile());
+        QFile ci(QStringLiteral(TOONALGO_SOURCE_DIR) + "/.ci/run");
+        QVERIFY(ci.open(QIODevice::ReadOnly));
+        QVERIFY(QString::fromUtf8(ci.readAll()).contains("scripts/test.sh"));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCli)
+#include "test_cli.moc"

@@ -1,0 +1,121 @@
+// toonalgo-graph v1: exact round trips and messages that name the field.
+#include "test_support.h"
+
+#include "toonalgo/core/atomic_file.h"
+#include "toonalgo/core/error.h"
+#include "toonalgo/core/validate.h"
+#include "toonalgo/io/graph_file.h"
+#include "toonalgo/io/json_graph.h"
+#include "toonalgo/io/scap.h"
+
+#include <QTest>
+
+using namespace toonalgo;
+using toonalgo::test::graphDifference;
+
+namespace {
+
+QString errorOf(const std::string& json)
+{
+    try {
+        readJsonGraph(json);
+    } catch (const Error& e) {
+        return QString::fromUtf8(e.what());
+    }
+    return QString();
+}
+
+// (A plain literal: moc's scanner miscounts braces inside raw strings.)
+const std::string head = "{\"format\": \"toonalgo-graph\", \"version\": 1, \"canvas\": {\"width\": 100, \"height\": 50}, ";
+
+// A document: the header plus `body`; keeps the braces of each literal balanced for moc.
+std::string doc(const std::string& body) { return head + body + "}"; }
+
+}  // namespace
+
+// Declared first and defined below: moc's scanner cannot read the JSON raw strings in the bodies.
+class TestJsonIo : public QObject {
+    Q_OBJECT
+private Q_SLOTS:
+    void readsTheContractExample();
+    void nodesOptionalCoincidentEndsShare();
+    void writeReadIsExact();
+    void realSketchRoundTrip();
+    void malformedInputsNameTheField();
+};
+
+void TestJsonIo::readsTheContractExample()
+{
+    const StrokeGraph g = readJsonGraph(doc(R"("nodes": [{"id": 0, "x": 10.5, "y": 20.0}, {"id": 3, "x": 40, "y": 20}],
+        "strokes": [{"id": 7, "from": 0, "to": 3, "closed": false, "points": [[10.5, 20], [25, 30], [40, 20]],
+                     "width": [1, 2, 3], "time": [0, 10, 20], "label": "hair", "layer": "ink", "color": "#1a1a1a"}])"));
+    QCOMPARE(g.strokeCount(), 1);
+    QCOMPARE(g.nodeCount(), 2);
+    QCOMPARE(g.node(1).id, 3);
+    const Stroke& s = g.stroke(0);
+    QCOMPARE(s.id, 7);
+    QCOMPARE(s.to, 1);
+    QCOMPARE(s.width, (std::vector<double>{1, 2, 3}));
+    QCOMPARE(s.time, (std::vector<double>{0, 10, 20}));
+    QCOMPARE(s.label, std::string("hair"));
+    QCOMPARE(s.layer, std::string("ink"));
+    QVERIFY(findProblems(g).empty());
+}
+
+void TestJsonIo::nodesOptionalCoincidentEndsShare()
+{
+    const StrokeGraph g = readJsonGraph(doc(R"("strokes": [{"points": [[0, 0], [10, 0]]}, {"points": [[10, 0], [10, 10]]},
+        {"points": [[10, 0], [20, 5]], "width": 3}])"));
+    QCOMPARE(g.nodeCount(), 4);
+    QCOMPARE(g.node(g.stroke(0).to).valence(), 3);
+    QCOMPARE(g.stroke(0).width, (std::vector<double>{1, 1}));  // default 1 px
+    QCOMPARE(g.stroke(2).width, (std::vector<double>{3, 3}));  // one number for all vertices
+    QCOMPARE(g.stroke(2).id, 2);
+}
+
+void TestJsonIo::writeReadIsExact()
+{
+    StrokeGraph g = readJsonGraph(doc(R"("strokes": [{"id": 4, "points": [[0.1, 0.2], [1e-7, 3.3333333333333335], [99.99999999999999, 7]],
+        "width": [0.30000000000000004, 2, 1e300], "time": [0, 1.5, 2], "pressure": [0.1, 0.2, 0.3], "label": "a \"quoted\" label", "color": "#123456"},
+        {"id": 9, "closed": true, "points": [[50, 10], [60, 10], [55, 20]], "layer": "layer ✓"}])"));
+    g.node(0).salient = true;
+    const std::string text = writeJsonGraph(g);
+    const StrokeGraph back = readJsonGraph(text);
+    QCOMPARE(graphDifference(g, back), std::string());
+    QCOMPARE(writeJsonGraph(back), text);
+}
+
+void TestJsonIo::realSketchRoundTrip()
+{
+    const StrokeGraph g = loadGraph(std::string(TOONALGO_SAMPLES) + "/strokestrip/phone.scap");
+    QCOMPARE(g.strokeCount(), 119);
+    QVERIFY(g.stroke(0).hasTime());
+    QCOMPARE(g.stroke(1).time.front(), 1000.0);  // drawing order as time
+    QCOMPARE(graphDifference(g, readJsonGraph(writeJsonGraph(g))), std::string());
+    // .scap → .scap keeps the geometry and the clusters.
+    const StrokeGraph again = readScap(writeScap(g));
+    QCOMPARE(again.strokeCount(), g.strokeCount());
+    QCOMPARE(again.stroke(5).points, g.stroke(5).points);
+    QCOMPARE(again.stroke(5).label, g.stroke(5).label);
+}
+
+void TestJsonIo::malformedInputsNameTheField()
+{
+    QVERIFY(errorOf(readFile(std::string(TOONALGO_TEST_DATA) + "/bad/truncated.json")).startsWith("malformed JSON"));
+    QVERIFY(errorOf(R"({"format": "toonalgo-graph", "version": 2, "canvas": {"width": 1, "height": 1}, "strokes": []})").contains("version: unsupported version 2"));
+    QVERIFY(errorOf(R"({"format": "other", "version": 1})").startsWith("format:"));
+    QVERIFY(errorOf(R"({"format": "toonalgo-graph", "version": 1, "strokes": []})").startsWith("canvas"));
+    QVERIFY(errorOf(doc(R"("strokes": [{"points": [[0, 0], [NaN, 1]]}])")).startsWith("malformed JSON"));
+    QCOMPARE(errorOf(doc(R"("strokes": [{"points": [[0, 0]]}, {"points": [[0, 0], [1, "x"]]}])")), QString("strokes[0]: an open stroke needs at least 2 points"));
+    QCOMPARE(errorOf(doc(R"("strokes": [{"points": [[0, 0], [1, "x"]]}])")), QString("strokes[0].points[1][1]: expected a number"));
+    QCOMPARE(errorOf(doc(R"("strokes": [{"points": [[0, 0], [1, 1e999]]}])")), QString("strokes[0].points[1][1]: not a finite number"));
+    QCOMPARE(errorOf(doc(R"("strokes": [{"points": [[0, 0], [1, 1]], "width": [1]}])")), QString("strokes[0].width: has 1 values for 2 points"));
+    QCOMPARE(errorOf(doc(R"("nodes": [{"id": 0, "x": 0, "y": 0}], "strokes": [{"from": 0, "to": 5, "points": [[0, 0], [1, 1]]}])")), QString("strokes[0].to: no node with id 5"));
+    QVERIFY(errorOf(doc(R"("nodes": [{"id": 0, "x": 0, "y": 0}, {"id": 1, "x": 9, "y": 9}], "strokes": [{"from": 0, "to": 1, "points": [[0, 0], [1, 1]]}])")).contains("away from its node 1"));
+    QCOMPARE(errorOf(doc(R"("strokes": [{"id": 1, "points": [[0, 0], [1, 1]]}, {"id": 1, "points": [[0, 0], [1, 1]]}])")), QString("strokes[1].id: duplicate stroke id 1"));
+    QVERIFY(!errorOf("").isEmpty());
+    for (const QString& e : {errorOf(""), errorOf("[1, 2]"), errorOf(head)}) QVERIFY(!e.contains('\n'));
+}
+
+QTEST_GUILESS_MAIN(TestJsonIo)
+#include "test_json_io.moc"

@@ -1,0 +1,66 @@
+// Small helpers shared by the tests: building graphs by hand, comparing them, running processes.
+#pragma once
+
+#include "toonalgo/core/stroke_graph.h"
+
+#include <QProcess>
+#include <QString>
+#include <QStringList>
+
+#include <string>
+#include <vector>
+
+namespace toonalgo::test {
+
+inline Stroke makeStroke(std::vector<Vec2> pts, double width = 2.0)
+{
+    Stroke s;
+    s.points = std::move(pts);
+    s.width.assign(s.points.size(), width);
+    return s;
+}
+
+// Exact equality of everything the JSON contract stores (ids, nodes, per-vertex data, strings).
+inline std::string graphDifference(const StrokeGraph& a, const StrokeGraph& b)
+{
+    if (a.canvasWidth != b.canvasWidth || a.canvasHeight != b.canvasHeight) return "canvas differs";
+    if (a.nodeCount() != b.nodeCount()) return "node count " + std::to_string(a.nodeCount()) + " vs " + std::to_string(b.nodeCount());
+    if (a.strokeCount() != b.strokeCount()) return "stroke count " + std::to_string(a.strokeCount()) + " vs " + std::to_string(b.strokeCount());
+    for (int i = 0; i < a.nodeCount(); ++i) {
+        if (a.node(i).id != b.node(i).id) return "node " + std::to_string(i) + " id";
+        if (a.node(i).pos != b.node(i).pos) return "node " + std::to_string(a.node(i).id) + " position";
+        if (a.node(i).salient != b.node(i).salient) return "node salient flag";
+        if (a.node(i).ends != b.node(i).ends) return "node " + std::to_string(a.node(i).id) + " incident order";
+    }
+    for (int i = 0; i < a.strokeCount(); ++i) {
+        const Stroke &s = a.stroke(i), &t = b.stroke(i);
+        const std::string n = "stroke " + std::to_string(s.id) + ": ";
+        if (s.id != t.id) return n + "id";
+        if (s.from != t.from || s.to != t.to) return n + "from/to";
+        if (s.closed != t.closed) return n + "closed";
+        if (s.points != t.points) return n + "points";
+        if (s.width != t.width) return n + "width";
+        if (s.time != t.time) return n + "time";
+        if (s.pressure != t.pressure) return n + "pressure";
+        if (s.label != t.label) return n + "label '" + s.label + "' vs '" + t.label + "'";
+        if (s.layer != t.layer) return n + "layer '" + s.layer + "' vs '" + t.layer + "'";
+        if (s.color != t.color) return n + "color '" + s.color + "' vs '" + t.color + "'";
+    }
+    return "";
+}
+
+struct ProcessResult {
+    int exitCode = -1;
+    QString out, err;
+};
+
+inline ProcessResult run(const QString& program, const QStringList& args)
+{
+    QProcess p;
+    p.start(program, args);
+    p.waitForFinished(120000);
+    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardOutput()),
+            QString::fromUtf8(p.readAllStandardError())};
+}
+
+}  // namespace toonalgo::test
