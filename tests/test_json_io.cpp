@@ -108,7 +108,7 @@ void TestJsonIo::malformedInputsNameTheField()
     QVERIFY(errorOf(doc(R"("strokes": [{"points": [[0, 0], [NaN, 1]]}])")).startsWith("malformed JSON"));
     QCOMPARE(errorOf(doc(R"("strokes": [{"points": [[0, 0]]}, {"points": [[0, 0], [1, "x"]]}])")), QString("strokes[0]: an open stroke needs at least 2 points"));
     QCOMPARE(errorOf(doc(R"("strokes": [{"points": [[0, 0], [1, "x"]]}])")), QString("strokes[0].points[1][1]: expected a number"));
-    QCOMPARE(errorOf(doc(R"("strokes": [{"points": [[0, 0], [1, 1e999]]}])")), QString("strokes[0].points[1][1]: not a finite number"));
+    QVERIFY(errorOf(doc(R"("strokes": [{"points": [[0, 0], [1, 1e999]]}])")).contains("malformed JSON: number overflow parsing '1e999'"));
     QCOMPARE(errorOf(doc(R"("strokes": [{"points": [[0, 0], [1, 1]], "width": [1]}])")), QString("strokes[0].width: has 1 values for 2 points"));
     QCOMPARE(errorOf(doc(R"("nodes": [{"id": 0, "x": 0, "y": 0}], "strokes": [{"from": 0, "to": 5, "points": [[0, 0], [1, 1]]}])")), QString("strokes[0].to: no node with id 5"));
     QVERIFY(errorOf(doc(R"("nodes": [{"id": 0, "x": 0, "y": 0}, {"id": 1, "x": 9, "y": 9}], "strokes": [{"from": 0, "to": 1, "points": [[0, 0], [1, 1]]}])")).contains("away from its node 1"));

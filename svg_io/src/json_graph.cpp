@@ -94,7 +94,7 @@ StrokeGraph readJsonGraph(std::string_view input)
     json doc;
     try {
         doc = json::parse(input.begin(), input.end());
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {  // parse_error, and out_of_range for numbers like 1e999
         std::string what = e.what();
         const size_t cut = what.find("] ");
         if (cut != std::string::npos) what = what.substr(cut + 2);

@@ -431,7 +431,7 @@ private:
         s.color = el.attribute("data-toonalgo-color").as_string();
         s.from = el.attribute("data-toonalgo-from").as_int(-1);
         s.to = el.attribute("data-toonalgo-to").as_int(-1);
-        if (auto c = el.attribute("data-toonalgo-closed")) s.closed = c.as_bool();
+        s.closed = el.attribute("data-toonalgo-closed").as_bool(false);  // authoritative (outlines' d is closed)
         if (s.width.size() != s.points.size()) s.width.assign(s.points.size(), st.strokeWidth * widthScale);
     }
 
