@@ -3,6 +3,7 @@ set(CMAKE_AUTOMOC ON)
 # Test code compares against plain string literals; KDE's strict string casts only add noise here.
 remove_definitions(-DQT_NO_CAST_FROM_ASCII -DQT_NO_CAST_TO_ASCII -DQT_NO_CAST_FROM_BYTEARRAY -DQT_USE_QSTRINGBUILDER)
 find_program(RSVG_CONVERT rsvg-convert REQUIRED)
+find_program(INKSCAPE inkscape REQUIRED)  # the SVG we write must open in Inkscape
 
 add_library(toonalgo_testsupport INTERFACE)
 target_include_directories(toonalgo_testsupport INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -11,7 +12,8 @@ target_compile_definitions(toonalgo_testsupport INTERFACE
     TOONALGO_SAMPLES="${PROJECT_SOURCE_DIR}/samples"
     TOONALGO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     TOONALGO_CLI="$<TARGET_FILE:toonalgo_cli>"
-    RSVG_CONVERT="${RSVG_CONVERT}")
+    RSVG_CONVERT="${RSVG_CONVERT}"
+    INKSCAPE="${INKSCAPE}")
 target_link_libraries(toonalgo_testsupport INTERFACE toonalgo toonalgo_io Qt6::Test)
 
 ecm_add_tests(
@@ -23,6 +25,7 @@ ecm_add_tests(
     test_svg_roundtrip.cpp
     test_render.cpp
     test_cli.cpp
+    test_inkscape.cpp
     LINK_LIBRARIES toonalgo_testsupport
 )
 add_dependencies(test_cli toonalgo_cli)

@@ -99,10 +99,12 @@ private Q_SLOTS:
         for (const char* name : {"/tabler/bike.svg", "/tabler/building-bridge.svg", "/tabler/cat.svg"}) {
             const StrokeGraph g = loadGraph(std::string(TOONALGO_SAMPLES) + name);
             const double score = compareWithRsvg(g, 10, false, dir.path());
+            qInfo("%s: IoU %.4f", name, score);
             QVERIFY2(score >= 0.98, qPrintable(QString("%1: IoU %2").arg(name).arg(score)));
         }
         const StrokeGraph sketch = loadGraph(std::string(TOONALGO_SAMPLES) + "/strokestrip/phone.scap");
         const double score = compareWithRsvg(sketch, 3, false, dir.path());
+        qInfo("phone.scap: IoU %.4f", score);
         QVERIFY2(score >= 0.98, qPrintable(QString("phone: IoU %1").arg(score)));
     }
 
@@ -115,6 +117,7 @@ private Q_SLOTS:
             for (int k = 0; k < s.size(); ++k) s.width[k] = 0.6 + 1.8 * std::abs(std::sin(0.37 * k + i));
         }
         const double score = compareWithRsvg(g, 12, true, dir.path());
+        qInfo("fish, variable width outlines: IoU %.4f", score);
         QVERIFY2(score >= 0.98, qPrintable(QString("IoU %1").arg(score)));
     }
 
