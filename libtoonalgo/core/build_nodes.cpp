@@ -2,6 +2,7 @@
 
 #include "toonalgo/core/error.h"
 
+#include <algorithm>
 #include <cmath>
 #include <unordered_map>
 #include <unordered_set>
@@ -16,12 +17,12 @@ public:
 
     int nodeAt(const Vec2& p)
     {
-        const long cx = static_cast<long>(std::floor(p.x() / cell_));
-        const long cy = static_cast<long>(std::floor(p.y() / cell_));
+        const long long cx = cellOf(p.x());
+        const long long cy = cellOf(p.y());
         int best = -1;
         double bestDist = tol_;
-        for (long dy = -1; dy <= 1; ++dy)
-            for (long dx = -1; dx <= 1; ++dx) {
+        for (long long dy = -1; dy <= 1; ++dy)
+            for (long long dx = -1; dx <= 1; ++dx) {
                 auto it = cells_.find(key(cx + dx, cy + dy));
                 if (it == cells_.end()) continue;
                 for (int n : it->second) {
@@ -36,11 +37,16 @@ public:
     }
 
 private:
-    static long long key(long x, long y) { return (static_cast<long long>(x) << 32) ^ (y & 0xffffffffLL); }
+    long long cellOf(double v) const { return static_cast<long long>(std::clamp(std::floor(v / cell_), -1e15, 1e15)); }
+    // Cells that collide in the hash share a bucket, which only costs a distance test.
+    static unsigned long long key(long long x, long long y)
+    {
+        return static_cast<unsigned long long>(x) * 0x9E3779B97F4A7C15ULL ^ static_cast<unsigned long long>(y);
+    }
     StrokeGraph& g_;
     double tol_;
     double cell_;
-    std::unordered_map<long long, std::vector<int>> cells_;
+    std::unordered_map<unsigned long long, std::vector<int>> cells_;
 };
 
 }  // namespace
