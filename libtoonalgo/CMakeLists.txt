@@ -16,6 +16,10 @@ add_library(toonalgo STATIC
     core/validate.cpp
     render/raster.cpp
     render/render.cpp
+    segment/binary_cut.cpp
+    segment/lazybrush.cpp
+    segment/segments.cpp
+    segment/smart_scribbles.cpp
 )
 add_library(ToonAlgo::core ALIAS toonalgo)
 target_include_directories(toonalgo PUBLIC

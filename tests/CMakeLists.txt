@@ -26,6 +26,8 @@ ecm_add_tests(
     test_render.cpp
     test_cli.cpp
     test_inkscape.cpp
+    test_smart_scribbles.cpp
+    test_lazybrush.cpp
     LINK_LIBRARIES toonalgo_testsupport
 )
 add_dependencies(test_cli toonalgo_cli)

@@ -45,6 +45,7 @@ inline std::string graphDifference(const StrokeGraph& a, const StrokeGraph& b)
         if (s.label != t.label) return n + "label '" + s.label + "' vs '" + t.label + "'";
         if (s.layer != t.layer) return n + "layer '" + s.layer + "' vs '" + t.layer + "'";
         if (s.color != t.color) return n + "color '" + s.color + "' vs '" + t.color + "'";
+        if (s.properties != t.properties) return n + "properties";
     }
     return "";
 }

@@ -33,6 +33,7 @@ private Q_SLOTS:
             if (i % 4 == 1) s.label = "label " + std::to_string(i % 3);
             for (size_t k = 0; k < s.width.size(); ++k) s.width[k] = 0.5 + 0.1 * static_cast<double>(k % 7) + 1.0 / 3.0;
             if (i % 5 == 0) s.color = "#a0b0c0";
+            if (i % 6 == 2) s.properties["locality"] = "local";
         }
         if (g.nodeCount() > 0) g.node(0).salient = true;
         for (bool outlines : {false, true}) {

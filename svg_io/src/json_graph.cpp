@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <unordered_map>
 #include <unordered_set>
@@ -84,6 +85,11 @@ Stroke readStroke(const json& js, const std::string& field)
     if (js.contains("label")) s.label = text(js["label"], field + ".label");
     if (js.contains("layer")) s.layer = text(js["layer"], field + ".layer");
     if (js.contains("color")) s.color = text(js["color"], field + ".color");
+    // Unknown string fields travel along (compatible extensions such as a scribble's "locality").
+    static const char* known[] = {"id", "from", "to", "closed", "points", "width", "time", "pressure", "label", "layer", "color"};
+    for (const auto& [key, value] : js.items())
+        if (value.is_string() && std::none_of(std::begin(known), std::end(known), [&](const char* k) { return key == k; }))
+            s.properties[key] = value.get<std::string>();
     return s;
 }
 
@@ -224,6 +230,7 @@ std::string writeJsonGraph(const StrokeGraph& g)
         if (!s.label.empty()) js["label"] = s.label;
         if (!s.layer.empty()) js["layer"] = s.layer;
         if (!s.color.empty()) js["color"] = s.color;
+        for (const auto& [key, value] : s.properties) js[key] = value;
         out += (i ? ",\n  " : "\n  ") + js.dump();
     }
     out += g.strokeCount() ? "\n ]}\n" : "]}\n";

@@ -357,17 +357,29 @@ private:
             loose.order = order;
             return loose;
         };
+        auto readProperties = [&](Stroke& stroke) {
+            for (pugi::xml_attribute a = el.first_attribute(); a; a = a.next_attribute()) {
+                const std::string n = a.name();
+                if (n.rfind("data-", 0) != 0 || n.rfind("data-toonalgo-", 0) == 0) continue;
+                if (n == "data-label") { if (stroke.label.empty()) stroke.label = a.value(); continue; }
+                stroke.properties[n.substr(5)] = a.value();
+            }
+        };
         if (meta) {
             // One stroke per element; its centerline is in d, or in data-toonalgo-points (outlines).
             Loose loose = makeStroke(subpaths.empty() ? FlatSubpath() : subpaths.front());
             readMetadata(el, st, widthScale, loose.stroke);
+            readProperties(loose.stroke);
             if (loose.stroke.points.size() < (loose.stroke.closed ? 3u : 2u))
                 throw Error("malformed SVG: path '" + std::string(el.attribute("id").as_string()) + "' has too few points");
             tagged_.push_back(std::move(loose));
             return;
         }
         for (const FlatSubpath& sp : subpaths)
-            if (sp.points.size() >= (sp.closed ? 3u : 2u)) loose_.push_back(makeStroke(sp));
+            if (sp.points.size() >= (sp.closed ? 3u : 2u)) {
+                loose_.push_back(makeStroke(sp));
+                readProperties(loose_.back().stroke);
+            }
     }
 
     FlatSubpath rect(const pugi::xml_node& el, double tol) const

@@ -5,6 +5,8 @@
 
 #include <pugixml.hpp>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -77,6 +79,13 @@ std::string outlinePath(const Stroke& s)
         capsuleOutline(s.points[i], 0.5 * s.width[i], s.points[j], 0.5 * s.width[j], d);
     }
     return d;
+}
+
+// data-<key> must be an XML name: lower-case letters, digits, '-', '_' (and not our own prefix).
+bool validPropertyName(const std::string& key)
+{
+    if (key.empty() || key.rfind("toonalgo-", 0) == 0 || !std::islower(static_cast<unsigned char>(key[0]))) return false;
+    return std::all_of(key.begin(), key.end(), [](char c) { return std::islower(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c)) || c == '-' || c == '_'; });
 }
 
 }  // namespace
@@ -167,6 +176,10 @@ std::string writeSvg(const StrokeGraph& g, const SvgWriteOptions& opt)
                 if (s.hasTime()) path.append_attribute("data-toonalgo-time") = joinNumbers(s.time).c_str();
                 if (s.hasPressure()) path.append_attribute("data-toonalgo-pressure") = joinNumbers(s.pressure).c_str();
                 if (!s.color.empty()) path.append_attribute("data-toonalgo-color") = s.color.c_str();
+                for (const auto& [key, value] : s.properties) {
+                    if (!validPropertyName(key)) continue;  // not expressible as an XML attribute name
+                    path.append_attribute(("data-" + key).c_str()) = value.c_str();
+                }
             }
         }
     }

@@ -16,6 +16,7 @@
 
 #include "toonalgo/core/types.h"
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,9 @@ struct Stroke {
     std::string label;
     std::string layer;
     std::string color;  // "#rrggbb", empty = default ink
+    // Other string fields of the exchange formats (e.g. a scribble's "locality"), kept through round
+    // trips: JSON stroke fields, SVG data-<key> attributes.
+    std::map<std::string, std::string> properties;
 
     int size() const { return static_cast<int>(points.size()); }
     bool hasTime() const { return !time.empty(); }

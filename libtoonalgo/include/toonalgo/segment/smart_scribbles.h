@@ -1,0 +1,97 @@
+// toonalgo/segment/smart_scribbles.h — scribble-guided stroke segmentation (seed chapter 5).
+//
+// Precompute/solve split (libigl style): the constructor cuts the drawing into segments and builds the
+// sparse smoothness graph once (the expensive part); scribbles are then added or removed, each one's
+// affinities computed once, and solve() runs the N−1 successive binary max-flow cuts (5.3.2), so a
+// re-solve after one more scribble is cheap.
+//
+// Energy (eq. 5.1): E(φ) = Σ V_ij(φ_i, φ_j) + λ Σ D_i(φ_i), with
+//   V_ij = Π_g δ(g(i, j), σ_g) over prox, dir, curv, time when φ_i ≠ φ_j   (eq. 5.2, δ = exp(−g²/σ²), 5.3)
+//   D_i(l) = 1 − max_{r ∈ R(l)} A(i, r), A = δ'(prox)·δ(dir)·δ(curv_oriented)  (eq. 5.4, 5.5)
+//   δ'(prox) = exp(−prox²/σ_prox²) / σ_prox (locality control, eq. 5.6), A(i, b) = B (background).
+#pragma once
+
+#include "toonalgo/core/progress.h"
+#include "toonalgo/core/stroke_graph.h"
+#include "toonalgo/segment/segments.h"
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace toonalgo {
+
+enum class Locality {
+    Global,  // σ_prox data = sigmaProxGlobal (default)
+    Local,   // σ_prox data = sigmaProxLocal (the binary toggle of the seed's study)
+    Speed,   // σ_prox data = W = β·L/(T − α) from the scribble's timing (eq. 5.7), clamped to [local, global]
+};
+
+// Table 5.1 defaults; pixel values are for a 1200 px artboard and are scaled by artboard size / 1200.
+struct ScribbleParams {
+    double lambda = 4.0;
+    double sigmaProxSmooth = 100.0;  // px
+    double sigmaDirSmooth = 0.5;
+    double sigmaTimeSmooth = 1000.0;  // ms
+    double sigmaCurvSmooth = 0.1;
+    double sigmaProxLocal = 10.0;   // px: lower end of σ_prox data
+    double sigmaProxGlobal = 90.0;  // px: upper end of σ_prox data
+    double sigmaDirData = 0.1;
+    double sigmaCurvData = 0.25;
+    double background = 1e-4;  // B
+    bool useTime = true;       // false drops the time term (seed Fig. 5.16)
+    double segmentLength = 5.0;  // px
+    int curvatureWindow = 2;
+    double speedAlpha = 50.0;  // ms (eq. 5.7)
+    double speedBeta = 30.0;   // ms: a scribble drawn at 3 px/ms gets W = 90 px, at 0.33 px/ms W = 10 px
+    int maxNeighbours = 24;    // sparse neighbourhood: at most this many nearest other segments …
+    double minWeight = 1e-4;   // … whose smoothness weight is at least this
+    double referenceArtboard = 1200.0;
+
+    // Sets one parameter by name ("lambda", "sigma_prox_smooth", …); throws Error for unknown names.
+    void set(const std::string& name, double value);
+    static std::vector<std::string> names();
+};
+
+struct Labeling {
+    std::vector<std::string> labels;  // index 0 is the background label ""
+    std::vector<int> segmentLabel;    // per drawing segment
+    std::vector<int> strokeLabel;     // per stroke: the label of the majority of its arc length
+    double energy = 0;                // E(φ) of the result
+};
+
+class SmartScribbles {
+public:
+    // artboard: the size the pixel parameters refer to (0: the drawing's longer canvas side).
+    SmartScribbles(const StrokeGraph& drawing, ScribbleParams params = {}, const ProgressFn& progress = {}, double artboard = 0);
+    ~SmartScribbles();
+    SmartScribbles(SmartScribbles&&) noexcept;
+
+    // Adds a scribble stroke with a label; returns its handle. Its affinities are computed now.
+    int addScribble(const Stroke& scribble, const std::string& label, Locality locality = Locality::Global);
+    void removeScribble(int handle);
+    // Adds every stroke of a scribble drawing: label = stroke label, else its colour; the stroke property
+    // "locality" ("local", "global", "speed") overrides `locality`.
+    void addScribbles(const StrokeGraph& scribbles, Locality locality = Locality::Global);
+    void clearScribbles();
+
+    Labeling solve() const;
+
+    const std::vector<Segment>& segments() const;
+    size_t neighbourPairs() const;
+    const ScribbleParams& params() const;  // as scaled to the artboard
+
+    // The σ_prox data a scribble gets (eq. 5.7 for Locality::Speed).
+    double localitySigma(const Stroke& scribble, Locality locality) const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> d_;
+};
+
+// Writes the labels into the drawing: each stroke gets its majority label (strokes left to the
+// background keep label ""). With `split`, strokes are instead split where the segment label changes.
+void applyLabels(StrokeGraph& drawing, const SmartScribbles& solver, const Labeling& labeling, bool split);
+
+}  // namespace toonalgo

@@ -1,0 +1,317 @@
+// Smart Scribbles (seed 5.3): energy terms, sparse neighbourhood, successive binary cuts.
+#include "toonalgo/segment/smart_scribbles.h"
+
+#include "toonalgo/core/arc_length.h"
+#include "toonalgo/core/error.h"
+#include "toonalgo/core/graph_edit.h"
+#include "toonalgo/segment/binary_cut.h"
+
+#include <nanoflann.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace toonalgo {
+namespace {
+
+double falloff(double g, double sigma) { return std::exp(-(g * g) / (sigma * sigma)); }  // eq. 5.3
+
+// nanoflann adaptor over segment midpoints.
+struct MidpointCloud {
+    const std::vector<Segment>* segments = nullptr;
+    size_t kdtree_get_point_count() const { return segments->size(); }
+    double kdtree_get_pt(size_t i, size_t dim) const { return (*segments)[i].p[static_cast<int>(dim)]; }
+    template <class Box> bool kdtree_get_bbox(Box&) const { return false; }
+};
+using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, MidpointCloud>, MidpointCloud, 2, size_t>;
+
+}  // namespace
+
+void ScribbleParams::set(const std::string& name, double v)
+{
+    std::map<std::string, double*> table = {
+        {"lambda", &lambda}, {"sigma_prox_smooth", &sigmaProxSmooth}, {"sigma_dir_smooth", &sigmaDirSmooth},
+        {"sigma_time_smooth", &sigmaTimeSmooth}, {"sigma_curv_smooth", &sigmaCurvSmooth},
+        {"sigma_prox_local", &sigmaProxLocal}, {"sigma_prox_global", &sigmaProxGlobal},
+        {"sigma_dir_data", &sigmaDirData}, {"sigma_curv_data", &sigmaCurvData}, {"background", &background},
+        {"segment_length", &segmentLength}, {"speed_alpha", &speedAlpha}, {"speed_beta", &speedBeta},
+        {"min_weight", &minWeight}, {"reference_artboard", &referenceArtboard},
+    };
+    if (name == "max_neighbours") { maxNeighbours = static_cast<int>(v); }
+    else if (name == "curvature_window") { curvatureWindow = static_cast<int>(v); }
+    else if (name == "use_time") { useTime = v != 0; }
+    else {
+        auto it = table.find(name);
+        if (it == table.end()) throw Error("unknown segmentation parameter '" + name + "'");
+        *it->second = v;
+    }
+    if (!(v >= 0) || !std::isfinite(v)) throw Error("segmentation parameter '" + name + "' must be a non-negative number");
+}
+
+std::vector<std::string> ScribbleParams::names()
+{
+    return {"lambda", "sigma_prox_smooth", "sigma_dir_smooth", "sigma_time_smooth", "sigma_curv_smooth", "sigma_prox_local",
+            "sigma_prox_global", "sigma_dir_data", "sigma_curv_data", "background", "segment_length", "curvature_window",
+            "speed_alpha", "speed_beta", "max_neighbours", "min_weight", "use_time", "reference_artboard"};
+}
+
+struct SmartScribbles::Impl {
+    ScribbleParams p;          // pixel values scaled to the artboard
+    double scale = 1;          // artboard / reference artboard
+    int strokeCount = 0;
+    std::vector<double> strokeLength;
+    std::vector<Segment> segments;
+    MidpointCloud cloud;
+    std::unique_ptr<KdTree> tree;
+    std::vector<CutEdge> edges;  // i < j, unique
+
+    struct Scribble {
+        std::string label;
+        std::vector<double> affinity;  // max_r A(i, r) over the scribble's segments, per drawing segment
+    };
+    std::map<int, Scribble> scribbles;
+    int nextHandle = 0;
+
+    // Smoothness weight V_ij (eq. 5.2) for φ_i ≠ φ_j.
+    double smoothness(const Segment& a, const Segment& b) const
+    {
+        double w = falloff((a.p - b.p).norm(), p.sigmaProxSmooth);
+        w *= falloff(1.0 - std::abs(a.d.dot(b.d)), p.sigmaDirSmooth);
+        const double ra = std::max(a.radius, 1e-9), rb = std::max(b.radius, 1e-9);
+        w *= falloff(1.0 - std::min(ra, rb) / std::max(ra, rb), p.sigmaCurvSmooth);
+        if (p.useTime) w *= falloff(a.time - b.time, p.sigmaTimeSmooth);
+        return w;
+    }
+};
+
+SmartScribbles::SmartScribbles(const StrokeGraph& drawing, ScribbleParams params, const ProgressFn& progress, double artboard)
+    : d_(std::make_unique<Impl>())
+{
+    if (artboard <= 0) artboard = std::max({drawing.canvasWidth, drawing.canvasHeight, 1.0});
+    d_->scale = artboard / params.referenceArtboard;
+    for (double* px : {&params.sigmaProxSmooth, &params.sigmaProxLocal, &params.sigmaProxGlobal, &params.segmentLength})
+        *px *= d_->scale;
+    if (params.sigmaProxLocal > params.sigmaProxGlobal) std::swap(params.sigmaProxLocal, params.sigmaProxGlobal);
+    d_->p = params;
+    d_->strokeCount = drawing.strokeCount();
+    for (const Stroke& s : drawing.strokes()) d_->strokeLength.push_back(strokeLength(s));
+
+    reportProgress(progress, 0.0, "segments");
+    SegmentOptions so;
+    so.length = params.segmentLength;
+    so.curvatureWindow = params.curvatureWindow;
+    so.radiusCap = artboard;
+    d_->segments = makeSegments(drawing, so);
+    const std::vector<Segment>& seg = d_->segments;
+    d_->cloud.segments = &d_->segments;
+    d_->tree = std::make_unique<KdTree>(2, d_->cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+    d_->tree->buildIndex();
+
+    // Sparse neighbourhood: consecutive segments of a stroke, plus the nearest other segments whose
+    // smoothness weight matters (≥ minWeight).
+    reportProgress(progress, 0.2, "neighbourhood");
+    const size_t n = seg.size();
+    const size_t k = std::min(n, static_cast<size_t>(std::max(1, params.maxNeighbours)) + 1);
+    std::vector<size_t> idx(k);
+    std::vector<double> dist2(k);
+    std::vector<std::pair<int, int>> pairs;
+    pairs.reserve(n * (k + 1));
+    for (size_t i = 0; i < n; ++i) {
+        if (i + 1 < n && seg[i + 1].stroke == seg[i].stroke) pairs.emplace_back(i, i + 1);
+        const double q[2] = {seg[i].p.x(), seg[i].p.y()};
+        const size_t found = d_->tree->knnSearch(q, k, idx.data(), dist2.data());
+        for (size_t m = 0; m < found; ++m)
+            if (idx[m] != i) pairs.emplace_back(std::min(i, idx[m]), std::max(i, idx[m]));
+        if ((i & 4095) == 0) reportProgress(progress, 0.2 + 0.7 * static_cast<double>(i) / static_cast<double>(n), "neighbourhood");
+    }
+    // Loops: the last segment touches the first.
+    for (size_t i = 0; i < n;) {
+        size_t j = i;
+        while (j + 1 < n && seg[j + 1].stroke == seg[i].stroke) ++j;
+        if (drawing.stroke(seg[i].stroke).closed && j > i) pairs.emplace_back(i, j);
+        i = j + 1;
+    }
+    std::sort(pairs.begin(), pairs.end());
+    pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+    for (const auto& [a, b] : pairs) {
+        const bool consecutive = seg[a].stroke == seg[b].stroke && (b == a + 1 || drawing.stroke(seg[a].stroke).closed);
+        const double w = d_->smoothness(seg[a], seg[b]);
+        if (consecutive || w >= params.minWeight) d_->edges.push_back({a, b, w});
+    }
+    reportProgress(progress, 1.0, "neighbourhood");
+}
+
+SmartScribbles::~SmartScribbles() = default;
+SmartScribbles::SmartScribbles(SmartScribbles&&) noexcept = default;
+
+const std::vector<Segment>& SmartScribbles::segments() const { return d_->segments; }
+size_t SmartScribbles::neighbourPairs() const { return d_->edges.size(); }
+const ScribbleParams& SmartScribbles::params() const { return d_->p; }
+
+double SmartScribbles::localitySigma(const Stroke& scribble, Locality locality) const
+{
+    const ScribbleParams& p = d_->p;
+    if (locality == Locality::Local) return p.sigmaProxLocal;
+    if (locality == Locality::Speed && scribble.hasTime()) {
+        // Eq. 5.7 in reference-artboard units, then back to this drawing's pixels.
+        const double lengthRef = strokeLength(scribble) / d_->scale;
+        const double duration = scribble.time.back() - scribble.time.front();
+        if (duration > p.speedAlpha) {
+            const double w = p.speedBeta * lengthRef / (duration - p.speedAlpha) * d_->scale;
+            return std::clamp(w, p.sigmaProxLocal, p.sigmaProxGlobal);
+        }
+        return p.sigmaProxGlobal;  // drawn faster than α: as wide as it gets
+    }
+    return p.sigmaProxGlobal;
+}
+
+int SmartScribbles::addScribble(const Stroke& scribble, const std::string& label, Locality locality)
+{
+    const ScribbleParams& p = d_->p;
+    const double sigma = localitySigma(scribble, locality);
+    const double sigmaRef = sigma / d_->scale;  // eq. 5.6's 1/σ in the seed's units, so B keeps its meaning
+    SegmentOptions so;
+    so.length = p.segmentLength;
+    so.curvatureWindow = p.curvatureWindow;
+    so.radiusCap = p.referenceArtboard * d_->scale;
+    const std::vector<Segment> rs = makeStrokeSegments(scribble, 0, so);
+    Impl::Scribble s;
+    s.label = label;
+    s.affinity.assign(d_->segments.size(), 0.0);
+    // Beyond this distance even a perfect match has A < B and can never win the max of eq. 5.4.
+    const double peak = 1.0 / sigmaRef;
+    const double reach = peak > p.background ? sigma * std::sqrt(std::log(peak / p.background)) : 0.0;
+    std::vector<std::pair<size_t, double>> found;
+    for (const Segment& r : rs) {
+        const double q[2] = {r.p.x(), r.p.y()};
+        found.clear();
+        d_->tree->radiusSearch(q, reach * reach, found, nanoflann::SearchParams(32, 0, false));
+        for (const auto& m : found) {
+            const Segment& i = d_->segments[m.first];
+            const double a = peak * std::exp(-m.second / (sigma * sigma)) * falloff(1.0 - std::abs(i.d.dot(r.d)), p.sigmaDirData) *
+                             falloff((i.curvature - r.curvature).norm(), p.sigmaCurvData);  // eq. 5.5, 5.6
+            double& best = s.affinity[m.first];
+            best = std::max(best, a);
+        }
+    }
+    const int handle = d_->nextHandle++;
+    d_->scribbles.emplace(handle, std::move(s));
+    return handle;
+}
+
+void SmartScribbles::removeScribble(int handle) { d_->scribbles.erase(handle); }
+void SmartScribbles::clearScribbles() { d_->scribbles.clear(); }
+
+void SmartScribbles::addScribbles(const StrokeGraph& scribbles, Locality locality)
+{
+    for (const Stroke& s : scribbles.strokes()) {
+        Locality l = locality;
+        auto it = s.properties.find("locality");
+        if (it != s.properties.end()) {
+            if (it->second == "local") l = Locality::Local;
+            else if (it->second == "global") l = Locality::Global;
+            else if (it->second == "speed") l = Locality::Speed;
+            else throw Error("scribble " + std::to_string(s.id) + ": locality must be local, global or speed, not '" + it->second + "'");
+        }
+        addScribble(s, s.label.empty() ? s.color : s.label, l);
+    }
+}
+
+Labeling SmartScribbles::solve() const
+{
+    const ScribbleParams& p = d_->p;
+    const size_t n = d_->segments.size();
+    Labeling out;
+    out.labels.push_back("");
+    std::map<std::string, int> labelIndex{{"", 0}};
+    for (const auto& [h, s] : d_->scribbles)
+        if (!labelIndex.count(s.label)) {
+            labelIndex[s.label] = static_cast<int>(out.labels.size());
+            out.labels.push_back(s.label);
+        }
+    const int L = static_cast<int>(out.labels.size());
+    // A_l(i) = max over the label's scribble segments; the background is at least B (eq. 5.4 with b).
+    std::vector<std::vector<double>> A(L, std::vector<double>(n, 0.0));
+    std::fill(A[0].begin(), A[0].end(), p.background);
+    for (const auto& [h, s] : d_->scribbles) {
+        std::vector<double>& a = A[labelIndex[s.label]];
+        for (size_t i = 0; i < n; ++i) a[i] = std::max(a[i], s.affinity[i]);
+    }
+
+    // N − 1 successive binary cuts (5.3.2): user labels in order, the background last.
+    std::vector<int> order;
+    for (int l = 1; l < L; ++l) order.push_back(l);
+    order.push_back(0);
+    out.segmentLabel.assign(n, order.back());
+    std::vector<int> active(n);
+    for (size_t i = 0; i < n; ++i) active[i] = static_cast<int>(i);
+    std::vector<int> local(n, -1);
+    for (size_t k = 0; k + 1 < order.size() && !active.empty(); ++k) {
+        const int label = order[k];
+        for (size_t m = 0; m < active.size(); ++m) local[active[m]] = static_cast<int>(m);
+        std::vector<double> source(active.size()), sink(active.size());
+        for (size_t m = 0; m < active.size(); ++m) {
+            const int i = active[m];
+            double rest = 0;
+            for (size_t r = k + 1; r < order.size(); ++r) rest = std::max(rest, A[order[r]][i]);
+            source[m] = p.lambda * A[label][i];  // w_il = λ(1 − D_i(l)) = λ·A_l(i)
+            sink[m] = p.lambda * rest;
+        }
+        std::vector<CutEdge> edges;
+        for (const CutEdge& e : d_->edges)
+            if (local[e.a] >= 0 && local[e.b] >= 0) edges.push_back({local[e.a], local[e.b], e.weight});
+        const std::vector<bool> side = minCut(source, sink, edges);
+        std::vector<int> remaining;
+        for (size_t m = 0; m < active.size(); ++m) {
+            if (side[m]) out.segmentLabel[active[m]] = label;
+            else remaining.push_back(active[m]);
+        }
+        for (int i : active) local[i] = -1;
+        active.swap(remaining);
+    }
+
+    // E(φ) (eq. 5.1) and the majority label of every stroke by arc length.
+    out.energy = 0;
+    for (const CutEdge& e : d_->edges)
+        if (out.segmentLabel[e.a] != out.segmentLabel[e.b]) out.energy += e.weight;
+    std::vector<std::vector<double>> votes(d_->strokeCount, std::vector<double>(L, 0.0));
+    for (size_t i = 0; i < n; ++i) {
+        const Segment& s = d_->segments[i];
+        out.energy += p.lambda * (1.0 - A[out.segmentLabel[i]][i]);
+        votes[s.stroke][out.segmentLabel[i]] += s.s1 - s.s0;
+    }
+    out.strokeLabel.assign(d_->strokeCount, 0);
+    for (int s = 0; s < d_->strokeCount; ++s)
+        out.strokeLabel[s] = static_cast<int>(std::max_element(votes[s].begin(), votes[s].end()) - votes[s].begin());
+    return out;
+}
+
+void applyLabels(StrokeGraph& g, const SmartScribbles& solver, const Labeling& lab, bool split)
+{
+    if (lab.strokeLabel.size() != static_cast<size_t>(g.strokeCount())) throw Error("labelling does not belong to this drawing");
+    if (!split) {
+        for (int i = 0; i < g.strokeCount(); ++i) g.stroke(i).label = lab.labels[lab.strokeLabel[i]];
+        return;
+    }
+    // Runs of equal labels along each stroke; split from the far end so earlier positions stay valid.
+    const std::vector<Segment>& seg = solver.segments();
+    const int original = g.strokeCount();
+    std::vector<std::vector<std::pair<double, int>>> runs(original);  // (start arc length, label)
+    for (size_t i = 0; i < seg.size(); ++i) {
+        auto& r = runs[seg[i].stroke];
+        const int label = lab.segmentLabel[i];
+        if (r.empty() || r.back().second != label) r.emplace_back(seg[i].s0, label);
+    }
+    for (int si = 0; si < original; ++si) {
+        auto& r = runs[si];
+        if (r.empty()) continue;
+        for (size_t k = r.size() - 1; k >= 1; --k) {
+            splitStroke(g, si, r[k].first);
+            g.stroke(g.strokeCount() - 1).label = lab.labels[r[k].second];
+        }
+        g.stroke(si).label = lab.labels[r[0].second];
+    }
+}
+
+}  // namespace toonalgo
