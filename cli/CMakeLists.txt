@@ -9,6 +9,7 @@ add_executable(toonalgo_cli
     cmd_demo.cpp
     cmd_info.cpp
     cmd_render.cpp
+    cmd_segment.cpp
 )
 set_target_properties(toonalgo_cli PROPERTIES OUTPUT_NAME toonalgo)
 target_compile_definitions(toonalgo_cli PRIVATE TOONALGO_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")

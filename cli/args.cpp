@@ -70,10 +70,10 @@ bool Args::parse(const std::vector<std::string>& argv)
                     if (i + 1 >= argv.size()) throw UsageError{"option " + a + " needs a value" + seeHelp};
                     value = argv[++i];
                 }
-                values_[key(*s)] = value;
+                values_[key(*s)].push_back(value);
             } else {
                 if (inlineValue) throw UsageError{"option " + a + " takes no value" + seeHelp};
-                values_[key(*s)] = "1";
+                values_[key(*s)].push_back("1");
             }
         } else {
             positional_.push_back(a);
@@ -97,7 +97,15 @@ std::string Args::get(const std::string& name) const
     const Spec* s = find(name);
     if (!s) return "";
     auto it = values_.find(key(*s));
-    return it == values_.end() ? s->defaultValue : it->second;
+    return it == values_.end() ? s->defaultValue : it->second.back();
+}
+
+std::vector<std::string> Args::all(const std::string& name) const
+{
+    const Spec* s = find(name);
+    if (!s) return {};
+    auto it = values_.find(key(*s));
+    return it == values_.end() ? std::vector<std::string>{} : it->second;
 }
 
 double Args::number(const std::string& name) const

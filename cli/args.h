@@ -28,7 +28,8 @@ public:
     bool parse(const std::vector<std::string>& argv);
 
     bool has(const std::string& name) const;  // flag set or option given
-    std::string get(const std::string& name) const;  // value or default
+    std::string get(const std::string& name) const;  // value or default (the last one when repeated)
+    std::vector<std::string> all(const std::string& name) const;  // every value of a repeated option
     double number(const std::string& name) const;    // parsed, UsageError naming the option if not a number
     int integer(const std::string& name) const;
     const std::vector<std::string>& inputs() const { return positional_; }
@@ -47,7 +48,7 @@ private:
     std::vector<Spec> specs_;
     std::string posName_, posHelp_;
     int posMin_ = 0, posMax_ = 0;
-    std::map<std::string, std::string> values_;
+    std::map<std::string, std::vector<std::string>> values_;
     std::vector<std::string> positional_;
 };
 

@@ -12,6 +12,7 @@ int runRender(const Argv& args);
 int runConvert(const Argv& args);
 int runInfo(const Argv& args);
 int runDemo(const Argv& args);
+int runSegment(const Argv& args);
 
 struct Command {
     const char* name;
@@ -26,6 +27,7 @@ inline const std::vector<Command>& commands()
         {"render", "render drawings to PNG (overlays, onion skins, contact sheets)", runRender},
         {"convert", "convert between toonalgo-graph JSON, SVG and .scap", runConvert},
         {"info", "counts of a drawing: strokes, nodes by valence, canvas", runInfo},
+        {"segment", "Smart Scribbles: label strokes from a few scribbles; LazyBrush area masks", runSegment},
         {"demo", "run every toolset on the bundled samples and write an HTML report", runDemo},
     };
     return table;

@@ -174,6 +174,12 @@ void Raster::composite(const Raster& top, double opacity)
     }
 }
 
+void Raster::fillCoverage(const cv::Mat& coverage, const Rgba& color)
+{
+    if (coverage.size() != pixels_.size() || coverage.type() != CV_32F) throw Error("coverage must match the raster (CV_32F)");
+    compositeCoverage(coverage, cv::Rect(0, 0, width(), height()), color);
+}
+
 void Raster::drawText(const std::string& text, const Vec2& origin, double heightPx, const Rgba& color)
 {
     cv::Mat mask(height(), width(), CV_8U, cv::Scalar(0));

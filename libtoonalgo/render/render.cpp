@@ -99,10 +99,12 @@ Raster contactSheet(const std::vector<Raster>& tiles, const std::vector<std::str
     return sheet;
 }
 
-void writePng(const std::string& path, const Raster& raster)
+void writePng(const std::string& path, const Raster& raster) { writePng(path, raster.toBgra8()); }
+
+void writePng(const std::string& path, const cv::Mat& image)
 {
     std::vector<uchar> bytes;
-    if (!cv::imencode(".png", raster.toBgra8(), bytes)) throw Error("cannot encode PNG for " + path);
+    if (!cv::imencode(".png", image, bytes)) throw Error("cannot encode PNG for " + path);
     writeFileAtomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 

@@ -78,7 +78,6 @@ cv::Mat lazyBrushMask(const StrokeGraph& g, const std::string& label, const Lazy
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
             const int i = id(x, y);
-            source[i] = p.fill;
             if (fgInk.at<float>(y, x) >= 0.5f) source[i] = soft;  // the label's own strokes want to be inside
             if (bgInk.at<float>(y, x) >= 0.5f) sink[i] = soft;    // other labels' strokes want to be outside
             if (x == 0 || y == 0 || x == w - 1 || y == h - 1) sink[i] = hard;
@@ -87,6 +86,9 @@ cv::Mat lazyBrushMask(const StrokeGraph& g, const std::string& label, const Lazy
             if (x + 1 < w) edges.push_back({i, id(x + 1, y), 1.0 + K * std::min(Ip, 1.0 - static_cast<double>(ink.at<float>(y, x + 1)))});
             if (y + 1 < h) edges.push_back({i, id(x, y + 1), 1.0 + K * std::min(Ip, 1.0 - static_cast<double>(ink.at<float>(y + 1, x)))});
         }
+    // An enclosed area has no terminal link of its own: it cuts equally cheaply on the inner or outer
+    // side of its outline. Boykov–Kolmogorov's search trees are maximal when the flow is, so the area
+    // joins the source tree through the unsaturated edges of its strokes, and minCut counts it inside.
     const std::vector<bool> inside = minCut(source, sink, edges);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x)

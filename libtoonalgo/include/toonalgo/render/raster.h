@@ -32,6 +32,8 @@ public:
     void blit(const Raster& src, int x, int y);
     // Composites another raster of the same size on top with extra opacity.
     void composite(const Raster& top, double opacity = 1.0);
+    // Composites `color` with a per-pixel coverage (CV_32F in [0, 1], the raster's size), e.g. a mask.
+    void fillCoverage(const cv::Mat& coverage, const Rgba& color);
     // Text (OpenCV Hershey font, anti-aliased), for captions on contact sheets.
     void drawText(const std::string& text, const Vec2& baselineLeft, double heightPx, const Rgba& color);
 

@@ -47,5 +47,6 @@ Raster contactSheet(const std::vector<Raster>& tiles, const std::vector<std::str
 
 // PNG encoding, written atomically.
 void writePng(const std::string& path, const Raster& raster);
+void writePng(const std::string& path, const cv::Mat& image);  // 8-bit gray, BGR or BGRA
 
 }  // namespace toonalgo

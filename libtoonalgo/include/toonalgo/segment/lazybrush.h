@@ -16,11 +16,6 @@ struct LazyBrushParams {
     double scale = 1.0;         // mask pixels per canvas pixel
     double softness = 0.05;     // λ of LazyBrush: soft scribbles cost λ·K when violated
     double strokeWidth = 0.0;   // px: draw strokes at least this wide (0: their own widths)
-    // LazyBrush's boundary conditions alone leave an enclosed area undecided (the inner and the outer
-    // outline of a stroke cut equally cheaply). Every free pixel therefore gets this weak preference for
-    // the inside, in units of one cut along a dark line: enclosed areas fill, the outside — tied to the
-    // hard border through paper, K per edge — does not.
-    double fill = 0.25;
 };
 
 // Mask (CV_8U, 255 inside) of the area enclosed by the strokes labelled `label`.
