@@ -5,6 +5,7 @@ add_executable(toonalgo_cli
     progress_bar.cpp
     stats.cpp
     demo_report.cpp
+    demo_segment.cpp
     cmd_convert.cpp
     cmd_demo.cpp
     cmd_info.cpp

@@ -2,6 +2,7 @@
 #include "args.h"
 #include "commands.h"
 #include "demo_report.h"
+#include "demo_sections.h"
 #include "progress_bar.h"
 
 #include "toonalgo/core/arc_length.h"
@@ -46,6 +47,8 @@ std::vector<fs::path> sampleFiles(const fs::path& dir)
     for (const auto& e : fs::recursive_directory_iterator(dir)) {
         if (!e.is_regular_file()) continue;
         const std::string ext = e.path().extension().string();
+        // Scribble files are inputs of the toolsets, not drawings of their own.
+        if (e.path().parent_path().filename() == "scribbles") continue;
         if (ext == ".svg" || ext == ".scap" || ext == ".json") files.push_back(e.path());
     }
     std::sort(files.begin(), files.end());
@@ -163,6 +166,8 @@ int runDemo(const Argv& argv)
         bar.update(0.95, "onion skin");
         demoProgress(*sketch, out, report);
     }
+    bar.update(0.97, "segmentation");
+    demoSegmentation(samples, out, report);
     report.write((out / "index.html").string());
     bar.finish();
     std::cout << "demo results written to " << fs::absolute(out).string() << "/index.html\n";

@@ -4,6 +4,8 @@
 
 #include <QDir>
 #include <QFile>
+#include <QMap>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QRegularExpression>
@@ -66,7 +68,7 @@ private Q_SLOTS:
 
     void everySubcommandHasHelp()
     {
-        for (const char* c : {"render", "convert", "info", "demo"}) {
+        for (const char* c : {"render", "convert", "info", "demo", "segment"}) {
             const auto r = run(cli, {c, "--help"});
             QCOMPARE(r.exitCode, 0);
             QVERIFY(r.out.startsWith(QString("usage: toonalgo ") + c));
@@ -111,6 +113,50 @@ private Q_SLOTS:
         QCOMPARE(run(cli, {"render", json, "-o", dir.path() + "/p.png", "--scale", "2", "--nodes"}).exitCode, 0);
         QCOMPARE(run(cli, {"render", json, svg, "-o", dir.path() + "/onion.png", "--onion", "1"}).exitCode, 0);
         QVERIFY(QFile::exists(dir.path() + "/onion.png"));
+    }
+
+    void segmentCommand()
+    {
+        QTemporaryDir dir;
+        const QString out = dir.path() + "/labelled.json";
+        const auto r = run(cli, {"segment", samples + "/strokestrip/phone.scap", "--scribbles", samples + "/scribbles/phone.scribbles.json",
+                                 "-o", out, "--masks", dir.path() + "/masks", "--preview", dir.path() + "/p.png", "--stats", dir.path() + "/s.json",
+                                 "--param", "lambda=4", "--layers"});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QFile f(out);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QJsonObject doc = QJsonDocument::fromJson(f.readAll()).object();
+        QMap<QString, int> counts;
+        for (const auto& v : doc["strokes"].toArray()) {
+            const QJsonObject s = v.toObject();
+            counts[s["label"].toString()]++;
+            if (s.contains("label")) QCOMPARE(s["layer"].toString(), s["label"].toString());  // --layers
+        }
+        QVERIFY(counts["phone"] >= 20 && counts["hand"] >= 20);
+        QVERIFY(QFile::exists(dir.path() + "/masks/mask-phone.png") && QFile::exists(dir.path() + "/masks/opaquing.png"));
+        QVERIFY(QFile::exists(dir.path() + "/p.png"));
+        QFile stats(dir.path() + "/s.json");
+        QVERIFY(stats.open(QIODevice::ReadOnly));
+        const QJsonObject st = QJsonDocument::fromJson(stats.readAll()).object();
+        QCOMPARE(st["counts"].toObject()["labels"].toInt(), 2);
+        for (const char* stage : {"precompute", "scribbles", "solve", "masks", "write"}) QVERIFY(st["stages_ms"].toObject().contains(stage));
+
+        // SVG scribbles: colour or data-label is the label; --split keeps the graph valid.
+        const QString svgOut = dir.path() + "/labelled.svg";
+        const auto s2 = run(cli, {"segment", samples + "/strokestrip/phone.scap", "--scribbles", data + "/svg/phone_scribbles.svg", "-o", svgOut, "--split"});
+        QVERIFY2(s2.exitCode == 0, qPrintable(s2.err));
+        const auto info = run(cli, {"info", svgOut, "--json"});
+        const QJsonObject i = QJsonDocument::fromJson(info.out.toUtf8()).object();
+        QVERIFY(i["labels"].toArray().contains(QJsonValue("#2b7bd6")) && i["labels"].toArray().contains(QJsonValue("hand")));
+        QVERIFY(i["problems"].toArray().isEmpty());
+
+        // Mistakes: usage errors exit 2, bad files 1, each with one line.
+        QCOMPARE(run(cli, {"segment", samples + "/strokestrip/phone.scap", "-o", out}).exitCode, 2);
+        const auto bad = run(cli, {"segment", samples + "/strokestrip/phone.scap", "--scribbles", data + "/svg/edge_cases.svg", "-o", out, "--param", "nonsense=1"});
+        QCOMPARE(bad.exitCode, 1);
+        QVERIFY(bad.err.contains("unknown segmentation parameter 'nonsense'") && bad.err.count('\n') == 1);
+        QCOMPARE(run(cli, {"segment", samples + "/strokestrip/phone.scap", "--scribbles", data + "/bad/nan.json", "-o", out}).exitCode, 1);
+        QCOMPARE(run(cli, {"segment", samples + "/strokestrip/phone.scap", "--scribbles", data + "/svg/phone_scribbles.svg", "-o", out, "--locality", "far"}).exitCode, 2);
     }
 
     void demoWritesItsReport()

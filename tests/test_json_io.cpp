@@ -97,6 +97,11 @@ void TestJsonIo::realSketchRoundTrip()
     QCOMPARE(again.strokeCount(), g.strokeCount());
     QCOMPARE(again.stroke(5).points, g.stroke(5).points);
     QCOMPARE(again.stroke(5).label, g.stroke(5).label);
+    // Annotation lines after the strokes (as in StrokeStrip's study inputs) are skipped.
+    const StrokeGraph annotated = readScap("#100\t50\n@1\n{\n\t#4\t2\n\t1\t2\t0\n\t5\t6\t0\n}\n\n#4 [0, 18) --> #280\n");
+    QCOMPARE(annotated.strokeCount(), 1);
+    QCOMPARE(annotated.stroke(0).id, 4);
+    QCOMPARE(annotated.stroke(0).label, std::string("2"));
 }
 
 void TestJsonIo::malformedInputsNameTheField()

@@ -49,6 +49,9 @@ StrokeGraph readScap(std::string_view text)
         if (tok[0] == '#') {
             std::istringstream fs(line.substr(line.find('#') + 1));
             if (!current) {
+                // After the header, '#' lines between strokes are annotations (StrokeStrip writes
+                // split records such as "#154 [0, 18) --> #280"): not geometry, skipped.
+                if (haveSize) continue;
                 if (!(fs >> width >> height) || !(width > 0) || !(height > 0)) fail(lineNo, "expected '#width height'");
                 haveSize = true;
             } else {

@@ -1,0 +1,12 @@
+// cli/demo_sections.h — the parts of `toonalgo demo`, one per toolset (demo_<toolset>.cpp).
+#pragma once
+
+#include "demo_report.h"
+
+#include <filesystem>
+
+namespace toonalgo::cli {
+
+void demoSegmentation(const std::filesystem::path& samples, const std::filesystem::path& out, DemoReport& report);
+
+}  // namespace toonalgo::cli
