@@ -55,6 +55,7 @@ int runSegment(const Argv& argv)
     a.flag("--split", "split strokes where the label changes instead of taking the majority label");
     a.flag("--recolor", "colour each stroke like its label's scribbles");
     a.flag("--layers", "move each label to its own layer");
+    a.option("--style", "LABEL=COLOR[:WIDTH]", "restyle a label's strokes: colour, and widths multiplied by WIDTH (repeatable)");
     a.option("--masks", "DIR", "write a LazyBrush area mask per label (mask-<label>.png) and opaquing.png");
     a.option("--preview", "OUT.png", "picture of the labelling with the scribbles on top");
     a.option("--param", "NAME=VALUE", "override an energy parameter (repeatable): " + [] {
@@ -118,6 +119,27 @@ int runSegment(const Argv& argv)
         if (s.label.empty()) continue;
         if (a.has("--recolor")) s.color = formatColor(colours.at(s.label));
         if (a.has("--layers")) s.layer = s.label;
+    }
+    for (const std::string& spec : a.all("--style")) {
+        const size_t eq = spec.find('=');
+        if (eq == std::string::npos) throw UsageError{"--style expects LABEL=COLOR[:WIDTH], got '" + spec + "'"};
+        const std::string label = spec.substr(0, eq), rest = spec.substr(eq + 1);
+        const size_t colon = rest.find(':');
+        const std::string colour = rest.substr(0, colon);
+        const auto parsed = parseColor(colour);
+        if (!parsed) throw UsageError{"--style " + label + ": '" + colour + "' is not a colour"};
+        double widthFactor = 1.0;
+        if (colon != std::string::npos) {
+            char* end = nullptr;
+            widthFactor = std::strtod(rest.c_str() + colon + 1, &end);
+            if (*end || !(widthFactor > 0)) throw UsageError{"--style " + label + ": width factor must be a positive number"};
+        }
+        for (int i = 0; i < drawing.strokeCount(); ++i) {
+            Stroke& s = drawing.stroke(i);
+            if (s.label != label) continue;
+            s.color = formatColor(*parsed);
+            for (double& w : s.width) w *= widthFactor;
+        }
     }
     stats.graphCounts("output", drawing);
 

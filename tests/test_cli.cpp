@@ -141,6 +141,22 @@ private Q_SLOTS:
         QCOMPARE(st["counts"].toObject()["labels"].toInt(), 2);
         for (const char* stage : {"precompute", "scribbles", "solve", "masks", "write"}) QVERIFY(st["stages_ms"].toObject().contains(stage));
 
+        // On-the-fly labelling: a labelled drawing is the scribble set for the next drawing; restyling.
+        const QString next = dir.path() + "/next.json";
+        const auto otf = run(cli, {"segment", samples + "/strokestrip/phone.scap", "--scribbles", out, "-o", next, "--style", "hand=#00ff00:2"});
+        QVERIFY2(otf.exitCode == 0, qPrintable(otf.err));
+        QFile nf(next);
+        QVERIFY(nf.open(QIODevice::ReadOnly));
+        const QJsonArray nextStrokes = QJsonDocument::fromJson(nf.readAll()).object()["strokes"].toArray();
+        const QJsonArray firstStrokes = doc["strokes"].toArray();
+        int same = 0;
+        for (int k = 0; k < nextStrokes.size(); ++k) {
+            const QJsonObject s = nextStrokes[k].toObject();
+            same += s["label"].toString() == firstStrokes[k].toObject()["label"].toString();
+            if (s["label"].toString() == "hand") QCOMPARE(s["color"].toString(), QString("#00ff00"));
+        }
+        QVERIFY2(same >= nextStrokes.size() * 9 / 10, qPrintable(QString("%1 of %2").arg(same).arg(nextStrokes.size())));
+
         // SVG scribbles: colour or data-label is the label; --split keeps the graph valid.
         const QString svgOut = dir.path() + "/labelled.svg";
         const auto s2 = run(cli, {"segment", samples + "/strokestrip/phone.scap", "--scribbles", data + "/svg/phone_scribbles.svg", "-o", svgOut, "--split"});
