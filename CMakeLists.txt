@@ -36,6 +36,7 @@ find_package(OpenCVModules REQUIRED)  # cmake/FindOpenCVModules.cmake
 find_package(Boost 1.74 REQUIRED)        # header-only Boost.Graph
 find_package(pugixml REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)  # libnanoflann-dev (header only)
 
 if(TOONALGO_WERROR)
     add_compile_options(-Werror)

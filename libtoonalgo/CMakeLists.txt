@@ -26,5 +26,6 @@ target_include_directories(toonalgo PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
 # Never Qt: Krita 5 and OpenToonz load this through Qt5 processes.
+target_include_directories(toonalgo SYSTEM PRIVATE ${NANOFLANN_INCLUDE_DIR})
 target_link_libraries(toonalgo PUBLIC Eigen3::Eigen OpenCV::core OpenCV::imgproc OpenCV::imgcodecs Boost::boost)
 target_precompile_headers(toonalgo PRIVATE <Eigen/Core> <Eigen/Geometry> <opencv2/core.hpp> <vector> <string> <algorithm>)

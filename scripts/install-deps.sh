@@ -7,7 +7,7 @@ packages=(
     extra-cmake-modules qt6-base-dev
     libeigen3-dev libboost-graph-dev
     libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
-    libpugixml-dev nlohmann-json3-dev
+    libpugixml-dev nlohmann-json3-dev libnanoflann-dev
     librsvg2-bin inkscape
 )
 missing=()
