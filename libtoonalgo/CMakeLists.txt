@@ -14,6 +14,8 @@ add_library(toonalgo STATIC
     core/stroke_graph.cpp
     core/transform.cpp
     core/validate.cpp
+    inbetween/composite_interpolation.cpp
+    inbetween/stroke_matching.cpp
     render/raster.cpp
     render/render.cpp
     segment/binary_cut.cpp

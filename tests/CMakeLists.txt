@@ -28,6 +28,7 @@ ecm_add_tests(
     test_inkscape.cpp
     test_smart_scribbles.cpp
     test_lazybrush.cpp
+    test_inbetween.cpp
     LINK_LIBRARIES toonalgo_testsupport
 )
 add_dependencies(test_cli toonalgo_cli)

@@ -1,0 +1,338 @@
+// Composite interpolation (seed 6.3.3–6.3.4): spiral stroke motion, intrinsic shape interpolation,
+// curve fitting and the twister warp.
+#include "toonalgo/inbetween/composite_interpolation.h"
+
+#include "toonalgo/core/arc_length.h"
+#include "toonalgo/core/build_nodes.h"
+#include "toonalgo/core/error.h"
+#include "toonalgo/core/resample.h"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <map>
+
+namespace toonalgo {
+namespace {
+
+using C = std::complex<double>;
+C cx(const Vec2& p) { return {p.x(), p.y()}; }
+Vec2 vec(C z) { return {z.real(), z.imag()}; }
+double wrapAngle(double a) { return std::remainder(a, 2 * M_PI); }  // (−π, π]
+
+// A logarithmic spiral motion p ↦ F + ρ^t e^{iαt} (p − F) (eq. 6.3), or a translation.
+struct Spiral {
+    bool translation = true;
+    C F{0, 0}, delta{0, 0};
+    double alpha = 0, rho = 1;
+
+    // The spiral taking p0 to p1 with rotation α and scale ρ: F solves F + ρe^{iα}(p0 − F) = p1 (eq. 6.2).
+    static Spiral through(C p0, C p1, double alpha, double rho)
+    {
+        Spiral s;
+        s.alpha = alpha;
+        s.rho = rho;
+        const C M = std::polar(rho, alpha);
+        const C det = C(1, 0) - M;
+        if (std::norm(det) < 1e-18) {  // pure translation: the fixed point is at infinity
+            s.translation = true;
+            s.delta = p1 - p0;
+        } else {
+            s.translation = false;
+            s.F = (p1 - M * p0) / det;
+        }
+        return s;
+    }
+    C at(C p0, double t) const
+    {
+        if (translation) return p0 + t * delta;
+        return F + std::polar(std::pow(rho, t), alpha * t) * (p0 - F);
+    }
+};
+
+struct StrokePair {
+    int a = -1, b = -1;
+    bool closed = false;
+    bool loopLike = false;             // closed, or open with both ends on one node: no chord to fit
+    int nodeA0 = -1, nodeA1 = -1;      // key A nodes at the first / last vertex
+    std::vector<C> pa, pb;             // corresponding vertices (B oriented like A)
+    std::vector<double> wa, wb;        // widths
+    std::vector<double> lenA, lenB;    // edge lengths
+    std::vector<double> turnA, turnB;  // turning angles at interior vertices
+    double startA = 0, startB = 0;     // absolute angle of the first edge
+    double endA = 0, endB = 0;         // absolute angle of the last edge
+    Spiral loop;                       // closed strokes: the spiral of their least-squares similarity
+    C loopZ{1, 0}, loopT{0, 0};        // that similarity, A → B: z·p + T
+};
+
+void intrinsic(const std::vector<C>& p, std::vector<double>& len, std::vector<double>& turn, double& start, double& end)
+{
+    const size_t n = p.size();
+    len.resize(n - 1);
+    turn.assign(n >= 2 ? n - 2 : 0, 0.0);
+    for (size_t k = 0; k + 1 < n; ++k) len[k] = std::abs(p[k + 1] - p[k]);
+    for (size_t k = 1; k + 1 < n; ++k) turn[k - 1] = std::arg((p[k + 1] - p[k]) / (p[k] - p[k - 1]));
+    start = std::arg(p[1] - p[0]);
+    end = std::arg(p[n - 1] - p[n - 2]);
+}
+
+std::vector<C> points(const Stroke& s)
+{
+    std::vector<C> out;
+    for (const Vec2& p : s.points) out.push_back(cx(p));
+    return out;
+}
+
+}  // namespace
+
+struct InbetweenModel::Impl {
+    StrokeGraph A, B;
+    Matching matching;
+    InterpolationParams params;
+    std::vector<StrokePair> pairs;
+    std::map<int, Spiral> spirals;  // per moving node of key A
+    std::map<int, C> nodeStart;
+
+    C node(int n, double t) const
+    {
+        auto it = spirals.find(n);
+        if (it == spirals.end()) throw Error("node " + std::to_string(A.node(n).id) + " does not move with any matched stroke");
+        return it->second.at(nodeStart.at(n), t);
+    }
+
+    std::vector<C> openStroke(const StrokePair& sp, double t) const
+    {
+        const size_t n = sp.pa.size();
+        const C At = node(sp.nodeA0, t), Bt = node(sp.nodeA1, t);
+        // 1. Intrinsic shape interpolation (Sederberg & Greenwood): edge lengths and turning angles.
+        std::vector<C> I(n);
+        I[0] = At;
+        double dir = sp.startA + t * wrapAngle(sp.startB - sp.startA);
+        for (size_t k = 0; k + 1 < n; ++k) {
+            if (k > 0) dir += (1 - t) * sp.turnA[k - 1] + t * sp.turnB[k - 1];
+            I[k + 1] = I[k] + std::polar((1 - t) * sp.lenA[k] + t * sp.lenB[k], dir);
+        }
+        // 2. Curve fitting: the similarity about A_t that takes I's end onto B_t.
+        const C chord = I[n - 1] - At;
+        if (std::abs(chord) > 1e-12) {
+            const C z = (Bt - At) / chord;
+            for (C& p : I) p = At + z * (p - At);
+        }
+        // 3. Twister warp (eq. 6.4): turn the end tangents to their polar interpolation.
+        const double wantStart = sp.startA + t * wrapAngle(sp.startB - sp.startA);
+        const double wantEnd = sp.endA + t * wrapAngle(sp.endB - sp.endA);
+        const double a = wrapAngle(wantStart - std::arg(I[1] - I[0]));
+        const double b = wrapAngle(wantEnd - std::arg(I[n - 1] - I[n - 2]));
+        if (std::abs(a) > 1e-15 || std::abs(b) > 1e-15) {
+            std::vector<double> cum(n, 0.0);
+            for (size_t k = 1; k < n; ++k) cum[k] = cum[k - 1] + std::abs(I[k] - I[k - 1]);
+            const double L = cum.back();
+            std::vector<C> W(n);
+            for (size_t k = 0; k < n; ++k) {
+                const double c1 = std::cos(M_PI / 2 * cum[k] / L), c2 = std::cos(M_PI / 2 * (L - cum[k]) / L);
+                const C PA = At + std::polar(1.0, a * c1 * c1) * (I[k] - At);
+                const C PB = Bt + std::polar(1.0, b * c2 * c2) * (I[k] - Bt);
+                W[k] = PA + (PB - I[k]);
+            }
+            I.swap(W);
+        }
+        I.front() = At;  // exactly on the nodes, so strokes sharing a node share it
+        I.back() = Bt;
+        return I;
+    }
+
+    std::vector<C> closedStroke(const StrokePair& sp, double t) const
+    {
+        // In A's frame, blend A with B mapped back by the inverse similarity; then move by the spiral.
+        const size_t n = sp.pa.size();
+        std::vector<C> out(n);
+        for (size_t k = 0; k < n; ++k) {
+            const C back = (sp.pb[k] - sp.loopT) / sp.loopZ;
+            out[k] = sp.loop.at((1 - t) * sp.pa[k] + t * back, t);
+        }
+        // Keep the anchor on its node's spiral (exactly, so strokes sharing the node share it).
+        const C anchor = node(sp.nodeA0, t);
+        const C shift = anchor - out[0];
+        for (C& p : out) p += shift;
+        out.front() = anchor;
+        if (!sp.closed) out.back() = anchor;
+        return out;
+    }
+};
+
+InbetweenModel::InbetweenModel(const StrokeGraph& keyA, const StrokeGraph& keyB, Matching matching, InterpolationParams params)
+    : d_(std::make_unique<Impl>())
+{
+    d_->A = keyA;
+    d_->B = keyB;
+    d_->matching = std::move(matching);
+    d_->params = params;
+    // Vertex correspondence (6.3.3): both strokes resampled uniformly in arc length to one count.
+    for (const StrokeMatch& m : d_->matching.pairs) {
+        const Stroke& sa = keyA.stroke(m.a);
+        const Stroke& sb = keyB.stroke(m.b);
+        StrokePair sp;
+        sp.a = m.a;
+        sp.b = m.b;
+        sp.closed = sa.closed;
+        const double L = std::max(strokeLength(sa), strokeLength(sb));
+        const int n = std::clamp(static_cast<int>(std::ceil(L / params.spacing)) + 1, params.minVertices, params.maxVertices);
+        const Stroke ra = resampleCount(sa, n), rbRaw = resampleCount(sb, n);
+        Stroke rb = rbRaw;
+        if (m.reversed) {
+            std::reverse(rb.points.begin(), rb.points.end());
+            std::reverse(rb.width.begin(), rb.width.end());
+            if (sb.closed) {
+                std::rotate(rb.points.rbegin(), rb.points.rbegin() + 1, rb.points.rend());
+                std::rotate(rb.width.rbegin(), rb.width.rbegin() + 1, rb.width.rend());
+            }
+        }
+        if (sb.closed && m.shift != 0) {
+            const int s = static_cast<int>(std::lround(static_cast<double>(m.shift) * n / 32.0)) % n;
+            std::rotate(rb.points.begin(), rb.points.begin() + s, rb.points.end());
+            std::rotate(rb.width.begin(), rb.width.begin() + s, rb.width.end());
+        }
+        sp.pa = points(ra);
+        sp.pb = points(rb);
+        sp.wa = ra.width;
+        sp.wb = rb.width;
+        sp.nodeA0 = sa.from;
+        sp.nodeA1 = sa.to;
+        sp.loopLike = sp.closed || sa.from == sa.to;
+        if (!sp.loopLike) {
+            intrinsic(sp.pa, sp.lenA, sp.turnA, sp.startA, sp.endA);
+            intrinsic(sp.pb, sp.lenB, sp.turnB, sp.startB, sp.endB);
+        } else {
+            // Least-squares similarity A → B and its spiral about the fixed point.
+            C ca(0, 0), cb(0, 0);
+            for (int k = 0; k < n; ++k) { ca += sp.pa[k]; cb += sp.pb[k]; }
+            ca /= double(n);
+            cb /= double(n);
+            C num(0, 0);
+            double den = 0;
+            for (int k = 0; k < n; ++k) {
+                num += (sp.pb[k] - cb) * std::conj(sp.pa[k] - ca);
+                den += std::norm(sp.pa[k] - ca);
+            }
+            sp.loopZ = den > 0 ? num / den : C(1, 0);
+            sp.loopT = cb - sp.loopZ * ca;
+            sp.loop = Spiral::through(ca, cb, std::arg(sp.loopZ), std::abs(sp.loopZ));
+        }
+        d_->pairs.push_back(std::move(sp));
+    }
+
+    // Stroke motion (6.3.4): one spiral per node, from its incident matched strokes.
+    struct Incident { C a0, a1, b0, b1; double weight; };
+    std::map<int, std::vector<Incident>> incident;
+    std::map<int, int> partnerNode;  // node of A → node of B
+    for (size_t i = 0; i < d_->pairs.size(); ++i) {
+        const StrokePair& sp = d_->pairs[i];
+        const StrokeMatch& m = d_->matching.pairs[i];
+        const Stroke& sb = keyB.stroke(m.b);
+        const int b0 = m.reversed ? sb.to : sb.from, b1 = m.reversed ? sb.from : sb.to;
+        partnerNode.emplace(sp.nodeA0, b0);
+        partnerNode.emplace(sp.nodeA1, b1);
+        const double w = strokeLength(keyA.stroke(m.a)) + strokeLength(sb);  // L^i of eq. 6.1
+        if (sp.loopLike) continue;  // no chord: its node moves with the other strokes, or with the loop
+        incident[sp.nodeA0].push_back({sp.pa.front(), sp.pb.front(), sp.pa.back(), sp.pb.back(), w});
+        incident[sp.nodeA1].push_back({sp.pa.back(), sp.pb.back(), sp.pa.front(), sp.pb.front(), w});
+    }
+    for (const auto& [na, nb] : partnerNode) {
+        const C p0 = cx(keyA.node(na).pos), p1 = cx(keyB.node(nb).pos);
+        d_->nodeStart[na] = p0;
+        auto it = incident.find(na);
+        double alpha = 0, rho = 1;
+        if (it != incident.end()) {
+            double total = 0;
+            for (const Incident& s : it->second) total += s.weight;
+            alpha = 0;
+            rho = 0;
+            for (const Incident& s : it->second) {
+                const C v0 = s.b0 - s.a0, v1 = s.b1 - s.a1;  // A0B0^i and A1B1^i
+                const double w = total > 0 ? s.weight / total : 1.0 / it->second.size();
+                if (std::abs(v0) < 1e-12 || std::abs(v1) < 1e-12) { rho += w; continue; }
+                alpha += w * std::arg(v1 / v0);  // α^i, signed
+                rho += w * std::abs(v1) / std::abs(v0);  // ρ^i
+            }
+        } else {
+            // Only loops touch this node: move it with the first loop's similarity.
+            for (const StrokePair& sp : d_->pairs)
+                if (sp.loopLike && sp.nodeA0 == na) {
+                    alpha = std::arg(sp.loopZ);
+                    rho = std::abs(sp.loopZ);
+                    break;
+                }
+        }
+        d_->spirals[na] = Spiral::through(p0, p1, alpha, rho);
+    }
+}
+
+InbetweenModel::~InbetweenModel() = default;
+InbetweenModel::InbetweenModel(InbetweenModel&&) noexcept = default;
+
+const Matching& InbetweenModel::matching() const { return d_->matching; }
+
+Vec2 InbetweenModel::nodeAt(int node, double t) const { return vec(d_->node(node, t)); }
+
+std::vector<int> InbetweenModel::movingNodes() const
+{
+    std::vector<int> out;
+    for (const auto& kv : d_->spirals) out.push_back(kv.first);
+    return out;
+}
+
+StrokeGraph InbetweenModel::frame(double t) const
+{
+    const Impl& m = *d_;
+    std::vector<Stroke> strokes;
+    int maxId = 0;
+    for (const Stroke& s : m.A.strokes()) maxId = std::max(maxId, s.id);
+    for (const StrokePair& sp : m.pairs) {
+        const Stroke& src = m.A.stroke(sp.a);
+        Stroke s;
+        s.id = src.id;
+        s.label = src.label;
+        s.layer = src.layer;
+        s.color = src.color;
+        s.closed = sp.closed;
+        const std::vector<C> pts = sp.loopLike ? m.closedStroke(sp, t) : m.openStroke(sp, t);
+        for (size_t k = 0; k < pts.size(); ++k) {
+            s.points.push_back(vec(pts[k]));
+            s.width.push_back((1 - t) * sp.wa[k] + t * sp.wb[k]);
+        }
+        strokes.push_back(std::move(s));
+    }
+    if (m.params.holdUnmatched) {
+        // Unmatched strokes are held from the nearer key.
+        const bool fromA = t < 0.5;
+        const StrokeGraph& key = fromA ? m.A : m.B;
+        for (int i : fromA ? m.matching.unmatchedA : m.matching.unmatchedB) {
+            Stroke s = key.stroke(i);
+            if (!fromA) s.id = maxId + 1 + s.id;  // keep ids unique
+            s.time.clear();
+            strokes.push_back(std::move(s));
+        }
+    }
+    const double w = std::max(m.A.canvasWidth, m.B.canvasWidth), h = std::max(m.A.canvasHeight, m.B.canvasHeight);
+    return graphFromStrokes(std::move(strokes), w, h, 1e-9 * std::max(1.0, std::hypot(w, h)), true);
+}
+
+std::vector<double> uniformTiming(int n)
+{
+    std::vector<double> t;
+    for (int i = 1; i <= n; ++i) t.push_back(static_cast<double>(i) / (n + 1));
+    return t;
+}
+
+double applyEase(double t, Ease ease)
+{
+    switch (ease) {
+    case Ease::In: return t * t;
+    case Ease::Out: return 1 - (1 - t) * (1 - t);
+    case Ease::InOut: return t * t * (3 - 2 * t);
+    case Ease::Linear: break;
+    }
+    return t;
+}
+
+}  // namespace toonalgo

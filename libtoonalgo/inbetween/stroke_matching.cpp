@@ -1,0 +1,236 @@
+// Stroke similarity and the Correspondence Tracing Algorithm (seed 6.3.2).
+#include "toonalgo/inbetween/stroke_matching.h"
+
+#include "toonalgo/core/arc_length.h"
+#include "toonalgo/core/resample.h"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+
+namespace toonalgo {
+namespace {
+
+using C = std::complex<double>;
+C cx(const Vec2& p) { return {p.x(), p.y()}; }
+
+struct Sampled {
+    std::vector<C> p;
+    double length = 0;
+    bool closed = false;
+};
+
+Sampled sample(const Stroke& s, int n)
+{
+    Sampled out;
+    out.closed = s.closed;
+    out.length = strokeLength(s);
+    const Stroke r = resampleCount(s, n);
+    for (const Vec2& q : r.points) out.p.push_back(cx(q));
+    return out;
+}
+
+double triangleArea(C a, C b, C c) { return 0.5 * std::abs(std::imag(std::conj(b - a) * (c - a))); }
+
+// E = (E_A + E_L²) / (L_A + L_B)², B taken reversed / shifted as asked.
+double errorOf(const Sampled& a, const Sampled& b, bool reversed, int shift)
+{
+    const int n = static_cast<int>(a.p.size());
+    if (n < 2 || static_cast<int>(b.p.size()) != n) return std::numeric_limits<double>::infinity();
+    std::vector<C> q(n);
+    for (int k = 0; k < n; ++k) {
+        int j = reversed ? (b.closed ? (n - k) % n : n - 1 - k) : k;
+        if (b.closed) j = (j + shift) % n;
+        q[k] = b.p[j];
+    }
+    // Endpoint alignment: the similarity taking B's ends onto A's (loops: the least-squares similarity).
+    C z(1, 0), t0(0, 0);
+    if (!a.closed) {
+        const C chordB = q[n - 1] - q[0], chordA = a.p[n - 1] - a.p[0];
+        if (std::abs(chordB) > 1e-12 && std::abs(chordA) > 1e-12) z = chordA / chordB;
+        t0 = a.p[0] - z * q[0];
+    } else {
+        C ca(0, 0), cb(0, 0);
+        for (int k = 0; k < n; ++k) { ca += a.p[k]; cb += q[k]; }
+        ca /= double(n);
+        cb /= double(n);
+        C num(0, 0);
+        double den = 0;
+        for (int k = 0; k < n; ++k) {
+            num += (a.p[k] - ca) * std::conj(q[k] - cb);
+            den += std::norm(q[k] - cb);
+        }
+        if (den > 1e-12) z = num / den;
+        t0 = ca - z * cb;
+    }
+    for (C& v : q) v = z * v + t0;
+    double area = 0;
+    const int quads = a.closed ? n : n - 1;
+    for (int k = 0; k < quads; ++k) {
+        const int k1 = (k + 1) % n;
+        area += triangleArea(a.p[k], a.p[k1], q[k1]) + triangleArea(a.p[k], q[k1], q[k]);
+    }
+    const double el = a.length - b.length;
+    const double sum = a.length + b.length;
+    return sum > 0 ? (area + el * el) / (sum * sum) : std::numeric_limits<double>::infinity();
+}
+
+// Mean squared displacement of corresponding samples over diag²: E is blind to position (and a straight
+// stroke matches its own reverse), so seeds and their orientation also prefer what moved least.
+double displacement(const Sampled& a, const Sampled& b, bool reversed, int shift, double diag)
+{
+    const int n = static_cast<int>(a.p.size());
+    double sum = 0;
+    for (int k = 0; k < n; ++k) {
+        int j = reversed ? (b.closed ? (n - k) % n : n - 1 - k) : k;
+        if (b.closed) j = (j + shift) % n;
+        sum += std::norm(a.p[k] - b.p[j]);
+    }
+    return sum / (n * diag * diag);
+}
+
+StrokeMatch align(const Sampled& a, const Sampled& b, int ia, int ib, bool anchored, double diag, double proximity, double* score = nullptr)
+{
+    StrokeMatch best;
+    best.a = ia;
+    best.b = ib;
+    best.error = std::numeric_limits<double>::infinity();
+    double bestScore = std::numeric_limits<double>::infinity();
+    if (score) *score = bestScore;
+    if (a.closed != b.closed) return best;
+    const int shifts = a.closed && !anchored ? static_cast<int>(a.p.size()) : 1;
+    for (bool rev : {false, true})
+        for (int s = 0; s < shifts; ++s) {
+            const double e = errorOf(a, b, rev, s);
+            const double sc = e + proximity * displacement(a, b, rev, s, diag);
+            if (sc < bestScore) {
+                bestScore = sc;
+                best.error = e;
+                best.reversed = rev;
+                best.shift = s;
+            }
+        }
+    if (score) *score = bestScore;
+    return best;
+}
+
+Vec2 centroid(const Stroke& s)
+{
+    Vec2 c(0, 0);
+    for (const Vec2& p : s.points) c += p;
+    return c / std::max(1, s.size());
+}
+
+}  // namespace
+
+int Matching::partner(int a) const
+{
+    for (size_t i = 0; i < pairs.size(); ++i)
+        if (pairs[i].a == a) return static_cast<int>(i);
+    return -1;
+}
+
+double strokeError(const Stroke& a, const Stroke& b, bool reversed, int shift, int samples)
+{
+    return errorOf(sample(a, samples), sample(b, samples), reversed, shift);
+}
+
+StrokeMatch bestAlignment(const StrokeGraph& A, int a, const StrokeGraph& B, int b, int samples)
+{
+    const double diag = std::max(1.0, std::hypot(A.canvasWidth, A.canvasHeight));
+    return align(sample(A.stroke(a), samples), sample(B.stroke(b), samples), a, b, false, diag, MatchParams().proximity);
+}
+
+void traceFromSeed(const StrokeGraph& A, const StrokeGraph& B, const StrokeMatch& seed, const MatchParams& p, Matching& m)
+{
+    std::vector<char> usedA(A.strokeCount(), 0), usedB(B.strokeCount(), 0);
+    for (const StrokeMatch& s : m.pairs) {
+        usedA[s.a] = 1;
+        usedB[s.b] = 1;
+    }
+    if (usedA[seed.a] || usedB[seed.b] || !(seed.error < p.threshold)) return;
+    std::vector<StrokeMatch> stack{seed};
+    usedA[seed.a] = usedB[seed.b] = 1;
+    m.pairs.push_back(seed);
+    while (!stack.empty()) {
+        const StrokeMatch cur = stack.back();
+        stack.pop_back();
+        for (bool lastA : {false, true}) {
+            const Stroke& sa = A.stroke(cur.a);
+            const Stroke& sb = B.stroke(cur.b);
+            const bool lastB = cur.reversed ? !lastA : lastA;
+            const int na = lastA ? sa.to : sa.from;
+            const int nb = lastB ? sb.to : sb.from;
+            const Node& NA = A.node(na);
+            const Node& NB = B.node(nb);
+            if (NA.valence() != NB.valence() || NA.valence() < 2) continue;  // incompatible connectivity: stop here
+            const auto ia = std::find(NA.ends.begin(), NA.ends.end(), StrokeEnd{cur.a, lastA}) - NA.ends.begin();
+            const auto ib = std::find(NB.ends.begin(), NB.ends.end(), StrokeEnd{cur.b, lastB}) - NB.ends.begin();
+            const int v = NA.valence();
+            // The k-th end counter-clockwise from the current stroke corresponds on both sides.
+            for (int k = 1; k < v; ++k) {
+                const StrokeEnd ea = NA.ends[(ia + k) % v];
+                const StrokeEnd eb = NB.ends[(ib + k) % v];
+                if (usedA[ea.stroke] || usedB[eb.stroke]) continue;
+                if (A.stroke(ea.stroke).closed != B.stroke(eb.stroke).closed) continue;
+                StrokeMatch next;
+                next.a = ea.stroke;
+                next.b = eb.stroke;
+                next.reversed = ea.last != eb.last;
+                next.error = strokeError(A.stroke(next.a), B.stroke(next.b), next.reversed, 0, p.samples);
+                if (!(next.error < p.threshold)) continue;
+                usedA[next.a] = usedB[next.b] = 1;
+                m.pairs.push_back(next);
+                stack.push_back(next);
+            }
+        }
+    }
+}
+
+Matching matchStrokes(const StrokeGraph& A, const StrokeGraph& B, const MatchParams& p, const std::vector<std::pair<int, int>>& seedIds)
+{
+    Matching m;
+    std::vector<Sampled> sa, sb;
+    for (const Stroke& s : A.strokes()) sa.push_back(sample(s, p.samples));
+    for (const Stroke& s : B.strokes()) sb.push_back(sample(s, p.samples));
+    const double diag = std::max(1.0, std::hypot(std::max(A.canvasWidth, B.canvasWidth), std::max(A.canvasHeight, B.canvasHeight)));
+    for (const auto& [ida, idb] : seedIds) {
+        const int a = A.findStroke(ida), b = B.findStroke(idb);
+        if (a < 0 || b < 0) continue;
+        traceFromSeed(A, B, align(sa[a], sb[b], a, b, false, diag, p.proximity), p, m);
+    }
+    // Automatic seeds: every nearby pair scored once, then CTA from the best unmatched one, repeatedly.
+    std::vector<Vec2> cb;
+    for (const Stroke& s : B.strokes()) cb.push_back(centroid(s));
+    struct Candidate { double score; StrokeMatch match; };
+    std::vector<Candidate> candidates;
+    for (int a = 0; a < A.strokeCount(); ++a) {
+        const Vec2 ca = centroid(A.stroke(a));
+        for (int b = 0; b < B.strokeCount(); ++b) {
+            const double d = (cb[b] - ca).norm() / diag;
+            if (d > p.seedRadius) continue;
+            const double la = sa[a].length, lb = sb[b].length;
+            // E ≥ E_L²/(L_A + L_B)²: skip pairs whose lengths alone rule them out.
+            if ((la - lb) * (la - lb) >= p.threshold * (la + lb) * (la + lb)) continue;
+            double score = 0;
+            const StrokeMatch s = align(sa[a], sb[b], a, b, false, diag, p.proximity, &score);
+            if (s.error < p.threshold) candidates.push_back({score, s});
+        }
+    }
+    std::stable_sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) { return x.score < y.score; });
+    std::vector<char> usedA(A.strokeCount(), 0), usedB(B.strokeCount(), 0);
+    for (const StrokeMatch& s : m.pairs) usedA[s.a] = usedB[s.b] = 1;
+    for (const Candidate& c : candidates) {
+        if (usedA[c.match.a] || usedB[c.match.b]) continue;
+        const size_t before = m.pairs.size();
+        traceFromSeed(A, B, c.match, p, m);
+        for (size_t i = before; i < m.pairs.size(); ++i) usedA[m.pairs[i].a] = usedB[m.pairs[i].b] = 1;
+    }
+    for (int a = 0; a < A.strokeCount(); ++a)
+        if (!usedA[a]) m.unmatchedA.push_back(a);
+    for (int b = 0; b < B.strokeCount(); ++b)
+        if (!usedB[b]) m.unmatchedB.push_back(b);
+    return m;
+}
+
+}  // namespace toonalgo

@@ -1,0 +1,54 @@
+// toonalgo/inbetween/composite_interpolation.h — stroke motion and deformation (seed 6.3.3, 6.3.4).
+//
+// Precompute/solve split: InbetweenModel is built once from two keys and their matching (vertex
+// correspondence by uniform arc-length resampling, per-node logarithmic spirals, intrinsic stroke
+// descriptions); frame(t) then evaluates any inbetween cheaply.
+//   Stroke motion: every node moves on a logarithmic spiral A_t = F + r(αt)·s(ρ^t)·(A_0 − F) (eq. 6.3),
+//   α and ρ averaged over the node's matched strokes with arc-length weights (eq. 6.1), F from eq. 6.2;
+//   a pure translation (no rotation, no scaling) moves on a straight line.
+//   Stroke deformation: intrinsic interpolation of edge lengths, turning angles and widths (Sederberg &
+//   Greenwood), a similarity about A_t that takes the curve's end onto B_t, and the twister warp of
+//   eq. 6.4 that turns the end tangents to their interpolated polar angles.
+// Strokes sharing a node share it at every t; a similarity motion of the key is reproduced exactly.
+#pragma once
+
+#include "toonalgo/core/stroke_graph.h"
+#include "toonalgo/inbetween/stroke_matching.h"
+
+#include <memory>
+#include <vector>
+
+namespace toonalgo {
+
+struct InterpolationParams {
+    double spacing = 2.0;  // px between corresponding vertices after resampling
+    int minVertices = 8;
+    int maxVertices = 1024;
+    bool holdUnmatched = true;  // unmatched strokes are held from the nearer key
+};
+
+class InbetweenModel {
+public:
+    InbetweenModel(const StrokeGraph& keyA, const StrokeGraph& keyB, Matching matching, InterpolationParams params = {});
+    ~InbetweenModel();
+    InbetweenModel(InbetweenModel&&) noexcept;
+
+    // The drawing at t ∈ [0, 1] (0: key A's matched strokes, 1: key B's, resampled).
+    StrokeGraph frame(double t) const;
+    // Position of key A's node `node` at t (its spiral); throws for nodes no matched stroke touches.
+    Vec2 nodeAt(int node, double t) const;
+    // The nodes that move (touched by matched strokes), as indices into key A.
+    std::vector<int> movingNodes() const;
+    const Matching& matching() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> d_;
+};
+
+// Timing helpers: t_i = i / (n + 1) for i = 1 … n, and the easing curves.
+enum class Ease { Linear, In, Out, InOut };
+std::vector<double> uniformTiming(int inbetweens);
+double applyEase(double t, Ease ease);
+
+}  // namespace toonalgo
