@@ -5,9 +5,11 @@ add_executable(toonalgo_cli
     progress_bar.cpp
     stats.cpp
     demo_report.cpp
+    demo_inbetween.cpp
     demo_segment.cpp
     cmd_convert.cpp
     cmd_demo.cpp
+    cmd_inbetween.cpp
     cmd_info.cpp
     cmd_render.cpp
     cmd_segment.cpp

@@ -48,7 +48,8 @@ std::vector<fs::path> sampleFiles(const fs::path& dir)
         if (!e.is_regular_file()) continue;
         const std::string ext = e.path().extension().string();
         // Scribble files are inputs of the toolsets, not drawings of their own.
-        if (e.path().parent_path().filename() == "scribbles") continue;
+        const std::string folder = e.path().parent_path().filename().string();
+        if (folder == "scribbles" || folder == "keys") continue;
         if (ext == ".svg" || ext == ".scap" || ext == ".json") files.push_back(e.path());
     }
     std::sort(files.begin(), files.end());
@@ -168,6 +169,8 @@ int runDemo(const Argv& argv)
     }
     bar.update(0.97, "segmentation");
     demoSegmentation(samples, out, report);
+    bar.update(0.99, "inbetweening");
+    demoInbetweening(samples, out, report);
     report.write((out / "index.html").string());
     bar.finish();
     std::cout << "demo results written to " << fs::absolute(out).string() << "/index.html\n";

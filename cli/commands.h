@@ -13,6 +13,7 @@ int runConvert(const Argv& args);
 int runInfo(const Argv& args);
 int runDemo(const Argv& args);
 int runSegment(const Argv& args);
+int runInbetween(const Argv& args);
 
 struct Command {
     const char* name;
@@ -28,6 +29,7 @@ inline const std::vector<Command>& commands()
         {"convert", "convert between toonalgo-graph JSON, SVG and .scap", runConvert},
         {"info", "counts of a drawing: strokes, nodes by valence, canvas", runInfo},
         {"segment", "Smart Scribbles: label strokes from a few scribbles; LazyBrush area masks", runSegment},
+        {"inbetween", "BetweenIT: inbetweens between keys (spiral motion, intrinsic interpolation)", runInbetween},
         {"demo", "run every toolset on the bundled samples and write an HTML report", runDemo},
     };
     return table;

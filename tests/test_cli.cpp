@@ -68,7 +68,7 @@ private Q_SLOTS:
 
     void everySubcommandHasHelp()
     {
-        for (const char* c : {"render", "convert", "info", "demo", "segment"}) {
+        for (const char* c : {"render", "convert", "info", "demo", "segment", "inbetween"}) {
             const auto r = run(cli, {c, "--help"});
             QCOMPARE(r.exitCode, 0);
             QVERIFY(r.out.startsWith(QString("usage: toonalgo ") + c));
@@ -173,6 +173,30 @@ private Q_SLOTS:
         QVERIFY(bad.err.contains("unknown segmentation parameter 'nonsense'") && bad.err.count('\n') == 1);
         QCOMPARE(run(cli, {"segment", samples + "/strokestrip/phone.scap", "--scribbles", data + "/bad/nan.json", "-o", out}).exitCode, 1);
         QCOMPARE(run(cli, {"segment", samples + "/strokestrip/phone.scap", "--scribbles", data + "/svg/phone_scribbles.svg", "-o", out, "--locality", "far"}).exitCode, 2);
+    }
+
+    void inbetweenCommand()
+    {
+        QTemporaryDir dir;
+        const QString out = dir.path() + "/ib";
+        const auto r = run(cli, {"inbetween", samples + "/keys/arm_a.json", samples + "/keys/arm_b.json", "-o", out, "--timing", "0.25,0.5,0.75",
+                                 "--ease", "inout", "--onion", dir.path() + "/onion.png", "--trajectories", dir.path() + "/traj.png"});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        for (const char* f : {"/inbetween_0001.json", "/inbetween_0002.json", "/inbetween_0003.json", "/report.json"}) QVERIFY(QFile::exists(out + f));
+        QVERIFY(!QFile::exists(out + "/inbetween_0004.json"));
+        QVERIFY(QFile::exists(dir.path() + "/onion.png") && QFile::exists(dir.path() + "/traj.png"));
+        QFile rep(out + "/report.json");
+        QVERIFY(rep.open(QIODevice::ReadOnly));
+        const QJsonObject report = QJsonDocument::fromJson(rep.readAll()).object();
+        const QJsonObject first = report["intervals"].toArray()[0].toObject();
+        QCOMPARE(first["matched_pairs"].toArray().size(), 6);  // shuffled and reversed, still all matched
+        QCOMPARE(first["matched_share"].toDouble(), 1.0);
+        QCOMPARE(report["t"].toArray()[0].toDouble(), 0.15625);  // inout ease of 0.25
+        const auto info = run(cli, {"info", out + "/inbetween_0002.json", "--json"});
+        QCOMPARE(QJsonDocument::fromJson(info.out.toUtf8()).object()["strokes"].toInt(), 6);
+        QCOMPARE(run(cli, {"inbetween", samples + "/keys/arm_a.json", "-o", out}).exitCode, 2);  // one key
+        QCOMPARE(run(cli, {"inbetween", samples + "/keys/arm_a.json", samples + "/keys/arm_b.json", "-o", out, "--timing", "0.5,1.5"}).exitCode, 2);
+        QCOMPARE(run(cli, {"inbetween", samples + "/keys/arm_a.json", data + "/bad/nan.json", "-o", out}).exitCode, 1);
     }
 
     void demoWritesItsReport()

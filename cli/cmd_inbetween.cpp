@@ -1,0 +1,159 @@
+// toonalgo inbetween — BetweenIT inbetweens between consecutive keys (seed chapter 6).
+#include "args.h"
+#include "commands.h"
+#include "progress_bar.h"
+#include "stats.h"
+
+#include "toonalgo/core/atomic_file.h"
+#include "toonalgo/core/error.h"
+#include "toonalgo/inbetween/composite_interpolation.h"
+#include "toonalgo/io/graph_file.h"
+#include "toonalgo/render/render.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace toonalgo::cli {
+namespace {
+
+std::vector<double> parseTiming(const std::string& text)
+{
+    std::vector<double> t;
+    std::stringstream ss(text);
+    std::string item;
+    while (std::getline(ss, item, ',')) {
+        char* end = nullptr;
+        const double v = std::strtod(item.c_str(), &end);
+        if (item.empty() || *end || !(v > 0 && v < 1)) throw UsageError{"--timing expects values strictly between 0 and 1, got '" + item + "'"};
+        t.push_back(v);
+    }
+    if (t.empty()) throw UsageError{"--timing needs at least one value"};
+    return t;
+}
+
+nlohmann::ordered_json describe(const StrokeGraph& a, const StrokeGraph& b, const Matching& m)
+{
+    nlohmann::ordered_json pairs = nlohmann::ordered_json::array(), unmatchedA = nlohmann::ordered_json::array(),
+                           unmatchedB = nlohmann::ordered_json::array(), salient = nlohmann::ordered_json::array();
+    for (const StrokeMatch& p : m.pairs) {
+        pairs.push_back({{"a", a.stroke(p.a).id}, {"b", b.stroke(p.b).id}, {"reversed", p.reversed}, {"E", p.error}});
+        const Stroke& sa = a.stroke(p.a);
+        const Stroke& sb = b.stroke(p.b);
+        salient.push_back({a.node(sa.from).id, b.node(p.reversed ? sb.to : sb.from).id});
+    }
+    for (int i : m.unmatchedA) unmatchedA.push_back(a.stroke(i).id);
+    for (int i : m.unmatchedB) unmatchedB.push_back(b.stroke(i).id);
+    const double matched = a.strokeCount() ? static_cast<double>(m.pairs.size()) / a.strokeCount() : 1.0;
+    return {{"matched_pairs", pairs}, {"unmatched_a", unmatchedA}, {"unmatched_b", unmatchedB},
+            {"matched_share", matched}, {"salient_point_pairs", salient}};
+}
+
+}  // namespace
+
+int runInbetween(const Argv& argv)
+{
+    Args a("inbetween", "KEY_A KEY_B [KEY_C ...] -o OUTDIR [options]",
+           "BetweenIT: strokes matched automatically by correspondence tracing (order and direction of drawing do not\n"
+           "matter), nodes moved on logarithmic spirals, strokes interpolated intrinsically and warped to keep smooth\n"
+           "junctions smooth. Writes OUTDIR/inbetween_0001.<ext> … (the keys' format) and OUTDIR/report.json.");
+    a.positionals("KEY...", 2, -1, "two or more keys (.json, .svg, .scap), in time order");
+    a.option("-o,--output", "OUTDIR", "folder for the inbetweens (created)");
+    a.option("--frames", "N", "inbetweens between each pair of keys, at t = i/(N+1)", "3");
+    a.option("--timing", "t1,t2,...", "explicit t values in (0, 1) (a timing chart), instead of --frames");
+    a.option("--ease", "MODE", "linear, in, out or inout, applied to the t values", "linear");
+    a.option("--onion", "OUT.png", "onion skin of the first two keys and their inbetweens");
+    a.option("--trajectories", "OUT.png", "the nodes' paths between the keys, over the keys");
+    a.option("--threshold", "T_E", "stroke similarity threshold of the matching", "1");
+    a.option("--stats", "FILE", "write counts and stage timings as JSON");
+    if (!a.parse(argv)) return 0;
+    if (!a.has("--output")) throw UsageError{"missing -o OUTDIR (see 'toonalgo inbetween --help')"};
+    const fs::path outDir = a.get("--output");
+    std::vector<double> times = a.has("--timing") ? parseTiming(a.get("--timing")) : uniformTiming(a.integer("--frames"));
+    if (!a.has("--timing") && (a.integer("--frames") < 1 || a.integer("--frames") > 1000)) throw UsageError{"--frames must be in 1 … 1000"};
+    const std::string easeName = a.get("--ease");
+    Ease ease = Ease::Linear;
+    if (easeName == "in") ease = Ease::In;
+    else if (easeName == "out") ease = Ease::Out;
+    else if (easeName == "inout") ease = Ease::InOut;
+    else if (easeName != "linear") throw UsageError{"--ease must be linear, in, out or inout"};
+    for (double& t : times) t = applyEase(t, ease);
+    MatchParams mp;
+    mp.threshold = a.number("--threshold");
+    for (const std::string& png : {a.get("--onion"), a.get("--trajectories")})
+        if (!png.empty()) refuseOverwrite(png, a.inputs());
+
+    Stats stats("inbetween");
+    ProgressBar bar;
+    stats.stage("read");
+    std::vector<StrokeGraph> keys;
+    for (const std::string& k : a.inputs()) keys.push_back(loadGraph(k));
+    const std::string ext = fs::path(a.inputs()[0]).extension().string() == ".svg" ? ".svg" : ".json";
+    fs::create_directories(outDir);
+
+    nlohmann::ordered_json report;
+    report["keys"] = a.inputs();
+    report["t"] = times;
+    nlohmann::ordered_json intervals = nlohmann::ordered_json::array(), frames = nlohmann::ordered_json::array();
+    int frameNo = 0;
+    std::vector<StrokeGraph> firstSequence;
+    for (size_t k = 0; k + 1 < keys.size(); ++k) {
+        stats.stage("match");
+        const Matching m = matchStrokes(keys[k], keys[k + 1], mp);
+        nlohmann::ordered_json interval = describe(keys[k], keys[k + 1], m);
+        stats.stage("interpolate");
+        const InbetweenModel model(keys[k], keys[k + 1], m);
+        if (k == 0) firstSequence.push_back(keys[0]);
+        for (size_t i = 0; i < times.size(); ++i) {
+            bar.update(static_cast<double>(k * times.size() + i) / ((keys.size() - 1) * times.size()), "inbetweening");
+            const StrokeGraph f = model.frame(times[i]);
+            char name[64];
+            std::snprintf(name, sizeof name, "inbetween_%04d%s", ++frameNo, ext.c_str());
+            saveGraph((outDir / name).string(), f);
+            frames.push_back({{"file", name}, {"from_key", k}, {"t", times[i]}});
+            if (k == 0) firstSequence.push_back(f);
+        }
+        if (k == 0) firstSequence.push_back(keys[1]);
+        stats.count("matched_pairs_" + std::to_string(k), static_cast<double>(m.pairs.size()));
+        stats.count("unmatched_" + std::to_string(k), static_cast<double>(m.unmatchedA.size() + m.unmatchedB.size()));
+
+        if (k == 0 && a.has("--trajectories")) {
+            stats.stage("trajectories");
+            RenderOptions opt;
+            opt.scale = std::max(1.0, 700.0 / std::max({keys[0].canvasWidth, keys[0].canvasHeight, 1.0}));
+            Raster r = renderGraph(keys[0], opt);
+            const Rgba faintA{0.85, 0.2, 0.2, 0.35}, faintB{0.1, 0.55, 0.2, 0.35};
+            drawGraph(r, keys[1], opt, &faintB);
+            drawGraph(r, keys[0], opt, &faintA);
+            for (int n : model.movingNodes()) {
+                std::vector<Vec2> path;
+                for (int s = 0; s <= 48; ++s) path.push_back(model.nodeAt(n, s / 48.0) * opt.scale);
+                r.drawStroke(path, std::vector<double>(path.size(), 1.0), false, {0.15, 0.3, 0.9, 1});
+                for (double t : times) r.drawDisc(model.nodeAt(n, t) * opt.scale, 2.5, {0.15, 0.3, 0.9, 1});
+            }
+            writePng(a.get("--trajectories"), r);
+        }
+        intervals.push_back(interval);
+    }
+    report["intervals"] = intervals;
+    report["frames"] = frames;
+    if (a.has("--onion")) {
+        stats.stage("onion");
+        RenderOptions opt;
+        opt.scale = std::max(1.0, 700.0 / std::max({keys[0].canvasWidth, keys[0].canvasHeight, 1.0}));
+        writePng(a.get("--onion"), renderOnionSkin(firstSequence, static_cast<int>(firstSequence.size() / 2), opt, 0.6,
+                                                   static_cast<int>(firstSequence.size())));
+    }
+    stats.stage("write");
+    writeFileAtomically((outDir / "report.json").string(), report.dump(2) + "\n");
+    stats.count("inbetweens", frameNo);
+    bar.finish();
+    stats.write(a.get("--stats"));
+    return 0;
+}
+
+}  // namespace toonalgo::cli
