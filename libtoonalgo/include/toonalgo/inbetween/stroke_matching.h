@@ -29,6 +29,7 @@ struct MatchParams {
     // position, and a straight stroke matches its own reverse.
     double seedRadius = 0.25;
     double proximity = 1.0;
+    int seedCandidates = 16;  // per stroke of A, only this many nearest strokes of B (by centroid) are scored
 };
 
 struct Matching {

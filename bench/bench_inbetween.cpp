@@ -1,0 +1,191 @@
+// bench_inbetween — BetweenIT accuracy against inbetweens known by construction, and speed (issue 5;
+// figures in manuals/inbetweening.md).
+//
+//   bench_inbetween similarity ICON_DIR [--max N]
+//       key B = a similarity of key A (rotation 10–30°, scale 0.85–1.2, shift), strokes shuffled and every
+//       other one reversed; the true inbetween is the spiral similarity at t. Ours vs per-vertex linear
+//       interpolation of stroke i with stroke i (OpenToonz's scheme), at t = 0.25, 0.5, 0.75.
+//   bench_inbetween speed ICON_DIR
+//       keys of ~500 strokes (a grid of icons): matching + 24 inbetweens
+// ICON_DIR: @tabler/icons' icons/outline (scripts/fetch-datasets.sh) or samples/tabler.
+#include "toonalgo/core/build_nodes.h"
+#include "toonalgo/core/resample.h"
+#include "toonalgo/core/transform.h"
+#include "toonalgo/inbetween/composite_interpolation.h"
+#include "toonalgo/io/graph_file.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <filesystem>
+#include <random>
+
+using namespace toonalgo;
+namespace fs = std::filesystem;
+using C = std::complex<double>;
+
+namespace {
+
+std::vector<fs::path> icons(const std::string& dir, int max)
+{
+    std::vector<fs::path> out;
+    for (const auto& e : fs::directory_iterator(dir))
+        if (e.path().extension() == ".svg") out.push_back(e.path());
+    std::sort(out.begin(), out.end());
+    if (static_cast<int>(out.size()) > max) out.resize(max);
+    return out;
+}
+
+Vec2 spiral(C z, C c, const Vec2& p, double t)
+{
+    const C F = c / (1.0 - z);
+    const C q = F + std::polar(std::pow(std::abs(z), t), std::arg(z) * t) * (C(p.x(), p.y()) - F);
+    return {q.real(), q.imag()};
+}
+
+struct KeyPair {
+    StrokeGraph a, b;
+    C z, c;
+    std::vector<int> order;  // b's stroke i comes from a's stroke order[i]
+};
+
+KeyPair makePair(const StrokeGraph& a, std::mt19937& rng, double minAngle = 10, double maxAngle = 30, double maxScale = 0.2)
+{
+    std::uniform_real_distribution<double> ang(minAngle, maxAngle), sc(1 - 0.75 * maxScale, 1 + maxScale), sh(-0.03, 0.03);
+    const double angle = ang(rng) * M_PI / 180 * (rng() % 2 ? 1 : -1), scale = sc(rng);
+    const Vec2 centre(a.canvasWidth / 2, a.canvasHeight / 2);
+    const Eigen::Affine2d xf = Eigen::Translation2d(centre + Vec2(sh(rng), sh(rng)) * a.canvasWidth) * Eigen::Rotation2Dd(angle) *
+                               Eigen::Scaling(scale) * Eigen::Translation2d(-centre);
+    KeyPair kp;
+    kp.a = a;
+    StrokeGraph moved = a;
+    transformGraph(moved, xf);
+    kp.order.resize(a.strokeCount());
+    for (int i = 0; i < a.strokeCount(); ++i) kp.order[i] = i;
+    std::shuffle(kp.order.begin(), kp.order.end(), rng);
+    std::vector<Stroke> strokes;
+    for (size_t i = 0; i < kp.order.size(); ++i) {
+        Stroke s = moved.stroke(kp.order[i]);
+        s.id = static_cast<int>(1000 + i);
+        if (i % 2 && !s.closed) {
+            std::reverse(s.points.begin(), s.points.end());
+            std::reverse(s.width.begin(), s.width.end());
+        }
+        strokes.push_back(s);
+    }
+    kp.b = graphFromStrokes(strokes, a.canvasWidth, a.canvasHeight, 1e-6 * a.canvasDiagonal(), true);
+    kp.z = std::polar(scale, angle);
+    kp.c = C(xf.translation().x(), xf.translation().y());
+    return kp;
+}
+
+int similarity(const std::string& dir, int max)
+{
+    std::mt19937 rng(21);
+    double oursMean[3] = {0, 0, 0}, oursMax[3] = {0, 0, 0}, linMean[3] = {0, 0, 0}, linMax[3] = {0, 0, 0};
+    const double ts[3] = {0.25, 0.5, 0.75};
+    long vertices = 0, linVertices = 0;
+    int strokes = 0, matched = 0, cases = 0, exact = 0;
+    for (const fs::path& f : icons(dir, max)) {
+        StrokeGraph a;
+        try { a = loadGraph(f.string()); } catch (...) { continue; }
+        if (a.strokeCount() < 2) continue;
+        const KeyPair kp = makePair(a, rng);
+        const Matching m = matchStrokes(kp.a, kp.b);
+        strokes += a.strokeCount();
+        matched += static_cast<int>(m.pairs.size());
+        ++cases;
+        const InbetweenModel model(kp.a, kp.b, m);
+        const StrokeGraph f0 = model.frame(0);
+        const double size = a.canvasDiagonal();
+        double worstHere = 0;
+        for (int k = 0; k < 3; ++k) {
+            const StrokeGraph ft = model.frame(ts[k]);
+            for (int i = 0; i < f0.strokeCount(); ++i) {
+                const Stroke& s0 = f0.stroke(i);
+                const int j = ft.findStroke(s0.id);
+                if (j < 0 || ft.stroke(j).size() != s0.size()) continue;
+                for (int v = 0; v < s0.size(); ++v) {
+                    const double e = (ft.stroke(j).points[v] - spiral(kp.z, kp.c, s0.points[v], ts[k])).norm() / size;
+                    oursMean[k] += e;
+                    oursMax[k] = std::max(oursMax[k], e);
+                    worstHere = std::max(worstHere, e);
+                    if (k == 0) ++vertices;
+                }
+            }
+            if (k == 2 && worstHere <= 1e-6) ++exact;
+            // OpenToonz's scheme: stroke i with stroke i, vertex by vertex, linearly.
+            for (int i = 0; i < a.strokeCount(); ++i) {
+                const int n = 32;
+                const Stroke ra = resampleCount(kp.a.stroke(i), n), rb = resampleCount(kp.b.stroke(i), n);
+                if (ra.size() != rb.size()) continue;
+                for (int v = 0; v < ra.size(); ++v) {
+                    const Vec2 lin = (1 - ts[k]) * ra.points[v] + ts[k] * rb.points[v];
+                    const double e = (lin - spiral(kp.z, kp.c, ra.points[v], ts[k])).norm() / size;
+                    linMean[k] += e;
+                    linMax[k] = std::max(linMax[k], e);
+                    if (k == 0) ++linVertices;
+                }
+            }
+        }
+    }
+    std::printf("similarity keys (shuffled, half reversed): %d icon pairs, %d strokes, %.1f%% matched automatically\n", cases, strokes,
+                100.0 * matched / std::max(1, strokes));
+    std::printf("icon pairs reproduced exactly (every vertex within 1e-6 of the diagonal at all t): %d of %d\n", exact, cases);
+    std::printf("distance to the true inbetween, in units of the drawing's diagonal:\n");
+    for (int k = 0; k < 3; ++k)
+        std::printf("  t = %.2f   ours mean %.2e max %.2e   |   linear stroke i <-> i mean %.2e max %.2e\n", ts[k], oursMean[k] / std::max(1L, vertices),
+                    oursMax[k], linMean[k] / std::max(1L, linVertices), linMax[k]);
+    return 0;
+}
+
+int speed(const std::string& dir)
+{
+    // A grid of icons until ~500 strokes.
+    std::vector<Stroke> all;
+    int col = 0, row = 0;
+    for (const fs::path& f : icons(dir, 100000)) {
+        StrokeGraph g;
+        try { g = loadGraph(f.string()); } catch (...) { continue; }
+        for (Stroke s : g.strokes()) {
+            for (Vec2& p : s.points) p += Vec2(col * 30.0, row * 30.0);
+            all.push_back(s);
+        }
+        if (++col == 16) { col = 0; ++row; }
+        if (all.size() >= 500) break;
+    }
+    const StrokeGraph a = graphFromStrokes(all, 16 * 30, (row + 1) * 30, 1e-6);
+    // A tight pair: the whole grid turns by 2–4° and scales by up to 3 % (far icons still move by ~15 px,
+    // half the grid spacing).
+    std::mt19937 rng(5);
+    const KeyPair kp = makePair(a, rng, 2, 4, 0.03);
+    using clock = std::chrono::steady_clock;
+    const auto t0 = clock::now();
+    const Matching m = matchStrokes(kp.a, kp.b);
+    const auto t1 = clock::now();
+    const InbetweenModel model(kp.a, kp.b, m);
+    const auto t2 = clock::now();
+    size_t total = 0;
+    for (double t : uniformTiming(24)) total += model.frame(t).strokeCount();
+    const auto t3 = clock::now();
+    auto msOf = [](auto d) { return std::chrono::duration<double, std::milli>(d).count(); };
+    std::printf("keys of %d strokes (tight: 2-4 deg, <= 3%% scale): matching %.1f ms (%zu pairs), model %.1f ms, 24 inbetweens %.1f ms (%zu strokes); total %.1f ms\n",
+                a.strokeCount(), msOf(t1 - t0), m.pairs.size(), msOf(t2 - t1), msOf(t3 - t2), total, msOf(t3 - t0));
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    const std::string mode = argc > 1 ? argv[1] : "";
+    int max = 1000000;
+    for (int i = 1; i + 1 < argc; ++i)
+        if (std::string(argv[i]) == "--max") max = std::atoi(argv[i + 1]);
+    if (mode == "similarity" && argc > 2) return similarity(argv[2], max);
+    if (mode == "speed" && argc > 2) return speed(argv[2]);
+    std::fprintf(stderr, "usage: bench_inbetween similarity ICON_DIR [--max N] | speed ICON_DIR\n");
+    return 2;
+}
