@@ -6,11 +6,14 @@
 #include "toonalgo/core/build_nodes.h"
 #include "toonalgo/core/error.h"
 #include "toonalgo/core/resample.h"
+#include "toonalgo/core/smooth.h"
 
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <cstdio>
 #include <map>
+#include <sstream>
 
 namespace toonalgo {
 namespace {
@@ -92,9 +95,12 @@ struct InbetweenModel::Impl {
     std::vector<StrokePair> pairs;
     std::map<int, Spiral> spirals;  // per moving node of key A
     std::map<int, C> nodeStart;
+    std::map<int, int> partnerNode;
+    std::map<int, std::function<Vec2(double)>> custom;  // redrawn or blended trajectories
 
     C node(int n, double t) const
     {
+        if (auto c = custom.find(n); c != custom.end()) return cx(c->second(t));
         auto it = spirals.find(n);
         if (it == spirals.end()) throw Error("node " + std::to_string(A.node(n).id) + " does not move with any matched stroke");
         return it->second.at(nodeStart.at(n), t);
@@ -177,7 +183,9 @@ InbetweenModel::InbetweenModel(const StrokeGraph& keyA, const StrokeGraph& keyB,
         sp.closed = sa.closed;
         const double L = std::max(strokeLength(sa), strokeLength(sb));
         const int n = std::clamp(static_cast<int>(std::ceil(L / params.spacing)) + 1, params.minVertices, params.maxVertices);
-        const Stroke ra = resampleCount(sa, n), rbRaw = resampleCount(sb, n);
+        auto smoothed = [&](const Stroke& s) { return params.smooth ? subdivideAdaptive(s, params.smoothTolerance * strokeLength(s)) : s; };
+        const Stroke ra = resampleCount(smoothed(sa), n);
+        const Stroke rbRaw = resampleCount(smoothed(sb), n);
         Stroke rb = rbRaw;
         if (m.reversed) {
             std::reverse(rb.points.begin(), rb.points.end());
@@ -224,7 +232,7 @@ InbetweenModel::InbetweenModel(const StrokeGraph& keyA, const StrokeGraph& keyB,
     // Stroke motion (6.3.4): one spiral per node, from its incident matched strokes.
     struct Incident { C a0, a1, b0, b1; double weight; };
     std::map<int, std::vector<Incident>> incident;
-    std::map<int, int> partnerNode;  // node of A → node of B
+    std::map<int, int>& partnerNode = d_->partnerNode;  // node of A → node of B
     for (size_t i = 0; i < d_->pairs.size(); ++i) {
         const StrokePair& sp = d_->pairs[i];
         const StrokeMatch& m = d_->matching.pairs[i];
@@ -274,6 +282,25 @@ const Matching& InbetweenModel::matching() const { return d_->matching; }
 
 Vec2 InbetweenModel::nodeAt(int node, double t) const { return vec(d_->node(node, t)); }
 
+int InbetweenModel::partnerNode(int node) const
+{
+    auto it = d_->partnerNode.find(node);
+    return it == d_->partnerNode.end() ? -1 : it->second;
+}
+
+void InbetweenModel::setNodeTrajectory(int node, std::function<Vec2(double)> trajectory)
+{
+    if (!d_->spirals.count(node)) throw Error("node " + std::to_string(d_->A.node(node).id) + " does not move with any matched stroke");
+    d_->custom[node] = std::move(trajectory);
+}
+
+Vec2 InbetweenModel::nodeVelocity(int node, double t) const
+{
+    const double h = 1e-5;
+    const double a = std::max(0.0, t - h), b = std::min(1.0, t + h);
+    return vec((d_->node(node, b) - d_->node(node, a)) / (b - a));
+}
+
 std::vector<int> InbetweenModel::movingNodes() const
 {
     std::vector<int> out;
@@ -300,7 +327,44 @@ StrokeGraph InbetweenModel::frame(double t) const
             s.points.push_back(vec(pts[k]));
             s.width.push_back((1 - t) * sp.wa[k] + t * sp.wb[k]);
         }
-        strokes.push_back(std::move(s));
+        auto hidden = src.properties.find("hidden");
+        if (hidden == src.properties.end()) {
+            strokes.push_back(std::move(s));
+            continue;
+        }
+        // Occluded parts: keep the visible runs of vertices (uniform resampling: index ∝ arc length).
+        std::vector<std::pair<double, double>> intervals;
+        std::stringstream list(hidden->second);
+        std::string item;
+        while (std::getline(list, item, ',')) {
+            double f0 = 0, f1 = 0;
+            if (std::sscanf(item.c_str(), "%lf:%lf", &f0, &f1) == 2) intervals.emplace_back(f0, f1);
+        }
+        const int n = s.size();
+        int piece = 0;
+        Stroke run = s;
+        run.points.clear();
+        run.width.clear();
+        run.closed = false;
+        auto flush = [&] {
+            if (run.size() >= 2) {
+                Stroke out = run;
+                out.id = piece == 0 ? src.id : maxId + 1 + 4096 * (1 + piece) + src.id;
+                out.properties.erase("hidden");
+                strokes.push_back(std::move(out));
+                ++piece;
+            }
+            run.points.clear();
+            run.width.clear();
+        };
+        for (int k = 0; k < n; ++k) {
+            const double f = n > 1 ? static_cast<double>(k) / (n - 1) : 0.0;
+            const bool isHidden = std::any_of(intervals.begin(), intervals.end(), [&](const auto& iv) { return f > iv.first && f < iv.second; });
+            if (isHidden) { flush(); continue; }
+            run.points.push_back(s.points[k]);
+            run.width.push_back(s.width[k]);
+        }
+        flush();
     }
     if (m.params.holdUnmatched) {
         // Unmatched strokes are held from the nearer key.

@@ -15,12 +15,17 @@
 #include "toonalgo/core/stroke_graph.h"
 #include "toonalgo/inbetween/stroke_matching.h"
 
+#include <functional>
 #include <memory>
 #include <vector>
 
 namespace toonalgo {
 
 struct InterpolationParams {
+    bool smooth = true;          // resample smooth (subdivided, seed 6.3.3) versions of the key strokes
+    // Catmull–Rom subdivision tolerance as a share of the stroke's length: relative, so that both keys of
+    // a similarity motion are subdivided alike and the motion stays exact.
+    double smoothTolerance = 2e-4;
     double spacing = 2.0;  // px between corresponding vertices after resampling
     int minVertices = 8;
     int maxVertices = 1024;
@@ -39,12 +44,23 @@ public:
     Vec2 nodeAt(int node, double t) const;
     // The nodes that move (touched by matched strokes), as indices into key A.
     std::vector<int> movingNodes() const;
+    // Key B's node that key A's `node` becomes, or −1.
+    int partnerNode(int node) const;
     const Matching& matching() const;
+
+    // Replaces a node's spiral by another trajectory, with f(0) = its position in key A and f(1) in key B
+    // (trajectory redrawing, C¹ blending across keys). The strokes follow.
+    void setNodeTrajectory(int node, std::function<Vec2(double)> trajectory);
+    // Velocity d/dt of the node's current trajectory (numerical, central differences).
+    Vec2 nodeVelocity(int node, double t) const;
 
 private:
     struct Impl;
     std::unique_ptr<Impl> d_;
 };
+
+// Key A's strokes may carry the property "hidden" = "f0:f1,f2:f3" (fractions of arc length, occluded
+// parts, seed 6.4): frames then leave those parts out, cutting the stroke into its visible pieces.
 
 // Timing helpers: t_i = i / (n + 1) for i = 1 … n, and the easing curves.
 enum class Ease { Linear, In, Out, InOut };
