@@ -15,6 +15,7 @@ add_library(toonalgo STATIC
     core/transform.cpp
     core/validate.cpp
     inbetween/composite_interpolation.cpp
+    inbetween/session.cpp
     inbetween/stroke_matching.cpp
     render/raster.cpp
     render/render.cpp

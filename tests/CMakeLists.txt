@@ -29,6 +29,7 @@ ecm_add_tests(
     test_smart_scribbles.cpp
     test_lazybrush.cpp
     test_inbetween.cpp
+    test_inbetween_tools.cpp
     LINK_LIBRARIES toonalgo_testsupport
 )
 add_dependencies(test_cli toonalgo_cli)

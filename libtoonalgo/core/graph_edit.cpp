@@ -138,13 +138,24 @@ int mergeAtNode(StrokeGraph& g, int ni)
         g.sortEnds(ni);
         return e1.stroke;
     }
-    if (e1.stroke > e2.stroke) std::swap(e1, e2);
-    const int a = e1.stroke;
-    const int b = e2.stroke;
+    return mergeStrokes(g, ni, e1.stroke, e2.stroke);
+}
+
+int mergeStrokes(StrokeGraph& g, int ni, int strokeA, int strokeB)
+{
+    if (strokeA == strokeB) throw Error("cannot merge a stroke with itself");
+    if (strokeA > strokeB) std::swap(strokeA, strokeB);
+    const int a = strokeA;
+    const int b = strokeB;
     if (g.stroke(a).closed || g.stroke(b).closed)
-        throw Error("cannot merge at node " + std::to_string(node.id) + ": a closed loop has no free end");
-    if (!e1.last) reverseStroke(g, a);  // a must end at the node
-    if (e2.last) reverseStroke(g, b);   // b must start at it
+        throw Error("cannot merge at node " + std::to_string(g.node(ni).id) + ": a closed loop has no free end");
+    auto endAt = [&](int si) -> StrokeEnd {
+        for (const StrokeEnd& e : g.node(ni).ends)
+            if (e.stroke == si) return e;
+        throw Error("stroke " + std::to_string(g.stroke(si).id) + " does not end at node " + std::to_string(g.node(ni).id));
+    };
+    if (!endAt(a).last) reverseStroke(g, a);  // a must end at the node
+    if (endAt(b).last) reverseStroke(g, b);   // b must start at it
     Stroke& sa = g.stroke(a);
     const Stroke& sb = g.stroke(b);
     sa.points.insert(sa.points.end(), sb.points.begin() + 1, sb.points.end());
@@ -158,14 +169,17 @@ int mergeAtNode(StrokeGraph& g, int ni)
     const int farNode = sb.to;
     sa.to = farNode;
     replaceEnd(g.node(farNode), {b, true}, {a, true});
-    g.node(ni).ends.clear();
-    g.node(ni).salient = false;
+    eraseEnd(g.node(ni), {a, true});
+    eraseEnd(g.node(ni), {b, false});
+    const bool dropNode = g.node(ni).ends.empty();
+    if (dropNode) g.node(ni).salient = false;
     g.removeStrokes({b});
-    g.removeNodes({ni});
-    // a < b: a's index did not change; node indices after ni shifted by one.
+    if (dropNode) g.removeNodes({ni});
+    // a < b: a's index did not change.
     const Stroke& merged = g.stroke(a);
     g.sortEnds(merged.from);
     if (merged.to != merged.from) g.sortEnds(merged.to);
+    if (!dropNode) g.sortEnds(ni);
     return a;
 }
 

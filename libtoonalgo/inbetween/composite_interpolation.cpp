@@ -314,7 +314,8 @@ StrokeGraph InbetweenModel::frame(double t) const
     std::vector<Stroke> strokes;
     int maxId = 0;
     for (const Stroke& s : m.A.strokes()) maxId = std::max(maxId, s.id);
-    for (const StrokePair& sp : m.pairs) {
+    for (size_t pi = 0; pi < m.pairs.size(); ++pi) {
+        const StrokePair& sp = m.pairs[pi];
         const Stroke& src = m.A.stroke(sp.a);
         Stroke s;
         s.id = src.id;
@@ -327,18 +328,25 @@ StrokeGraph InbetweenModel::frame(double t) const
             s.points.push_back(vec(pts[k]));
             s.width.push_back((1 - t) * sp.wa[k] + t * sp.wb[k]);
         }
-        auto hidden = src.properties.find("hidden");
-        if (hidden == src.properties.end()) {
+        // Occluded parts come from the nearer key (B's flipped into A's direction when reversed).
+        const bool fromB = t >= 0.5;
+        const Stroke& occ = fromB ? m.B.stroke(sp.b) : src;
+        auto hidden = occ.properties.find("hidden");
+        if (hidden == occ.properties.end()) {
             strokes.push_back(std::move(s));
             continue;
         }
-        // Occluded parts: keep the visible runs of vertices (uniform resampling: index ∝ arc length).
+        // Keep the visible runs of vertices (uniform resampling: index ∝ arc length).
         std::vector<std::pair<double, double>> intervals;
         std::stringstream list(hidden->second);
         std::string item;
+        const bool flip = fromB && m.matching.pairs[pi].reversed;
         while (std::getline(list, item, ',')) {
             double f0 = 0, f1 = 0;
-            if (std::sscanf(item.c_str(), "%lf:%lf", &f0, &f1) == 2) intervals.emplace_back(f0, f1);
+            if (std::sscanf(item.c_str(), "%lf:%lf", &f0, &f1) == 2) {
+                if (flip) intervals.emplace_back(1 - f1, 1 - f0);
+                else intervals.emplace_back(f0, f1);
+            }
         }
         const int n = s.size();
         int piece = 0;

@@ -200,15 +200,34 @@ void traceFromSeed(const StrokeGraph& A, const StrokeGraph& B, const StrokeMatch
 Matching matchStrokes(const StrokeGraph& A, const StrokeGraph& B, const MatchParams& p, const std::vector<std::pair<int, int>>& seedIds)
 {
     Matching m;
-    std::vector<Sampled> sa, sb;
-    for (const Stroke& s : A.strokes()) sa.push_back(sample(s, p.samples));
-    for (const Stroke& s : B.strokes()) sb.push_back(sample(s, p.samples));
     const double diag = std::max(1.0, std::hypot(std::max(A.canvasWidth, B.canvasWidth), std::max(A.canvasHeight, B.canvasHeight)));
     for (const auto& [ida, idb] : seedIds) {
         const int a = A.findStroke(ida), b = B.findStroke(idb);
         if (a < 0 || b < 0) continue;
-        traceFromSeed(A, B, align(sa[a], sb[b], a, b, false, diag, p.proximity), p, m);
+        traceFromSeed(A, B, align(sample(A.stroke(a), p.samples), sample(B.stroke(b), p.samples), a, b, false, diag, p.proximity), p, m);
     }
+    extendMatching(A, B, p, m);
+    return m;
+}
+
+void listUnmatched(const StrokeGraph& A, const StrokeGraph& B, Matching& m)
+{
+    std::vector<char> usedA(A.strokeCount(), 0), usedB(B.strokeCount(), 0);
+    for (const StrokeMatch& s : m.pairs) usedA[s.a] = usedB[s.b] = 1;
+    m.unmatchedA.clear();
+    m.unmatchedB.clear();
+    for (int a = 0; a < A.strokeCount(); ++a)
+        if (!usedA[a]) m.unmatchedA.push_back(a);
+    for (int b = 0; b < B.strokeCount(); ++b)
+        if (!usedB[b]) m.unmatchedB.push_back(b);
+}
+
+void extendMatching(const StrokeGraph& A, const StrokeGraph& B, const MatchParams& p, Matching& m)
+{
+    std::vector<Sampled> sa, sb;
+    for (const Stroke& s : A.strokes()) sa.push_back(sample(s, p.samples));
+    for (const Stroke& s : B.strokes()) sb.push_back(sample(s, p.samples));
+    const double diag = std::max(1.0, std::hypot(std::max(A.canvasWidth, B.canvasWidth), std::max(A.canvasHeight, B.canvasHeight)));
     // Automatic seeds: every nearby pair scored once, then CTA from the best unmatched one, repeatedly.
     std::vector<Vec2> cb;
     for (const Stroke& s : B.strokes()) cb.push_back(centroid(s));
@@ -245,11 +264,7 @@ Matching matchStrokes(const StrokeGraph& A, const StrokeGraph& B, const MatchPar
         traceFromSeed(A, B, c.match, p, m);
         for (size_t i = before; i < m.pairs.size(); ++i) usedA[m.pairs[i].a] = usedB[m.pairs[i].b] = 1;
     }
-    for (int a = 0; a < A.strokeCount(); ++a)
-        if (!usedA[a]) m.unmatchedA.push_back(a);
-    for (int b = 0; b < B.strokeCount(); ++b)
-        if (!usedB[b]) m.unmatchedB.push_back(b);
-    return m;
+    listUnmatched(A, B, m);
 }
 
 }  // namespace toonalgo

@@ -18,6 +18,11 @@ int splitStroke(StrokeGraph& graph, int strokeIndex, double s);
 // node stays as its anchor. Returns the index of the merged stroke (indices of others may shift).
 int mergeAtNode(StrokeGraph& graph, int nodeIndex);
 
+// Merges two different open strokes that both end at `nodeIndex`, at a node of any valence (a stroke
+// of one key may correspond to two strokes of the other split by a junction, seed 6.4). The node stays
+// for its other strokes, and is removed when none is left. Returns the merged stroke's index.
+int mergeStrokes(StrokeGraph& graph, int nodeIndex, int strokeA, int strokeB);
+
 // Reverses the direction of a stroke (vertex order, attributes, from/to). A closed stroke keeps its
 // first vertex and runs the other way round.
 void reverseStroke(StrokeGraph& graph, int strokeIndex);

@@ -50,5 +50,9 @@ void traceFromSeed(const StrokeGraph& A, const StrokeGraph& B, const StrokeMatch
 // `seeds` (pairs of stroke ids, A then B) are traced first, in order.
 Matching matchStrokes(const StrokeGraph& A, const StrokeGraph& B, const MatchParams& params = {},
                       const std::vector<std::pair<int, int>>& seedIds = {});
+// The automatic rounds on top of an existing matching (earlier matches are kept), then the unmatched lists.
+void extendMatching(const StrokeGraph& A, const StrokeGraph& B, const MatchParams& params, Matching& matching);
+// Fills matching.unmatchedA / unmatchedB from its pairs.
+void listUnmatched(const StrokeGraph& A, const StrokeGraph& B, Matching& matching);
 
 }  // namespace toonalgo
