@@ -173,6 +173,35 @@ private Q_SLOTS:
         QVERIFY(findProblems(f).empty());
     }
 
+    void trajectoriesBecomeC1AcrossKeys()
+    {
+        // A → B: a rotation by 40° about (100, 100); B → C: a translation. The wrist's velocity jumps at B
+        // unless the chain is blended.
+        const StrokeGraph a = arm('a');
+        StrokeGraph b = a, c;
+        transformGraph(b, Eigen::Affine2d(Eigen::Translation2d(100, 100) * Eigen::Rotation2Dd(0.7) * Eigen::Translation2d(-100, -100)));
+        c = b;
+        transformGraph(c, Eigen::Affine2d(Eigen::Translation2d(60, 10)));
+        InbetweenSession first(a, b), second(b, c);
+        auto jump = [&] {
+            double worst = 0;
+            for (int u : first.model().movingNodes()) {
+                const int p = first.model().partnerNode(u);
+                worst = std::max(worst, (first.model().nodeVelocity(u, 1) - second.model().nodeVelocity(p, 0)).norm());
+            }
+            return worst;
+        };
+        QVERIFY(jump() > 10);
+        std::vector<InbetweenSession*> chain{&first, &second};
+        blendTrajectoriesAcrossKeys(chain);
+        QVERIFY2(jump() < 1e-3, qPrintable(QString::number(jump())));
+        // Key positions are kept.
+        for (int u : first.model().movingNodes()) {
+            QVERIFY((first.model().nodeAt(u, 0) - a.node(u).pos).norm() < 1e-9);
+            QVERIFY((first.model().nodeAt(u, 1) - b.node(first.model().partnerNode(u)).pos).norm() < 1e-6);
+        }
+    }
+
     void timingChart()
     {
         InbetweenSession s(arm('a'), arm('b'));

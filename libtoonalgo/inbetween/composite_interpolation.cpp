@@ -296,9 +296,22 @@ void InbetweenModel::setNodeTrajectory(int node, std::function<Vec2(double)> tra
 
 Vec2 InbetweenModel::nodeVelocity(int node, double t) const
 {
-    const double h = 1e-5;
-    const double a = std::max(0.0, t - h), b = std::min(1.0, t + h);
-    return vec((d_->node(node, b) - d_->node(node, a)) / (b - a));
+    // Second-order differences: central inside, one-sided at the keys (t = 0, 1).
+    const double h = 1e-4;
+    const auto f = [&](double x) { return d_->node(node, x); };
+    if (t - h < 0) return vec((-3.0 * f(t) + 4.0 * f(t + h) - f(t + 2 * h)) / (2 * h));
+    if (t + h > 1) return vec((3.0 * f(t) - 4.0 * f(t - h) + f(t - 2 * h)) / (2 * h));
+    return vec((f(t + h) - f(t - h)) / (2 * h));
+}
+
+std::function<Vec2(double)> InbetweenModel::trajectory(int node) const
+{
+    if (auto c = d_->custom.find(node); c != d_->custom.end()) return c->second;
+    auto it = d_->spirals.find(node);
+    if (it == d_->spirals.end()) throw Error("node " + std::to_string(d_->A.node(node).id) + " does not move with any matched stroke");
+    const Spiral spiral = it->second;
+    const C start = d_->nodeStart.at(node);
+    return [spiral, start](double t) { return vec(spiral.at(start, t)); };
 }
 
 std::vector<int> InbetweenModel::movingNodes() const

@@ -118,7 +118,7 @@ struct InbetweenSession::Impl {
     MatchParams mp;
     InterpolationParams ip;
     std::vector<IdPair> pairs;
-    std::map<int, Polyline> trajectories;  // by key-A node id: fitted guide
+    std::map<int, std::function<Vec2(double)>> trajectories;  // by key-A node id
     std::vector<double> timing = uniformTiming(3);
     bool haveBreakdown = false;
     StrokeGraph breakdown;
@@ -192,11 +192,9 @@ struct InbetweenSession::Impl {
             drop(m.unmatchedB, B, coveredB);
         }
         model = std::make_unique<InbetweenModel>(A, B, m, ip);
-        for (const auto& [nodeId, path] : trajectories) {
+        for (const auto& [nodeId, f] : trajectories) {
             const int n = A.findNode(nodeId);
-            if (n < 0 || model->partnerNode(n) < 0) continue;
-            const std::vector<double> cum = cumulativeArcLength(path, false);
-            model->setNodeTrajectory(n, [path, cum](double t) { return alongPolyline(path, cum, t); });
+            if (n >= 0 && model->partnerNode(n) >= 0) model->setNodeTrajectory(n, f);
         }
     }
 };
@@ -352,9 +350,17 @@ bool InbetweenSession::redrawTrajectory(const Polyline& guide, double radius)
     }
     fitted.front() = a0;
     fitted.back() = a1;
-    d_->trajectories[d_->A.node(best).id] = fitted;
+    const std::vector<double> cum = cumulativeArcLength(fitted, false);
+    d_->trajectories[d_->A.node(best).id] = [fitted, cum](double t) { return alongPolyline(fitted, cum, t); };
     d_->rebuild();
     return true;
+}
+
+void InbetweenSession::setTrajectory(int nodeId, std::function<Vec2(double)> trajectory)
+{
+    if (d_->A.findNode(nodeId) < 0) throw Error("trajectory: no node " + std::to_string(nodeId) + " in key A");
+    d_->trajectories[nodeId] = std::move(trajectory);
+    d_->rebuild();
 }
 
 int InbetweenSession::extendOccluded(Key key, const Polyline& guide, double radius)
@@ -455,6 +461,42 @@ const std::vector<double>& InbetweenSession::timing() const { return d_->timing;
 const StrokeGraph& InbetweenSession::key(Key k) const { return k == Key::A ? d_->A : d_->B; }
 Matching InbetweenSession::matching() const { return d_->toMatching(); }
 const InbetweenModel& InbetweenSession::model() const { return *d_->model; }
+
+void blendTrajectoriesAcrossKeys(std::vector<InbetweenSession*>& chain)
+{
+    struct Plan { int node; std::function<Vec2(double)> base; Vec2 d0, d1; };
+    std::vector<std::vector<Plan>> plans(chain.size());
+    // All velocities first: the corrections must not see each other.
+    for (size_t k = 0; k < chain.size(); ++k) {
+        const InbetweenModel& m = chain[k]->model();
+        for (int u : m.movingNodes()) {
+            const Vec2 v0 = m.nodeVelocity(u, 0), v1 = m.nodeVelocity(u, 1);
+            Vec2 target0 = v0, target1 = v1;
+            if (k > 0) {  // the node that arrives here in the previous interval
+                const InbetweenModel& prev = chain[k - 1]->model();
+                for (int w : prev.movingNodes())
+                    if (prev.partnerNode(w) == u) { target0 = 0.5 * (prev.nodeVelocity(w, 1) + v0); break; }
+            }
+            const int p = m.partnerNode(u);
+            if (k + 1 < chain.size() && p >= 0) {
+                const InbetweenModel& next = chain[k + 1]->model();
+                const std::vector<int> moving = next.movingNodes();
+                if (std::find(moving.begin(), moving.end(), p) != moving.end()) target1 = 0.5 * (v1 + next.nodeVelocity(p, 0));
+            }
+            plans[k].push_back({u, m.trajectory(u), target0 - v0, target1 - v1});
+        }
+    }
+    for (size_t k = 0; k < chain.size(); ++k)
+        for (const Plan& p : plans[k]) {
+            if (p.d0.norm() < 1e-12 && p.d1.norm() < 1e-12) continue;
+            const auto base = p.base;
+            const Vec2 d0 = p.d0, d1 = p.d1;
+            chain[k]->setTrajectory(chain[k]->key(Key::A).node(p.node).id, [base, d0, d1](double t) {
+                const double h0 = t * (1 - t) * (1 - t), h1 = t * t * (t - 1);
+                return Vec2(base(t) + h0 * d0 + h1 * d1);
+            });
+        }
+}
 
 StrokeGraph InbetweenSession::frame(double t) const
 {

@@ -53,6 +53,8 @@ public:
     void setNodeTrajectory(int node, std::function<Vec2(double)> trajectory);
     // Velocity d/dt of the node's current trajectory (numerical, central differences).
     Vec2 nodeVelocity(int node, double t) const;
+    // A copy of the node's current trajectory (its spiral, or the trajectory set for it).
+    std::function<Vec2(double)> trajectory(int node) const;
 
 private:
     struct Impl;

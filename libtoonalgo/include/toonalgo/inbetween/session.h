@@ -38,6 +38,8 @@ public:
     // Trajectory redrawing: the node of key A nearest the guide's start follows the guide, retro-fitted by
     // a similarity so that it runs exactly from the node's position in key A to the one in key B.
     bool redrawTrajectory(const Polyline& guide, double radius = 6.0);
+    // Any trajectory for key A's node `nodeId` (f(0), f(1) should be its key positions); kept across edits.
+    void setTrajectory(int nodeId, std::function<Vec2(double)> trajectory);
 
     // Occluded lines: the guide extends the stroke of `key` whose end is nearest its start; the extension
     // is cut where it crosses other strokes and its pieces alternate hidden / visible (the first hidden).
@@ -62,5 +64,12 @@ private:
     struct Impl;
     std::unique_ptr<Impl> d_;
 };
+
+// Beyond the seed (its 7.5.1 notes that spiral motions are smooth between two keys but not across a
+// sequence): makes every node's trajectory C¹ through the keys of a chain of sessions (session k runs
+// from key k to key k+1, and its key B is session k+1's key A). At each inner key the velocity becomes
+// the mean of the incoming and the outgoing one; each trajectory gets the cubic Hermite correction
+// H0(t)·Δv0 + H1(t)·Δv1 with H0 = t(1−t)², H1 = t²(t−1), which keeps its key positions.
+void blendTrajectoriesAcrossKeys(std::vector<InbetweenSession*>& chain);
 
 }  // namespace toonalgo
