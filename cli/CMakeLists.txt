@@ -10,6 +10,7 @@ add_executable(toonalgo_cli
     cmd_convert.cpp
     cmd_demo.cpp
     cmd_inbetween.cpp
+    inbetween_edits.cpp
     cmd_info.cpp
     cmd_render.cpp
     cmd_segment.cpp

@@ -1,12 +1,13 @@
 // toonalgo inbetween — BetweenIT inbetweens between consecutive keys (seed chapter 6).
 #include "args.h"
+#include "inbetween_edits.h"
 #include "commands.h"
 #include "progress_bar.h"
 #include "stats.h"
 
 #include "toonalgo/core/atomic_file.h"
 #include "toonalgo/core/error.h"
-#include "toonalgo/inbetween/composite_interpolation.h"
+#include "toonalgo/inbetween/session.h"
 #include "toonalgo/io/graph_file.h"
 #include "toonalgo/render/render.h"
 
@@ -66,6 +67,8 @@ int runInbetween(const Argv& argv)
     a.option("--frames", "N", "inbetweens between each pair of keys, at t = i/(N+1)", "3");
     a.option("--timing", "t1,t2,...", "explicit t values in (0, 1) (a timing chart), instead of --frames");
     a.option("--ease", "MODE", "linear, in, out or inout, applied to the t values", "linear");
+    a.option("--edits", "EDITS.json", "the artist's tools as a list of operations (manuals/inbetweening.md)");
+    a.flag("--smooth-keys", "keep trajectories C1-continuous through the inner keys");
     a.option("--onion", "OUT.png", "onion skin of the first two keys and their inbetweens");
     a.option("--trajectories", "OUT.png", "the nodes' paths between the keys, over the keys");
     a.option("--threshold", "T_E", "stroke similarity threshold of the matching", "1");
@@ -99,36 +102,59 @@ int runInbetween(const Argv& argv)
     report["keys"] = a.inputs();
     report["t"] = times;
     nlohmann::ordered_json intervals = nlohmann::ordered_json::array(), frames = nlohmann::ordered_json::array();
-    int frameNo = 0;
-    std::vector<StrokeGraph> firstSequence;
+    const nlohmann::json edits = a.has("--edits") ? readEdits(a.get("--edits")) : nlohmann::json::array();
+    const fs::path editsBase = a.has("--edits") ? fs::path(a.get("--edits")).parent_path() : fs::path();
+
+    // One session per pair of keys: matching, then the artist's edits.
+    std::vector<std::unique_ptr<InbetweenSession>> sessions;
+    std::vector<nlohmann::ordered_json> editResults;
     for (size_t k = 0; k + 1 < keys.size(); ++k) {
         stats.stage("match");
-        const Matching m = matchStrokes(keys[k], keys[k + 1], mp);
-        nlohmann::ordered_json interval = describe(keys[k], keys[k + 1], m);
+        sessions.push_back(std::make_unique<InbetweenSession>(keys[k], keys[k + 1], mp));
+        sessions.back()->setTiming(times);
+        stats.stage("edits");
+        editResults.push_back(applyEdits(*sessions.back(), edits, editsBase, static_cast<int>(k)));
+    }
+    if (a.has("--smooth-keys") && sessions.size() > 1) {
+        stats.stage("smooth-keys");
+        std::vector<InbetweenSession*> chain;
+        for (auto& s : sessions) chain.push_back(s.get());
+        blendTrajectoriesAcrossKeys(chain);
+    }
+
+    int frameNo = 0;
+    std::vector<StrokeGraph> firstSequence;
+    for (size_t k = 0; k < sessions.size(); ++k) {
+        const InbetweenSession& session = *sessions[k];
+        const Matching m = session.matching();
+        nlohmann::ordered_json interval = describe(session.key(Key::A), session.key(Key::B), m);
+        interval["edits"] = editResults[k];
         stats.stage("interpolate");
-        const InbetweenModel model(keys[k], keys[k + 1], m);
-        if (k == 0) firstSequence.push_back(keys[0]);
+        if (k == 0) firstSequence.push_back(session.key(Key::A));
         for (size_t i = 0; i < times.size(); ++i) {
-            bar.update(static_cast<double>(k * times.size() + i) / ((keys.size() - 1) * times.size()), "inbetweening");
-            const StrokeGraph f = model.frame(times[i]);
+            bar.update(static_cast<double>(k * times.size() + i) / (sessions.size() * times.size()), "inbetweening");
+            const StrokeGraph f = session.frame(times[i]);
             char name[64];
             std::snprintf(name, sizeof name, "inbetween_%04d%s", ++frameNo, ext.c_str());
             saveGraph((outDir / name).string(), f);
             frames.push_back({{"file", name}, {"from_key", k}, {"t", times[i]}});
             if (k == 0) firstSequence.push_back(f);
         }
-        if (k == 0) firstSequence.push_back(keys[1]);
+        if (k == 0) firstSequence.push_back(session.key(Key::B));
         stats.count("matched_pairs_" + std::to_string(k), static_cast<double>(m.pairs.size()));
         stats.count("unmatched_" + std::to_string(k), static_cast<double>(m.unmatchedA.size() + m.unmatchedB.size()));
 
         if (k == 0 && a.has("--trajectories")) {
             stats.stage("trajectories");
+            const InbetweenModel& model = session.model();
+            const StrokeGraph& ka = session.key(Key::A);
+            const StrokeGraph& kb = session.key(Key::B);
             RenderOptions opt;
-            opt.scale = std::max(1.0, 700.0 / std::max({keys[0].canvasWidth, keys[0].canvasHeight, 1.0}));
-            Raster r = renderGraph(keys[0], opt);
+            opt.scale = std::max(1.0, 700.0 / std::max({ka.canvasWidth, ka.canvasHeight, 1.0}));
+            Raster r = renderGraph(ka, opt);
             const Rgba faintA{0.85, 0.2, 0.2, 0.35}, faintB{0.1, 0.55, 0.2, 0.35};
-            drawGraph(r, keys[1], opt, &faintB);
-            drawGraph(r, keys[0], opt, &faintA);
+            drawGraph(r, kb, opt, &faintB);
+            drawGraph(r, ka, opt, &faintA);
             for (int n : model.movingNodes()) {
                 std::vector<Vec2> path;
                 for (int s = 0; s <= 48; ++s) path.push_back(model.nodeAt(n, s / 48.0) * opt.scale);

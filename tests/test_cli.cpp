@@ -199,6 +199,36 @@ private Q_SLOTS:
         QCOMPARE(run(cli, {"inbetween", samples + "/keys/arm_a.json", data + "/bad/nan.json", "-o", out}).exitCode, 1);
     }
 
+    void inbetweenEditsAndSmoothKeys()
+    {
+        QTemporaryDir dir;
+        const QString out = dir.path() + "/ib";
+        const auto r = run(cli, {"inbetween", samples + "/keys/arm_a.json", samples + "/keys/arm_b.json", "-o", out, "--edits",
+                                 data + "/edits/arm_edits.json"});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QFile rep(out + "/report.json");
+        QVERIFY(rep.open(QIODevice::ReadOnly));
+        const QJsonObject first = QJsonDocument::fromJson(rep.readAll()).object()["intervals"].toArray()[0].toObject();
+        const QJsonArray results = first["edits"].toArray();
+        QCOMPARE(results.size(), 5);
+        QVERIFY(results[0].toObject()["applied"].toBool());   // unmatch
+        QVERIFY(results[1].toObject()["applied"].toBool());   // seed
+        QVERIFY(results[2].toObject()["applied"].toBool());   // split
+        QVERIFY(results[3].toObject()["applied"].toBool());   // trajectory
+        QVERIFY(!results[4].toObject()["applied"].toBool());  // an empty lasso does nothing
+        QCOMPARE(first["matched_pairs"].toArray().size(), 7);  // six, plus the split
+        const auto bad = run(cli, {"inbetween", samples + "/keys/arm_a.json", samples + "/keys/arm_b.json", "-o", out, "--edits", data + "/edits/bad_op.json"});
+        QCOMPARE(bad.exitCode, 1);
+        QVERIFY(bad.err.contains("edits[0]: unknown op 'teleport'") && bad.err.count('\n') == 1);
+
+        // Three keys, C1 through the middle one.
+        const QString three = dir.path() + "/three";
+        const auto r3 = run(cli, {"inbetween", samples + "/keys/arm_a.json", samples + "/keys/arm_b.json", samples + "/keys/arm_a.json", "-o", three,
+                                  "--frames", "2", "--smooth-keys"});
+        QVERIFY2(r3.exitCode == 0, qPrintable(r3.err));
+        QVERIFY(QFile::exists(three + "/inbetween_0004.json") && !QFile::exists(three + "/inbetween_0005.json"));
+    }
+
     void demoWritesItsReport()
     {
         QTemporaryDir dir;
