@@ -11,7 +11,7 @@
 #include "toonalgo/core/build_nodes.h"
 #include "toonalgo/core/resample.h"
 #include "toonalgo/core/transform.h"
-#include "toonalgo/inbetween/composite_interpolation.h"
+#include "toonalgo/inbetween/session.h"
 #include "toonalgo/io/graph_file.h"
 
 #include <algorithm>
@@ -162,6 +162,7 @@ int speed(const std::string& dir)
     std::mt19937 rng(5);
     const KeyPair kp = makePair(a, rng, 2, 4, 0.03);
     using clock = std::chrono::steady_clock;
+    auto msOf = [](auto d) { return std::chrono::duration<double, std::milli>(d).count(); };
     const auto t0 = clock::now();
     const Matching m = matchStrokes(kp.a, kp.b);
     const auto t1 = clock::now();
@@ -170,7 +171,35 @@ int speed(const std::string& dir)
     size_t total = 0;
     for (double t : uniformTiming(24)) total += model.frame(t).strokeCount();
     const auto t3 = clock::now();
-    auto msOf = [](auto d) { return std::chrono::duration<double, std::milli>(d).count(); };
+    // The same keys with a smooth non-rigid wobble on B (every twister warp then works).
+    {
+        StrokeGraph wobbly = kp.b;
+        for (int i = 0; i < wobbly.strokeCount(); ++i)
+            for (Vec2& p : wobbly.stroke(i).points) p += Vec2(1.5 * std::sin(p.y() / 23.0), 1.5 * std::cos(p.x() / 19.0));
+        for (int n = 0; n < wobbly.nodeCount(); ++n) {
+            Vec2& p = wobbly.node(n).pos;
+            p += Vec2(1.5 * std::sin(p.y() / 23.0), 1.5 * std::cos(p.x() / 19.0));
+        }
+        const auto w0 = clock::now();
+        const Matching wm = matchStrokes(kp.a, wobbly);
+        const InbetweenModel wmodel(kp.a, wobbly, wm);
+        size_t wt = 0;
+        for (double t : uniformTiming(24)) wt += wmodel.frame(t).strokeCount();
+        const auto w1 = clock::now();
+        std::printf("non-rigid (wobbled key B): matching + model + 24 inbetweens %.1f ms (%zu pairs, %zu strokes)\n", msOf(w1 - w0), wm.pairs.size(), wt);
+    }
+    // An edit in a session: the model is rebuilt and the frame on screen re-evaluated.
+    InbetweenSession session(kp.a, kp.b);
+    const Stroke target = kp.a.stroke(kp.a.strokeCount() / 2);
+    const auto e0 = clock::now();
+    session.unmatchAlong(Key::A, target.points, 1.0);
+    const StrokeGraph shown = session.frame(0.5);
+    const auto e1 = clock::now();
+    session.addSeed(target.id, kp.b.stroke(0).id);
+    const StrokeGraph shown2 = session.frame(0.5);
+    const auto e2 = clock::now();
+    std::printf("one edit + the frame on screen: unmatch %.1f ms, seed %.1f ms (%d and %d strokes shown)\n", msOf(e1 - e0), msOf(e2 - e1),
+                shown.strokeCount(), shown2.strokeCount());
     std::printf("keys of %d strokes (tight: 2-4 deg, <= 3%% scale): matching %.1f ms (%zu pairs), model %.1f ms, 24 inbetweens %.1f ms (%zu strokes); total %.1f ms\n",
                 a.strokeCount(), msOf(t1 - t0), m.pairs.size(), msOf(t2 - t1), msOf(t3 - t2), total, msOf(t3 - t0));
     return 0;

@@ -129,7 +129,7 @@ struct InbetweenModel::Impl {
         const double wantEnd = sp.endA + t * wrapAngle(sp.endB - sp.endA);
         const double a = wrapAngle(wantStart - std::arg(I[1] - I[0]));
         const double b = wrapAngle(wantEnd - std::arg(I[n - 1] - I[n - 2]));
-        if (std::abs(a) > 1e-15 || std::abs(b) > 1e-15) {
+        if (std::abs(a) > 1e-12 || std::abs(b) > 1e-12) {  // below that: rounding noise of an exact fit
             std::vector<double> cum(n, 0.0);
             for (size_t k = 1; k < n; ++k) cum[k] = cum[k - 1] + std::abs(I[k] - I[k - 1]);
             const double L = cum.back();
