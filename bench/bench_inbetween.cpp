@@ -20,6 +20,7 @@
 #include <complex>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <random>
 
 using namespace toonalgo;
@@ -79,6 +80,148 @@ KeyPair makePair(const StrokeGraph& a, std::mt19937& rng, double minAngle = 10, 
     kp.z = std::polar(scale, angle);
     kp.c = C(xf.translation().x(), xf.translation().y());
     return kp;
+}
+
+// Ours and the linear stroke-i-with-stroke-i baseline against a known inbetween `truth(p0, t)` of key A's
+// points, for a key B whose strokes are key A's (moved) in the order `order`, every other one reversed.
+struct Errors {
+    double ours[3] = {0, 0, 0}, oursMax[3] = {0, 0, 0}, lin[3] = {0, 0, 0}, linMax[3] = {0, 0, 0};
+    long n = 0, nl = 0;
+    int strokes = 0, matched = 0, cases = 0;
+    void print(const char* title) const
+    {
+        std::printf("%s: %d cases, %d strokes, %.1f%% matched automatically\n", title, cases, strokes, 100.0 * matched / std::max(1, strokes));
+        // The seed's efficiency measure (6.5): interactions needed (one seed per stroke left unmatched)
+        // against the strokes an inbetweener draws by hand for 3 inbetweens.
+        std::printf("  efficiency: %d interactions vs %d strokes drawn by hand (3 inbetweens)\n", strokes - matched, 3 * strokes);
+        const double ts[3] = {0.25, 0.5, 0.75};
+        for (int k = 0; k < 3; ++k)
+            std::printf("  t = %.2f   ours mean %.2e max %.2e   |   linear stroke i <-> i mean %.2e max %.2e\n", ts[k], ours[k] / std::max(1L, n / 3),
+                        oursMax[k], lin[k] / std::max(1L, nl / 3), linMax[k]);
+    }
+};
+
+void evaluate(const StrokeGraph& a, const StrokeGraph& b, const std::function<Vec2(int stroke, const Vec2&, double)>& truth, Errors& err)
+{
+    const Matching m = matchStrokes(a, b);
+    err.strokes += a.strokeCount();
+    err.matched += static_cast<int>(m.pairs.size());
+    ++err.cases;
+    const InbetweenModel model(a, b, m);
+    const StrokeGraph f0 = model.frame(0);
+    const double size = a.canvasDiagonal();
+    const double ts[3] = {0.25, 0.5, 0.75};
+    for (int k = 0; k < 3; ++k) {
+        const StrokeGraph ft = model.frame(ts[k]);
+        for (int i = 0; i < f0.strokeCount(); ++i) {
+            const Stroke& s0 = f0.stroke(i);
+            const int ai = a.findStroke(s0.id), j = ft.findStroke(s0.id);
+            if (ai < 0 || j < 0 || ft.stroke(j).size() != s0.size()) continue;
+            for (int v = 0; v < s0.size(); ++v) {
+                const double e = (ft.stroke(j).points[v] - truth(ai, s0.points[v], ts[k])).norm() / size;
+                err.ours[k] += e;
+                err.oursMax[k] = std::max(err.oursMax[k], e);
+                ++err.n;
+            }
+        }
+        for (int i = 0; i < std::min(a.strokeCount(), b.strokeCount()); ++i) {
+            const Stroke ra = resampleCount(a.stroke(i), 32), rb = resampleCount(b.stroke(i), 32);
+            for (int v = 0; v < ra.size() && v < rb.size(); ++v) {
+                const double e = ((1 - ts[k]) * ra.points[v] + ts[k] * rb.points[v] - truth(i, ra.points[v], ts[k])).norm() / size;
+                err.lin[k] += e;
+                err.linMax[k] = std::max(err.linMax[k], e);
+                ++err.nl;
+            }
+        }
+    }
+}
+
+// Key B from key A's strokes moved by `move`, shuffled, every other one reversed.
+StrokeGraph shuffledKey(const StrokeGraph& a, const std::function<Vec2(int, const Vec2&)>& move, std::mt19937& rng)
+{
+    std::vector<int> order(a.strokeCount());
+    for (int i = 0; i < a.strokeCount(); ++i) order[i] = i;
+    std::shuffle(order.begin(), order.end(), rng);
+    std::vector<Stroke> strokes;
+    for (size_t i = 0; i < order.size(); ++i) {
+        Stroke s = a.stroke(order[i]);
+        for (Vec2& p : s.points) p = move(order[i], p);
+        s.id = static_cast<int>(1000 + i);
+        if (i % 2 && !s.closed) {
+            std::reverse(s.points.begin(), s.points.end());
+            std::reverse(s.width.begin(), s.width.end());
+        }
+        strokes.push_back(s);
+    }
+    return graphFromStrokes(strokes, a.canvasWidth, a.canvasHeight, 1e-6 * a.canvasDiagonal(), true);
+}
+
+// (b) Articulated chains: limbs (bent strokes) joined at joints, each joint turning by its own angle.
+int articulated(int cases)
+{
+    std::mt19937 rng(31);
+    std::uniform_real_distribution<double> u(0, 1);
+    Errors err;
+    for (int c = 0; c < cases; ++c) {
+        struct Limb { int chain, index; };
+        std::vector<Stroke> strokes;
+        std::vector<Limb> limbs;
+        std::vector<std::vector<Vec2>> joints;
+        std::vector<std::vector<double>> angles;
+        for (int ch = 0; ch < 4; ++ch) {
+            std::vector<Vec2> js{Vec2(100 + 250 * (ch % 2), 100 + 250 * (ch / 2))};
+            std::vector<double> an;
+            double dir = u(rng) * 2 * M_PI;
+            for (int l = 0; l < 3; ++l) {
+                dir += (u(rng) - 0.5);
+                js.push_back(js.back() + (50 + 40 * u(rng)) * Vec2(std::cos(dir), std::sin(dir)));
+                an.push_back((u(rng) - 0.5) * 1.2);  // up to ±34° per joint
+                Stroke s;
+                const Vec2 p0 = js[l], p1 = js[l + 1], nrm = Vec2(-(p1 - p0).y(), (p1 - p0).x()).normalized();
+                const double bulge = (u(rng) - 0.5) * 20;
+                for (int k = 0; k <= 16; ++k) s.points.push_back(p0 + (p1 - p0) * (k / 16.0) + nrm * bulge * std::sin(M_PI * k / 16));
+                s.fillAttributes(3);
+                strokes.push_back(s);
+                limbs.push_back({ch, l});
+            }
+            joints.push_back(js);
+            angles.push_back(an);
+        }
+        const StrokeGraph a = graphFromStrokes(strokes, 600, 600, 1e-6);
+        // Limb l of a chain turns by angles[0] + … + angles[l] about the chain's joints, outermost last.
+        auto pose = [&](int stroke, const Vec2& p, double t) {
+            const Limb& L = limbs[stroke];
+            Vec2 q = p;
+            for (int j = L.index; j >= 0; --j) {
+                const Vec2 c = joints[L.chain][j];
+                q = c + Eigen::Rotation2Dd(t * angles[L.chain][j]) * (q - c);
+            }
+            return q;
+        };
+        const StrokeGraph b = shuffledKey(a, [&](int s, const Vec2& p) { return pose(s, p, 1.0); }, rng);
+        evaluate(a, b, pose, err);
+    }
+    err.print("articulated chains (4 chains x 3 limbs, joints turning up to 34 deg, shuffled, half reversed)");
+    return 0;
+}
+
+// (c) Smooth non-rigid bending of icons: p ↦ c + R(θ·(x − c_x)/w)(p − c), θ = 40°.
+int bending(const std::string& dir, int max)
+{
+    std::mt19937 rng(41);
+    Errors err;
+    for (const fs::path& f : icons(dir, max)) {
+        StrokeGraph a;
+        try { a = loadGraph(f.string()); } catch (...) { continue; }
+        if (a.strokeCount() < 2) continue;
+        const Vec2 c(a.canvasWidth / 2, a.canvasHeight / 2);
+        const double w = a.canvasWidth, theta = 40 * M_PI / 180;
+        auto bend = [&](int, const Vec2& p, double t) { return Vec2(c + Eigen::Rotation2Dd(t * theta * (p.x() - c.x()) / w) * (p - c)); };
+        const StrokeGraph b = shuffledKey(a, [&](int s, const Vec2& p) { return bend(s, p, 1.0); }, rng);
+        evaluate(a, b, bend, err);
+    }
+    err.print("bent icons (40 deg across the width, shuffled, half reversed)");
+    return 0;
 }
 
 int similarity(const std::string& dir, int max)
@@ -215,6 +358,8 @@ int main(int argc, char** argv)
         if (std::string(argv[i]) == "--max") max = std::atoi(argv[i + 1]);
     if (mode == "similarity" && argc > 2) return similarity(argv[2], max);
     if (mode == "speed" && argc > 2) return speed(argv[2]);
-    std::fprintf(stderr, "usage: bench_inbetween similarity ICON_DIR [--max N] | speed ICON_DIR\n");
+    if (mode == "articulated") return articulated(std::min(max, 200));
+    if (mode == "bending" && argc > 2) return bending(argv[2], max);
+    std::fprintf(stderr, "usage: bench_inbetween similarity ICON_DIR [--max N] | articulated [--max N] | bending ICON_DIR [--max N] | speed ICON_DIR\n");
     return 2;
 }
