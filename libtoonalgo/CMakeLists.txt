@@ -14,6 +14,8 @@ add_library(toonalgo STATIC
     core/stroke_graph.cpp
     core/transform.cpp
     core/validate.cpp
+    denoise/arap_registration.cpp
+    denoise/temporal_noise.cpp
     inbetween/composite_interpolation.cpp
     inbetween/session.cpp
     inbetween/stroke_matching.cpp
@@ -30,5 +32,6 @@ target_include_directories(toonalgo PUBLIC
     $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
 # Never Qt: Krita 5 and OpenToonz load this through Qt5 processes.
 target_include_directories(toonalgo SYSTEM PRIVATE ${NANOFLANN_INCLUDE_DIR})
-target_link_libraries(toonalgo PUBLIC Eigen3::Eigen OpenCV::core OpenCV::imgproc OpenCV::imgcodecs Boost::boost)
+find_package(Threads REQUIRED)
+target_link_libraries(toonalgo PUBLIC Threads::Threads Eigen3::Eigen OpenCV::core OpenCV::imgproc OpenCV::imgcodecs Boost::boost)
 target_precompile_headers(toonalgo PRIVATE <Eigen/Core> <Eigen/Geometry> <opencv2/core.hpp> <vector> <string> <algorithm>)

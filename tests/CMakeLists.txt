@@ -30,6 +30,7 @@ ecm_add_tests(
     test_lazybrush.cpp
     test_inbetween.cpp
     test_inbetween_tools.cpp
+    test_denoise.cpp
     LINK_LIBRARIES toonalgo_testsupport
 )
 add_dependencies(test_cli toonalgo_cli)
