@@ -5,13 +5,16 @@ add_executable(toonalgo_cli
     progress_bar.cpp
     stats.cpp
     demo_report.cpp
+    demo_denoise.cpp
     demo_inbetween.cpp
     demo_segment.cpp
     cmd_convert.cpp
     cmd_demo.cpp
+    cmd_denoise.cpp
     cmd_inbetween.cpp
     inbetween_edits.cpp
     cmd_info.cpp
+    cmd_register.cpp
     cmd_render.cpp
     cmd_segment.cpp
 )

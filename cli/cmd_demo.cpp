@@ -171,6 +171,7 @@ int runDemo(const Argv& argv)
     demoSegmentation(samples, out, report);
     bar.update(0.99, "inbetweening");
     demoInbetweening(samples, out, report);
+    demoDenoising(samples, out, report);
     report.write((out / "index.html").string());
     bar.finish();
     std::cout << "demo results written to " << fs::absolute(out).string() << "/index.html\n";

@@ -1,6 +1,9 @@
 // cli/commands.h — the `toonalgo` subcommands, one file each (cmd_<name>.cpp).
 #pragma once
 
+#include "toonalgo/denoise/arap_registration.h"
+
+#include <map>
 #include <string>
 #include <vector>
 
@@ -14,6 +17,8 @@ int runInfo(const Argv& args);
 int runDemo(const Argv& args);
 int runSegment(const Argv& args);
 int runInbetween(const Argv& args);
+int runDenoise(const Argv& args);
+int runRegister(const Argv& args);
 
 struct Command {
     const char* name;
@@ -30,10 +35,15 @@ inline const std::vector<Command>& commands()
         {"info", "counts of a drawing: strokes, nodes by valence, canvas", runInfo},
         {"segment", "Smart Scribbles: label strokes from a few scribbles; LazyBrush area masks", runSegment},
         {"inbetween", "BetweenIT: inbetweens between keys (spiral motion, intrinsic interpolation)", runInbetween},
+        {"denoise", "temporal noise control of a sketchy animation (0: input … 1: noise-free)", runDenoise},
+        {"register", "ARAP motion field between two frames, with a picture of the lattice", runRegister},
         {"demo", "run every toolset on the bundled samples and write an HTML report", runDemo},
     };
     return table;
 }
+
+// {"pins": [{"frame": k, "from": [x, y], "to": [x, y]}, …]} by frame (cmd_denoise.cpp; register uses it too).
+std::map<int, std::vector<Pin>> readPins(const std::string& path);
 
 // Refuses to write over one of the inputs (the brief: inputs are never damaged).
 void refuseOverwrite(const std::string& output, const std::vector<std::string>& inputs);

@@ -7,6 +7,7 @@
 
 namespace toonalgo::cli {
 
+void demoDenoising(const std::filesystem::path& samples, const std::filesystem::path& out, DemoReport& report);
 void demoInbetweening(const std::filesystem::path& samples, const std::filesystem::path& out, DemoReport& report);
 void demoSegmentation(const std::filesystem::path& samples, const std::filesystem::path& out, DemoReport& report);
 

@@ -15,6 +15,7 @@ add_library(toonalgo STATIC
     core/transform.cpp
     core/validate.cpp
     denoise/arap_registration.cpp
+    denoise/resketch.cpp
     denoise/temporal_noise.cpp
     inbetween/composite_interpolation.cpp
     inbetween/session.cpp

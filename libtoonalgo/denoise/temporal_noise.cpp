@@ -191,16 +191,15 @@ std::vector<StrokeGraph> noiseFree(const std::vector<StrokeGraph>& frames, const
     const std::vector<int> reps = representativeFrames(n, p);
     if (!p.timing.empty() && static_cast<int>(p.timing.size()) != n)
         throw Error("timing chart has " + std::to_string(p.timing.size()) + " values for " + std::to_string(n) + " frames");
-    std::atomic<int> done{0};
     parallelFor(static_cast<int>(reps.size()) - 1, [&](int r) {
         const int ra = reps[r], rb = reps[r + 1];
         if (rb - ra < 2) return;
-        const InbetweenPair pair = prepareInbetween(frames[ra], frames[rb], p.registration);
+        auto pins = p.pins.find(ra);
+        const InbetweenPair pair = prepareInbetween(frames[ra], frames[rb], p.registration, pins == p.pins.end() ? std::vector<Pin>{} : pins->second);
         for (int k = ra + 1; k < rb; ++k) {
             const double t = p.timing.empty() ? static_cast<double>(k - ra) / (rb - ra) : p.timing[k];
             out[k] = createInbetween(pair, std::clamp(t, 0.0, 1.0));
         }
-        done += rb - ra;
     });
     reportProgress(progress, 1.0, "noise-free sequence");
     return out;

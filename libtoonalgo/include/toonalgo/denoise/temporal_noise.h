@@ -13,6 +13,7 @@
 
 #include "toonalgo/denoise/arap_registration.h"
 
+#include <map>
 #include <optional>
 #include <vector>
 
@@ -42,6 +43,7 @@ struct NoiseParams {
     std::vector<int> keys;               // or these frames (0-based), sorted; overrides window
     std::vector<double> timing;          // optional per-frame t inside its interval (a timing chart)
     RegistrationParams registration;
+    std::map<int, std::vector<Pin>> pins;  // by the first frame of a registered pair
 };
 
 // Indices of the representative frames (always the first and the last).

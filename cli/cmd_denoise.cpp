@@ -1,0 +1,174 @@
+// toonalgo denoise — continuous control of temporal noise in a sketchy animation (seed chapter 7).
+#include "args.h"
+#include "commands.h"
+#include "progress_bar.h"
+#include "stats.h"
+
+#include "toonalgo/core/atomic_file.h"
+#include "toonalgo/core/error.h"
+#include "toonalgo/denoise/temporal_noise.h"
+#include "toonalgo/io/graph_file.h"
+#include "toonalgo/render/render.h"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace toonalgo::cli {
+namespace {
+
+nlohmann::json readJsonFile(const std::string& path, const char* key)
+{
+    nlohmann::json j;
+    try {
+        j = nlohmann::json::parse(readFile(path));
+    } catch (const nlohmann::json::exception& e) {
+        std::string what = e.what();
+        const size_t cut = what.find("] ");
+        throw Error(path + ": malformed JSON: " + (cut == std::string::npos ? what : what.substr(cut + 2)));
+    }
+    if (!j.is_object() || !j.contains(key)) throw Error(path + ": expected an object with \"" + key + "\"");
+    return j[key];
+}
+
+Vec2 point(const nlohmann::json& v, const std::string& where)
+{
+    if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number()) throw Error(where + ": expected [x, y]");
+    return {v[0].get<double>(), v[1].get<double>()};
+}
+
+}  // namespace
+
+// Pins: {"pins": [{"frame": k, "from": [x, y], "to": [x, y]}, …]} — k is the first frame of the pair.
+std::map<int, std::vector<Pin>> readPins(const std::string& path)
+{
+    std::map<int, std::vector<Pin>> out;
+    const nlohmann::json pins = readJsonFile(path, "pins");
+    if (!pins.is_array()) throw Error(path + ": \"pins\" must be an array");
+    for (size_t i = 0; i < pins.size(); ++i) {
+        const std::string where = path + ": pins[" + std::to_string(i) + "]";
+        const nlohmann::json& p = pins[i];
+        if (!p.is_object()) throw Error(where + ": expected an object");
+        Pin pin;
+        pin.from = point(p.value("from", nlohmann::json()), where + ".from");
+        pin.to = point(p.value("to", nlohmann::json()), where + ".to");
+        out[p.value("frame", 0)].push_back(pin);
+    }
+    return out;
+}
+
+int runDenoise(const Argv& argv)
+{
+    Args a("denoise", "FRAME... -o OUTDIR [options]",
+           "Temporal noise control: a noise-free sequence from representative frames (ARAP registration, Hausdorff\n"
+           "stroke correspondence, BetweenIT interpolation), then every frame at noise-reduction level L\n"
+           "(0: the input, 1: noise-free). Frames are written with their input names into OUTDIR.");
+    a.positionals("FRAME...", 1, -1, "the frames of the animation in order (.json, .svg, .scap)");
+    a.option("-o,--output", "OUTDIR", "folder for the frames (created)");
+    a.option("--window", "W", "uniform sampling of representative frames", "7");
+    a.option("--keys", "K1,K2,...", "representative frames (0-based) instead of --window");
+    a.option("--level", "L", "noise reduction for every frame, 0 … 1", "1");
+    a.option("--levels", "CURVE.json", "{\"levels\": [[frame, L], …]} (linear between) or one L per frame");
+    a.option("--pins", "PINS.json", "{\"pins\": [{\"frame\": k, \"from\": [x, y], \"to\": [x, y]}]} for the registration");
+    a.option("--timing", "TIMING.json", "{\"timing\": [t per frame]}: each frame's t inside its interval");
+    a.flag("--baseline", "write the neighbourhood-averaging baseline (7.4.2) instead");
+    a.option("--contact-sheet", "OUT.png", "input (top row) and output (bottom row) side by side");
+    a.option("--stats", "FILE", "write counts and stage timings as JSON");
+    if (!a.parse(argv)) return 0;
+    if (!a.has("--output")) throw UsageError{"missing -o OUTDIR (see 'toonalgo denoise --help')"};
+    const fs::path outDir = a.get("--output");
+    if (a.has("--contact-sheet")) refuseOverwrite(a.get("--contact-sheet"), a.inputs());
+    for (const std::string& in : a.inputs())
+        if (fs::exists(outDir / fs::path(in).filename()) && fs::equivalent(outDir / fs::path(in).filename(), in))
+            throw Error("refusing to overwrite the input " + in + " (choose another output folder)");
+
+    NoiseParams np;
+    np.window = a.integer("--window");
+    if (np.window < 1) throw UsageError{"--window must be at least 1"};
+    if (a.has("--keys")) {
+        std::stringstream ss(a.get("--keys"));
+        std::string item;
+        while (std::getline(ss, item, ',')) {
+            char* end = nullptr;
+            const long k = std::strtol(item.c_str(), &end, 10);
+            if (item.empty() || *end || k < 0) throw UsageError{"--keys expects frame numbers, got '" + item + "'"};
+            np.keys.push_back(static_cast<int>(k));
+        }
+    }
+    Stats stats("denoise");
+    ProgressBar bar;
+    stats.stage("read");
+    std::vector<StrokeGraph> frames;
+    for (const std::string& f : a.inputs()) frames.push_back(loadGraph(f));
+    const int n = static_cast<int>(frames.size());
+    stats.count("frames", n);
+    double strokes = 0;
+    for (const StrokeGraph& g : frames) strokes += g.strokeCount();
+    stats.count("input_strokes", strokes);
+    if (a.has("--pins")) np.pins = readPins(a.get("--pins"));
+    if (a.has("--timing")) {
+        const nlohmann::json t = readJsonFile(a.get("--timing"), "timing");
+        if (!t.is_array() || static_cast<int>(t.size()) != n) throw Error(a.get("--timing") + ": \"timing\" needs one number per frame");
+        for (const auto& v : t) np.timing.push_back(v.get<double>());
+    }
+    std::vector<double> levels(n, a.number("--level"));
+    if (a.has("--levels")) {
+        const nlohmann::json c = readJsonFile(a.get("--levels"), "levels");
+        if (!c.is_array()) throw Error(a.get("--levels") + ": \"levels\" must be an array");
+        if (!c.empty() && c[0].is_number()) {
+            if (static_cast<int>(c.size()) != n) throw Error(a.get("--levels") + ": one level per frame, or [frame, level] points");
+            for (int k = 0; k < n; ++k) levels[k] = std::clamp(c[k].get<double>(), 0.0, 1.0);
+        } else {
+            std::vector<std::pair<double, double>> pts;
+            for (const auto& v : c) pts.emplace_back(point(v, a.get("--levels")).x(), point(v, a.get("--levels")).y());
+            levels = levelCurve(n, pts);
+        }
+    }
+
+    std::vector<StrokeGraph> out;
+    if (a.has("--baseline")) {
+        stats.stage("baseline");
+        out = neighbourhoodAverage(frames);
+    } else {
+        stats.stage("noise-free");
+        bar.update(0, "noise-free sequence");
+        const std::vector<StrokeGraph> nf = noiseFree(frames, np);
+        stats.stage("levels");
+        bar.update(0.6, "noise levels");
+        out = reduceNoise(frames, nf, levels, np.registration);
+        std::vector<int> reps = representativeFrames(n, np);
+        stats.count("representative_frames", static_cast<double>(reps.size()));
+    }
+    stats.stage("write");
+    fs::create_directories(outDir);
+    double outStrokes = 0;
+    for (int k = 0; k < n; ++k) {
+        saveGraph((outDir / fs::path(a.inputs()[k]).filename()).string(), out[k]);
+        outStrokes += out[k].strokeCount();
+    }
+    stats.count("output_strokes", outStrokes);
+    if (a.has("--contact-sheet")) {
+        stats.stage("contact-sheet");
+        RenderOptions opt;
+        opt.scale = 160.0 / std::max({frames[0].canvasWidth, frames[0].canvasHeight, 1.0});
+        std::vector<Raster> tiles;
+        std::vector<std::string> captions;
+        for (int row = 0; row < 2; ++row)
+            for (int k = 0; k < n; ++k) {
+                StrokeGraph g = row == 0 ? frames[k] : out[k];
+                g.canvasWidth = frames[0].canvasWidth;
+                g.canvasHeight = frames[0].canvasHeight;
+                tiles.push_back(renderGraph(g, opt));
+                captions.push_back((row == 0 ? "in " : "out ") + std::to_string(k));
+            }
+        writePng(a.get("--contact-sheet"), contactSheet(tiles, captions, n));
+    }
+    bar.finish();
+    stats.write(a.get("--stats"));
+    return 0;
+}
+
+}  // namespace toonalgo::cli
