@@ -2,6 +2,10 @@
 // partial file; inputs are never overwritten; --stats and --help work; the README's commands exist.
 #include "test_support.h"
 
+#include "toonalgo/core/transform.h"
+#include "toonalgo/denoise/resketch.h"
+#include "toonalgo/io/graph_file.h"
+
 #include <QDir>
 #include <QFile>
 #include <QMap>
@@ -12,6 +16,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+using toonalgo::StrokeGraph;
 using toonalgo::test::run;
 
 namespace {
@@ -68,7 +73,7 @@ private Q_SLOTS:
 
     void everySubcommandHasHelp()
     {
-        for (const char* c : {"render", "convert", "info", "demo", "segment", "inbetween"}) {
+        for (const char* c : {"render", "convert", "info", "demo", "segment", "inbetween", "denoise", "register"}) {
             const auto r = run(cli, {c, "--help"});
             QCOMPARE(r.exitCode, 0);
             QVERIFY(r.out.startsWith(QString("usage: toonalgo ") + c));
@@ -227,6 +232,82 @@ private Q_SLOTS:
                                   "--frames", "2", "--smooth-keys"});
         QVERIFY2(r3.exitCode == 0, qPrintable(r3.err));
         QVERIFY(QFile::exists(three + "/inbetween_0004.json") && !QFile::exists(three + "/inbetween_0005.json"));
+    }
+
+    void denoiseAndRegisterCommands()
+    {
+        QTemporaryDir dir;
+        // Five re-sketched frames of a moving icon.
+        QStringList frames;
+        {
+            StrokeGraph clean = toonalgo::loadGraph((samples + "/tabler/star.svg").toStdString());
+            toonalgo::transformGraph(clean, Eigen::Affine2d(Eigen::Scaling(8.0)));
+            clean.canvasWidth = clean.canvasHeight = 240;
+            for (int f = 0; f < 5; ++f) {
+                StrokeGraph moved = clean;
+                toonalgo::transformGraph(moved, Eigen::Affine2d(Eigen::Translation2d(3.0 * f, 1.0 * f)));
+                toonalgo::ResketchParams rp;
+                rp.seed = 7 + f;
+                const QString name = dir.path() + QString("/f%1.json").arg(f);
+                toonalgo::saveGraph(name.toStdString(), toonalgo::resketch(moved, rp));
+                frames << name;
+            }
+        }
+        const QString out = dir.path() + "/out";
+        QFile curve(dir.path() + "/levels.json");
+        QVERIFY(curve.open(QIODevice::WriteOnly));
+        curve.write("{\"levels\": [[0, 0], [4, 1]]}");
+        curve.close();
+        const auto r = run(cli, QStringList{"denoise"} + frames + QStringList{"-o", out, "--window", "4", "--levels", dir.path() + "/levels.json",
+                                                                              "--contact-sheet", dir.path() + "/sheet.png", "--stats", dir.path() + "/s.json"});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        for (int f = 0; f < 5; ++f) QVERIFY(QFile::exists(out + QString("/f%1.json").arg(f)));
+        QVERIFY(QFile::exists(dir.path() + "/sheet.png"));
+        // Level 0 at frame 0: the input, byte for byte.
+        QFile in0(frames[0]), out0(out + "/f0.json");
+        QVERIFY(in0.open(QIODevice::ReadOnly) && out0.open(QIODevice::ReadOnly));
+        QCOMPARE(out0.readAll(), in0.readAll());
+        QCOMPARE(run(cli, QStringList{"denoise"} + frames + QStringList{"-o", out, "--baseline"}).exitCode, 0);
+        QCOMPARE(run(cli, QStringList{"denoise"} + frames + QStringList{"-o", out, "--window", "0"}).exitCode, 2);
+        QCOMPARE(run(cli, QStringList{"denoise", frames[0], data + "/bad/nan.json", "-o", out}).exitCode, 1);
+
+        // Registration of frame 0 onto itself moved by exactly (3, 1) (re-sketched frames would add the
+        // sketch's own noise to the truth).
+        const QString shifted = dir.path() + "/shifted.json";
+        {
+            StrokeGraph g = toonalgo::loadGraph(frames[0].toStdString());
+            toonalgo::transformGraph(g, Eigen::Affine2d(Eigen::Translation2d(3, 1)));
+            toonalgo::saveGraph(shifted.toStdString(), g);
+        }
+        const auto reg = run(cli, {"register", frames[0], shifted, "-o", dir.path() + "/motion.json", "--preview", dir.path() + "/motion.png"});
+        QVERIFY2(reg.exitCode == 0, qPrintable(reg.err));
+        QFile mj(dir.path() + "/motion.json");
+        QVERIFY(mj.open(QIODevice::ReadOnly));
+        const QJsonObject motion = QJsonDocument::fromJson(mj.readAll()).object();
+        QCOMPARE(motion["format"].toString(), QString("toonalgo-motion"));
+        const int cols = motion["cols"].toInt(), rows = motion["rows"].toInt();
+        QCOMPARE(motion["displacement"].toArray().size(), cols * rows);
+        // The icon moved by (3, 1): the field, read bilinearly from the file at frame 0's vertices, says so.
+        const QJsonArray disp = motion["displacement"].toArray();
+        const double ox = motion["origin"].toArray()[0].toDouble(), oy = motion["origin"].toArray()[1].toDouble();
+        const double spacing = motion["spacing"].toDouble();
+        auto at = [&](const toonalgo::Vec2& p) {
+            const double gx = std::clamp((p.x() - ox) / spacing, 0.0, cols - 1.001), gy = std::clamp((p.y() - oy) / spacing, 0.0, rows - 1.001);
+            const int i = static_cast<int>(gx), j = static_cast<int>(gy);
+            const double fx = gx - i, fy = gy - j;
+            auto d = [&](int a, int b, int c) { return disp[b * cols + a].toArray()[c].toDouble(); };
+            return toonalgo::Vec2((1 - fx) * (1 - fy) * d(i, j, 0) + fx * (1 - fy) * d(i + 1, j, 0) + (1 - fx) * fy * d(i, j + 1, 0) + fx * fy * d(i + 1, j + 1, 0),
+                                  (1 - fx) * (1 - fy) * d(i, j, 1) + fx * (1 - fy) * d(i + 1, j, 1) + (1 - fx) * fy * d(i, j + 1, 1) + fx * fy * d(i + 1, j + 1, 1));
+        };
+        toonalgo::Vec2 mean(0, 0);
+        int n = 0;
+        for (const auto& st : toonalgo::loadGraph(frames[0].toStdString()).strokes())
+            for (const auto& p : st.points) {
+                mean += at(p);
+                ++n;
+            }
+        mean /= n;
+        QVERIFY2((mean - toonalgo::Vec2(3, 1)).norm() < 0.75, qPrintable(QString("%1 %2").arg(mean.x()).arg(mean.y())));
     }
 
     void demoWritesItsReport()
