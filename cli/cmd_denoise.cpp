@@ -1,5 +1,6 @@
 // toonalgo denoise — continuous control of temporal noise in a sketchy animation (seed chapter 7).
 #include "args.h"
+#include "gif_writer.h"
 #include "commands.h"
 #include "progress_bar.h"
 #include "stats.h"
@@ -76,9 +77,11 @@ int runDenoise(const Argv& argv)
     a.option("--timing", "TIMING.json", "{\"timing\": [t per frame]}: each frame's t inside its interval");
     a.flag("--baseline", "write the neighbourhood-averaging baseline (7.4.2) instead");
     a.option("--contact-sheet", "OUT.png", "input (top row) and output (bottom row) side by side");
+    a.option("--animation", "OUT.gif", "the output frames as an animated GIF (12 frames per second)");
     a.option("--stats", "FILE", "write counts and stage timings as JSON");
     if (!a.parse(argv)) return 0;
     if (!a.has("--output")) throw UsageError{"missing -o OUTDIR (see 'toonalgo denoise --help')"};
+    if (a.has("--animation")) refuseOverwrite(a.get("--animation"), a.inputs());
     const fs::path outDir = a.get("--output");
     if (a.has("--contact-sheet")) refuseOverwrite(a.get("--contact-sheet"), a.inputs());
     for (const std::string& in : a.inputs())
@@ -165,6 +168,18 @@ int runDenoise(const Argv& argv)
                 captions.push_back((row == 0 ? "in " : "out ") + std::to_string(k));
             }
         writePng(a.get("--contact-sheet"), contactSheet(tiles, captions, n));
+    }
+    if (a.has("--animation")) {
+        stats.stage("animation");
+        RenderOptions opt;
+        opt.scale = std::min(2.0, 480.0 / std::max({frames[0].canvasWidth, frames[0].canvasHeight, 1.0}));
+        std::vector<Raster> pictures;
+        for (StrokeGraph g : out) {
+            g.canvasWidth = frames[0].canvasWidth;
+            g.canvasHeight = frames[0].canvasHeight;
+            pictures.push_back(renderGraph(g, opt));
+        }
+        writeAnimatedGif(a.get("--animation"), pictures, 83);
     }
     bar.finish();
     stats.write(a.get("--stats"));

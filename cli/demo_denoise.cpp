@@ -39,7 +39,8 @@ void demoDenoising(const std::filesystem::path& samples, const std::filesystem::
     }
     std::vector<std::string> full = args, half = args;
     for (const std::string& s : {std::string("-o"), (out / "denoised").string(), std::string("--window"), std::string("4"),
-                                 std::string("--contact-sheet"), (out / "denoise-sheet.png").string(), std::string("--stats"),
+                                 std::string("--contact-sheet"), (out / "denoise-sheet.png").string(), std::string("--animation"),
+                                 (out / "denoised.gif").string(), std::string("--stats"),
                                  (out / "denoise-stats.json").string()})
         full.push_back(s);
     if (runDenoise(full) != 0) return;
@@ -58,6 +59,7 @@ void demoDenoising(const std::filesystem::path& samples, const std::filesystem::
                    "Hausdorff distance and interpolated with BetweenIT: the noise-free sequence (L = 1), and L = 0.5. " +
                        std::string(line));
     report.figure("denoise-sheet.png", "input (top) and noise-free (bottom, L = 1)", {"denoised/frame_04.json"});
+    report.figure("denoised.gif", "the noise-free animation");
     report.figure("denoise-half-sheet.png", "input (top) and L = 0.5 (bottom)");
     report.figure("motion.png", "registration of frame 0 onto frame 1: frame 0 red, frame 1 green, deformed ink, lattice blue", {"motion.json"});
 }

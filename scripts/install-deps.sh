@@ -8,7 +8,7 @@ packages=(
     libeigen3-dev libboost-graph-dev
     libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
     libpugixml-dev nlohmann-json3-dev libnanoflann-dev
-    librsvg2-bin inkscape
+    libgif-dev librsvg2-bin inkscape
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -259,10 +259,15 @@ private Q_SLOTS:
         curve.write("{\"levels\": [[0, 0], [4, 1]]}");
         curve.close();
         const auto r = run(cli, QStringList{"denoise"} + frames + QStringList{"-o", out, "--window", "4", "--levels", dir.path() + "/levels.json",
-                                                                              "--contact-sheet", dir.path() + "/sheet.png", "--stats", dir.path() + "/s.json"});
+                                                                              "--contact-sheet", dir.path() + "/sheet.png", "--stats", dir.path() + "/s.json",
+                                                                              "--animation", dir.path() + "/anim.gif"});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
         for (int f = 0; f < 5; ++f) QVERIFY(QFile::exists(out + QString("/f%1.json").arg(f)));
         QVERIFY(QFile::exists(dir.path() + "/sheet.png"));
+        QFile gif(dir.path() + "/anim.gif");
+        QVERIFY(gif.open(QIODevice::ReadOnly));
+        const QByteArray gifBytes = gif.readAll();
+        QVERIFY(gifBytes.startsWith("GIF89a") && gifBytes.count("\x21\xf9\x04") == 5);  // five frames
         // Level 0 at frame 0: the input, byte for byte.
         QFile in0(frames[0]), out0(out + "/f0.json");
         QVERIFY(in0.open(QIODevice::ReadOnly) && out0.open(QIODevice::ReadOnly));
