@@ -14,6 +14,7 @@ add_executable(toonalgo_cli
     cmd_denoise.cpp
     cmd_inbetween.cpp
     inbetween_edits.cpp
+    json_file.cpp
     cmd_info.cpp
     cmd_register.cpp
     cmd_render.cpp

@@ -1,6 +1,7 @@
 // toonalgo denoise — continuous control of temporal noise in a sketchy animation (seed chapter 7).
 #include "args.h"
 #include "gif_writer.h"
+#include "json_file.h"
 #include "commands.h"
 #include "progress_bar.h"
 #include "stats.h"
@@ -21,20 +22,6 @@ namespace fs = std::filesystem;
 namespace toonalgo::cli {
 namespace {
 
-nlohmann::json readJsonFile(const std::string& path, const char* key)
-{
-    nlohmann::json j;
-    try {
-        j = nlohmann::json::parse(readFile(path));
-    } catch (const nlohmann::json::exception& e) {
-        std::string what = e.what();
-        const size_t cut = what.find("] ");
-        throw Error(path + ": malformed JSON: " + (cut == std::string::npos ? what : what.substr(cut + 2)));
-    }
-    if (!j.is_object() || !j.contains(key)) throw Error(path + ": expected an object with \"" + key + "\"");
-    return j[key];
-}
-
 Vec2 point(const nlohmann::json& v, const std::string& where)
 {
     if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number()) throw Error(where + ": expected [x, y]");
@@ -47,7 +34,7 @@ Vec2 point(const nlohmann::json& v, const std::string& where)
 std::map<int, std::vector<Pin>> readPins(const std::string& path)
 {
     std::map<int, std::vector<Pin>> out;
-    const nlohmann::json pins = readJsonFile(path, "pins");
+    const nlohmann::json pins = readJsonMember(path, "pins");
     if (!pins.is_array()) throw Error(path + ": \"pins\" must be an array");
     for (size_t i = 0; i < pins.size(); ++i) {
         const std::string where = path + ": pins[" + std::to_string(i) + "]";
@@ -113,13 +100,13 @@ int runDenoise(const Argv& argv)
     stats.count("input_strokes", strokes);
     if (a.has("--pins")) np.pins = readPins(a.get("--pins"));
     if (a.has("--timing")) {
-        const nlohmann::json t = readJsonFile(a.get("--timing"), "timing");
+        const nlohmann::json t = readJsonMember(a.get("--timing"), "timing");
         if (!t.is_array() || static_cast<int>(t.size()) != n) throw Error(a.get("--timing") + ": \"timing\" needs one number per frame");
         for (const auto& v : t) np.timing.push_back(v.get<double>());
     }
     std::vector<double> levels(n, a.number("--level"));
     if (a.has("--levels")) {
-        const nlohmann::json c = readJsonFile(a.get("--levels"), "levels");
+        const nlohmann::json c = readJsonMember(a.get("--levels"), "levels");
         if (!c.is_array()) throw Error(a.get("--levels") + ": \"levels\" must be an array");
         if (!c.empty() && c[0].is_number()) {
             if (static_cast<int>(c.size()) != n) throw Error(a.get("--levels") + ": one level per frame, or [frame, level] points");

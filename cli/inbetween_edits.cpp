@@ -1,4 +1,5 @@
 #include "inbetween_edits.h"
+#include "json_file.h"
 
 #include "toonalgo/core/atomic_file.h"
 #include "toonalgo/core/error.h"
@@ -39,14 +40,7 @@ int integer(const nlohmann::json& e, const char* field, size_t i)
 
 nlohmann::json readEdits(const std::string& path)
 {
-    nlohmann::json j;
-    try {
-        j = nlohmann::json::parse(readFile(path));
-    } catch (const nlohmann::json::exception& e) {
-        std::string what = e.what();
-        const size_t cut = what.find("] ");
-        throw Error(path + ": malformed JSON: " + (cut == std::string::npos ? what : what.substr(cut + 2)));
-    }
+    const nlohmann::json j = readJsonDocument(path);
     if (!j.is_object() || !j.contains("edits") || !j["edits"].is_array()) throw Error(path + ": expected {\"edits\": [ … ]}");
     return j["edits"];
 }

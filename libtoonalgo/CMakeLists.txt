@@ -8,6 +8,7 @@ add_library(toonalgo STATIC
     core/color.cpp
     core/components.cpp
     core/graph_edit.cpp
+    core/point_kdtree.cpp
     core/resample.cpp
     core/smooth.cpp
     core/spatial_index.cpp

@@ -306,7 +306,8 @@ private Q_SLOTS:
         };
         toonalgo::Vec2 mean(0, 0);
         int n = 0;
-        for (const auto& st : toonalgo::loadGraph(frames[0].toStdString()).strokes())
+        const StrokeGraph first = toonalgo::loadGraph(frames[0].toStdString());
+        for (const auto& st : first.strokes())
             for (const auto& p : st.points) {
                 mean += at(p);
                 ++n;

@@ -3,10 +3,10 @@
 
 #include "toonalgo/core/arc_length.h"
 #include "toonalgo/core/error.h"
+#include "toonalgo/core/point_kdtree.h"
 #include "toonalgo/core/resample.h"
 #include "toonalgo/inbetween/composite_interpolation.h"
 
-#include <nanoflann.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -19,14 +19,6 @@
 
 namespace toonalgo {
 namespace {
-
-struct PointCloud {
-    const std::vector<Vec2>* pts;
-    size_t kdtree_get_point_count() const { return pts->size(); }
-    double kdtree_get_pt(size_t i, size_t dim) const { return (*pts)[i][static_cast<int>(dim)]; }
-    template <class Box> bool kdtree_get_bbox(Box&) const { return false; }
-};
-using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointCloud>, PointCloud, 2, size_t>;
 
 // h(A, B) = max_a min_b |a − b| (the directed Hausdorff distance over vertices).
 double directedHausdorff(const Polyline& a, const Polyline& b)
@@ -101,22 +93,15 @@ std::vector<StrokeCorrespondence> pairStrokes(const StrokeGraph& d1, const Strok
     // the strokes with the nearest centroids — the frames overlap after deformation.
     auto bestPartners = [&](const std::vector<Vec2>& from, const std::vector<Vec2>& to, bool forward) {
         if (to.empty()) return;
-        PointCloud cloud{&to};
-        Tree tree(2, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
-        tree.buildIndex();
-        const size_t k = std::min<size_t>(12, to.size());
-        std::vector<size_t> idx(k);
-        std::vector<double> dist(k);
+        const PointKdTree tree(to);
         for (size_t i = 0; i < from.size(); ++i) {
-            const double q[2] = {from[i].x(), from[i].y()};
-            const size_t found = tree.knnSearch(q, k, idx.data(), dist.data());
             int best = -1;
             double bestM = std::numeric_limits<double>::infinity();
-            for (size_t f = 0; f < found; ++f) {
-                const int a = forward ? static_cast<int>(i) : static_cast<int>(idx[f]);
-                const int b = forward ? static_cast<int>(idx[f]) : static_cast<int>(i);
+            for (const auto& [j, d2] : tree.nearest(from[i], 12)) {
+                const int a = forward ? static_cast<int>(i) : static_cast<int>(j);
+                const int b = forward ? static_cast<int>(j) : static_cast<int>(i);
                 const double m = measure(a, b);
-                if (m < bestM) { bestM = m; best = static_cast<int>(idx[f]); }
+                if (m < bestM) { bestM = m; best = static_cast<int>(j); }
             }
             if (best < 0) continue;
             const std::pair<int, int> key = forward ? std::pair{static_cast<int>(i), best} : std::pair{best, static_cast<int>(i)};
@@ -227,13 +212,8 @@ std::vector<StrokeGraph> neighbourhoodAverage(const std::vector<StrokeGraph>& fr
     std::vector<std::vector<Vec2>> vertices(n);
     for (int f = 0; f < n; ++f)
         for (const Stroke& s : frames[f].strokes()) vertices[f].insert(vertices[f].end(), s.points.begin(), s.points.end());
-    std::vector<std::unique_ptr<PointCloud>> clouds;
-    std::vector<std::unique_ptr<Tree>> trees;
-    for (int f = 0; f < n; ++f) {
-        clouds.push_back(std::make_unique<PointCloud>(PointCloud{&vertices[f]}));
-        trees.push_back(std::make_unique<Tree>(2, *clouds.back(), nanoflann::KDTreeSingleIndexAdaptorParams(10)));
-        if (!vertices[f].empty()) trees.back()->buildIndex();
-    }
+    std::vector<PointKdTree> trees;
+    for (int f = 0; f < n; ++f) trees.emplace_back(vertices[f]);
     std::vector<StrokeGraph> out(frames);
     for (int f = 0; f < n; ++f)
         for (int i = 0; i < out[f].strokeCount(); ++i)
@@ -243,11 +223,7 @@ std::vector<StrokeGraph> neighbourhoodAverage(const std::vector<StrokeGraph>& fr
                 int count = 1;
                 for (int g : {f - 1, f + 1}) {
                     if (g < 0 || g >= n || vertices[g].empty()) continue;
-                    size_t idx = 0;
-                    double d2 = 0;
-                    const double q[2] = {p.x(), p.y()};
-                    trees[g]->knnSearch(q, 1, &idx, &d2);
-                    sum += vertices[g][idx];
+                    sum += vertices[g][trees[g].nearest(p, 1).front().first];
                     ++count;
                 }
                 p = sum / count;

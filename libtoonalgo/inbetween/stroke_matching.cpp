@@ -2,13 +2,12 @@
 #include "toonalgo/inbetween/stroke_matching.h"
 
 #include "toonalgo/core/arc_length.h"
+#include "toonalgo/core/point_kdtree.h"
 #include "toonalgo/core/resample.h"
 
 #include <algorithm>
 #include <cmath>
 #include <complex>
-
-#include <nanoflann.hpp>
 
 namespace toonalgo {
 namespace {
@@ -115,14 +114,6 @@ StrokeMatch align(const Sampled& a, const Sampled& b, int ia, int ib, bool ancho
     if (score) *score = bestScore;
     return best;
 }
-
-struct CentroidCloud {
-    const std::vector<Vec2>* pts;
-    size_t kdtree_get_point_count() const { return pts->size(); }
-    double kdtree_get_pt(size_t i, size_t dim) const { return (*pts)[i][static_cast<int>(dim)]; }
-    template <class Box> bool kdtree_get_bbox(Box&) const { return false; }
-};
-using CentroidTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, CentroidCloud>, CentroidCloud, 2, size_t>;
 
 Vec2 centroid(const Stroke& s)
 {
@@ -233,18 +224,12 @@ void extendMatching(const StrokeGraph& A, const StrokeGraph& B, const MatchParam
     for (const Stroke& s : B.strokes()) cb.push_back(centroid(s));
     struct Candidate { double score; StrokeMatch match; };
     std::vector<Candidate> candidates;
-    CentroidCloud cloud{&cb};
-    CentroidTree tree(2, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
-    tree.buildIndex();
-    const size_t k = std::min(cb.size(), static_cast<size_t>(std::max(1, p.seedCandidates)));
-    std::vector<size_t> nearest(k);
-    std::vector<double> dist2(k);
-    for (int a = 0; a < A.strokeCount() && k > 0; ++a) {
+    const PointKdTree tree(cb);
+    const size_t k = static_cast<size_t>(std::max(1, p.seedCandidates));
+    for (int a = 0; a < A.strokeCount(); ++a) {
         const Vec2 ca = centroid(A.stroke(a));
-        const double q[2] = {ca.x(), ca.y()};
-        const size_t found = tree.knnSearch(q, k, nearest.data(), dist2.data());
-        for (size_t f = 0; f < found; ++f) {
-            const int b = static_cast<int>(nearest[f]);
+        for (const auto& [nb, d2] : tree.nearest(ca, k)) {
+            const int b = static_cast<int>(nb);
             const double d = (cb[b] - ca).norm() / diag;
             if (d > p.seedRadius) continue;
             const double la = sa[a].length, lb = sb[b].length;

@@ -4,9 +4,9 @@
 #include "toonalgo/core/arc_length.h"
 #include "toonalgo/core/error.h"
 #include "toonalgo/core/graph_edit.h"
+#include "toonalgo/core/point_kdtree.h"
 #include "toonalgo/segment/binary_cut.h"
 
-#include <nanoflann.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -16,15 +16,6 @@ namespace toonalgo {
 namespace {
 
 double falloff(double g, double sigma) { return std::exp(-(g * g) / (sigma * sigma)); }  // eq. 5.3
-
-// nanoflann adaptor over segment midpoints.
-struct MidpointCloud {
-    const std::vector<Segment>* segments = nullptr;
-    size_t kdtree_get_point_count() const { return segments->size(); }
-    double kdtree_get_pt(size_t i, size_t dim) const { return (*segments)[i].p[static_cast<int>(dim)]; }
-    template <class Box> bool kdtree_get_bbox(Box&) const { return false; }
-};
-using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, MidpointCloud>, MidpointCloud, 2, size_t>;
 
 }  // namespace
 
@@ -62,8 +53,7 @@ struct SmartScribbles::Impl {
     int strokeCount = 0;
     std::vector<double> strokeLength;
     std::vector<Segment> segments;
-    MidpointCloud cloud;
-    std::unique_ptr<KdTree> tree;
+    std::unique_ptr<PointKdTree> tree;  // over segment midpoints
     std::vector<CutEdge> edges;  // i < j, unique
 
     struct Scribble {
@@ -104,25 +94,21 @@ SmartScribbles::SmartScribbles(const StrokeGraph& drawing, ScribbleParams params
     so.radiusCap = artboard;
     d_->segments = makeSegments(drawing, so);
     const std::vector<Segment>& seg = d_->segments;
-    d_->cloud.segments = &d_->segments;
-    d_->tree = std::make_unique<KdTree>(2, d_->cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
-    d_->tree->buildIndex();
+    std::vector<Vec2> midpoints;
+    for (const Segment& s : seg) midpoints.push_back(s.p);
+    d_->tree = std::make_unique<PointKdTree>(std::move(midpoints));
 
     // Sparse neighbourhood: consecutive segments of a stroke, plus the nearest other segments whose
     // smoothness weight matters (≥ minWeight).
     reportProgress(progress, 0.2, "neighbourhood");
     const size_t n = seg.size();
     const size_t k = std::min(n, static_cast<size_t>(std::max(1, params.maxNeighbours)) + 1);
-    std::vector<size_t> idx(k);
-    std::vector<double> dist2(k);
     std::vector<std::pair<int, int>> pairs;
     pairs.reserve(n * (k + 1));
     for (size_t i = 0; i < n; ++i) {
         if (i + 1 < n && seg[i + 1].stroke == seg[i].stroke) pairs.emplace_back(i, i + 1);
-        const double q[2] = {seg[i].p.x(), seg[i].p.y()};
-        const size_t found = d_->tree->knnSearch(q, k, idx.data(), dist2.data());
-        for (size_t m = 0; m < found; ++m)
-            if (idx[m] != i) pairs.emplace_back(std::min(i, idx[m]), std::max(i, idx[m]));
+        for (const auto& [j, d2] : d_->tree->nearest(seg[i].p, k))
+            if (j != i) pairs.emplace_back(std::min(i, j), std::max(i, j));
         if ((i & 4095) == 0) reportProgress(progress, 0.2 + 0.7 * static_cast<double>(i) / static_cast<double>(n), "neighbourhood");
     }
     // Loops: the last segment touches the first.
@@ -184,9 +170,7 @@ int SmartScribbles::addScribble(const Stroke& scribble, const std::string& label
     const double reach = peak > p.background ? sigma * std::sqrt(std::log(peak / p.background)) : 0.0;
     std::vector<std::pair<size_t, double>> found;
     for (const Segment& r : rs) {
-        const double q[2] = {r.p.x(), r.p.y()};
-        found.clear();
-        d_->tree->radiusSearch(q, reach * reach, found, nanoflann::SearchParams(32, 0, false));
+        d_->tree->within(r.p, reach, found);
         for (const auto& m : found) {
             const Segment& i = d_->segments[m.first];
             const double a = peak * std::exp(-m.second / (sigma * sigma)) * falloff(1.0 - std::abs(i.d.dot(r.d)), p.sigmaDirData) *
