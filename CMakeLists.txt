@@ -44,6 +44,7 @@ endif()
 
 add_subdirectory(libtoonalgo)
 add_subdirectory(svg_io)
+add_subdirectory(opentoonz_plugin)
 add_subdirectory(cli)
 
 if(TOONALGO_BUILD_BENCH)

@@ -5,6 +5,7 @@ add_executable(toonalgo_cli
     progress_bar.cpp
     stats.cpp
     demo_report.cpp
+    drawing_input.cpp
     gif_writer.cpp
     demo_denoise.cpp
     demo_inbetween.cpp
@@ -23,5 +24,5 @@ add_executable(toonalgo_cli
 set_target_properties(toonalgo_cli PROPERTIES OUTPUT_NAME toonalgo)
 target_compile_definitions(toonalgo_cli PRIVATE TOONALGO_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
 find_package(GIF REQUIRED)  # giflib, for animation previews
-target_link_libraries(toonalgo_cli PRIVATE toonalgo toonalgo_io nlohmann_json::nlohmann_json GIF::GIF)
+target_link_libraries(toonalgo_cli PRIVATE toonalgo toonalgo_io toonalgo_opentoonz nlohmann_json::nlohmann_json GIF::GIF)
 install(TARGETS toonalgo_cli ${KDE_INSTALL_TARGETS_DEFAULT_ARGS})

@@ -1,6 +1,7 @@
 // toonalgo convert — between toonalgo-graph JSON, SVG and .scap (by extension).
 #include "args.h"
 #include "commands.h"
+#include "drawing_input.h"
 #include "stats.h"
 
 #include "toonalgo/core/validate.h"
@@ -11,7 +12,7 @@ namespace toonalgo::cli {
 int runConvert(const Argv& argv)
 {
     Args a("convert", "IN -o OUT [options]",
-           "Converts a drawing; formats come from the extensions (.json, .svg, .scap).\n"
+           "Converts a drawing; formats come from the extensions (.json, .svg, .scap; .pli levels as input).\n"
            "JSON -> SVG -> JSON is exact: the SVG keeps the graph in data-toonalgo-* attributes.");
     a.positionals("IN", 1, 1, "the drawing to read");
     a.option("-o,--output", "OUT", "the file to write");
@@ -21,6 +22,7 @@ int runConvert(const Argv& argv)
     a.flag("--outlines", "SVG output: variable-width strokes as filled outlines");
     a.flag("--no-metadata", "SVG output: leave out the data-toonalgo-* attributes");
     a.flag("--cleanup", "remove duplicate vertices and degenerate strokes before writing");
+    a.option("--frame", "N", "OpenToonz .pli input: the frame number to convert (default: the first)", "0");
     a.option("--stats", "FILE", "write counts and stage timings as JSON");
     if (!a.parse(argv)) return 0;
     if (!a.has("--output")) throw UsageError{"missing -o OUT (see 'toonalgo convert --help')"};
@@ -40,7 +42,7 @@ int runConvert(const Argv& argv)
 
     Stats stats("convert");
     stats.stage("read");
-    StrokeGraph g = loadGraph(in, ro);
+    StrokeGraph g = isPli(in) ? loadDrawing(in, a.integer("--frame")) : loadGraph(in, ro);
     stats.graphCounts("input", g);
     if (a.has("--cleanup")) {
         stats.stage("cleanup");

@@ -1,6 +1,7 @@
 // toonalgo info — what a drawing holds.
 #include "args.h"
 #include "commands.h"
+#include "drawing_input.h"
 
 #include "toonalgo/core/arc_length.h"
 #include "toonalgo/core/components.h"
@@ -21,8 +22,9 @@ int runInfo(const Argv& argv)
     Args a("info", "IN [--json]", "Prints counts: strokes, vertices, nodes by valence, components, canvas, labels, layers.");
     a.positionals("IN", 1, 1, "the drawing (.json, .svg, .scap)");
     a.flag("--json", "print a JSON object instead of text");
+    a.option("--frame", "N", "OpenToonz .pli input: the frame number (default: the first)", "0");
     if (!a.parse(argv)) return 0;
-    const StrokeGraph g = loadGraph(a.inputs()[0]);
+    const StrokeGraph g = loadDrawing(a.inputs()[0], a.integer("--frame"));
 
     std::map<int, int> valence;
     for (const Node& n : g.nodes()) ++valence[n.valence()];

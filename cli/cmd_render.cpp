@@ -1,6 +1,7 @@
 // toonalgo render — drawings to PNG: plain, node/label overlays, onion skins, contact sheets.
 #include "args.h"
 #include "commands.h"
+#include "drawing_input.h"
 #include "progress_bar.h"
 #include "stats.h"
 
@@ -17,7 +18,7 @@ int runRender(const Argv& argv)
     Args a("render", "IN... -o OUT.png [options]",
            "Renders drawings with per-vertex widths and round joins/caps, anti-aliased.\n"
            "One input: the drawing. Several inputs: a contact sheet, or an onion skin with --onion.");
-    a.positionals("IN...", 1, -1, "drawings (.json, .svg, .scap)");
+    a.positionals("IN...", 1, -1, "drawings (.json, .svg, .scap, or an OpenToonz .pli level's first frame)");
     a.option("-o,--output", "OUT.png", "the PNG to write");
     a.option("--scale", "S", "output pixels per canvas pixel", "1");
     a.option("--color", "MODE", "stroke (own colours), label (colour by label) or fixed", "stroke");
@@ -47,7 +48,7 @@ int runRender(const Argv& argv)
     stats.stage("load");
     std::vector<StrokeGraph> frames;
     for (size_t i = 0; i < a.inputs().size(); ++i) {
-        frames.push_back(loadGraph(a.inputs()[i]));
+        frames.push_back(loadDrawing(a.inputs()[i]));
         stats.graphCounts("input" + std::to_string(i), frames.back());
         bar.update(static_cast<double>(i + 1) / a.inputs().size(), "loading");
     }

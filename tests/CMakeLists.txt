@@ -14,7 +14,7 @@ target_compile_definitions(toonalgo_testsupport INTERFACE
     TOONALGO_CLI="$<TARGET_FILE:toonalgo_cli>"
     RSVG_CONVERT="${RSVG_CONVERT}"
     INKSCAPE="${INKSCAPE}")
-target_link_libraries(toonalgo_testsupport INTERFACE toonalgo toonalgo_io Qt6::Test)
+target_link_libraries(toonalgo_testsupport INTERFACE toonalgo toonalgo_io toonalgo_opentoonz Qt6::Test)
 
 ecm_add_tests(
     test_stroke_graph.cpp
@@ -31,6 +31,7 @@ ecm_add_tests(
     test_inbetween.cpp
     test_inbetween_tools.cpp
     test_denoise.cpp
+    test_pli.cpp
     LINK_LIBRARIES toonalgo_testsupport
 )
 add_dependencies(test_cli toonalgo_cli)

@@ -1,0 +1,37 @@
+#include "drawing_input.h"
+
+#include "toonalgo/core/atomic_file.h"
+#include "toonalgo/core/error.h"
+#include "toonalgo/io/graph_file.h"
+#include "toonalgo/opentoonz/pli.h"
+
+#include <algorithm>
+#include <cctype>
+
+namespace toonalgo::cli {
+
+bool isPli(const std::string& path)
+{
+    std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : "";
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    return ext == ".pli";
+}
+
+StrokeGraph loadDrawing(const std::string& path, int frame)
+{
+    if (!isPli(path)) return loadGraph(path);
+    PliLevel level;
+    try {
+        level = readPli(readFile(path));
+    } catch (const Error& e) {
+        throw Error(path + ": " + e.what());
+    }
+    if (level.frames.empty()) throw Error(path + ": the level has no frames");
+    if (frame == 0) return level.frames.front().drawing;
+    for (const PliFrame& f : level.frames)
+        if (f.number == frame) return f.drawing;
+    throw Error(path + ": no frame " + std::to_string(frame) + " (the level has frames " + std::to_string(level.frames.front().number) +
+                " to " + std::to_string(level.frames.back().number) + ")");
+}
+
+}  // namespace toonalgo::cli

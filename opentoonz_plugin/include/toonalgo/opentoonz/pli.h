@@ -1,0 +1,56 @@
+// toonalgo/opentoonz/pli.h — OpenToonz vector levels (.pli) as stroke graphs (reading).
+//
+// Byte-level notes: ../shared/docs/opentoonz-pli.md. Every version in the wild (5.5 to 150, little- and
+// big-endian, 1/2/4-byte dynamic integers, old and new thickness encodings, precision scale, frames with
+// letters or suffixes). Each frame becomes a stroke graph: thick quadratic chains and loops flattened
+// adaptively with per-vertex width (2 × thickness), palette styles → colours, stroke groups → labels.
+//
+// Coordinates: OpenToonz stage units (1 inch = 53.33333 units), origin at the camera centre, y up. They
+// are mapped to the pixels of a camera of cameraWidth × cameraHeight px spanning cameraInches across
+// (OpenToonz's default 16 × 9 inch, 1920 × 1080 px: 1 unit = 2.25 px), origin top-left, y down.
+#pragma once
+
+#include "toonalgo/core/color.h"
+#include "toonalgo/core/stroke_graph.h"
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace toonalgo {
+
+struct PliStyle {
+    int id = 0;
+    int page = 0;
+    std::string name;
+    int tagId = 0;          // 3: solid colour
+    Rgba color{0, 0, 0, 1};
+    bool hasColor = false;
+};
+
+struct PliFrame {
+    int number = 0;
+    std::string suffix;  // letter or suffix of the frame id ("a", "b", …), empty when none
+    StrokeGraph drawing;
+};
+
+struct PliLevel {
+    int versionMajor = 0, versionMinor = 0;
+    std::string creator;
+    double autocloseTolerance = 0;
+    bool bigEndian = false;
+    std::vector<PliStyle> styles;
+    std::vector<PliFrame> frames;  // sorted by frame id
+};
+
+struct PliReadOptions {
+    double cameraWidth = 1920, cameraHeight = 1080;  // px
+    double cameraInches = 16;                        // camera width in inches
+    double unitsPerInch = 53.33333;                  // stage units per inch
+    double tolerance = 0.1;                          // px, flattening of the quadratics
+};
+
+// Throws Error "pli: …" naming the byte offset for malformed files.
+PliLevel readPli(std::string_view bytes, const PliReadOptions& options = {});
+
+}  // namespace toonalgo

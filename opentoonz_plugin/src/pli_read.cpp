@@ -1,0 +1,408 @@
+// .pli reader (see pli.h and ../shared/docs/opentoonz-pli.md; section numbers refer to those notes).
+#include "toonalgo/opentoonz/pli.h"
+
+#include "toonalgo/core/build_nodes.h"
+#include "toonalgo/core/error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <functional>
+#include <map>
+
+namespace toonalgo {
+namespace {
+
+enum Tag {
+    END_CNTRL = 0, SET_DATA_8 = 1, SET_DATA_16 = 2, SET_DATA_32 = 3, TEXT = 4, GROUP = 14, IMAGE = 16, COLOR = 17,
+    STYLE = 20, INTERSECTION_DATA = 21, IMAGE_BEGIN = 22, THICK_QUADRATIC_CHAIN = 10, THICK_QUADRATIC_LOOP = 23,
+    OUTLINE_OPTIONS = 24, PRECISION_SCALE = 25, AUTOCLOSE_TOLERANCE = 26,
+};
+
+struct Quadratic {
+    Vec2 p[3];    // stage units
+    double t[3];  // thickness (half width), stage units
+};
+
+struct ChainTag {
+    std::vector<Quadratic> quads;
+    bool loop = false;
+};
+
+class Reader {
+public:
+    Reader(std::string_view bytes, const PliReadOptions& opt) : b_(bytes), opt_(opt) {}
+
+    PliLevel read()
+    {
+        if (b_.size() < 6) fail(0, "too short for a .pli file");
+        if (b_.substr(0, 4) == "PLIM") swap_ = false;
+        else if (b_.substr(0, 4) == "MILP") swap_ = true;
+        else fail(0, "not an OpenToonz level (no PLIM magic)");
+        level_.bigEndian = swap_;
+        pos_ = 4;
+        end_ = b_.size();
+        level_.versionMajor = u8();
+        level_.versionMinor = u8();
+        if (!atLeast(5, 5)) fail(4, "version " + version() + " is older than any OpenToonz reads (5.5)");
+        if (atLeast(150, 1)) fail(4, "version " + version() + " is newer than any OpenToonz writes (150)");
+        // §3 header
+        if (atLeast(5, 8)) level_.creator = string();
+        u32();  // file length: ignored, garbage in some stock files
+        const int frameCount = u16();
+        if (!atLeast(5, 7)) oldMaxThickness_ = u8();
+        const int s = atLeast(6, 5) ? u8() : 2;
+        const int i = u8(), d = u8();
+        level_.autocloseTolerance = (s - 1) * (i + d / 100.0);
+        width_ = 2;
+        readTags();
+        (void)frameCount;  // informative: the IMAGE tags found are what the level holds
+        std::sort(level_.frames.begin(), level_.frames.end(), [](const PliFrame& a, const PliFrame& b) {
+            return a.number != b.number ? a.number < b.number : a.suffix < b.suffix;
+        });
+        return std::move(level_);
+    }
+
+private:
+    [[noreturn]] void fail(size_t at, const std::string& what) const { throw Error("pli: byte " + std::to_string(at) + ": " + what); }
+    std::string version() const { return std::to_string(level_.versionMajor) + "." + std::to_string(level_.versionMinor); }
+    bool atLeast(int major, int minor) const
+    {
+        return level_.versionMajor > major || (level_.versionMajor == major && level_.versionMinor >= minor);
+    }
+    void need(size_t n) const
+    {
+        if (pos_ + n > end_) fail(pos_, "unexpected end of data");
+    }
+    unsigned u8()
+    {
+        need(1);
+        return static_cast<unsigned char>(b_[pos_++]);
+    }
+    unsigned u16()
+    {
+        need(2);
+        const unsigned a = static_cast<unsigned char>(b_[pos_]), c = static_cast<unsigned char>(b_[pos_ + 1]);
+        pos_ += 2;
+        return swap_ ? (a << 8 | c) : (c << 8 | a);
+    }
+    unsigned long u32()
+    {
+        need(4);
+        unsigned long v = 0;
+        for (int k = 0; k < 4; ++k) {
+            const unsigned long byte = static_cast<unsigned char>(b_[pos_ + k]);
+            v |= swap_ ? byte << (8 * (3 - k)) : byte << (8 * k);
+        }
+        pos_ += 4;
+        return v;
+    }
+    std::string string()
+    {
+        const unsigned n = u16();
+        need(n);
+        std::string s(b_.substr(pos_, n));
+        pos_ += n;
+        return s;
+    }
+    // §1 dynamic integers: width W from the last SET_DATA; signed ones are sign-magnitude.
+    unsigned long udyn(int w)
+    {
+        if (w == 1) return u8();
+        if (w == 2) return u16();
+        return u32();
+    }
+    long sdyn(int w)
+    {
+        const unsigned long v = udyn(w);
+        const unsigned long signBit = 1ul << (8 * w - 1);
+        const long magnitude = static_cast<long>(v & (signBit - 1));
+        return (v & signBit) ? -magnitude : magnitude;
+    }
+    // §1 "float": signed integer part + unsigned fraction / 65536, both 2 bytes.
+    double fixedFloat()
+    {
+        const long whole = sdyn(2);
+        const double frac = static_cast<double>(udyn(2)) / 65536.0;
+        return whole < 0 ? whole - frac : whole + frac;
+    }
+
+    void readTags()
+    {
+        while (pos_ < end_) {
+            const size_t start = pos_;
+            const unsigned first = u8();
+            unsigned type, lenCode;
+            if (first != 0xFF) {
+                type = first & 0x3F;
+                lenCode = first >> 6;
+            } else {
+                const unsigned t = u16();
+                type = t & 0x3FFF;
+                lenCode = t >> 14;
+            }
+            size_t len = 0;
+            if (lenCode == 1) len = u8();
+            else if (lenCode == 2) len = u16();
+            else if (lenCode == 3) len = u32();
+            if (type == END_CNTRL) return;
+            if (type == SET_DATA_8) { width_ = 1; continue; }
+            if (type == SET_DATA_16) { width_ = 2; continue; }
+            if (type == SET_DATA_32) { width_ = 4; continue; }
+            need(len);
+            const size_t payload = pos_, payloadEnd = pos_ + len;
+            const size_t savedEnd = end_;
+            end_ = payloadEnd;
+            tag(type, start, len);
+            end_ = savedEnd;
+            pos_ = payloadEnd;
+            (void)payload;
+        }
+        fail(pos_, "the END tag is missing (truncated file?)");
+    }
+
+    void frameHeader(PliFrame& f)
+    {
+        f.number = static_cast<int>(u16());
+        if (atLeast(150, 0)) {
+            const unsigned long n = u32();
+            need(n);
+            f.suffix = std::string(b_.substr(pos_, n));
+            pos_ += n;
+        } else if (atLeast(6, 6)) {
+            const unsigned c = u8();
+            if (c) f.suffix = std::string(1, static_cast<char>(c));
+        }
+    }
+
+    void tag(unsigned type, size_t start, size_t len)
+    {
+        switch (type) {
+        case STYLE: style(start); break;
+        case GROUP: {
+            const unsigned groupType = u8();
+            std::vector<size_t> children;
+            while (pos_ < end_) children.push_back(udyn(width_));
+            groups_[start] = {groupType, children};
+            if (groupType == 5) paletteGroup(children);
+            break;
+        }
+        case IMAGE_BEGIN:
+            width_ = 2;  // the reader starts every frame at W = 2 (§1)
+            current_ = PliFrame();
+            frameHeader(current_);
+            chains_.clear();
+            colors_.clear();
+            groups_.clear();
+            break;
+        case PRECISION_SCALE: precision_ = static_cast<double>(sdyn(width_)); break;
+        case AUTOCLOSE_TOLERANCE: level_.autocloseTolerance = static_cast<double>(sdyn(width_)) / 1000.0; break;
+        case COLOR: {
+            u8();  // style (1 SOLID)
+            u8();  // attribute (3 STROKE_COLOR)
+            colors_[start] = pos_ < end_ ? static_cast<int>(udyn(width_)) : 0;
+            break;
+        }
+        case THICK_QUADRATIC_CHAIN:
+        case THICK_QUADRATIC_LOOP: chains_[start] = chain(len, type == THICK_QUADRATIC_LOOP); break;
+        case IMAGE: image(); break;
+        default: break;  // TEXT, INTERSECTION_DATA, OUTLINE_OPTIONS, BITMAP, …: not geometry
+        }
+    }
+
+    // §4 THICK_QUADRATIC_CHAIN / LOOP
+    ChainTag chain(size_t len, bool loop)
+    {
+        ChainTag c;
+        c.loop = loop;
+        const int W = width_;
+        const bool modern = atLeast(5, 7);
+        double ratio;
+        size_t n;
+        if (modern) {
+            ratio = u8() / 255.0;
+            n = len >= static_cast<size_t>(2 * W + 2) ? (len - 2 * W - 2) / (4 * W + 2) : 0;
+        } else {
+            ratio = oldMaxThickness_ / 255.0;
+            n = len >= static_cast<size_t>(2 * W + 1) ? (len - 2 * W - 1) / (4 * W + 3) : 0;
+        }
+        const double scale = precision_ > 0 ? precision_ : 128.0;
+        Vec2 p(static_cast<double>(sdyn(W)), static_cast<double>(sdyn(W)));
+        double t = u8() * ratio;
+        for (size_t k = 0; k < n; ++k) {
+            Quadratic q;
+            q.p[0] = p / scale;
+            q.t[0] = t;
+            const Vec2 d1(static_cast<double>(sdyn(W)), static_cast<double>(sdyn(W)));
+            // Old files store t1 in two bytes as 8.8 fixed point (ink.pli: t0 = 0x82, t1 = 0x8200, t2 = 0x82).
+            const double t1 = modern ? u8() * ratio : u16() / 256.0 * ratio;
+            const Vec2 d2(static_cast<double>(sdyn(W)), static_cast<double>(sdyn(W)));
+            const double t2 = u8() * ratio;
+            q.p[1] = (p + d1) / scale;
+            q.p[2] = (p + d1 + d2) / scale;
+            q.t[1] = t1;
+            q.t[2] = t2;
+            p = p + d1 + d2;
+            t = t2;
+            c.quads.push_back(q);
+        }
+        return c;
+    }
+
+    // §4 STYLE: params, then name / tag id / colour.
+    void style(size_t)
+    {
+        PliStyle s;
+        s.id = static_cast<int>(u16());
+        if (atLeast(5, 6)) s.page = static_cast<int>(u16());
+        struct Param { int type; double number; std::string text; };
+        std::vector<Param> params;
+        while (pos_ < end_) {
+            const int type = static_cast<int>(u8());
+            Param prm{type, 0, {}};
+            switch (type) {
+            case 1: prm.number = u8(); break;
+            case 2: case 3: prm.number = fixedFloat(); break;
+            case 4: prm.number = u16(); break;
+            case 5: { const unsigned lx = u16(), ly = u16(); need(static_cast<size_t>(lx) * ly * 4); pos_ += static_cast<size_t>(lx) * ly * 4; break; }
+            case 6: prm.text = string(); break;
+            default: pos_ = end_; break;  // unknown parameter type: the rest is opaque
+            }
+            params.push_back(prm);
+        }
+        size_t k = 0;
+        while (k < params.size() && params[k].type == 6 && !params[k].text.empty() &&
+               (params[k].text[0] == '_' || params[k].text[0] == '|' || params[k].text[0] == '@'))
+            ++k;
+        if (k < params.size() && params[k].type == 6) s.name = params[k++].text;
+        if (k < params.size() && (params[k].type == 2 || params[k].type == 3)) s.tagId = static_cast<int>(std::lround(params[k++].number));
+        // The colour: the first four BYTE parameters (solid colours, tag 3, hold exactly r, g, b, a).
+        std::vector<double> bytes;
+        for (size_t j = k; j < params.size() && bytes.size() < 4; ++j)
+            if (params[j].type == 1) bytes.push_back(params[j].number);
+            else if (!bytes.empty()) break;
+        if (bytes.size() == 4) {
+            s.color = {bytes[0] / 255.0, bytes[1] / 255.0, bytes[2] / 255.0, bytes[3] / 255.0};
+            s.hasColor = true;
+        }
+        styles_[s.id] = s;
+        pendingStyles_.push_back(s);
+    }
+
+    void paletteGroup(const std::vector<size_t>&)
+    {
+        if (paletteRead_) return;  // only the first palette group counts (§4)
+        paletteRead_ = true;
+        for (const PliStyle& s : pendingStyles_)
+            if (s.id > 0) level_.styles.push_back(s);
+    }
+
+    // §5: the IMAGE tag lists the frame's objects; walk them in order.
+    void image()
+    {
+        PliFrame f;
+        frameHeader(f);
+        std::vector<size_t> objects;
+        while (pos_ < end_) objects.push_back(udyn(width_));
+        f.suffix = current_.suffix.empty() ? f.suffix : current_.suffix;
+        std::vector<Stroke> strokes;
+        int style = 1, groupCounter = 0;
+        std::function<void(size_t, const std::string&)> walk = [&](size_t offset, const std::string& label) {
+            if (auto c = colors_.find(offset); c != colors_.end()) { style = c->second; return; }
+            if (auto g = groups_.find(offset); g != groups_.end()) {
+                if (g->second.type != 1) return;
+                const std::string name = "group-" + std::to_string(++groupCounter);
+                for (size_t child : g->second.children) walk(child, label.empty() ? name : label);
+                return;
+            }
+            auto ch = chains_.find(offset);
+            if (ch == chains_.end() || ch->second.quads.empty()) return;
+            Stroke s = flatten(ch->second);
+            if (s.points.size() < 2) return;
+            s.label = label;
+            auto st = styles_.find(style);
+            if (st != styles_.end() && st->second.hasColor) s.color = formatColor(st->second.color);
+            s.properties["pli_style"] = std::to_string(style);
+            strokes.push_back(std::move(s));
+        };
+        for (size_t o : objects) walk(o, "");
+        f.drawing = graphFromStrokes(std::move(strokes), opt_.cameraWidth, opt_.cameraHeight,
+                                     1e-6 * std::hypot(opt_.cameraWidth, opt_.cameraHeight));
+        level_.frames.push_back(std::move(f));
+    }
+
+    // Stage units → camera pixels (§6): origin at the centre, y up.
+    Vec2 toPixels(const Vec2& u) const
+    {
+        const double k = opt_.cameraWidth / (opt_.cameraInches * opt_.unitsPerInch);
+        return Vec2(opt_.cameraWidth / 2 + u.x() * k, opt_.cameraHeight / 2 - u.y() * k);
+    }
+
+    // Thick quadratics → polyline with widths, adaptively (a quad's flatness is half the distance of
+    // its middle control point from the chord midpoint).
+    Stroke flatten(const ChainTag& c) const
+    {
+        const double k = opt_.cameraWidth / (opt_.cameraInches * opt_.unitsPerInch);
+        Stroke s;
+        auto push = [&](const Vec2& u, double thick) {
+            s.points.push_back(toPixels(u));
+            s.width.push_back(2 * thick * k);  // width = 2 × thickness
+        };
+        push(c.quads.front().p[0], c.quads.front().t[0]);
+        for (const Quadratic& q : c.quads) {
+            const double dev = 0.5 * ((q.p[1] - 0.5 * (q.p[0] + q.p[2])).norm()) * k;
+            const int n = std::clamp(static_cast<int>(std::ceil(std::sqrt(dev / std::max(opt_.tolerance, 1e-6)))), 1, 64);
+            for (int i = 1; i <= n; ++i) {
+                const double t = static_cast<double>(i) / n, a = (1 - t) * (1 - t), b = 2 * t * (1 - t), cc = t * t;
+                push(a * q.p[0] + b * q.p[1] + cc * q.p[2], a * q.t[0] + b * q.t[1] + cc * q.t[2]);
+            }
+        }
+        // Drop repeated points (degenerate quads), keeping the last.
+        Stroke out = s;
+        out.points.clear();
+        out.width.clear();
+        for (size_t i = 0; i < s.points.size(); ++i) {
+            if (!out.points.empty() && (s.points[i] - out.points.back()).norm() < 1e-9) {
+                out.width.back() = s.width[i];
+                continue;
+            }
+            out.points.push_back(s.points[i]);
+            out.width.push_back(s.width[i]);
+        }
+        if (out.points.size() == 1) {
+            // A dot (every control point in one place): OpenToonz nudges such quads; we keep a
+            // 0.01 px segment, which renders as a disc of the stroke's width.
+            out.points.push_back(out.points.front() + Vec2(0.01, 0));
+            out.width.push_back(out.width.front());
+        }
+        if (c.loop && out.points.size() > 3 && (out.points.back() - out.points.front()).norm() < 1e-6) {
+            out.points.pop_back();
+            out.width.pop_back();
+            out.closed = true;
+        }
+        return out;
+    }
+
+    std::string_view b_;
+    PliReadOptions opt_;
+    size_t pos_ = 0, end_ = 0;
+    bool swap_ = false;
+    int width_ = 2;
+    unsigned oldMaxThickness_ = 255;
+    double precision_ = 128;
+    PliLevel level_;
+    PliFrame current_;
+    struct GroupTag { unsigned type; std::vector<size_t> children; };
+    std::map<size_t, ChainTag> chains_;
+    std::map<size_t, int> colors_;
+    std::map<size_t, GroupTag> groups_;
+    std::map<int, PliStyle> styles_;
+    std::vector<PliStyle> pendingStyles_;
+    bool paletteRead_ = false;
+};
+
+}  // namespace
+
+PliLevel readPli(std::string_view bytes, const PliReadOptions& options) { return Reader(bytes, options).read(); }
+
+}  // namespace toonalgo

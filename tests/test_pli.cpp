@@ -1,0 +1,116 @@
+// OpenToonz .pli levels read as stroke graphs: every version in tests/data/opentoonz (5.5, 6.6, 71.0,
+// 120.0), dots, loops, styles, several frames.
+#include "test_support.h"
+
+#include "toonalgo/core/arc_length.h"
+#include "toonalgo/core/atomic_file.h"
+#include "toonalgo/core/bounds.h"
+#include "toonalgo/core/error.h"
+#include "toonalgo/core/validate.h"
+#include "toonalgo/opentoonz/pli.h"
+
+#include <QTest>
+
+using namespace toonalgo;
+
+namespace {
+
+PliLevel level(const char* name) { return readPli(readFile(std::string(TOONALGO_TEST_DATA) + "/opentoonz/" + name)); }
+
+}  // namespace
+
+class TestPli : public QObject {
+    Q_OBJECT
+private Q_SLOTS:
+    void readsEveryVersion_data()
+    {
+        QTest::addColumn<QString>("file");
+        QTest::addColumn<int>("major");
+        QTest::addColumn<int>("frames");
+        QTest::addColumn<int>("strokes");  // THICK_QUADRATIC_CHAIN/LOOP tags counted in the file
+        QTest::newRow("arrow 71.0") << "arrow.pli" << 71 << 1 << 1;
+        QTest::newRow("circle 120.0") << "circle.pli" << 120 << 1 << 1;
+        QTest::newRow("otlogo 120.0") << "otlogo.pli" << 120 << 1 << 14;
+        QTest::newRow("branch 6.6") << "branch.pli" << 6 << 1 << 103;
+        QTest::newRow("ink 5.5 (dots)") << "ink.pli" << 5 << 5 << 48;
+        QTest::newRow("ant 5.5") << "ant.pli" << 5 << 7 << 105;
+    }
+    void readsEveryVersion()
+    {
+        QFETCH(QString, file);
+        QFETCH(int, major);
+        QFETCH(int, frames);
+        QFETCH(int, strokes);
+        const PliLevel l = level(file.toUtf8().constData());
+        QCOMPARE(l.versionMajor, major);
+        QCOMPARE(static_cast<int>(l.frames.size()), frames);
+        int total = 0;
+        for (const PliFrame& f : l.frames) {
+            total += f.drawing.strokeCount();
+            QVERIFY(findProblems(f.drawing).empty());
+            QCOMPARE(f.drawing.canvasWidth, 1920.0);
+            for (const Stroke& s : f.drawing.strokes()) {
+                QVERIFY(s.size() >= 2);
+                for (double w : s.width) QVERIFY(w >= 0 && std::isfinite(w));
+            }
+        }
+        QCOMPARE(total, strokes);
+        for (int k = 1; k < frames; ++k) QVERIFY(l.frames[k - 1].number < l.frames[k].number);  // sorted by frame id
+    }
+
+    void arrowStyleAndPlacement()
+    {
+        // arrow.pli: style 1 "color_1" solid black (notes §4), one stroke near the camera centre.
+        const PliLevel l = level("arrow.pli");
+        QCOMPARE(l.styles.size(), size_t(2));
+        QCOMPARE(l.styles[0].id, 1);
+        QCOMPARE(l.styles[0].name, std::string("color_1"));
+        QCOMPARE(l.styles[0].tagId, 3);
+        QVERIFY(l.styles[0].hasColor && l.styles[0].color.r == 0 && l.styles[0].color.a == 1);
+        const Stroke& s = l.frames[0].drawing.stroke(0);
+        QCOMPARE(s.color, std::string("#000000"));
+        const Box2 b = strokeBounds(s, false);
+        QVERIFY(b.max.x() > 700 && b.min.x() < 1220 && b.max.y() > 300 && b.min.y() < 780);  // within the camera
+        QVERIFY(strokeLength(s) > 10);
+    }
+
+    void oldThicknessEncoding()
+    {
+        // Version 5.5 stores the middle thickness of each quad as 8.8 fixed point: ant.pli's lines are
+        // pen lines a few pixels wide, not blobs.
+        const PliLevel l = level("ant.pli");
+        double widest = 0;
+        for (const PliFrame& f : l.frames)
+            for (const Stroke& s : f.drawing.strokes())
+                for (double w : s.width) widest = std::max(widest, w);
+        QVERIFY2(widest > 2 && widest < 10, qPrintable(QString::number(widest)));
+    }
+
+    void cameraMappingIsConfigurable()
+    {
+        PliReadOptions o;
+        o.cameraWidth = 960;
+        o.cameraHeight = 540;  // same 16-inch camera at half the pixels: everything halves about the centre
+        const PliLevel full = level("otlogo.pli");
+        const PliLevel half = readPli(readFile(std::string(TOONALGO_TEST_DATA) + "/opentoonz/otlogo.pli"), o);
+        const Vec2 a = full.frames[0].drawing.stroke(3).points[0], b = half.frames[0].drawing.stroke(3).points[0];
+        QVERIFY(((a - Vec2(960, 540)) * 0.5 - (b - Vec2(480, 270))).norm() < 1e-9);
+        QVERIFY(std::abs(full.frames[0].drawing.stroke(3).width[0] * 0.5 - half.frames[0].drawing.stroke(3).width[0]) < 1e-9);
+    }
+
+    void malformedFilesFailWithOneLine()
+    {
+        QVERIFY_THROWS_EXCEPTION(Error, readPli("PLIM"));
+        QVERIFY_THROWS_EXCEPTION(Error, readPli("GIF89a......"));
+        const std::string whole = readFile(std::string(TOONALGO_TEST_DATA) + "/opentoonz/arrow.pli");
+        try {
+            readPli(whole.substr(0, whole.size() / 2));
+            QFAIL("a truncated level must not read");
+        } catch (const Error& e) {
+            QVERIFY(QString::fromUtf8(e.what()).startsWith("pli: byte "));
+        }
+    }
+};
+
+QTEST_GUILESS_MAIN(TestPli)
+#include "test_pli.moc"
