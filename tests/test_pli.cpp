@@ -74,6 +74,14 @@ private Q_SLOTS:
         QVERIFY(strokeLength(s) > 10);
     }
 
+    void axesAreNotSwapped()
+    {
+        // The ant walks left to right: its drawing is wider than tall, legs below the body (y down).
+        const StrokeGraph& g = level("ant.pli").frames[0].drawing;
+        const Box2 b = graphBounds(g, false);
+        QVERIFY2(b.size().x() > 1.2 * b.size().y(), qPrintable(QString("%1 x %2").arg(b.size().x()).arg(b.size().y())));
+    }
+
     void oldThicknessEncoding()
     {
         // Version 5.5 stores the middle thickness of each quad as 8.8 fixed point: ant.pli's lines are
@@ -96,6 +104,42 @@ private Q_SLOTS:
         const Vec2 a = full.frames[0].drawing.stroke(3).points[0], b = half.frames[0].drawing.stroke(3).points[0];
         QVERIFY(((a - Vec2(960, 540)) * 0.5 - (b - Vec2(480, 270))).norm() < 1e-9);
         QVERIFY(std::abs(full.frames[0].drawing.stroke(3).width[0] * 0.5 - half.frames[0].drawing.stroke(3).width[0]) < 1e-9);
+    }
+
+    void writeReadRoundTrip_data() { readsEveryVersion_data(); }
+    void writeReadRoundTrip()
+    {
+        QFETCH(QString, file);
+        const PliLevel a = level(file.toUtf8().constData());
+        const PliLevel b = readPli(writePli(a));
+        QCOMPARE(b.versionMajor, 71);
+        QCOMPARE(b.frames.size(), a.frames.size());
+        double worstPoint = 0, worstWidth = 0;
+        for (size_t f = 0; f < a.frames.size(); ++f) {
+            QCOMPARE(b.frames[f].number, a.frames[f].number);
+            const StrokeGraph &ga = a.frames[f].drawing, &gb = b.frames[f].drawing;
+            QCOMPARE(gb.strokeCount(), ga.strokeCount());
+            QVERIFY(findProblems(gb).empty());
+            for (int i = 0; i < ga.strokeCount(); ++i) {
+                const Stroke &sa = ga.stroke(i), &sb = gb.stroke(i);
+                QCOMPARE(sb.closed, sa.closed);
+                if (!sa.color.empty()) QCOMPARE(sb.color, sa.color);
+                QCOMPARE(sb.properties.at("pli_style"), sa.properties.at("pli_style"));
+                QCOMPARE(sb.label.empty(), sa.label.empty());
+                QCOMPARE(sb.size(), sa.size());  // one quadratic per segment: the vertices come back
+                double maxW = 0;
+                for (double w : sa.width) maxW = std::max(maxW, w);
+                for (int k = 0; k < sa.size(); ++k) {
+                    worstPoint = std::max(worstPoint, (sa.points[k] - sb.points[k]).norm());
+                    worstWidth = std::max(worstWidth, std::abs(sa.width[k] - sb.width[k]) / std::max(1.0, maxW));
+                }
+            }
+        }
+        // Quantisation: 1/16384 stage unit (1.4e-4 px) per point, half a step of 1/255 of the widest.
+        QVERIFY2(worstPoint < 2e-4, qPrintable(QString::number(worstPoint)));
+        QVERIFY2(worstWidth < 0.01, qPrintable(QString::number(worstWidth)));
+        // Writing again changes nothing: no drift.
+        QCOMPARE(writePli(readPli(writePli(b))), writePli(b));
     }
 
     void malformedFilesFailWithOneLine()

@@ -227,16 +227,22 @@ private:
             n = len >= static_cast<size_t>(2 * W + 1) ? (len - 2 * W - 1) / (4 * W + 3) : 0;
         }
         const double scale = precision_ > 0 ? precision_ : 128.0;
-        Vec2 p(static_cast<double>(sdyn(W)), static_cast<double>(sdyn(W)));
+        // (Two reads, two statements: the order of evaluation of constructor arguments is unspecified.)
+        auto readPoint = [&] {
+            const double x = static_cast<double>(sdyn(W));
+            const double y = static_cast<double>(sdyn(W));
+            return Vec2(x, y);
+        };
+        Vec2 p = readPoint();
         double t = u8() * ratio;
         for (size_t k = 0; k < n; ++k) {
             Quadratic q;
             q.p[0] = p / scale;
             q.t[0] = t;
-            const Vec2 d1(static_cast<double>(sdyn(W)), static_cast<double>(sdyn(W)));
+            const Vec2 d1 = readPoint();
             // Old files store t1 in two bytes as 8.8 fixed point (ink.pli: t0 = 0x82, t1 = 0x8200, t2 = 0x82).
             const double t1 = modern ? u8() * ratio : u16() / 256.0 * ratio;
-            const Vec2 d2(static_cast<double>(sdyn(W)), static_cast<double>(sdyn(W)));
+            const Vec2 d2 = readPoint();
             const double t2 = u8() * ratio;
             q.p[1] = (p + d1) / scale;
             q.p[2] = (p + d1 + d2) / scale;

@@ -53,4 +53,14 @@ struct PliReadOptions {
 // Throws Error "pli: …" naming the byte offset for malformed files.
 PliLevel readPli(std::string_view bytes, const PliReadOptions& options = {});
 
+// Writes version 71.0 as OpenToonz does (notes §3, §4, §7): palette group of solid styles (the
+// level's styles, plus one per stroke colour they lack), then every frame — IMAGE_BEGIN, the SET_DATA
+// byte OpenToonz readers skip, PRECISION_SCALE 16384, COLOR before each change of style, one
+// THICK_QUADRATIC_CHAIN (or LOOP) per stroke, a stroke GROUP per label, the IMAGE tag — and END.
+// Polylines are written exactly (one quadratic per segment, its middle control point at the segment's
+// middle), quantised once on absolute points so deltas do not drift; widths to 1/255 of the
+// stroke's largest. Raw data the graph cannot carry (fill regions, outline options, textures) is not
+// kept.
+std::string writePli(const PliLevel& level, const PliReadOptions& options = {});
+
 }  // namespace toonalgo

@@ -1,0 +1,291 @@
+// .pli writer, version 71.0 (see pli.h and ../shared/docs/opentoonz-pli.md).
+#include "toonalgo/opentoonz/pli.h"
+
+#include "toonalgo/core/error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <map>
+
+namespace toonalgo {
+namespace {
+
+class Writer {
+public:
+    explicit Writer(const PliReadOptions& o) : opt_(o), k_(o.cameraWidth / (o.cameraInches * o.unitsPerInch)) {}
+
+    std::string write(const PliLevel& level)
+    {
+        out_ = "PLIM";
+        out_ += static_cast<char>(71);
+        out_ += static_cast<char>(0);
+        putString("ToonAlgo");
+        putU32(0);  // file length: readers ignore it
+        putU16(static_cast<unsigned>(level.frames.size()));
+        out_ += static_cast<char>(2);  // s
+        out_ += static_cast<char>(1);  // i   autoclose 1.15 (§3)
+        out_ += static_cast<char>(15); // d
+        width_ = 2;
+        palette(level);
+        for (const PliFrame& f : level.frames) frame(f);
+        out_ += static_cast<char>(0);  // END_CNTRL
+        return out_;
+    }
+
+private:
+    void putU16(unsigned v)
+    {
+        out_ += static_cast<char>(v & 0xff);
+        out_ += static_cast<char>((v >> 8) & 0xff);
+    }
+    void putU32(unsigned long v)
+    {
+        for (int k = 0; k < 4; ++k) out_ += static_cast<char>((v >> (8 * k)) & 0xff);
+    }
+    void putString(const std::string& s)
+    {
+        putU16(static_cast<unsigned>(s.size()));
+        out_ += s;
+    }
+    static void udyn(std::string& p, unsigned long v, int w)
+    {
+        for (int k = 0; k < w; ++k) p += static_cast<char>((v >> (8 * k)) & 0xff);
+    }
+    static void sdyn(std::string& p, long v, int w)
+    {
+        const unsigned long magnitude = static_cast<unsigned long>(std::labs(v));
+        const unsigned long sign = v < 0 ? 1ul << (8 * w - 1) : 0;
+        udyn(p, magnitude | sign, w);
+    }
+    static int widthFor(long maxAbs) { return maxAbs <= 127 ? 1 : maxAbs <= 32767 ? 2 : 4; }
+    static int widthForUnsigned(unsigned long maxValue) { return maxValue <= 255 ? 1 : maxValue <= 65535 ? 2 : 4; }
+    void setWidth(int w)
+    {
+        if (w == width_) return;
+        out_ += static_cast<char>(w == 1 ? 1 : w == 2 ? 2 : 3);  // SET_DATA_8/16/32, no payload
+        width_ = w;
+    }
+    // Tag header (§2) + payload; returns the tag's offset.
+    size_t tag(unsigned type, const std::string& payload)
+    {
+        const size_t at = out_.size();
+        const size_t len = payload.size();
+        const unsigned code = len == 0 ? 0 : len < 256 ? 1 : len < 65535 ? 2 : 3;
+        out_ += static_cast<char>((code << 6) | type);
+        if (code == 1) out_ += static_cast<char>(len);
+        else if (code == 2) putU16(static_cast<unsigned>(len));
+        else if (code == 3) putU32(len);
+        out_ += payload;
+        return at;
+    }
+    static void fixedFloat(std::string& p, double v)  // §1: W forced to 2
+    {
+        const long whole = static_cast<long>(std::trunc(v));
+        sdyn(p, whole, 2);
+        udyn(p, static_cast<unsigned long>(std::lround(std::abs(v - whole) * 65536.0)) & 0xffff, 2);
+    }
+
+    void palette(const PliLevel& level)
+    {
+        // Styles: the level's own, then one per stroke colour not among them.
+        std::vector<PliStyle> styles = level.styles;
+        int nextId = 1;
+        for (const PliStyle& s : styles) nextId = std::max(nextId, s.id + 1);
+        for (const PliFrame& f : level.frames)
+            for (const Stroke& st : f.drawing.strokes()) {
+                const std::string c = st.color.empty() ? "#000000" : st.color;
+                if (styleOf_.count(c)) continue;
+                auto known = std::find_if(styles.begin(), styles.end(), [&](const PliStyle& s) { return s.hasColor && formatColor(s.color) == c; });
+                if (known != styles.end()) { styleOf_[c] = known->id; continue; }
+                PliStyle s;
+                s.id = nextId++;
+                s.name = "color_" + std::to_string(s.id);
+                s.tagId = 3;
+                s.color = parseColor(c).value_or(Rgba{0, 0, 0, 1});
+                s.hasColor = true;
+                styles.push_back(s);
+                styleOf_[c] = s.id;
+            }
+        for (const PliStyle& s : styles) {
+            if (s.hasColor) styleOf_.emplace(formatColor(s.color), s.id);
+            styleById_[s.id] = s;
+        }
+        std::vector<size_t> children;
+        std::string pages;
+        putU16To(pages, 0);
+        putU16To(pages, 0);
+        pages += static_cast<char>(6);
+        putStringTo(pages, "colors");
+        children.push_back(tag(20, pages));  // STYLE id 0: the page names
+        for (const PliStyle& s : styles) {
+            std::string p;
+            putU16To(p, static_cast<unsigned>(s.id));
+            putU16To(p, static_cast<unsigned>(s.page));
+            p += static_cast<char>(6);
+            putStringTo(p, s.name.empty() ? "color_" + std::to_string(s.id) : s.name);
+            p += static_cast<char>(2);
+            fixedFloat(p, 3);  // solid colour
+            for (double c : {s.color.r, s.color.g, s.color.b, s.color.a}) {
+                p += static_cast<char>(1);
+                p += static_cast<char>(std::lround(std::clamp(c, 0.0, 1.0) * 255.0));
+            }
+            children.push_back(tag(20, p));
+        }
+        group(5, children);
+    }
+    static void putU16To(std::string& p, unsigned v)
+    {
+        p += static_cast<char>(v & 0xff);
+        p += static_cast<char>((v >> 8) & 0xff);
+    }
+    static void putStringTo(std::string& p, const std::string& s)
+    {
+        putU16To(p, static_cast<unsigned>(s.size()));
+        p += s;
+    }
+
+    size_t group(unsigned type, const std::vector<size_t>& children)
+    {
+        unsigned long maxOffset = 0;
+        for (size_t c : children) maxOffset = std::max<unsigned long>(maxOffset, c);
+        setWidth(std::max(width_, widthForUnsigned(maxOffset)));
+        std::string p;
+        p += static_cast<char>(type);
+        for (size_t c : children) udyn(p, c, width_);
+        return tag(14, p);
+    }
+
+    Vec2 toUnits(const Vec2& px) const { return Vec2((px.x() - opt_.cameraWidth / 2) / k_, (opt_.cameraHeight / 2 - px.y()) / k_); }
+
+    size_t chain(const Stroke& s)
+    {
+        const double scale = 16384;
+        // Quantise absolute points once; deltas come from the quantised points (no drift).
+        std::vector<Vec2> pts(s.points.begin(), s.points.end());
+        std::vector<double> w(s.width.begin(), s.width.end());
+        if (s.closed) {
+            pts.push_back(pts.front());
+            w.push_back(w.front());
+        }
+        std::vector<std::pair<long, long>> q;  // control points: vertex, segment middle, vertex, …
+        std::vector<double> thick;
+        for (size_t i = 0; i < pts.size(); ++i) {
+            const Vec2 u = toUnits(pts[i]) * scale;
+            if (i > 0) {
+                const Vec2 m = 0.5 * (toUnits(pts[i - 1]) + toUnits(pts[i])) * scale;
+                q.emplace_back(std::lround(m.x()), std::lround(m.y()));
+                thick.push_back(0.25 * (w[i - 1] + w[i]) / k_);
+            }
+            q.emplace_back(std::lround(u.x()), std::lround(u.y()));
+            thick.push_back(0.5 * w[i] / k_);
+        }
+        double maxT = 0;
+        for (double t : thick) maxT = std::max(maxT, t);
+        const int M = std::clamp(static_cast<int>(std::ceil(maxT)), 1, 255);
+        long maxAbs = std::max(std::labs(q[0].first), std::labs(q[0].second));
+        for (size_t i = 1; i < q.size(); ++i)
+            maxAbs = std::max({maxAbs, std::labs(q[i].first - q[i - 1].first), std::labs(q[i].second - q[i - 1].second)});
+        setWidth(widthFor(maxAbs));
+        std::string p;
+        p += static_cast<char>(M);
+        auto tb = [&](double t) { return static_cast<char>(std::clamp(std::lround(t / M * 255.0), 0l, 255l)); };
+        sdyn(p, q[0].first, width_);
+        sdyn(p, q[0].second, width_);
+        p += tb(thick[0]);
+        for (size_t i = 1; i + 1 < q.size(); i += 2) {
+            sdyn(p, q[i].first - q[i - 1].first, width_);
+            sdyn(p, q[i].second - q[i - 1].second, width_);
+            p += tb(thick[i]);
+            sdyn(p, q[i + 1].first - q[i].first, width_);
+            sdyn(p, q[i + 1].second - q[i].second, width_);
+            p += tb(thick[i + 1]);
+        }
+        return tag(s.closed ? 23 : 10, p);
+    }
+
+    void frame(const PliFrame& f)
+    {
+        std::string head;
+        putU16To(head, static_cast<unsigned>(f.number));
+        head += f.suffix.empty() ? '\0' : f.suffix[0];
+        tag(22, head);               // IMAGE_BEGIN
+        out_ += static_cast<char>(2);  // the SET_DATA byte readers of 6.6–150 skip (§4)
+        width_ = 2;
+        std::vector<size_t> objects;
+        std::string prec;
+        sdyn(prec, 16384, 2);
+        objects.push_back(tag(25, prec));  // PRECISION_SCALE
+        int current = -1;
+        const StrokeGraph& g = f.drawing;
+        // The stroke's own palette style when it came from a level and kept its colour, else by colour.
+        auto styleOf = [&](const Stroke& s) {
+            int style = styleOf_.at(s.color.empty() ? "#000000" : s.color);
+            if (auto ps = s.properties.find("pli_style"); ps != s.properties.end()) {
+                const int id = std::atoi(ps->second.c_str());
+                auto st = styleById_.find(id);
+                if (id == 0 || (st != styleById_.end() && (s.color.empty() || (st->second.hasColor && formatColor(st->second.color) == s.color))))
+                    style = id;
+            }
+            return style;
+        };
+        // COLOR before each change of style — inside groups too, as OpenToonz writes them.
+        auto colorTag = [&](const Stroke& s, std::vector<size_t>& into) {
+            const int style = styleOf(s);
+            if (style == current) return;
+            setWidth(std::max(width_, widthForUnsigned(static_cast<unsigned long>(style))));
+            std::string c;
+            c += static_cast<char>(1);
+            c += static_cast<char>(3);
+            udyn(c, static_cast<unsigned long>(style), width_);
+            into.push_back(tag(17, c));
+            current = style;
+        };
+        // Labels become stroke groups: consecutive strokes of one label form a group.
+        for (int i = 0; i < g.strokeCount();) {
+            const Stroke& s = g.stroke(i);
+            if (s.label.empty()) {
+                colorTag(s, objects);
+                objects.push_back(chain(s));
+                ++i;
+                continue;
+            }
+            std::vector<size_t> members;
+            int j = i;
+            while (j < g.strokeCount() && g.stroke(j).label == s.label) {
+                colorTag(g.stroke(j), members);
+                members.push_back(chain(g.stroke(j++)));
+            }
+            objects.push_back(group(1, members));
+            i = j;
+        }
+        unsigned long maxOffset = 0;
+        for (size_t o : objects) maxOffset = std::max<unsigned long>(maxOffset, o);
+        setWidth(std::max(width_, widthForUnsigned(maxOffset)));
+        std::string image;
+        putU16To(image, static_cast<unsigned>(f.number));
+        image += f.suffix.empty() ? '\0' : f.suffix[0];
+        for (size_t o : objects) udyn(image, o, width_);
+        tag(16, image);  // IMAGE
+    }
+
+    PliReadOptions opt_;
+    double k_;
+    std::string out_;
+    int width_ = 2;
+    std::map<std::string, int> styleOf_;
+    std::map<int, PliStyle> styleById_;
+};
+
+}  // namespace
+
+std::string writePli(const PliLevel& level, const PliReadOptions& options)
+{
+    if (level.frames.empty()) throw Error("pli: a level needs at least one frame");
+    for (const PliFrame& f : level.frames)
+        if (f.number < 1 || f.number > 65535) throw Error("pli: frame number " + std::to_string(f.number) + " is out of range (1 … 65535)");
+    return Writer(options).write(level);
+}
+
+}  // namespace toonalgo
