@@ -15,6 +15,7 @@ add_executable(toonalgo_cli
     cmd_denoise.cpp
     cmd_inbetween.cpp
     inbetween_edits.cpp
+    inbetween_level.cpp
     json_file.cpp
     cmd_info.cpp
     cmd_register.cpp

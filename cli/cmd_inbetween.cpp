@@ -1,6 +1,8 @@
 // toonalgo inbetween — BetweenIT inbetweens between consecutive keys (seed chapter 6).
 #include "args.h"
 #include "inbetween_edits.h"
+#include "drawing_input.h"
+#include "inbetween_level.h"
 #include "commands.h"
 #include "progress_bar.h"
 #include "stats.h"
@@ -61,8 +63,10 @@ int runInbetween(const Argv& argv)
     Args a("inbetween", "KEY_A KEY_B [KEY_C ...] -o OUTDIR [options]",
            "BetweenIT: strokes matched automatically by correspondence tracing (order and direction of drawing do not\n"
            "matter), nodes moved on logarithmic spirals, strokes interpolated intrinsically and warped to keep smooth\n"
-           "junctions smooth. Writes OUTDIR/inbetween_0001.<ext> … (the keys' format) and OUTDIR/report.json.");
-    a.positionals("KEY...", 2, -1, "two or more keys (.json, .svg, .scap), in time order");
+           "junctions smooth. Writes OUTDIR/inbetween_0001.<ext> … (the keys' format) and OUTDIR/report.json.\n"
+           "OpenToonz: toonalgo inbetween LEVEL.pli --keys 1,5,9 -o OUT.pli fills the frames between the keys.");
+    a.positionals("KEY...", 1, -1, "two or more keys (.json, .svg, .scap) in time order, or one OpenToonz .pli level with --keys");
+    a.option("--keys", "K1,K2,...", "with a .pli level: its key frame numbers; the frames between them are filled");
     a.option("-o,--output", "OUTDIR", "folder for the inbetweens (created)");
     a.option("--frames", "N", "inbetweens between each pair of keys, at t = i/(N+1)", "3");
     a.option("--timing", "t1,t2,...", "explicit t values in (0, 1) (a timing chart), instead of --frames");
@@ -74,6 +78,8 @@ int runInbetween(const Argv& argv)
     a.option("--threshold", "T_E", "stroke similarity threshold of the matching", "1");
     a.option("--stats", "FILE", "write counts and stage timings as JSON");
     if (!a.parse(argv)) return 0;
+    if (isPli(a.inputs()[0])) return inbetweenLevel(a);
+    if (a.inputs().size() < 2) throw UsageError{"missing KEY_B: give two or more keys (see 'toonalgo inbetween --help')"};
     if (!a.has("--output")) throw UsageError{"missing -o OUTDIR (see 'toonalgo inbetween --help')"};
     const fs::path outDir = a.get("--output");
     std::vector<double> times = a.has("--timing") ? parseTiming(a.get("--timing")) : uniformTiming(a.integer("--frames"));

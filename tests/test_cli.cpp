@@ -4,7 +4,9 @@
 
 #include "toonalgo/core/transform.h"
 #include "toonalgo/denoise/resketch.h"
+#include "toonalgo/core/atomic_file.h"
 #include "toonalgo/io/graph_file.h"
+#include "toonalgo/opentoonz/pli.h"
 
 #include <QDir>
 #include <QFile>
@@ -314,6 +316,27 @@ private Q_SLOTS:
             }
         mean /= n;
         QVERIFY2((mean - toonalgo::Vec2(3, 1)).norm() < 0.75, qPrintable(QString("%1 %2").arg(mean.x()).arg(mean.y())));
+    }
+
+    void inbetweenAnOpenToonzLevel()
+    {
+        QTemporaryDir dir;
+        const QString level = data + "/opentoonz/ant.pli", out = dir.path() + "/ant_ib.pli";
+        const auto r = run(cli, {"inbetween", level, "--keys", "1,4", "-o", out});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        const toonalgo::PliLevel in = toonalgo::readPli(toonalgo::readFile(level.toStdString()));
+        const toonalgo::PliLevel ib = toonalgo::readPli(toonalgo::readFile(out.toStdString()));
+        QCOMPARE(ib.frames.size(), in.frames.size());  // frames 2 and 3 were the inbetween slots
+        QCOMPARE(ib.frames[1].number, 2);
+        // The keys come back (within the format's quantisation); the inbetweens lie between them.
+        const auto& k1 = in.frames[0].drawing.stroke(0).points.front();
+        QVERIFY((ib.frames[0].drawing.stroke(0).points.front() - k1).norm() < 1e-3);
+        QVERIFY(toonalgo::test::graphDifference(ib.frames[1].drawing, in.frames[1].drawing) != "");
+        QVERIFY(ib.frames[1].drawing.strokeCount() >= 10);
+        QCOMPARE(run(cli, {"inbetween", level, "--keys", "1,40", "-o", out}).exitCode, 1);       // no frame 40
+        QCOMPARE(run(cli, {"inbetween", level, "--keys", "1,2", "--frames", "3", "-o", out}).exitCode, 1);  // no room
+        QCOMPARE(run(cli, {"inbetween", level, "-o", out}).exitCode, 2);                        // --keys needed
+        QCOMPARE(run(cli, {"inbetween", level, "--keys", "1,4", "-o", level}).exitCode, 1);     // never over the input
     }
 
     void demoWritesItsReport()

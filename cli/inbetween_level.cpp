@@ -1,0 +1,108 @@
+#include "inbetween_level.h"
+
+#include "commands.h"
+#include "inbetween_edits.h"
+#include "stats.h"
+
+#include "toonalgo/core/atomic_file.h"
+#include "toonalgo/core/error.h"
+#include "toonalgo/inbetween/session.h"
+#include "toonalgo/opentoonz/pli.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <sstream>
+
+namespace toonalgo::cli {
+
+int inbetweenLevel(const Args& a)
+{
+    const std::string in = a.inputs()[0];
+    if (a.inputs().size() != 1) throw UsageError{"give one .pli level (its key frames come from --keys)"};
+    if (!a.has("--output")) throw UsageError{"missing -o OUT.pli"};
+    const std::string out = a.get("--output");
+    if (std::filesystem::path(out).extension() != ".pli") throw UsageError{"-o must name a .pli level for a .pli input"};
+    refuseOverwrite(out, a.inputs());
+    if (!a.has("--keys")) throw UsageError{"a level needs --keys K1,K2,… (its key frame numbers)"};
+    std::vector<int> keys;
+    std::stringstream ss(a.get("--keys"));
+    std::string item;
+    while (std::getline(ss, item, ',')) {
+        char* end = nullptr;
+        const long k = std::strtol(item.c_str(), &end, 10);
+        if (item.empty() || *end || k < 1) throw UsageError{"--keys expects frame numbers, got '" + item + "'"};
+        keys.push_back(static_cast<int>(k));
+    }
+    if (keys.size() < 2 || !std::is_sorted(keys.begin(), keys.end()) || std::adjacent_find(keys.begin(), keys.end()) != keys.end())
+        throw UsageError{"--keys needs two or more increasing frame numbers"};
+
+    Stats stats("inbetween");
+    stats.stage("read");
+    PliLevel level;
+    try {
+        level = readPli(readFile(in));
+    } catch (const Error& e) {
+        throw Error(in + ": " + e.what());
+    }
+    std::map<int, size_t> byNumber;
+    for (size_t i = 0; i < level.frames.size(); ++i) byNumber[level.frames[i].number] = i;
+    for (int k : keys)
+        if (!byNumber.count(k)) throw Error(in + ": no frame " + std::to_string(k));
+    const nlohmann::json edits = a.has("--edits") ? readEdits(a.get("--edits")) : nlohmann::json::array();
+    const std::filesystem::path editsBase = a.has("--edits") ? std::filesystem::path(a.get("--edits")).parent_path() : std::filesystem::path();
+
+    std::vector<std::unique_ptr<InbetweenSession>> sessions;
+    for (size_t k = 0; k + 1 < keys.size(); ++k) {
+        stats.stage("match");
+        sessions.push_back(std::make_unique<InbetweenSession>(level.frames[byNumber[keys[k]]].drawing, level.frames[byNumber[keys[k + 1]]].drawing));
+        applyEdits(*sessions.back(), edits, editsBase, static_cast<int>(k));
+    }
+    if (a.has("--smooth-keys") && sessions.size() > 1) {
+        std::vector<InbetweenSession*> chain;
+        for (auto& s : sessions) chain.push_back(s.get());
+        blendTrajectoriesAcrossKeys(chain);
+    }
+    // Each gap between keys is filled frame by frame (t = i / gap), or with --frames N / --timing.
+    stats.stage("interpolate");
+    int added = 0;
+    for (size_t k = 0; k < sessions.size(); ++k) {
+        const int gap = keys[k + 1] - keys[k];
+        std::vector<double> times;
+        if (a.has("--timing")) {
+            std::stringstream ts(a.get("--timing"));
+            while (std::getline(ts, item, ',')) times.push_back(std::strtod(item.c_str(), nullptr));
+        } else if (a.has("--frames")) {
+            times = uniformTiming(a.integer("--frames"));
+        } else {
+            for (int i = 1; i < gap; ++i) times.push_back(static_cast<double>(i) / gap);
+        }
+        if (static_cast<int>(times.size()) > gap - 1)
+            throw Error("no room for " + std::to_string(times.size()) + " inbetweens between frames " + std::to_string(keys[k]) + " and " +
+                        std::to_string(keys[k + 1]));
+        const std::string easeName = a.get("--ease");
+        const Ease ease = easeName == "in" ? Ease::In : easeName == "out" ? Ease::Out : easeName == "inout" ? Ease::InOut : Ease::Linear;
+        for (size_t i = 0; i < times.size(); ++i) {
+            PliFrame f;
+            f.number = keys[k] + static_cast<int>(i) + 1;
+            f.drawing = sessions[k]->frame(applyEase(times[i], ease));
+            for (int s = 0; s < f.drawing.strokeCount(); ++s) f.drawing.stroke(s).properties.erase("pli_style");
+            auto existing = byNumber.find(f.number);
+            if (existing != byNumber.end()) level.frames[existing->second] = std::move(f);  // an inbetween slot: replaced
+            else {
+                byNumber[f.number] = level.frames.size();
+                level.frames.push_back(std::move(f));
+            }
+            ++added;
+        }
+    }
+    std::sort(level.frames.begin(), level.frames.end(), [](const PliFrame& x, const PliFrame& y) { return x.number < y.number; });
+    stats.stage("write");
+    writeFileAtomically(out, writePli(level));
+    stats.count("inbetweens", added);
+    stats.count("frames", static_cast<double>(level.frames.size()));
+    stats.write(a.get("--stats"));
+    return 0;
+}
+
+}  // namespace toonalgo::cli
