@@ -8,6 +8,7 @@
 #include "toonalgo/core/error.h"
 #include "toonalgo/core/validate.h"
 #include "toonalgo/opentoonz/pli.h"
+#include "toonalgo/opentoonz/tpl.h"
 
 #include <QTest>
 
@@ -77,7 +78,8 @@ private Q_SLOTS:
     void axesAreNotSwapped()
     {
         // The ant walks left to right: its drawing is wider than tall, legs below the body (y down).
-        const StrokeGraph& g = level("ant.pli").frames[0].drawing;
+        const PliLevel ant = level("ant.pli");
+        const StrokeGraph& g = ant.frames[0].drawing;
         const Box2 b = graphBounds(g, false);
         QVERIFY2(b.size().x() > 1.2 * b.size().y(), qPrintable(QString("%1 x %2").arg(b.size().x()).arg(b.size().y())));
     }
@@ -142,8 +144,54 @@ private Q_SLOTS:
         QCOMPARE(writePli(readPli(writePli(b))), writePli(b));
     }
 
+    void paletteRead()
+    {
+        const TplPalette p = readTpl(readFile(std::string(TOONALGO_TEST_DATA) + "/opentoonz/basics.tpl"));
+        QVERIFY(p.styles.size() >= 13);
+        QCOMPARE(p.styles[12].name, std::string("white"));
+        QVERIFY(p.styles[12].hasColor());
+        QCOMPARE(formatColor(p.styles[12].color()), std::string("#ffffff"));
+        QCOMPARE(p.styles[9].name, std::string("brown"));
+        QCOMPARE(formatColor(p.styles[9].color()), std::string("#722200"));
+        QVERIFY(p.styles[9].globalName.rfind("-1464902312_19169-9", 0) == 0);
+        QCOMPARE(p.pages.size(), size_t(1));
+        QCOMPARE(p.pages[0].name, std::string("colors"));
+        QCOMPARE(p.pages[0].indices.size(), p.styles.size());
+        QCOMPARE(p.extra.size(), size_t(1));  // <shortcuts>, kept verbatim
+    }
+
+    void paletteRoundTrip_data()
+    {
+        QTest::addColumn<QString>("file");
+        QTest::newRow("basics") << "basics.tpl";
+        QTest::newRow("cleanup_legacy") << "cleanup_legacy.tpl";
+        QTest::newRow("color_key (edit flags)") << "color_key.tpl";
+    }
+    void paletteRoundTrip()
+    {
+        QFETCH(QString, file);
+        const TplPalette a = readTpl(readFile(std::string(TOONALGO_TEST_DATA) + "/opentoonz/" + file.toStdString()));
+        const std::string text = writeTpl(a);
+        const TplPalette b = readTpl(text);
+        QCOMPARE(b.name, a.name);
+        QCOMPARE(b.version, a.version);
+        QCOMPARE(b.styles.size(), a.styles.size());
+        for (size_t i = 0; i < a.styles.size(); ++i) {
+            QCOMPARE(b.styles[i].name, a.styles[i].name);
+            QCOMPARE(b.styles[i].globalName, a.styles[i].globalName);
+            QCOMPARE(b.styles[i].flags, a.styles[i].flags);
+            QCOMPARE(b.styles[i].tagId, a.styles[i].tagId);
+            QCOMPARE(b.styles[i].params, a.styles[i].params);
+        }
+        QCOMPARE(b.pages.size(), a.pages.size());
+        QCOMPARE(b.extra, a.extra);
+        QCOMPARE(writeTpl(b), text);
+    }
+
     void malformedFilesFailWithOneLine()
     {
+        QVERIFY_THROWS_EXCEPTION(Error, readTpl("<palette><styles><style>\"|unterminated</style></styles></palette>"));
+        QVERIFY_THROWS_EXCEPTION(Error, readTpl("<notapalette/>"));
         QVERIFY_THROWS_EXCEPTION(Error, readPli("PLIM"));
         QVERIFY_THROWS_EXCEPTION(Error, readPli("GIF89a......"));
         const std::string whole = readFile(std::string(TOONALGO_TEST_DATA) + "/opentoonz/arrow.pli");
