@@ -16,6 +16,7 @@ add_executable(toonalgo_cli
     cmd_inbetween.cpp
     inbetween_edits.cpp
     inbetween_level.cpp
+    inbetween_scene.cpp
     json_file.cpp
     cmd_info.cpp
     cmd_register.cpp

@@ -3,6 +3,7 @@
 #include "inbetween_edits.h"
 #include "drawing_input.h"
 #include "inbetween_level.h"
+#include "inbetween_scene.h"
 #include "commands.h"
 #include "progress_bar.h"
 #include "stats.h"
@@ -64,9 +65,12 @@ int runInbetween(const Argv& argv)
            "BetweenIT: strokes matched automatically by correspondence tracing (order and direction of drawing do not\n"
            "matter), nodes moved on logarithmic spirals, strokes interpolated intrinsically and warped to keep smooth\n"
            "junctions smooth. Writes OUTDIR/inbetween_0001.<ext> … (the keys' format) and OUTDIR/report.json.\n"
-           "OpenToonz: toonalgo inbetween LEVEL.pli --keys 1,5,9 -o OUT.pli fills the frames between the keys.");
+           "OpenToonz: toonalgo inbetween LEVEL.pli --keys 1,5,9 -o OUT.pli fills the frames between the keys;\n"
+           "toonalgo inbetween SCENE.tnz --column 1 -o OUT.tnz takes keys and timing from the xsheet.");
     a.positionals("KEY...", 1, -1, "two or more keys (.json, .svg, .scap) in time order, or one OpenToonz .pli level with --keys");
     a.option("--keys", "K1,K2,...", "with a .pli level: its key frame numbers; the frames between them are filled");
+    a.option("--column", "N", "with a .tnz scene: the xsheet column (1-based) to inbetween", "1");
+    a.option("--drawings", "DIR", "with a .tnz scene: the project's +drawings folder");
     a.option("-o,--output", "OUTDIR", "folder for the inbetweens (created)");
     a.option("--frames", "N", "inbetweens between each pair of keys, at t = i/(N+1)", "3");
     a.option("--timing", "t1,t2,...", "explicit t values in (0, 1) (a timing chart), instead of --frames");
@@ -79,6 +83,7 @@ int runInbetween(const Argv& argv)
     a.option("--stats", "FILE", "write counts and stage timings as JSON");
     if (!a.parse(argv)) return 0;
     if (isPli(a.inputs()[0])) return inbetweenLevel(a);
+    if (std::filesystem::path(a.inputs()[0]).extension() == ".tnz") return inbetweenScene(a);
     if (a.inputs().size() < 2) throw UsageError{"missing KEY_B: give two or more keys (see 'toonalgo inbetween --help')"};
     if (!a.has("--output")) throw UsageError{"missing -o OUTDIR (see 'toonalgo inbetween --help')"};
     const fs::path outDir = a.get("--output");

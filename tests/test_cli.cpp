@@ -7,6 +7,7 @@
 #include "toonalgo/core/atomic_file.h"
 #include "toonalgo/io/graph_file.h"
 #include "toonalgo/opentoonz/pli.h"
+#include "toonalgo/opentoonz/tnz.h"
 
 #include <QDir>
 #include <QFile>
@@ -337,6 +338,27 @@ private Q_SLOTS:
         QCOMPARE(run(cli, {"inbetween", level, "--keys", "1,2", "--frames", "3", "-o", out}).exitCode, 1);  // no room
         QCOMPARE(run(cli, {"inbetween", level, "-o", out}).exitCode, 2);                        // --keys needed
         QCOMPARE(run(cli, {"inbetween", level, "--keys", "1,4", "-o", level}).exitCode, 1);     // never over the input
+    }
+
+    void inbetweenAnOpenToonzScene()
+    {
+        QTemporaryDir dir;
+        QFile::copy(data + "/opentoonz/ant_scene.tnz", dir.path() + "/scene.tnz");
+        QFile::copy(data + "/opentoonz/ant.pli", dir.path() + "/ant.pli");
+        const QString out = dir.path() + "/out/scene_ib.tnz";
+        const auto r = run(cli, {"inbetween", dir.path() + "/scene.tnz", "--column", "1", "-o", out});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        const toonalgo::TnzScene scene = toonalgo::readTnz(toonalgo::readFile(out.toStdString()));
+        const auto rows = scene.exposure(1);
+        QCOMPARE(rows.size(), size_t(6));
+        // Frame 1 was held for three frames before frame 4: its two held frames became inbetweens 8 and 9.
+        QVERIFY(rows[0] == (toonalgo::TnzExposure{1, 1}) && rows[1] == (toonalgo::TnzExposure{1, 8}) && rows[2] == (toonalgo::TnzExposure{1, 9}));
+        QVERIFY(rows[3] == (toonalgo::TnzExposure{1, 4}) && rows[5] == (toonalgo::TnzExposure{1, 4}));  // the last key holds
+        QCOMPARE(scene.levels[0].path, std::string("$scenefolder/ant_inbetweened.pli"));
+        const toonalgo::PliLevel level = toonalgo::readPli(toonalgo::readFile((dir.path() + "/out/ant_inbetweened.pli").toStdString()));
+        QCOMPARE(level.frames.size(), size_t(9));
+        QCOMPARE(level.frames.back().number, 9);
+        QCOMPARE(run(cli, {"inbetween", dir.path() + "/scene.tnz", "--column", "3", "-o", out}).exitCode, 1);  // no such column
     }
 
     void demoWritesItsReport()

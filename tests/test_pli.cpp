@@ -8,6 +8,7 @@
 #include "toonalgo/core/error.h"
 #include "toonalgo/core/validate.h"
 #include "toonalgo/opentoonz/pli.h"
+#include "toonalgo/opentoonz/tnz.h"
 #include "toonalgo/opentoonz/tpl.h"
 
 #include <QTest>
@@ -186,6 +187,35 @@ private Q_SLOTS:
         QCOMPARE(b.pages.size(), a.pages.size());
         QCOMPARE(b.extra, a.extra);
         QCOMPARE(writeTpl(b), text);
+    }
+
+    void sceneCellsAndRewrite()
+    {
+        const std::string xml = readFile(std::string(TOONALGO_TEST_DATA) + "/opentoonz/ant_scene.tnz");
+        const TnzScene s = readTnz(xml);
+        QCOMPARE(s.version, std::string("71.1"));
+        QCOMPARE(s.levels.size(), size_t(1));
+        QCOMPARE(s.levels[0].name, std::string("ant"));
+        QCOMPARE(s.levels[0].path, std::string("$scenefolder/ant.pli"));
+        const std::vector<TnzExposure> rows = s.exposure(1);
+        QCOMPARE(rows.size(), size_t(6));
+        QVERIFY(rows[0] == (TnzExposure{1, 1}) && rows[2] == (TnzExposure{1, 1}) && rows[3] == (TnzExposure{1, 4}));
+        // A new timing: 1, 8, 9, 4, 4, 4, 5, 6 → runs "0 1 1", "1 2 8 +1", "3 3 4 hold", "6 2 5 +1".
+        std::vector<TnzExposure> next = rows;
+        next[1] = {1, 8};
+        next[2] = {1, 9};
+        next.push_back({1, 5});
+        next.push_back({1, 6});
+        const std::string out = rewriteTnz(xml, 1, next, {{1, "$scenefolder/other.pli"}});
+        const TnzScene back = readTnz(out);
+        QCOMPARE(back.exposure(1), next);
+        QCOMPARE(back.columns[0].runs.size(), size_t(4));
+        QCOMPARE(back.columns[0].runs[1].increment, 1);
+        QCOMPARE(back.frameCount, 8);
+        QCOMPARE(back.levels[0].path, std::string("$scenefolder/other.pli"));
+        QVERIFY(out.find("<generator>ToonAlgo test scene</generator>") != std::string::npos);  // the rest is kept
+        QVERIFY(out.find("<cameraRes>1920 1080</cameraRes>") != std::string::npos);
+        QVERIFY_THROWS_EXCEPTION(Error, readTnz("<tnz><xsheet><columns><levelColumn><cells><cell>zero</cell></cells></levelColumn></columns></xsheet></tnz>"));
     }
 
     void malformedFilesFailWithOneLine()

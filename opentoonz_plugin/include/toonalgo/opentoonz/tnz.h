@@ -1,0 +1,55 @@
+// toonalgo/opentoonz/tnz.h — OpenToonz scenes (.tnz, XML; ../shared/docs/opentoonz-scene.md): the levels,
+// the level columns of the xsheet and their cell runs (which drawing is exposed on which frame — the
+// timing chart), and rewriting one column's cells while keeping every other part of the scene.
+#pragma once
+
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace toonalgo {
+
+struct TnzLevel {
+    int id = 0;
+    std::string name;
+    std::string path;  // as written, aliases (+drawings, $scenefolder) unresolved, quotes removed
+};
+
+struct TnzCellRun {
+    int row = 0, count = 1;   // scene rows row … row + count − 1 (0-based)
+    int level = 0;            // level id
+    int frame = 1;            // level frame number at the first row
+    std::string suffix;       // frame letter ("0001a" → 1, "a")
+    int increment = 0;        // added per row (0: a hold)
+};
+
+struct TnzColumn {
+    int index = 0;  // 1-based, in xsheet order
+    std::vector<TnzCellRun> runs;
+};
+
+struct TnzExposure {
+    int level = -1;  // −1: an empty cell
+    int frame = 0;
+    bool operator==(const TnzExposure& o) const { return level == o.level && frame == o.frame; }
+};
+
+struct TnzScene {
+    std::string version;
+    int frameCount = 0;
+    std::vector<TnzLevel> levels;
+    std::vector<TnzColumn> columns;
+    const TnzLevel* level(int id) const;
+    // One entry per row of the column, up to its last exposed row.
+    std::vector<TnzExposure> exposure(int column) const;
+};
+
+TnzScene readTnz(std::string_view xml);
+
+// The scene with column `column`'s cells replaced by `rows` (runs of holds and of consecutive frames),
+// level paths changed as given (level id → path as to write it), and framecount grown to fit. Every
+// other element is kept.
+std::string rewriteTnz(std::string_view xml, int column, const std::vector<TnzExposure>& rows, const std::map<int, std::string>& levelPaths);
+
+}  // namespace toonalgo

@@ -1,0 +1,170 @@
+// .tnz scenes: levels, level columns, cell runs; rewriting a column (see tnz.h).
+#include "toonalgo/opentoonz/tnz.h"
+
+#include "toonalgo/core/error.h"
+
+#include <pugixml.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <sstream>
+
+namespace toonalgo {
+namespace {
+
+std::string trim(const std::string& s)
+{
+    size_t a = 0, b = s.size();
+    while (a < b && std::isspace(static_cast<unsigned char>(s[a]))) ++a;
+    while (b > a && std::isspace(static_cast<unsigned char>(s[b - 1]))) --b;
+    return s.substr(a, b - a);
+}
+
+std::string unquote(std::string s)
+{
+    s = trim(s);
+    if (s.size() >= 2 && s.front() == '"' && s.back() == '"') s = s.substr(1, s.size() - 2);
+    return s;
+}
+
+// "<cell>ROW COUNT <level id='1'/>FID INC</cell>"
+TnzCellRun parseCell(const pugi::xml_node& cell)
+{
+    std::string before, after;
+    int level = -1;
+    bool seen = false;
+    for (pugi::xml_node c = cell.first_child(); c; c = c.next_sibling()) {
+        if (c.type() == pugi::node_element && std::string(c.name()) == "level") {
+            level = c.attribute("id").as_int(-1);
+            seen = true;
+        } else if (c.type() == pugi::node_pcdata) {
+            (seen ? after : before) += c.value();
+        }
+    }
+    TnzCellRun run;
+    std::istringstream b(before), a(after);
+    std::string fid;
+    if (!(b >> run.row >> run.count) || level < 0 || !(a >> fid)) throw Error("tnz: malformed <cell> (expected 'ROW COUNT <level id=…/>FID INC')");
+    if (!(a >> run.increment)) run.increment = 0;
+    run.level = level;
+    size_t digits = 0;
+    while (digits < fid.size() && std::isdigit(static_cast<unsigned char>(fid[digits]))) ++digits;
+    if (digits == 0) throw Error("tnz: cell frame id '" + fid + "' has no number");
+    run.frame = std::stoi(fid.substr(0, digits));
+    run.suffix = fid.substr(digits);
+    return run;
+}
+
+pugi::xml_node columnsNode(pugi::xml_document& doc)
+{
+    return doc.child("tnz").child("xsheet").child("columns");
+}
+
+}  // namespace
+
+const TnzLevel* TnzScene::level(int id) const
+{
+    for (const TnzLevel& l : levels)
+        if (l.id == id) return &l;
+    return nullptr;
+}
+
+std::vector<TnzExposure> TnzScene::exposure(int column) const
+{
+    std::vector<TnzExposure> rows;
+    for (const TnzColumn& c : columns) {
+        if (c.index != column) continue;
+        for (const TnzCellRun& r : c.runs) {
+            if (r.row + r.count > static_cast<int>(rows.size())) rows.resize(r.row + r.count);
+            for (int k = 0; k < r.count; ++k) rows[r.row + k] = {r.level, r.frame + k * r.increment};
+        }
+    }
+    return rows;
+}
+
+TnzScene readTnz(std::string_view xml)
+{
+    pugi::xml_document doc;
+    const pugi::xml_parse_result res = doc.load_buffer(xml.data(), xml.size());
+    if (!res) throw Error(std::string("tnz: malformed XML: ") + res.description() + " at byte " + std::to_string(res.offset));
+    const pugi::xml_node root = doc.child("tnz");
+    if (!root) throw Error("tnz: not an OpenToonz scene (no <tnz> element)");
+    TnzScene s;
+    s.version = root.attribute("version").as_string();
+    s.frameCount = root.attribute("framecount").as_int(0);
+    // Levels: every <level id=…> that carries content (a definition, not a reference).
+    for (const pugi::xpath_node& xn : doc.select_nodes("//levelSet//level[@id]")) {
+        const pugi::xml_node l = xn.node();
+        if (!l.first_child()) continue;
+        TnzLevel level;
+        level.id = l.attribute("id").as_int();
+        for (pugi::xml_node c = l.first_child(); c; c = c.next_sibling())
+            if (c.type() == pugi::node_pcdata) level.name += trim(c.value());
+        level.path = unquote(l.child("path").text().as_string());
+        s.levels.push_back(level);
+    }
+    int index = 0;
+    for (pugi::xml_node col = root.child("xsheet").child("columns").first_child(); col; col = col.next_sibling()) {
+        if (col.type() != pugi::node_element) continue;
+        ++index;
+        if (std::string(col.name()) != "levelColumn") continue;
+        TnzColumn c;
+        c.index = index;
+        for (pugi::xml_node cell = col.child("cells").child("cell"); cell; cell = cell.next_sibling("cell")) c.runs.push_back(parseCell(cell));
+        s.columns.push_back(std::move(c));
+    }
+    return s;
+}
+
+std::string rewriteTnz(std::string_view xml, int column, const std::vector<TnzExposure>& rows, const std::map<int, std::string>& levelPaths)
+{
+    pugi::xml_document doc;
+    const pugi::xml_parse_result res = doc.load_buffer(xml.data(), xml.size(), pugi::parse_default | pugi::parse_ws_pcdata | pugi::parse_declaration);
+    if (!res) throw Error(std::string("tnz: malformed XML: ") + res.description());
+    pugi::xml_node target;
+    int index = 0;
+    for (pugi::xml_node col = columnsNode(doc).first_child(); col; col = col.next_sibling()) {
+        if (col.type() != pugi::node_element) continue;
+        if (++index == column) target = col;
+    }
+    if (!target || std::string(target.name()) != "levelColumn") throw Error("tnz: column " + std::to_string(column) + " is not a level column");
+    pugi::xml_node cells = target.child("cells");
+    if (!cells) cells = target.append_child("cells");
+    while (cells.first_child()) cells.remove_child(cells.first_child());
+    // Runs: a hold (INC 0) or consecutive frames (INC 1) of one level.
+    for (size_t r = 0; r < rows.size();) {
+        if (rows[r].level < 0) { ++r; continue; }
+        size_t n = 1;
+        int inc = 0;
+        if (r + 1 < rows.size() && rows[r + 1].level == rows[r].level) {
+            if (rows[r + 1].frame == rows[r].frame) inc = 0;
+            else if (rows[r + 1].frame == rows[r].frame + 1) inc = 1;
+            else inc = -1;
+        }
+        if (inc >= 0)
+            while (r + n < rows.size() && rows[r + n].level == rows[r].level && rows[r + n].frame == rows[r].frame + static_cast<int>(n) * inc) ++n;
+        if (inc < 0) inc = 0;
+        pugi::xml_node cell = cells.append_child("cell");
+        cell.append_child(pugi::node_pcdata).set_value((std::to_string(r) + " " + std::to_string(n) + " ").c_str());
+        cell.append_child("level").append_attribute("id") = rows[r].level;
+        char fid[16];
+        std::snprintf(fid, sizeof fid, "%04d %d", rows[r].frame, inc);
+        cell.append_child(pugi::node_pcdata).set_value(fid);
+        r += n;
+    }
+    for (const auto& [id, path] : levelPaths)
+        for (const pugi::xpath_node& xn : doc.select_nodes("//levelSet//level[@id]")) {
+            pugi::xml_node l = xn.node();
+            if (l.attribute("id").as_int() != id || !l.child("path")) continue;
+            l.child("path").text() = ("\"" + path + "\"").c_str();
+        }
+    pugi::xml_node root = doc.child("tnz");
+    if (root.attribute("framecount").as_int(0) < static_cast<int>(rows.size()))
+        (root.attribute("framecount") ? root.attribute("framecount") : root.append_attribute("framecount")) = static_cast<int>(rows.size());
+    std::ostringstream out;
+    doc.save(out, "", pugi::format_raw);
+    return out.str();
+}
+
+}  // namespace toonalgo
