@@ -20,10 +20,11 @@ int inbetweenLevel(const Args& a)
 {
     const std::string in = a.inputs()[0];
     if (a.inputs().size() != 1) throw UsageError{"give one .pli level (its key frames come from --keys)"};
-    if (!a.has("--output")) throw UsageError{"missing -o OUT.pli"};
-    const std::string out = a.get("--output");
+    const bool inPlace = a.has("--in-place");
+    if (!a.has("--output") && !inPlace) throw UsageError{"missing -o OUT.pli (or --in-place)"};
+    const std::string out = inPlace ? in : a.get("--output");
     if (std::filesystem::path(out).extension() != ".pli") throw UsageError{"-o must name a .pli level for a .pli input"};
-    refuseOverwrite(out, a.inputs());
+    if (!inPlace) refuseOverwrite(out, a.inputs());
     if (!a.has("--keys")) throw UsageError{"a level needs --keys K1,K2,… (its key frame numbers)"};
     std::vector<int> keys;
     std::stringstream ss(a.get("--keys"));
@@ -98,7 +99,8 @@ int inbetweenLevel(const Args& a)
     }
     std::sort(level.frames.begin(), level.frames.end(), [](const PliFrame& x, const PliFrame& y) { return x.number < y.number; });
     stats.stage("write");
-    writeFileAtomically(out, writePli(level));
+    if (inPlace) replaceFileKeepingBackup(out, writePli(level));  // the previous level stays as OUT.pli.bak
+    else writeFileAtomically(out, writePli(level));
     stats.count("inbetweens", added);
     stats.count("frames", static_cast<double>(level.frames.size()));
     stats.write(a.get("--stats"));

@@ -49,10 +49,11 @@ int inbetweenScene(const Args& a)
 {
     const std::string in = a.inputs()[0];
     if (a.inputs().size() != 1) throw UsageError{"give one .tnz scene"};
-    if (!a.has("--output")) throw UsageError{"missing -o OUT.tnz"};
-    const fs::path out = a.get("--output");
+    const bool inPlace = a.has("--in-place");
+    if (!a.has("--output") && !inPlace) throw UsageError{"missing -o OUT.tnz (or --in-place)"};
+    const fs::path out = inPlace ? fs::path(in) : fs::path(a.get("--output"));
     if (out.extension() != ".tnz") throw UsageError{"-o must name a .tnz scene for a .tnz input"};
-    refuseOverwrite(out.string(), a.inputs());
+    if (!inPlace) refuseOverwrite(out.string(), a.inputs());
     const int column = a.integer("--column");
 
     Stats stats("inbetween");
@@ -122,7 +123,9 @@ int inbetweenScene(const Args& a)
     refuseOverwrite(newLevel.string(), {levelPath.string(), in});
     fs::create_directories(out.parent_path().empty() ? fs::path(".") : out.parent_path());
     writeFileAtomically(newLevel.string(), writePli(pli));
-    writeFileAtomically(out.string(), rewriteTnz(xml, column, rows, {{levelId, "$scenefolder/" + newLevel.filename().string()}}));
+    const std::string newScene = rewriteTnz(xml, column, rows, {{levelId, "$scenefolder/" + newLevel.filename().string()}});
+    if (inPlace) replaceFileKeepingBackup(out.string(), newScene);  // the previous scene stays as SCENE.tnz.bak
+    else writeFileAtomically(out.string(), newScene);
     stats.count("inbetweens", added);
     stats.count("keys", static_cast<double>(keys.size()));
     stats.write(a.get("--stats"));

@@ -359,6 +359,16 @@ private Q_SLOTS:
         QCOMPARE(level.frames.size(), size_t(9));
         QCOMPARE(level.frames.back().number, 9);
         QCOMPARE(run(cli, {"inbetween", dir.path() + "/scene.tnz", "--column", "3", "-o", out}).exitCode, 1);  // no such column
+        // --in-place: the scene is replaced, the previous one kept as a backup.
+        QFile original(dir.path() + "/scene.tnz");
+        QVERIFY(original.open(QIODevice::ReadOnly));
+        const QByteArray before = original.readAll();
+        original.close();
+        QCOMPARE(run(cli, {"inbetween", dir.path() + "/scene.tnz", "--in-place"}).exitCode, 0);
+        QFile backup(dir.path() + "/scene.tnz.bak");
+        QVERIFY(backup.open(QIODevice::ReadOnly));
+        QCOMPARE(backup.readAll(), before);
+        QCOMPARE(toonalgo::readTnz(toonalgo::readFile((dir.path() + "/scene.tnz").toStdString())).exposure(1)[1].frame, 8);
     }
 
     void demoWritesItsReport()

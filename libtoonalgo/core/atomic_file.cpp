@@ -42,6 +42,12 @@ void writeFileAtomically(const std::string& path, std::string_view bytes)
     }
 }
 
+void replaceFileKeepingBackup(const std::string& path, std::string_view bytes)
+{
+    writeFileAtomically(path + ".bak", readFile(path));
+    writeFileAtomically(path, bytes);
+}
+
 std::string readFile(const std::string& path)
 {
     struct stat st {};
