@@ -115,7 +115,7 @@ private Q_SLOTS:
         QFETCH(QString, file);
         const PliLevel a = level(file.toUtf8().constData());
         const PliLevel b = readPli(writePli(a));
-        QCOMPARE(b.versionMajor, 71);
+        QCOMPARE(b.versionMajor, a.framesCopyable() && a.versionMajor >= 120 ? 120 : 71);
         QCOMPARE(b.frames.size(), a.frames.size());
         double worstPoint = 0, worstWidth = 0;
         for (size_t f = 0; f < a.frames.size(); ++f) {
@@ -143,6 +143,28 @@ private Q_SLOTS:
         QVERIFY2(worstWidth < 0.01, qPrintable(QString::number(worstWidth)));
         // Writing again changes nothing: no drift.
         QCOMPARE(writePli(readPli(writePli(b))), writePli(b));
+    }
+
+    void unchangedFramesKeepEverything()
+    {
+        // Levels OpenToonz wrote (6.6 … 120): frames copied tag by tag — fill data (INTERSECTION_DATA),
+        // outline options and all — and read back identically.
+        for (const char* name : {"arrow.pli", "circle.pli", "otlogo.pli", "branch.pli"}) {
+            const PliLevel a = level(name);
+            QVERIFY(a.framesCopyable());
+            const PliLevel b = readPli(writePli(a));
+            for (int t : {10, 21, 23, 24, 26}) {
+                const int before = a.tagCounts.count(t) ? a.tagCounts.at(t) : 0, after = b.tagCounts.count(t) ? b.tagCounts.at(t) : 0;
+                QVERIFY2(before == after, qPrintable(QString("%1: tag %2: %3 → %4").arg(name).arg(t).arg(before).arg(after)));
+            }
+            for (size_t f = 0; f < a.frames.size(); ++f) QCOMPARE(test::graphDifference(b.frames[f].drawing, a.frames[f].drawing), std::string());
+        }
+        // A modified frame is encoded from its graph instead (and loses what the graph cannot hold).
+        PliLevel m = level("arrow.pli");
+        m.frames[0].modified = true;
+        QCOMPARE(readPli(writePli(m)).tagCounts.count(21), size_t(0));
+        // Old levels (5.5) are re-encoded: their frame layout differs from 71.0.
+        QVERIFY(!level("ant.pli").framesCopyable());
     }
 
     void paletteRead()

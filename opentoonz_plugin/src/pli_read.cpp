@@ -60,6 +60,7 @@ public:
         std::sort(level_.frames.begin(), level_.frames.end(), [](const PliFrame& a, const PliFrame& b) {
             return a.number != b.number ? a.number < b.number : a.suffix < b.suffix;
         });
+        level_.source = std::string(b_);
         return std::move(level_);
     }
 
@@ -145,6 +146,7 @@ private:
             if (lenCode == 1) len = u8();
             else if (lenCode == 2) len = u16();
             else if (lenCode == 3) len = u32();
+            ++level_.tagCounts[static_cast<int>(type)];
             if (type == END_CNTRL) return;
             if (type == SET_DATA_8) { width_ = 1; continue; }
             if (type == SET_DATA_16) { width_ = 2; continue; }
@@ -190,6 +192,7 @@ private:
         case IMAGE_BEGIN:
             width_ = 2;  // the reader starts every frame at W = 2 (§1)
             current_ = PliFrame();
+            current_.rawBegin = start;
             frameHeader(current_);
             chains_.clear();
             colors_.clear();
@@ -259,6 +262,7 @@ private:
     void style(size_t)
     {
         PliStyle s;
+        s.raw = std::string(b_.substr(pos_, end_ - pos_));
         s.id = static_cast<int>(u16());
         if (atLeast(5, 6)) s.page = static_cast<int>(u16());
         struct Param { int type; double number; std::string text; };
@@ -332,6 +336,8 @@ private:
             strokes.push_back(std::move(s));
         };
         for (size_t o : objects) walk(o, "");
+        f.rawBegin = current_.rawBegin;
+        f.rawEnd = end_;  // the IMAGE tag ends the frame
         f.drawing = graphFromStrokes(std::move(strokes), opt_.cameraWidth, opt_.cameraHeight,
                                      1e-6 * std::hypot(opt_.cameraWidth, opt_.cameraHeight));
         level_.frames.push_back(std::move(f));
@@ -410,5 +416,11 @@ private:
 }  // namespace
 
 PliLevel readPli(std::string_view bytes, const PliReadOptions& options) { return Reader(bytes, options).read(); }
+
+bool PliLevel::framesCopyable() const
+{
+    const bool from66 = versionMajor > 6 || (versionMajor == 6 && versionMinor >= 6);
+    return !bigEndian && from66 && versionMajor < 150 && !source.empty();
+}
 
 }  // namespace toonalgo

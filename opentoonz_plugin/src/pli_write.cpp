@@ -18,8 +18,11 @@ public:
 
     std::string write(const PliLevel& level)
     {
+        level_ = &level;
         out_ = "PLIM";
-        out_ += static_cast<char>(71);
+        // 120.0 when the level came as 120 (its frames may carry AUTOCLOSE tags), else 71.0 (§3).
+        const bool v120 = level.framesCopyable() && level.versionMajor >= 120;
+        out_ += static_cast<char>(v120 ? 120 : 71);
         out_ += static_cast<char>(0);
         putString("ToonAlgo");
         putU32(0);  // file length: readers ignore it
@@ -29,7 +32,10 @@ public:
         out_ += static_cast<char>(15); // d
         width_ = 2;
         palette(level);
-        for (const PliFrame& f : level.frames) frame(f);
+        for (const PliFrame& f : level.frames) {
+            if (level.framesCopyable() && !f.modified && f.rawEnd > f.rawBegin && f.rawEnd <= level.source.size()) copyFrame(level.source, f);
+            else frame(f);
+        }
         out_ += static_cast<char>(0);  // END_CNTRL
         return out_;
     }
@@ -120,6 +126,10 @@ private:
         putStringTo(pages, "colors");
         children.push_back(tag(20, pages));  // STYLE id 0: the page names
         for (const PliStyle& s : styles) {
+            if (!s.raw.empty() && level.framesCopyable()) {  // as read: textures, flags and all
+                children.push_back(tag(20, s.raw));
+                continue;
+            }
             std::string p;
             putU16To(p, static_cast<unsigned>(s.id));
             putU16To(p, static_cast<unsigned>(s.page));
@@ -270,6 +280,72 @@ private:
         tag(16, image);  // IMAGE
     }
 
+    // A frame read from a compatible file, copied tag by tag (§2): offsets inside GROUP and IMAGE tags
+    // are mapped to the copies' new positions; a wider dynamic-integer width is set around a relocated
+    // tag when its offsets need it, and the original width restored after it.
+    void copyFrame(const std::string& src, const PliFrame& f)
+    {
+        std::map<size_t, size_t> moved;  // old tag offset → new
+        size_t pos = f.rawBegin;
+        int w = 2;  // readers start every frame at W = 2
+        auto u16at = [&](size_t at) { return static_cast<unsigned>(static_cast<unsigned char>(src[at]) | static_cast<unsigned char>(src[at + 1]) << 8); };
+        auto udynAt = [&](size_t at, int width) {
+            unsigned long v = 0;
+            for (int k = 0; k < width; ++k) v |= static_cast<unsigned long>(static_cast<unsigned char>(src[at + k])) << (8 * k);
+            return v;
+        };
+        while (pos < f.rawEnd) {
+            const size_t start = pos;
+            const unsigned first = static_cast<unsigned char>(src[pos++]);
+            unsigned type, code;
+            if (first != 0xFF) {
+                type = first & 0x3F;
+                code = first >> 6;
+            } else {
+                const unsigned t = u16at(pos);
+                pos += 2;
+                type = t & 0x3FFF;
+                code = t >> 14;
+            }
+            size_t len = 0;
+            if (code == 1) len = static_cast<unsigned char>(src[pos++]);
+            else if (code == 2) { len = u16at(pos); pos += 2; }
+            else if (code == 3) { len = udynAt(pos, 4); pos += 4; }
+            const size_t payload = pos;
+            pos += len;
+            if (type >= 1 && type <= 3) {  // SET_DATA
+                w = type == 1 ? 1 : type == 2 ? 2 : 4;
+                out_ += src.substr(start, pos - start);
+                continue;
+            }
+            if (type != 14 && type != 16) {  // copied as it is
+                moved[start] = out_.size();
+                out_ += src.substr(start, pos - start);
+                continue;
+            }
+            // GROUP: u8 type + offsets; IMAGE: u16 frame + u8 letter + offsets.
+            const size_t head = type == 14 ? 1 : 3;
+            std::vector<size_t> offsets;
+            for (size_t at = payload + head; at + w <= payload + len; at += w) {
+                auto it = moved.find(udynAt(at, w));
+                if (it == moved.end()) throw Error("pli: frame " + std::to_string(f.number) + " refers to a tag outside it");
+                offsets.push_back(it->second);
+            }
+            unsigned long maxOffset = 0;
+            for (size_t o : offsets) maxOffset = std::max<unsigned long>(maxOffset, o);
+            const int needed = std::max(w, widthForUnsigned(maxOffset));
+            if (needed != w) {
+                out_ += static_cast<char>(needed == 2 ? 2 : 3);
+            }
+            std::string p = src.substr(payload, head);
+            for (size_t o : offsets) udyn(p, o, needed);
+            moved[start] = tag(type, p);
+            if (needed != w) out_ += static_cast<char>(w == 1 ? 1 : w == 2 ? 2 : 3);
+        }
+        width_ = w;
+    }
+
+    const PliLevel* level_ = nullptr;
     PliReadOptions opt_;
     double k_;
     std::string out_;

@@ -13,6 +13,7 @@
 #include "toonalgo/core/color.h"
 #include "toonalgo/core/stroke_graph.h"
 
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -26,12 +27,17 @@ struct PliStyle {
     int tagId = 0;          // 3: solid colour
     Rgba color{0, 0, 0, 1};
     bool hasColor = false;
+    std::string raw;  // the STYLE tag's payload as read (written back as is: textures, flags, …)
 };
 
 struct PliFrame {
     int number = 0;
     std::string suffix;  // letter or suffix of the frame id ("a", "b", …), empty when none
     StrokeGraph drawing;
+    // Where the frame's tags lie in PliLevel::source. A frame read from a file and not modified is
+    // written back from these bytes (fill regions, outline options and all), only its offsets moved.
+    size_t rawBegin = 0, rawEnd = 0;
+    bool modified = false;  // set after changing `drawing` of a frame that was read
 };
 
 struct PliLevel {
@@ -41,6 +47,10 @@ struct PliLevel {
     bool bigEndian = false;
     std::vector<PliStyle> styles;
     std::vector<PliFrame> frames;  // sorted by frame id
+    std::string source;            // the bytes read (for the frames written back unchanged)
+    std::map<int, int> tagCounts;  // tags by type, as read (diagnostics, tests)
+    // Frames of 6.6 ≤ version < 150, little-endian, can be copied into a 71.0/120.0 file.
+    bool framesCopyable() const;
 };
 
 struct PliReadOptions {
@@ -53,14 +63,15 @@ struct PliReadOptions {
 // Throws Error "pli: …" naming the byte offset for malformed files.
 PliLevel readPli(std::string_view bytes, const PliReadOptions& options = {});
 
-// Writes version 71.0 as OpenToonz does (notes §3, §4, §7): palette group of solid styles (the
+// Writes version 71.0 (120.0 when the source level was 120) as OpenToonz does (notes §3, §4, §7): palette group of solid styles (the
 // level's styles, plus one per stroke colour they lack), then every frame — IMAGE_BEGIN, the SET_DATA
 // byte OpenToonz readers skip, PRECISION_SCALE 16384, COLOR before each change of style, one
 // THICK_QUADRATIC_CHAIN (or LOOP) per stroke, a stroke GROUP per label, the IMAGE tag — and END.
 // Polylines are written exactly (one quadratic per segment, its middle control point at the segment's
 // middle), quantised once on absolute points so deltas do not drift; widths to 1/255 of the
-// stroke's largest. Raw data the graph cannot carry (fill regions, outline options, textures) is not
-// kept.
+// stroke's largest. Frames read from a compatible file and not modified are copied tag by tag (their
+// fill regions, outline options and everything else kept), with their internal offsets relocated;
+// styles read from a file are written back from their raw bytes.
 std::string writePli(const PliLevel& level, const PliReadOptions& options = {});
 
 }  // namespace toonalgo
