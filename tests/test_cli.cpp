@@ -322,7 +322,7 @@ private Q_SLOTS:
     void inbetweenAnOpenToonzLevel()
     {
         QTemporaryDir dir;
-        const QString level = data + "/opentoonz/ant.pli", out = dir.path() + "/ant_ib.pli";
+        const QString level = data + "/opentoonz/library/custom_styles/ant.pli", out = dir.path() + "/ant_ib.pli";
         const auto r = run(cli, {"inbetween", level, "--keys", "1,4", "-o", out});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
         const toonalgo::PliLevel in = toonalgo::readPli(toonalgo::readFile(level.toStdString()));
@@ -344,7 +344,7 @@ private Q_SLOTS:
     {
         QTemporaryDir dir;
         QFile::copy(data + "/opentoonz/ant_scene.tnz", dir.path() + "/scene.tnz");
-        QFile::copy(data + "/opentoonz/ant.pli", dir.path() + "/ant.pli");
+        QFile::copy(data + "/opentoonz/library/custom_styles/ant.pli", dir.path() + "/ant.pli");
         const QString out = dir.path() + "/out/scene_ib.tnz";
         const auto r = run(cli, {"inbetween", dir.path() + "/scene.tnz", "--column", "1", "-o", out});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));

@@ -11,13 +11,25 @@
 #include "toonalgo/opentoonz/tnz.h"
 #include "toonalgo/opentoonz/tpl.h"
 
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QTest>
+
+#include <filesystem>
 
 using namespace toonalgo;
 
 namespace {
 
-PliLevel level(const char* name) { return readPli(readFile(std::string(TOONALGO_TEST_DATA) + "/opentoonz/" + name)); }
+// A stock level by file name, wherever it sits under tests/data/opentoonz/library.
+std::string levelPath(const std::string& name)
+{
+    for (const auto& e : std::filesystem::recursive_directory_iterator(std::string(TOONALGO_TEST_DATA) + "/opentoonz/library"))
+        if (e.path().filename() == name) return e.path().string();
+    throw Error("no test level " + name);
+}
+
+PliLevel level(const char* name) { return readPli(readFile(levelPath(name))); }
 
 }  // namespace
 
@@ -58,6 +70,95 @@ private Q_SLOTS:
         }
         QCOMPARE(total, strokes);
         for (int k = 1; k < frames; ++k) QVERIFY(l.frames[k - 1].number < l.frames[k].number);  // sorted by frame id
+    }
+
+    void everyStockLevelMatchesTheIndependentCount()
+    {
+        // counts.json: frames and chain/loop tags per level, from make_counts.py (a separate scanner).
+        const QJsonObject counts = QJsonDocument::fromJson(QByteArray::fromStdString(readFile(std::string(TOONALGO_TEST_DATA) + "/opentoonz/counts.json"))).object();
+        QCOMPARE(counts.size(), 84);
+        int frames = 0, strokes = 0;
+        for (auto it = counts.begin(); it != counts.end(); ++it) {
+            const std::string path = std::string(TOONALGO_TEST_DATA) + "/opentoonz/" + it.key().toStdString();
+            const PliLevel l = readPli(readFile(path));
+            int n = 0;
+            for (const PliFrame& f : l.frames) {
+                n += f.drawing.strokeCount();
+                QVERIFY2(findProblems(f.drawing).empty(), qPrintable(it.key()));
+            }
+            QCOMPARE(static_cast<int>(l.frames.size()), it.value().toObject()["frames"].toInt());
+            QCOMPARE(n, it.value().toObject()["strokes"].toInt());
+            frames += n ? 1 : 0;
+            strokes += n;
+            // Round trip of every level: written, read back, same frames and strokes.
+            const PliLevel back = readPli(writePli(l));
+            QCOMPARE(back.frames.size(), l.frames.size());
+            for (size_t f = 0; f < l.frames.size(); ++f) QCOMPARE(back.frames[f].drawing.strokeCount(), l.frames[f].drawing.strokeCount());
+        }
+        QCOMPARE(strokes, 6079);
+    }
+
+    void handBuiltBigEndianLevel()
+    {
+        // The minimal level of the notes (§7) — one style, one frame, one straight stroke — written by
+        // hand in both byte orders. Both must read to the same stroke.
+        auto build = [](bool be) {
+            std::string b;
+            auto u8 = [&](unsigned v) { b += static_cast<char>(v); };
+            auto u16 = [&](unsigned v) { if (be) { u8(v >> 8); u8(v & 0xff); } else { u8(v & 0xff); u8(v >> 8); } };
+            auto u32 = [&](unsigned long v) { for (int k = 0; k < 4; ++k) u8(static_cast<unsigned>((v >> (8 * (be ? 3 - k : k))) & 0xff)); };
+            auto tag = [&](unsigned type, const std::string& payload) {
+                const size_t at = b.size();
+                u8((1u << 6) | type);
+                u8(static_cast<unsigned>(payload.size()));
+                b += payload;
+                return at;
+            };
+            auto p16 = [&](std::string& p, unsigned v) { if (be) { p += static_cast<char>(v >> 8); p += static_cast<char>(v & 0xff); } else { p += static_cast<char>(v & 0xff); p += static_cast<char>(v >> 8); } };
+            b += be ? "MILP" : "PLIM";
+            u8(71); u8(0);
+            u16(0);             // empty creator
+            u32(0);             // file length
+            u16(1);             // one frame
+            u8(2); u8(1); u8(15);  // autoclose 1.15
+            std::string pages; p16(pages, 0); p16(pages, 0); pages += '\x06'; p16(pages, 6); pages += "colors";
+            const size_t s0 = tag(20, pages);
+            std::string st; p16(st, 1); p16(st, 0); st += '\x06'; p16(st, 7); st += "color_1";
+            st += '\x02'; p16(st, 3); p16(st, 0);  // INT tag id 3 (integer part, fraction)
+            for (int c : {0, 0, 0, 255}) { st += '\x01'; st += static_cast<char>(c); }
+            const size_t s1 = tag(20, st);
+            std::string grp; grp += '\x05'; p16(grp, static_cast<unsigned>(s0)); p16(grp, static_cast<unsigned>(s1));
+            tag(14, grp);
+            std::string ib; p16(ib, 1); ib += '\0';
+            tag(22, ib);
+            u8(2);  // SET_DATA_16, skipped by OpenToonz's loadInfo
+            std::string prec; p16(prec, 128);
+            const size_t o1 = tag(25, prec);
+            std::string col; col += '\x01'; col += '\x03'; p16(col, 1);
+            const size_t o2 = tag(17, col);
+            // One quadratic from (0, 0) to (200, 0) stage units·128… in units: (0,0) → (1.5625, 0).
+            std::string ch; ch += static_cast<char>(2);  // M = 2
+            p16(ch, 0); p16(ch, 0); ch += static_cast<char>(255);
+            p16(ch, 100); p16(ch, 0); ch += static_cast<char>(255);
+            p16(ch, 100); p16(ch, 0); ch += static_cast<char>(255);
+            const size_t o3 = tag(10, ch);
+            std::string img; p16(img, 1); img += '\0'; p16(img, static_cast<unsigned>(o1)); p16(img, static_cast<unsigned>(o2)); p16(img, static_cast<unsigned>(o3));
+            tag(16, img);
+            u8(0);
+            return b;
+        };
+        const PliLevel le = readPli(build(false)), be = readPli(build(true));
+        QVERIFY(!le.bigEndian && be.bigEndian);
+        QCOMPARE(be.frames.size(), size_t(1));
+        QCOMPARE(be.styles.size(), size_t(1));
+        QCOMPARE(be.styles[0].name, std::string("color_1"));
+        QCOMPARE(test::graphDifference(be.frames[0].drawing, le.frames[0].drawing), std::string());
+        const Stroke& s = be.frames[0].drawing.stroke(0);
+        // 200/128 = 1.5625 units to the right of the centre, 2.25 px per unit; thickness 2 → width 9 px.
+        const double k = 1920 / (16 * 53.33333);  // px per stage unit (≈ 2.25)
+        QVERIFY((s.points.back() - Vec2(960 + 1.5625 * k, 540)).norm() < 1e-9);
+        QVERIFY(std::abs(s.width[0] - 2 * 2 * k) < 1e-9);
+        QCOMPARE(s.color, std::string("#000000"));
     }
 
     void arrowStyleAndPlacement()
@@ -103,7 +204,7 @@ private Q_SLOTS:
         o.cameraWidth = 960;
         o.cameraHeight = 540;  // same 16-inch camera at half the pixels: everything halves about the centre
         const PliLevel full = level("otlogo.pli");
-        const PliLevel half = readPli(readFile(std::string(TOONALGO_TEST_DATA) + "/opentoonz/otlogo.pli"), o);
+        const PliLevel half = readPli(readFile(levelPath("otlogo.pli")), o);
         const Vec2 a = full.frames[0].drawing.stroke(3).points[0], b = half.frames[0].drawing.stroke(3).points[0];
         QVERIFY(((a - Vec2(960, 540)) * 0.5 - (b - Vec2(480, 270))).norm() < 1e-9);
         QVERIFY(std::abs(full.frames[0].drawing.stroke(3).width[0] * 0.5 - half.frames[0].drawing.stroke(3).width[0]) < 1e-9);
@@ -246,7 +347,7 @@ private Q_SLOTS:
         QVERIFY_THROWS_EXCEPTION(Error, readTpl("<notapalette/>"));
         QVERIFY_THROWS_EXCEPTION(Error, readPli("PLIM"));
         QVERIFY_THROWS_EXCEPTION(Error, readPli("GIF89a......"));
-        const std::string whole = readFile(std::string(TOONALGO_TEST_DATA) + "/opentoonz/arrow.pli");
+        const std::string whole = readFile(levelPath("arrow.pli"));
         try {
             readPli(whole.substr(0, whole.size() / 2));
             QFAIL("a truncated level must not read");
