@@ -5,9 +5,78 @@
 #include "stats.h"
 
 #include "toonalgo/core/validate.h"
+#include "toonalgo/core/atomic_file.h"
+#include "toonalgo/core/error.h"
 #include "toonalgo/io/graph_file.h"
+#include "toonalgo/opentoonz/pli.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <filesystem>
 
 namespace toonalgo::cli {
+
+namespace {
+
+bool isDirectoryTarget(const std::string& path)
+{
+    return (!path.empty() && (path.back() == '/' || path.back() == '\\')) || std::filesystem::is_directory(path);
+}
+
+// LEVEL.pli -o DIR/: one drawing per frame (DIR/<level>_0001.json, …_0001a.json for lettered frames).
+int levelToFolder(const Args& a, const std::string& in, const std::string& dir)
+{
+    PliLevel level;
+    try {
+        level = readPli(readFile(in));
+    } catch (const Error& e) {
+        throw Error(in + ": " + e.what());
+    }
+    std::filesystem::create_directories(dir);
+    const std::string ext = a.get("--format") == "svg" ? ".svg" : ".json";
+    for (const PliFrame& f : level.frames) {
+        char name[32];
+        std::snprintf(name, sizeof name, "_%04d", f.number);
+        const std::filesystem::path out = std::filesystem::path(dir) / (std::filesystem::path(in).stem().string() + name + f.suffix + ext);
+        saveGraph(out.string(), f.drawing);
+    }
+    std::printf("%zu frames written to %s\n", level.frames.size(), dir.c_str());
+    return 0;
+}
+
+// DIR/ -o LEVEL.pli: the folder's drawings (sorted by name) as frames 1, 2, … of a new level; a trailing
+// number in a file name ("walk_0007.json") is kept as its frame number.
+int folderToLevel(const std::string& dir, const std::string& out)
+{
+    std::vector<std::filesystem::path> files;
+    for (const auto& e : std::filesystem::directory_iterator(dir)) {
+        const std::string ext = e.path().extension().string();
+        if (ext == ".json" || ext == ".svg" || ext == ".scap") files.push_back(e.path());
+    }
+    std::sort(files.begin(), files.end());
+    if (files.empty()) throw Error(dir + ": no drawings (.json, .svg, .scap) to make frames of");
+    PliLevel level;
+    int next = 1;
+    for (const auto& f : files) {
+        PliFrame frame;
+        const std::string stem = f.stem().string();
+        size_t end = stem.size();
+        std::string suffix;
+        if (end > 0 && std::isalpha(static_cast<unsigned char>(stem[end - 1])) && end > 1 && std::isdigit(static_cast<unsigned char>(stem[end - 2]))) suffix = stem.substr(--end);
+        size_t begin = end;
+        while (begin > 0 && std::isdigit(static_cast<unsigned char>(stem[begin - 1]))) --begin;
+        frame.number = begin < end ? std::stoi(stem.substr(begin, end - begin)) : next;
+        frame.suffix = begin < end ? suffix : "";
+        next = frame.number + 1;
+        frame.drawing = loadGraph(f.string());
+        level.frames.push_back(std::move(frame));
+    }
+    writeFileAtomically(out, writePli(level));
+    return 0;
+}
+
+}  // namespace
 
 int runConvert(const Argv& argv)
 {
@@ -23,11 +92,17 @@ int runConvert(const Argv& argv)
     a.flag("--no-metadata", "SVG output: leave out the data-toonalgo-* attributes");
     a.flag("--cleanup", "remove duplicate vertices and degenerate strokes before writing");
     a.option("--frame", "N", "OpenToonz .pli input: the frame number to convert (default: the first)", "0");
+    a.option("--format", "json|svg", "LEVEL.pli -o DIR/: the format of the frame files", "json");
     a.option("--stats", "FILE", "write counts and stage timings as JSON");
     if (!a.parse(argv)) return 0;
     if (!a.has("--output")) throw UsageError{"missing -o OUT (see 'toonalgo convert --help')"};
     const std::string in = a.inputs()[0], out = a.get("--output");
     refuseOverwrite(out, a.inputs());
+    if (isPli(in) && isDirectoryTarget(out)) return levelToFolder(a, in, out);
+    if (std::filesystem::is_directory(in)) {
+        if (!isPli(out)) throw UsageError{"a folder of drawings converts to a .pli level: -o LEVEL.pli"};
+        return folderToLevel(in, out);
+    }
     formatFromPath(out);  // fail on a bad output type before any work
 
     SvgReadOptions ro;

@@ -9,7 +9,9 @@
 #include "toonalgo/core/atomic_file.h"
 #include "toonalgo/core/error.h"
 #include "toonalgo/denoise/temporal_noise.h"
+#include "drawing_input.h"
 #include "toonalgo/io/graph_file.h"
+#include "toonalgo/opentoonz/pli.h"
 #include "toonalgo/render/render.h"
 
 #include <nlohmann/json.hpp>
@@ -53,8 +55,9 @@ int runDenoise(const Argv& argv)
     Args a("denoise", "FRAME... -o OUTDIR [options]",
            "Temporal noise control: a noise-free sequence from representative frames (ARAP registration, Hausdorff\n"
            "stroke correspondence, BetweenIT interpolation), then every frame at noise-reduction level L\n"
-           "(0: the input, 1: noise-free). Frames are written with their input names into OUTDIR.");
-    a.positionals("FRAME...", 1, -1, "the frames of the animation in order (.json, .svg, .scap)");
+           "(0: the input, 1: noise-free). Frames are written with their input names into OUTDIR.\n"
+           "OpenToonz: toonalgo denoise LEVEL.pli -o OUT.pli takes the level's frames and writes a new level.");
+    a.positionals("FRAME...", 1, -1, "the frames of the animation in order (.json, .svg, .scap), or one .pli level");
     a.option("-o,--output", "OUTDIR", "folder for the frames (created)");
     a.option("--window", "W", "uniform sampling of representative frames", "7");
     a.option("--keys", "K1,K2,...", "representative frames (0-based) instead of --window");
@@ -70,9 +73,13 @@ int runDenoise(const Argv& argv)
     if (!a.has("--output")) throw UsageError{"missing -o OUTDIR (see 'toonalgo denoise --help')"};
     if (a.has("--animation")) refuseOverwrite(a.get("--animation"), a.inputs());
     const fs::path outDir = a.get("--output");
+    // An OpenToonz level: its frames are the animation, the result another level.
+    const bool levelMode = a.inputs().size() == 1 && isPli(a.inputs()[0]);
+    if (levelMode && outDir.extension() != ".pli") throw UsageError{"a .pli level denoises into a .pli level: -o OUT.pli"};
+    if (levelMode) refuseOverwrite(outDir.string(), a.inputs());
     if (a.has("--contact-sheet")) refuseOverwrite(a.get("--contact-sheet"), a.inputs());
     for (const std::string& in : a.inputs())
-        if (fs::exists(outDir / fs::path(in).filename()) && fs::equivalent(outDir / fs::path(in).filename(), in))
+        if (!(a.inputs().size() == 1 && isPli(in)) && fs::exists(outDir / fs::path(in).filename()) && fs::equivalent(outDir / fs::path(in).filename(), in))
             throw Error("refusing to overwrite the input " + in + " (choose another output folder)");
 
     NoiseParams np;
@@ -92,7 +99,18 @@ int runDenoise(const Argv& argv)
     ProgressBar bar;
     stats.stage("read");
     std::vector<StrokeGraph> frames;
-    for (const std::string& f : a.inputs()) frames.push_back(loadGraph(f));
+    PliLevel level;
+    if (levelMode) {
+        try {
+            level = readPli(readFile(a.inputs()[0]));
+        } catch (const Error& e) {
+            throw Error(a.inputs()[0] + ": " + e.what());
+        }
+        for (const PliFrame& f : level.frames) frames.push_back(f.drawing);
+        if (frames.empty()) throw Error(a.inputs()[0] + ": the level has no frames");
+    } else {
+        for (const std::string& f : a.inputs()) frames.push_back(loadGraph(f));
+    }
     const int n = static_cast<int>(frames.size());
     stats.count("frames", n);
     double strokes = 0;
@@ -133,11 +151,21 @@ int runDenoise(const Argv& argv)
         stats.count("representative_frames", static_cast<double>(reps.size()));
     }
     stats.stage("write");
-    fs::create_directories(outDir);
     double outStrokes = 0;
-    for (int k = 0; k < n; ++k) {
-        saveGraph((outDir / fs::path(a.inputs()[k]).filename()).string(), out[k]);
-        outStrokes += out[k].strokeCount();
+    if (levelMode) {
+        for (int k = 0; k < n; ++k) {
+            outStrokes += out[k].strokeCount();
+            if (levels[k] <= 0 && !a.has("--baseline")) continue;  // level 0: the frame as it was, every byte
+            level.frames[k].drawing = out[k];
+            level.frames[k].modified = true;
+        }
+        writeFileAtomically(outDir.string(), writePli(level));
+    } else {
+        fs::create_directories(outDir);
+        for (int k = 0; k < n; ++k) {
+            saveGraph((outDir / fs::path(a.inputs()[k]).filename()).string(), out[k]);
+            outStrokes += out[k].strokeCount();
+        }
     }
     stats.count("output_strokes", outStrokes);
     if (a.has("--contact-sheet")) {

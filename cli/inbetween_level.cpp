@@ -78,17 +78,21 @@ int inbetweenLevel(const Args& a)
         } else {
             for (int i = 1; i < gap; ++i) times.push_back(static_cast<double>(i) / gap);
         }
-        if (static_cast<int>(times.size()) > gap - 1)
+        // No free frame numbers between the keys: the inbetweens take letters (1a, 1b, …), as OpenToonz
+        // names frames inserted between two others.
+        const bool letters = static_cast<int>(times.size()) > gap - 1;
+        if (letters && times.size() > 26)
             throw Error("no room for " + std::to_string(times.size()) + " inbetweens between frames " + std::to_string(keys[k]) + " and " +
-                        std::to_string(keys[k + 1]));
+                        std::to_string(keys[k + 1]) + " (at most 26 lettered frames)");
         const std::string easeName = a.get("--ease");
         const Ease ease = easeName == "in" ? Ease::In : easeName == "out" ? Ease::Out : easeName == "inout" ? Ease::InOut : Ease::Linear;
         for (size_t i = 0; i < times.size(); ++i) {
             PliFrame f;
-            f.number = keys[k] + static_cast<int>(i) + 1;
+            f.number = letters ? keys[k] : keys[k] + static_cast<int>(i) + 1;
+            if (letters) f.suffix = std::string(1, static_cast<char>('a' + i));
             f.drawing = sessions[k]->frame(applyEase(times[i], ease));
             for (int s = 0; s < f.drawing.strokeCount(); ++s) f.drawing.stroke(s).properties.erase("pli_style");
-            auto existing = byNumber.find(f.number);
+            auto existing = letters ? byNumber.end() : byNumber.find(f.number);
             if (existing != byNumber.end()) level.frames[existing->second] = std::move(f);  // an inbetween slot: replaced
             else {
                 byNumber[f.number] = level.frames.size();
@@ -97,7 +101,8 @@ int inbetweenLevel(const Args& a)
             ++added;
         }
     }
-    std::sort(level.frames.begin(), level.frames.end(), [](const PliFrame& x, const PliFrame& y) { return x.number < y.number; });
+    std::sort(level.frames.begin(), level.frames.end(),
+              [](const PliFrame& x, const PliFrame& y) { return x.number != y.number ? x.number < y.number : x.suffix < y.suffix; });
     stats.stage("write");
     if (inPlace) replaceFileKeepingBackup(out, writePli(level));  // the previous level stays as OUT.pli.bak
     else writeFileAtomically(out, writePli(level));

@@ -335,9 +335,60 @@ private Q_SLOTS:
         QVERIFY(toonalgo::test::graphDifference(ib.frames[1].drawing, in.frames[1].drawing) != "");
         QVERIFY(ib.frames[1].drawing.strokeCount() >= 10);
         QCOMPARE(run(cli, {"inbetween", level, "--keys", "1,40", "-o", out}).exitCode, 1);       // no frame 40
-        QCOMPARE(run(cli, {"inbetween", level, "--keys", "1,2", "--frames", "3", "-o", out}).exitCode, 1);  // no room
+        // A real two-frame level (pare.pli, frames 1 and 2): no free numbers between the keys, so the
+        // three inbetweens become frames 1a, 1b, 1c — a valid level OpenToonz can expose.
+        const QString pare = data + "/opentoonz/library/custom_styles/pare.pli", pareOut = dir.path() + "/pare_ib.pli";
+        QCOMPARE(run(cli, {"inbetween", pare, "--keys", "1,2", "--frames", "3", "-o", pareOut}).exitCode, 0);
+        const toonalgo::PliLevel p = toonalgo::readPli(toonalgo::readFile(pareOut.toStdString()));
+        QCOMPARE(p.frames.size(), size_t(5));
+        QCOMPARE(p.frames[1].number, 1);
+        QCOMPARE(p.frames[1].suffix, std::string("a"));
+        QCOMPARE(p.frames[3].suffix, std::string("c"));
+        QCOMPARE(p.frames[4].number, 2);
+        QVERIFY(p.frames[2].drawing.strokeCount() >= 1);
         QCOMPARE(run(cli, {"inbetween", level, "-o", out}).exitCode, 2);                        // --keys needed
         QCOMPARE(run(cli, {"inbetween", level, "--keys", "1,4", "-o", level}).exitCode, 1);     // never over the input
+    }
+
+    void levelsAsFoldersAndDenoised()
+    {
+        QTemporaryDir dir;
+        const QString level = data + "/opentoonz/library/custom_styles/ant.pli";
+        // LEVEL.pli → one drawing per frame, and the folder back into a level.
+        QCOMPARE(run(cli, {"convert", level, "-o", dir.path() + "/frames/"}).exitCode, 0);
+        QCOMPARE(QDir(dir.path() + "/frames").entryList({"*.json"}).size(), 7);
+        QCOMPARE(run(cli, {"convert", dir.path() + "/frames", "-o", dir.path() + "/back.pli"}).exitCode, 0);
+        const toonalgo::PliLevel back = toonalgo::readPli(toonalgo::readFile((dir.path() + "/back.pli").toStdString()));
+        QCOMPARE(back.frames.size(), size_t(7));
+        QCOMPARE(back.frames[6].number, 7);
+        // denoise LEVEL.pli: frames at level 0 stay as they were (ant.pli is a 5.5 level, so they are
+        // re-encoded: equal within the format's quantisation), the others change.
+        QFile curve(dir.path() + "/levels.json");
+        QVERIFY(curve.open(QIODevice::WriteOnly));
+        curve.write("{\"levels\": [0, 0, 1, 1, 1, 0, 0]}");
+        curve.close();
+        const auto r = run(cli, {"denoise", level, "-o", dir.path() + "/calm.pli", "--window", "3", "--levels", dir.path() + "/levels.json"});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        const toonalgo::PliLevel in = toonalgo::readPli(toonalgo::readFile(level.toStdString()));
+        const toonalgo::PliLevel calm = toonalgo::readPli(toonalgo::readFile((dir.path() + "/calm.pli").toStdString()));
+        QCOMPARE(calm.frames.size(), size_t(7));
+        QCOMPARE(calm.frames[0].drawing.strokeCount(), in.frames[0].drawing.strokeCount());
+        double worst = 0;
+        for (int i = 0; i < in.frames[0].drawing.strokeCount(); ++i)
+            for (int k = 0; k < in.frames[0].drawing.stroke(i).size(); ++k)
+                worst = std::max(worst, (calm.frames[0].drawing.stroke(i).points[k] - in.frames[0].drawing.stroke(i).points[k]).norm());
+        QVERIFY2(worst < 2e-4, qPrintable(QString::number(worst)));
+        QVERIFY(toonalgo::test::graphDifference(calm.frames[3].drawing, in.frames[3].drawing) != "");
+        // A truncated level: one line naming the offset and the tag.
+        QFile trunc(dir.path() + "/trunc.pli");
+        QVERIFY(trunc.open(QIODevice::WriteOnly));
+        QFile whole(level);
+        QVERIFY(whole.open(QIODevice::ReadOnly));
+        trunc.write(whole.readAll().left(3000));
+        trunc.close();
+        const auto t = run(cli, {"info", dir.path() + "/trunc.pli"});
+        QCOMPARE(t.exitCode, 1);
+        QVERIFY2(t.err.contains("pli: byte") && t.err.contains(" tag at byte ") && t.err.count('\n') == 1, qPrintable(t.err));
     }
 
     void inbetweenAnOpenToonzScene()

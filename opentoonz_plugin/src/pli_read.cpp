@@ -29,6 +29,25 @@ struct ChainTag {
     bool loop = false;
 };
 
+const char* tagName(unsigned type)
+{
+    switch (type) {
+    case TEXT: return "TEXT";
+    case GROUP: return "GROUP";
+    case IMAGE: return "IMAGE";
+    case COLOR: return "COLOR";
+    case STYLE: return "STYLE";
+    case INTERSECTION_DATA: return "INTERSECTION_DATA";
+    case IMAGE_BEGIN: return "IMAGE_BEGIN";
+    case THICK_QUADRATIC_CHAIN: return "THICK_QUADRATIC_CHAIN";
+    case THICK_QUADRATIC_LOOP: return "THICK_QUADRATIC_LOOP";
+    case OUTLINE_OPTIONS: return "OUTLINE_OPTIONS";
+    case PRECISION_SCALE: return "PRECISION_SCALE";
+    case AUTOCLOSE_TOLERANCE: return "AUTOCLOSE_TOLERANCE";
+    default: return "unknown";
+    }
+}
+
 class Reader {
 public:
     Reader(std::string_view bytes, const PliReadOptions& opt) : b_(bytes), opt_(opt) {}
@@ -151,11 +170,15 @@ private:
             if (type == SET_DATA_8) { width_ = 1; continue; }
             if (type == SET_DATA_16) { width_ = 2; continue; }
             if (type == SET_DATA_32) { width_ = 4; continue; }
-            need(len);
             const size_t payload = pos_, payloadEnd = pos_ + len;
             const size_t savedEnd = end_;
-            end_ = payloadEnd;
-            tag(type, start, len);
+            try {
+                need(len);
+                end_ = payloadEnd;
+                tag(type, start, len);
+            } catch (const Error& e) {
+                throw Error(std::string(e.what()) + " (in the " + tagName(type) + " tag at byte " + std::to_string(start) + ")");
+            }
             end_ = savedEnd;
             pos_ = payloadEnd;
             (void)payload;
