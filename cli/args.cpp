@@ -126,6 +126,20 @@ int Args::integer(const std::string& name) const
     return static_cast<int>(x);
 }
 
+std::vector<int> Args::integers(const std::string& name, int minimum) const
+{
+    std::vector<int> out;
+    std::stringstream ss(get(name));
+    std::string item;
+    while (std::getline(ss, item, ',')) {
+        char* end = nullptr;
+        const long k = std::strtol(item.c_str(), &end, 10);
+        if (item.empty() || *end || k < minimum) throw UsageError{name + " expects numbers ≥ " + std::to_string(minimum) + ", got '" + item + "'"};
+        out.push_back(static_cast<int>(k));
+    }
+    return out;
+}
+
 std::string Args::help() const
 {
     std::ostringstream out;

@@ -32,6 +32,8 @@ public:
     std::vector<std::string> all(const std::string& name) const;  // every value of a repeated option
     double number(const std::string& name) const;    // parsed, UsageError naming the option if not a number
     int integer(const std::string& name) const;
+    // A comma-separated list of integers ≥ minimum ("1,5,9"); UsageError naming the option otherwise.
+    std::vector<int> integers(const std::string& name, int minimum) const;
     const std::vector<std::string>& inputs() const { return positional_; }
     std::string help() const;
 

@@ -85,16 +85,7 @@ int runDenoise(const Argv& argv)
     NoiseParams np;
     np.window = a.integer("--window");
     if (np.window < 1) throw UsageError{"--window must be at least 1"};
-    if (a.has("--keys")) {
-        std::stringstream ss(a.get("--keys"));
-        std::string item;
-        while (std::getline(ss, item, ',')) {
-            char* end = nullptr;
-            const long k = std::strtol(item.c_str(), &end, 10);
-            if (item.empty() || *end || k < 0) throw UsageError{"--keys expects frame numbers, got '" + item + "'"};
-            np.keys.push_back(static_cast<int>(k));
-        }
-    }
+    if (a.has("--keys")) np.keys = a.integers("--keys", 0);
     Stats stats("denoise");
     ProgressBar bar;
     stats.stage("read");

@@ -26,15 +26,8 @@ int inbetweenLevel(const Args& a)
     if (std::filesystem::path(out).extension() != ".pli") throw UsageError{"-o must name a .pli level for a .pli input"};
     if (!inPlace) refuseOverwrite(out, a.inputs());
     if (!a.has("--keys")) throw UsageError{"a level needs --keys K1,K2,… (its key frame numbers)"};
-    std::vector<int> keys;
-    std::stringstream ss(a.get("--keys"));
+    const std::vector<int> keys = a.integers("--keys", 1);
     std::string item;
-    while (std::getline(ss, item, ',')) {
-        char* end = nullptr;
-        const long k = std::strtol(item.c_str(), &end, 10);
-        if (item.empty() || *end || k < 1) throw UsageError{"--keys expects frame numbers, got '" + item + "'"};
-        keys.push_back(static_cast<int>(k));
-    }
     if (keys.size() < 2 || !std::is_sorted(keys.begin(), keys.end()) || std::adjacent_find(keys.begin(), keys.end()) != keys.end())
         throw UsageError{"--keys needs two or more increasing frame numbers"};
 
