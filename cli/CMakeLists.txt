@@ -9,6 +9,7 @@ add_executable(toonalgo_cli
     gif_writer.cpp
     demo_denoise.cpp
     demo_inbetween.cpp
+    demo_opentoonz.cpp
     demo_segment.cpp
     cmd_convert.cpp
     cmd_demo.cpp

@@ -49,7 +49,7 @@ std::vector<fs::path> sampleFiles(const fs::path& dir)
         const std::string ext = e.path().extension().string();
         // Scribble files are inputs of the toolsets, not drawings of their own.
         const std::string folder = e.path().parent_path().filename().string();
-        if (folder == "scribbles" || folder == "keys") continue;
+        if (folder == "scribbles" || folder == "keys" || folder == "opentoonz") continue;
         if (ext == ".svg" || ext == ".scap" || ext == ".json") files.push_back(e.path());
     }
     std::sort(files.begin(), files.end());
@@ -172,6 +172,7 @@ int runDemo(const Argv& argv)
     bar.update(0.99, "inbetweening");
     demoInbetweening(samples, out, report);
     demoDenoising(samples, out, report);
+    demoOpenToonz(samples, out, report);
     report.write((out / "index.html").string());
     bar.finish();
     std::cout << "demo results written to " << fs::absolute(out).string() << "/index.html\n";
