@@ -1,5 +1,6 @@
 #include "args.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -138,6 +139,15 @@ std::vector<int> Args::integers(const std::string& name, int minimum) const
         out.push_back(static_cast<int>(k));
     }
     return out;
+}
+
+std::string Args::choice(const std::string& name, const std::vector<std::string>& choices) const
+{
+    const std::string v = get(name);
+    if (std::find(choices.begin(), choices.end(), v) != choices.end()) return v;
+    std::string list;
+    for (const std::string& c : choices) list += (list.empty() ? "" : ", ") + c;
+    throw UsageError{name + " must be one of " + list + ", not '" + v + "'"};
 }
 
 std::string Args::help() const

@@ -34,6 +34,8 @@ public:
     int integer(const std::string& name) const;
     // A comma-separated list of integers ≥ minimum ("1,5,9"); UsageError naming the option otherwise.
     std::vector<int> integers(const std::string& name, int minimum) const;
+    // The value of an option that must be one of `choices`; UsageError listing them otherwise.
+    std::string choice(const std::string& name, const std::vector<std::string>& choices) const;
     const std::vector<std::string>& inputs() const { return positional_; }
     std::string help() const;
 

@@ -90,12 +90,7 @@ int runInbetween(const Argv& argv)
     const fs::path outDir = a.get("--output");
     std::vector<double> times = a.has("--timing") ? parseTiming(a.get("--timing")) : uniformTiming(a.integer("--frames"));
     if (!a.has("--timing") && (a.integer("--frames") < 1 || a.integer("--frames") > 1000)) throw UsageError{"--frames must be in 1 … 1000"};
-    const std::string easeName = a.get("--ease");
-    Ease ease = Ease::Linear;
-    if (easeName == "in") ease = Ease::In;
-    else if (easeName == "out") ease = Ease::Out;
-    else if (easeName == "inout") ease = Ease::InOut;
-    else if (easeName != "linear") throw UsageError{"--ease must be linear, in, out or inout"};
+    const Ease ease = easeOption(a);
     for (double& t : times) t = applyEase(t, ease);
     MatchParams mp;
     mp.threshold = a.number("--threshold");

@@ -16,6 +16,12 @@
 
 namespace toonalgo::cli {
 
+Ease easeOption(const Args& a)
+{
+    const std::string e = a.choice("--ease", {"linear", "in", "out", "inout"});
+    return e == "in" ? Ease::In : e == "out" ? Ease::Out : e == "inout" ? Ease::InOut : Ease::Linear;
+}
+
 int inbetweenLevel(const Args& a)
 {
     const std::string in = a.inputs()[0];
@@ -77,8 +83,7 @@ int inbetweenLevel(const Args& a)
         if (letters && times.size() > 26)
             throw Error("no room for " + std::to_string(times.size()) + " inbetweens between frames " + std::to_string(keys[k]) + " and " +
                         std::to_string(keys[k + 1]) + " (at most 26 lettered frames)");
-        const std::string easeName = a.get("--ease");
-        const Ease ease = easeName == "in" ? Ease::In : easeName == "out" ? Ease::Out : easeName == "inout" ? Ease::InOut : Ease::Linear;
+        const Ease ease = easeOption(a);
         for (size_t i = 0; i < times.size(); ++i) {
             PliFrame f;
             f.number = letters ? keys[k] : keys[k] + static_cast<int>(i) + 1;

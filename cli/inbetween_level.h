@@ -4,8 +4,13 @@
 
 #include "args.h"
 
+#include "toonalgo/inbetween/composite_interpolation.h"
+
 namespace toonalgo::cli {
 
 int inbetweenLevel(const Args& args);
+
+// --ease as the library's Ease (linear, in, out, inout).
+Ease easeOption(const Args& args);
 
 }  // namespace toonalgo::cli

@@ -1,4 +1,5 @@
 #include "inbetween_scene.h"
+#include "inbetween_level.h"
 
 #include "commands.h"
 #include "stats.h"
@@ -102,8 +103,7 @@ int inbetweenScene(const Args& a)
     for (const PliFrame& f : pli.frames) nextFrame = std::max(nextFrame, f.number + 1);
     stats.stage("interpolate");
     int added = 0;
-    const std::string easeName = a.get("--ease");
-    const Ease ease = easeName == "in" ? Ease::In : easeName == "out" ? Ease::Out : easeName == "inout" ? Ease::InOut : Ease::Linear;
+    const Ease ease = easeOption(a);
     for (size_t k = 0; k + 1 < keys.size(); ++k) {
         if (keys[k].length < 2 || keys[k + 1].row != keys[k].row + keys[k].length) continue;  // nothing held, or a gap
         InbetweenSession session(frameOf(keys[k].drawing), frameOf(keys[k + 1].drawing));
