@@ -19,8 +19,10 @@ include(FeatureSummary)
 
 # KDECompilerSettings defaults to -fno-exceptions; the core, Boost and nlohmann-json need them.
 kde_enable_exceptions()
-# KDECMakeSettings turns AUTOMOC on everywhere; only the Qt tests need it.
+# KDECMakeSettings turns AUTOMOC/AUTORCC/AUTOUIC on everywhere; only the Qt tests need moc.
 set(CMAKE_AUTOMOC OFF)
+set(CMAKE_AUTORCC OFF)
+set(CMAKE_AUTOUIC OFF)
 
 ecm_setup_version(${PROJECT_VERSION}
     VARIABLE_PREFIX TOONALGO
