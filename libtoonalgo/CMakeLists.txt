@@ -27,6 +27,7 @@ add_library(toonalgo STATIC
     segment/lazybrush.cpp
     segment/segments.cpp
     segment/smart_scribbles.cpp
+    vectorize/gradient_clustering.cpp
 )
 add_library(ToonAlgo::core ALIAS toonalgo)
 target_include_directories(toonalgo PUBLIC

@@ -32,6 +32,7 @@ ecm_add_tests(
     test_inbetween_tools.cpp
     test_denoise.cpp
     test_pli.cpp
+    test_vectorize.cpp
     LINK_LIBRARIES toonalgo_testsupport
 )
 add_dependencies(test_cli toonalgo_cli)

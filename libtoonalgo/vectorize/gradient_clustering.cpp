@@ -1,0 +1,122 @@
+// Gradient pixel clustering (seed 4.4.1).
+#include "toonalgo/vectorize/gradient_clustering.h"
+
+#include "toonalgo/core/error.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+namespace toonalgo {
+namespace {
+
+// Points bucketed in cells of `cell` px, rebuilt as they move.
+class Grid {
+public:
+    explicit Grid(double cell) : cell_(cell) {}
+    void build(const std::vector<Vec2>& pts)
+    {
+        cells_.clear();
+        for (size_t i = 0; i < pts.size(); ++i) cells_[key(pts[i])].push_back(static_cast<int>(i));
+    }
+    template <class F> void around(const Vec2& p, F f) const
+    {
+        const long long cx = static_cast<long long>(std::floor(p.x() / cell_)), cy = static_cast<long long>(std::floor(p.y() / cell_));
+        for (long long dy = -1; dy <= 1; ++dy)
+            for (long long dx = -1; dx <= 1; ++dx) {
+                auto it = cells_.find(pack(cx + dx, cy + dy));
+                if (it == cells_.end()) continue;
+                for (int j : it->second) f(j);
+            }
+    }
+
+private:
+    static unsigned long long pack(long long x, long long y) { return static_cast<unsigned long long>(x) * 0x9E3779B97F4A7C15ULL ^ static_cast<unsigned long long>(y); }
+    unsigned long long key(const Vec2& p) const
+    {
+        return pack(static_cast<long long>(std::floor(p.x() / cell_)), static_cast<long long>(std::floor(p.y() / cell_)));
+    }
+    double cell_;
+    std::unordered_map<unsigned long long, std::vector<int>> cells_;
+};
+
+}  // namespace
+
+PixelCluster clusterPixels(const cv::Mat& input, const ClusteringParams& p, const ProgressFn& progress)
+{
+    if (input.empty() || input.channels() != 1) throw Error("clustering needs a single-channel image");
+    cv::Mat gray;
+    input.convertTo(gray, CV_32F, input.depth() == CV_8U ? 1.0 / 255.0 : 1.0);
+    cv::Mat gx, gy;
+    cv::Sobel(gray, gx, CV_32F, 1, 0, 3, 1.0 / 8.0);
+    cv::Sobel(gray, gy, CV_32F, 0, 1, 3, 1.0 / 8.0);
+    cv::Mat mag;
+    cv::magnitude(gx, gy, mag);
+    double maxMag = 0;
+    cv::minMaxLoc(mag, nullptr, &maxMag);
+    PixelCluster out;
+    if (maxMag <= 0) return out;
+    const float eps = static_cast<float>(p.gradientThreshold * maxMag);
+
+    // Moving pixels: |∇| ≥ ε. They head towards darker ink, i.e. along −∇ (lines are dark), at a fixed direction.
+    std::vector<Vec2> pos, dir;
+    for (int y = 0; y < gray.rows; ++y)
+        for (int x = 0; x < gray.cols; ++x) {
+            const float m = mag.at<float>(y, x);
+            if (m < eps) continue;
+            pos.emplace_back(x + 0.5, y + 0.5);
+            dir.emplace_back(-gx.at<float>(y, x) / m, -gy.at<float>(y, x) / m);
+        }
+    const int n = static_cast<int>(pos.size());
+    out.movingAtStart = n;
+    std::vector<char> moving(n, 1);
+    std::vector<double> travelled(n, 0.0);
+    Grid grid(std::max(p.neighbourhood, 1e-3));
+    const double r2 = p.neighbourhood * p.neighbourhood;
+    int stillMoving = n;
+    int it = 0;
+    for (; it < p.maxIterations && stillMoving >= std::max(1.0, p.stopFraction * n); ++it) {
+        grid.build(pos);
+        // Stop where a pixel of the opposing band (∇_i·∇_j < 0) has travelled past p_i ((p_j − p_i)·∇_i < 0).
+        std::vector<char> stop(n, 0);
+        for (int i = 0; i < n; ++i) {
+            if (!moving[i]) continue;
+            grid.around(pos[i], [&](int j) {
+                if (stop[i] || j == i) return;
+                const Vec2 d = pos[j] - pos[i];
+                if (d.squaredNorm() > r2) return;
+                if (dir[i].dot(dir[j]) < 0 && d.dot(dir[i]) < 0) stop[i] = 1;
+            });
+        }
+        stillMoving = 0;
+        for (int i = 0; i < n; ++i) {
+            if (!moving[i]) continue;
+            if (stop[i]) { moving[i] = 0; continue; }
+            pos[i] += p.step * dir[i];
+            travelled[i] += p.step;
+            ++stillMoving;
+        }
+        if ((it & 15) == 0) reportProgress(progress, 1.0 - static_cast<double>(stillMoving) / std::max(1, n), "clustering");
+    }
+    out.iterations = it;
+    // Outliers: pixels that never moved, or with fewer than two neighbours within the neighbourhood.
+    grid.build(pos);
+    std::vector<int> neighbours(n, 0);
+    std::vector<double> conservative(travelled);
+    for (int i = 0; i < n; ++i)
+        grid.around(pos[i], [&](int j) {
+            if (j == i || (pos[j] - pos[i]).squaredNorm() > r2) return;
+            ++neighbours[i];
+            conservative[i] = std::max(conservative[i], travelled[j]);  // r_i = max r_j over the neighbourhood
+        });
+    for (int i = 0; i < n; ++i) {
+        if (travelled[i] <= 0 || neighbours[i] < 2) continue;
+        out.points.push_back(pos[i]);
+        out.radius.push_back(conservative[i]);
+    }
+    return out;
+}
+
+}  // namespace toonalgo
