@@ -28,6 +28,7 @@ add_library(toonalgo STATIC
     segment/segments.cpp
     segment/smart_scribbles.cpp
     vectorize/gradient_clustering.cpp
+    vectorize/topology.cpp
 )
 add_library(ToonAlgo::core ALIAS toonalgo)
 target_include_directories(toonalgo PUBLIC

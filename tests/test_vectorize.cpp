@@ -4,6 +4,7 @@
 #include "toonalgo/core/build_nodes.h"
 #include "toonalgo/render/render.h"
 #include "toonalgo/vectorize/gradient_clustering.h"
+#include "toonalgo/vectorize/topology.h"
 
 #include <QTest>
 
@@ -62,6 +63,44 @@ private Q_SLOTS:
         }
         QVERIFY(near30 > 100 && near50 > 100);
         QCOMPARE(between, 0);
+    }
+
+    void topologyOfATee()
+    {
+        // A T: endpoints at the three tips, one junction where they meet, three segments.
+        const StrokeGraph g = graphFromStrokes({makeStroke({Vec2(20, 30.5), Vec2(180, 30.5)}, 6), makeStroke({Vec2(100.5, 30.5), Vec2(100.5, 130)}, 6)},
+                                               200, 160, 1e-9);
+        const PixelCluster c = clusterPixels(grayOf(g));
+        const Topology t = extractTopology(c);
+        QCOMPARE(t.endpoints.size(), size_t(3));
+        QCOMPARE(t.junctions.size(), size_t(1));
+        QCOMPARE(t.segments.size(), size_t(3));
+        const Vec2 j = c.points[t.junctions[0]];
+        QVERIFY2((j - Vec2(100.5, 30.5)).norm() < 4, qPrintable(QString("%1 %2").arg(j.x()).arg(j.y())));
+        for (int e : t.endpoints) {
+            const Vec2 p = c.points[e];
+            const double tip = std::min({(p - Vec2(20, 30.5)).norm(), (p - Vec2(180, 30.5)).norm(), (p - Vec2(100.5, 130)).norm()});
+            QVERIFY2(tip < 4 + 2 * 3 + 1, qPrintable(QString("%1 %2").arg(p.x()).arg(p.y())));  // tips retract by ≤ 2r
+        }
+    }
+
+    void topologyOfACornerAndARing()
+    {
+        const StrokeGraph corner = graphFromStrokes({makeStroke({Vec2(30, 30), Vec2(150, 30), Vec2(150, 120)}, 6)}, 200, 160, 1e-9);
+        const Topology tc = extractTopology(clusterPixels(grayOf(corner)));
+        QCOMPARE(tc.endpoints.size(), size_t(2));
+        QCOMPARE(tc.junctions.size(), size_t(0));
+        QCOMPARE(tc.segments.size(), size_t(1));
+        // A ring: the global MST cuts it, the local MSTs at the leaves close it again — one loop.
+        Stroke ring;
+        for (int k = 0; k < 96; ++k) ring.points.emplace_back(100 + 50 * std::cos(2 * M_PI * k / 96), 80 + 50 * std::sin(2 * M_PI * k / 96));
+        ring.closed = true;
+        ring.fillAttributes(6);
+        const Topology tr = extractTopology(clusterPixels(grayOf(graphFromStrokes({ring}, 200, 160, 1e-9))));
+        QCOMPARE(tr.endpoints.size(), size_t(0));
+        QCOMPARE(tr.junctions.size(), size_t(0));
+        QCOMPARE(tr.segments.size(), size_t(1));
+        QVERIFY(tr.segments[0].loop);
     }
 
     void blankImageGivesNothing()

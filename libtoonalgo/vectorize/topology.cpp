@@ -1,0 +1,172 @@
+// Topology extraction and loop fixing (seed 4.4.2).
+#include "toonalgo/vectorize/topology.h"
+
+#include "toonalgo/core/point_kdtree.h"
+
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/kruskal_min_spanning_tree.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+namespace toonalgo {
+namespace {
+
+using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property, boost::property<boost::edge_weight_t, double>>;
+using Edge = std::pair<int, int>;
+
+std::vector<Edge> mst(int n, const std::vector<Edge>& edges, const std::vector<double>& weights)
+{
+    Graph g(n);
+    for (size_t k = 0; k < edges.size(); ++k) boost::add_edge(edges[k].first, edges[k].second, weights[k], g);
+    std::vector<boost::graph_traits<Graph>::edge_descriptor> tree;
+    boost::kruskal_minimum_spanning_tree(g, std::back_inserter(tree));
+    std::vector<Edge> out;
+    for (const auto& e : tree) out.emplace_back(static_cast<int>(boost::source(e, g)), static_cast<int>(boost::target(e, g)));
+    return out;
+}
+
+using Adjacency = std::vector<std::set<int>>;
+
+Adjacency adjacency(int n, const std::vector<Edge>& edges)
+{
+    Adjacency adj(n);
+    for (const auto& [a, b] : edges) {
+        adj[a].insert(b);
+        adj[b].insert(a);
+    }
+    return adj;
+}
+
+// Iterative leaf pruning (4.4.2): all leaves are removed together, round after round; each carries the
+// length already removed from its branch, and a leaf stays once removing it would make that length
+// exceed the local stroke thickness (2·r). Twigs vanish; real branches only lose their tip.
+void pruneLeaves(Adjacency& adj, const PixelCluster& c)
+{
+    const int n = static_cast<int>(adj.size());
+    std::vector<double> removed(n, 0.0);
+    std::vector<char> frozen(n, 0);
+    while (true) {
+        std::vector<std::pair<int, int>> cut;  // (leaf, its neighbour)
+        std::vector<double> carry(n, 0.0);
+        for (int leaf = 0; leaf < n; ++leaf) {
+            if (adj[leaf].size() != 1 || frozen[leaf]) continue;
+            const int nb = *adj[leaf].begin();
+            if (adj[nb].size() == 1) { frozen[leaf] = 1; continue; }  // the last edge of a path: keep it
+            const double length = removed[leaf] + (c.points[leaf] - c.points[nb]).norm();
+            if (length > 2.0 * c.radius[leaf]) { frozen[leaf] = 1; continue; }
+            cut.emplace_back(leaf, nb);
+            carry[nb] = std::max(carry[nb], length);
+        }
+        if (cut.empty()) return;
+        for (auto [leaf, nb] : cut) {
+            adj[leaf].erase(nb);
+            adj[nb].erase(leaf);
+        }
+        for (int i = 0; i < n; ++i) removed[i] = std::max(removed[i], carry[i]);
+    }
+}
+
+}  // namespace
+
+Topology extractTopology(const PixelCluster& c)
+{
+    Topology out;
+    const int n = static_cast<int>(c.points.size());
+    if (n == 0) return out;
+    const PointKdTree tree(c.points);
+    // Cluster graph: each point to its neighbours within the local stroke thickness.
+    std::vector<Edge> edges;
+    std::vector<double> weights;
+    std::vector<std::pair<size_t, double>> found;
+    for (int i = 0; i < n; ++i) {
+        tree.within(c.points[i], std::max(1.0, c.radius[i]), found);
+        for (const auto& [j, d2] : found)
+            if (static_cast<int>(j) > i) {
+                edges.emplace_back(i, static_cast<int>(j));
+                weights.push_back(std::sqrt(d2));
+            }
+    }
+    const std::vector<Edge> global = mst(n, edges, weights);
+    Adjacency adj = adjacency(n, global);
+    pruneLeaves(adj, c);
+
+    // Loop fixing: a local MST around every leaf (range 4·r), global-MST edges at weight zero so it
+    // follows the tree and only grows across the cut; the union is pruned again.
+    std::set<Edge> inGlobal;
+    for (auto [a, b] : global) inGlobal.insert({std::min(a, b), std::max(a, b)});
+    std::vector<Edge> extra;
+    for (int leaf = 0; leaf < n; ++leaf) {
+        if (adj[leaf].size() != 1) continue;
+        tree.within(c.points[leaf], 4.0 * std::max(1.0, c.radius[leaf]), found);
+        std::vector<int> local;
+        std::map<int, int> index;
+        for (const auto& [j, d2] : found) {
+            index[static_cast<int>(j)] = static_cast<int>(local.size());
+            local.push_back(static_cast<int>(j));
+        }
+        std::vector<Edge> le;
+        std::vector<double> lw;
+        for (size_t a = 0; a < local.size(); ++a)
+            for (size_t b = a + 1; b < local.size(); ++b) {
+                const int i = local[a], j = local[b];
+                const double d = (c.points[i] - c.points[j]).norm();
+                if (d > std::max(1.0, std::max(c.radius[i], c.radius[j]))) continue;
+                le.emplace_back(static_cast<int>(a), static_cast<int>(b));
+                lw.push_back(inGlobal.count({std::min(i, j), std::max(i, j)}) ? 0.0 : d);
+            }
+        for (auto [a, b] : mst(static_cast<int>(local.size()), le, lw)) extra.emplace_back(local[a], local[b]);
+    }
+    for (auto [a, b] : extra) {
+        adj[a].insert(b);
+        adj[b].insert(a);
+    }
+    pruneLeaves(adj, c);
+    for (int i = 0; i < n; ++i)
+        for (int j : adj[i])
+            if (j > i) out.skeleton.emplace_back(i, j);
+
+    // Collapse valence-2 chains into segments between topology nodes.
+    std::vector<char> isNode(n, 0);
+    for (int i = 0; i < n; ++i) {
+        if (adj[i].size() == 1) { isNode[i] = 1; out.endpoints.push_back(i); }
+        else if (adj[i].size() >= 3) { isNode[i] = 1; out.junctions.push_back(i); }
+    }
+    std::set<Edge> used;
+    auto walk = [&](int from, int first) {
+        TopologySegment seg;
+        seg.points = {from};
+        int prev = from, cur = first;
+        used.insert({std::min(from, first), std::max(from, first)});
+        while (true) {
+            seg.points.push_back(cur);
+            if (isNode[cur] || cur == from) break;
+            int next = -1;
+            for (int nb : adj[cur])
+                if (nb != prev) { next = nb; break; }
+            if (next < 0) break;
+            used.insert({std::min(cur, next), std::max(cur, next)});
+            prev = cur;
+            cur = next;
+        }
+        seg.loop = seg.points.back() == from && !isNode[from];
+        out.segments.push_back(std::move(seg));
+    };
+    for (int i = 0; i < n; ++i)
+        if (isNode[i])
+            for (int nb : adj[i])
+                if (!used.count({std::min(i, nb), std::max(i, nb)})) walk(i, nb);
+    // Loops with no node at all: start anywhere on them.
+    for (int i = 0; i < n; ++i)
+        if (adj[i].size() == 2)
+            for (int nb : adj[i])
+                if (!used.count({std::min(i, nb), std::max(i, nb)})) {
+                    walk(i, nb);
+                    break;
+                }
+    return out;
+}
+
+}  // namespace toonalgo
