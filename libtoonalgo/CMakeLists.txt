@@ -27,6 +27,7 @@ add_library(toonalgo STATIC
     segment/lazybrush.cpp
     segment/segments.cpp
     segment/smart_scribbles.cpp
+    vectorize/base_centerlines.cpp
     vectorize/gradient_clustering.cpp
     vectorize/topology.cpp
 )

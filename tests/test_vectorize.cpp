@@ -3,6 +3,10 @@
 
 #include "toonalgo/core/build_nodes.h"
 #include "toonalgo/render/render.h"
+#include "toonalgo/core/resample.h"
+#include "toonalgo/core/spatial_index.h"
+#include "toonalgo/core/validate.h"
+#include "toonalgo/vectorize/base_centerlines.h"
 #include "toonalgo/vectorize/gradient_clustering.h"
 #include "toonalgo/vectorize/topology.h"
 
@@ -101,6 +105,35 @@ private Q_SLOTS:
         QCOMPARE(tr.junctions.size(), size_t(0));
         QCOMPARE(tr.segments.size(), size_t(1));
         QVERIFY(tr.segments[0].loop);
+    }
+
+    void baseCenterlinesOfATee()
+    {
+        // The base method on a T: three strokes meeting at one node, on the true centerlines (the seed's
+        // Centerline Error: mean distance of dense samples to the ground truth), widths about 6 px.
+        const StrokeGraph truth = graphFromStrokes({makeStroke({Vec2(20, 30.5), Vec2(180, 30.5)}, 6), makeStroke({Vec2(100.5, 30.5), Vec2(100.5, 130)}, 6)},
+                                                   200, 160, 1e-9);
+        const PixelCluster c = clusterPixels(grayOf(truth));
+        const StrokeGraph g = baseCenterlines(c, extractTopology(c), 200, 160);
+        QVERIFY(findProblems(g).empty());
+        QCOMPARE(g.strokeCount(), 3);
+        int junctions = 0;
+        for (const Node& n : g.nodes()) junctions += n.valence() == 3;
+        QCOMPARE(junctions, 1);
+        const StrokeIndex gt(truth);
+        double sum = 0, widths = 0;
+        int samples = 0;
+        for (const Stroke& s : g.strokes()) {
+            for (const Vec2& p : resampleSpacing(s, 0.5).points) {
+                sum += gt.nearest(p).distance;
+                ++samples;
+            }
+            widths += s.meanWidth();
+        }
+        const double error = sum / samples;
+        qInfo("centerline error %.3f px (%.1f%% of the 6 px thickness)", error, 100 * error / 6);
+        QVERIFY2(error < 0.6, qPrintable(QString::number(error)));
+        QVERIFY(widths / 3 > 4 && widths / 3 < 9);
     }
 
     void blankImageGivesNothing()

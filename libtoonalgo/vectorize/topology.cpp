@@ -89,6 +89,7 @@ Topology extractTopology(const PixelCluster& c)
                 weights.push_back(std::sqrt(d2));
             }
     }
+    out.clusterEdges = edges;
     const std::vector<Edge> global = mst(n, edges, weights);
     Adjacency adj = adjacency(n, global);
     pruneLeaves(adj, c);

@@ -21,7 +21,8 @@ struct Topology {
     std::vector<int> endpoints;  // cluster point indices of valence-1 nodes
     std::vector<int> junctions;  // cluster point indices of valence ≥ 3 nodes
     std::vector<TopologySegment> segments;
-    std::vector<std::pair<int, int>> skeleton;  // the pruned tree with restored loops, as point index pairs
+    std::vector<std::pair<int, int>> skeleton;      // the pruned tree with restored loops, as point index pairs
+    std::vector<std::pair<int, int>> clusterEdges;  // the full cluster graph (points within the local thickness)
 };
 
 Topology extractTopology(const PixelCluster& cluster);

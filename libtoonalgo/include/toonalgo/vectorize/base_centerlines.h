@@ -1,0 +1,22 @@
+// toonalgo/vectorize/base_centerlines.h — stage 3 of the vectorization (seed 4.4.3, "base method"):
+// one centerline per topological segment, the shortest path on the full cluster graph between its two
+// topology nodes (through the segment's middle, which splits loops and repeated edges like the seed's
+// dummy valence-2 nodes), smoothed by the data-driven operator of eq. 4.1/4.2 (each point moves along the
+// curve normal towards the Gaussian-weighted centre of the cluster pixels, σ = r_i), width 2·r from the
+// path's points. Reverse drawing at junctions (the rest of 4.4.3) is a later stage.
+#pragma once
+
+#include "toonalgo/core/stroke_graph.h"
+#include "toonalgo/vectorize/topology.h"
+
+namespace toonalgo {
+
+struct CenterlineParams {
+    int smoothingIterations = 3;
+    double spacing = 1.0;  // px between the vertices of the result
+};
+
+StrokeGraph baseCenterlines(const PixelCluster& cluster, const Topology& topology, double canvasWidth, double canvasHeight,
+                            const CenterlineParams& params = {});
+
+}  // namespace toonalgo

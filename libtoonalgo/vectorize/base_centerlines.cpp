@@ -1,0 +1,96 @@
+// Base centerlines (seed 4.4.3, eq. 4.1 and 4.2).
+#include "toonalgo/vectorize/base_centerlines.h"
+
+#include "toonalgo/core/build_nodes.h"
+#include "toonalgo/core/point_kdtree.h"
+#include "toonalgo/core/resample.h"
+
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/dijkstra_shortest_paths.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace toonalgo {
+namespace {
+
+using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property, boost::property<boost::edge_weight_t, double>>;
+
+std::vector<int> shortestPath(const Graph& g, int from, int to)
+{
+    const size_t n = boost::num_vertices(g);
+    std::vector<int> pred(n);
+    std::vector<double> dist(n);
+    boost::dijkstra_shortest_paths(g, from, boost::predecessor_map(pred.data()).distance_map(dist.data()));
+    std::vector<int> path;
+    for (int v = to; v != from; v = pred[v]) {
+        if (pred[v] == v) return {};  // unreachable
+        path.push_back(v);
+    }
+    path.push_back(from);
+    std::reverse(path.begin(), path.end());
+    return path;
+}
+
+}  // namespace
+
+StrokeGraph baseCenterlines(const PixelCluster& c, const Topology& t, double w, double h, const CenterlineParams& p)
+{
+    const int n = static_cast<int>(c.points.size());
+    Graph g(n);
+    for (const auto& [a, b] : t.clusterEdges) boost::add_edge(a, b, (c.points[a] - c.points[b]).norm(), g);
+    const PointKdTree tree(c.points);
+    std::vector<Stroke> strokes;
+    std::vector<std::pair<size_t, double>> found;
+    for (const TopologySegment& seg : t.segments) {
+        if (seg.points.size() < 2) continue;
+        const int a = seg.points.front(), b = seg.points.back(), mid = seg.points[seg.points.size() / 2];
+        std::vector<int> path = shortestPath(g, a, mid);
+        const std::vector<int> second = shortestPath(g, mid, b);
+        if (path.empty() || second.empty()) continue;
+        path.insert(path.end(), second.begin() + 1, second.end());
+        Stroke s;
+        for (int i : path) {
+            if (!s.points.empty() && (c.points[i] - s.points.back()).norm() < 1e-9) continue;
+            s.points.push_back(c.points[i]);
+            s.width.push_back(2.0 * c.radius[i]);
+        }
+        s.closed = seg.loop;
+        if (s.closed && s.points.size() > 1 && (s.points.back() - s.points.front()).norm() < 1e-9) {
+            s.points.pop_back();
+            s.width.pop_back();
+        }
+        if (s.size() < (s.closed ? 3 : 2)) continue;
+        s = resampleSpacing(s, p.spacing);
+        // Eq. 4.1/4.2: p ← p + ((c − p)·n) n, c the Gaussian-weighted mean of the cluster pixels (σ = r).
+        for (int it = 0; it < p.smoothingIterations; ++it) {
+            Polyline next = s.points;
+            const int m = s.size();
+            for (int i = 0; i < m; ++i) {
+                if (!s.closed && (i == 0 || i == m - 1)) continue;  // the ends stay on their topology nodes
+                const Vec2 prev = s.points[(i + m - 1) % m], succ = s.points[(i + 1) % m];
+                Vec2 tangent = succ - prev;
+                if (tangent.norm() < 1e-12) continue;
+                tangent.normalize();
+                const Vec2 normal(-tangent.y(), tangent.x());
+                const double sigma = std::max(0.5, 0.5 * s.width[i]);
+                tree.within(s.points[i], 3 * sigma, found);
+                Vec2 sum(0, 0);
+                double wsum = 0;
+                for (const auto& [j, d2] : found) {
+                    const double wgt = std::exp(-d2 / (2 * sigma * sigma));
+                    sum += wgt * c.points[j];
+                    wsum += wgt;
+                }
+                if (wsum <= 0) continue;
+                const Vec2 centre = sum / wsum;
+                next[i] = s.points[i] + (centre - s.points[i]).dot(normal) * normal;
+            }
+            s.points = next;
+        }
+        strokes.push_back(std::move(s));
+    }
+    return graphFromStrokes(std::move(strokes), w, h, 1e-6);
+}
+
+}  // namespace toonalgo
