@@ -22,6 +22,7 @@ add_executable(toonalgo_cli
     cmd_info.cpp
     cmd_register.cpp
     cmd_render.cpp
+    cmd_vectorize.cpp
     cmd_segment.cpp
 )
 set_target_properties(toonalgo_cli PROPERTIES OUTPUT_NAME toonalgo)

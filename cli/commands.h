@@ -19,6 +19,7 @@ int runSegment(const Argv& args);
 int runInbetween(const Argv& args);
 int runDenoise(const Argv& args);
 int runRegister(const Argv& args);
+int runVectorize(const Argv& args);
 
 struct Command {
     const char* name;
@@ -35,6 +36,7 @@ inline const std::vector<Command>& commands()
         {"info", "counts of a drawing: strokes, nodes by valence, canvas", runInfo},
         {"segment", "Smart Scribbles: label strokes from a few scribbles; LazyBrush area masks", runSegment},
         {"inbetween", "BetweenIT: inbetweens between keys (spiral motion, intrinsic interpolation)", runInbetween},
+        {"vectorize", "clean line art (an image) to centerlines with widths (base method of chapter 4)", runVectorize},
         {"denoise", "temporal noise control of a sketchy animation (0: input … 1: noise-free)", runDenoise},
         {"register", "ARAP motion field between two frames, with a picture of the lattice", runRegister},
         {"demo", "run every toolset on the bundled samples and write an HTML report", runDemo},

@@ -2,6 +2,7 @@
 // partial file; inputs are never overwritten; --stats and --help work; the README's commands exist.
 #include "test_support.h"
 
+#include "toonalgo/core/build_nodes.h"
 #include "toonalgo/core/transform.h"
 #include "toonalgo/denoise/resketch.h"
 #include "toonalgo/core/atomic_file.h"
@@ -76,7 +77,7 @@ private Q_SLOTS:
 
     void everySubcommandHasHelp()
     {
-        for (const char* c : {"render", "convert", "info", "demo", "segment", "inbetween", "denoise", "register"}) {
+        for (const char* c : {"render", "convert", "info", "demo", "segment", "inbetween", "denoise", "register", "vectorize"}) {
             const auto r = run(cli, {c, "--help"});
             QCOMPARE(r.exitCode, 0);
             QVERIFY(r.out.startsWith(QString("usage: toonalgo ") + c));
@@ -420,6 +421,29 @@ private Q_SLOTS:
         QVERIFY(backup.open(QIODevice::ReadOnly));
         QCOMPARE(backup.readAll(), before);
         QCOMPARE(toonalgo::readTnz(toonalgo::readFile((dir.path() + "/scene.tnz").toStdString())).exposure(1)[1].frame, 8);
+    }
+
+    void vectorizeCommand()
+    {
+        QTemporaryDir dir;
+        // A T drawn at 6 px, rendered to PNG, vectorized back: three strokes meeting at one junction.
+        {
+            const StrokeGraph t = toonalgo::graphFromStrokes({toonalgo::test::makeStroke({toonalgo::Vec2(20, 30.5), toonalgo::Vec2(180, 30.5)}, 6),
+                                                              toonalgo::test::makeStroke({toonalgo::Vec2(100.5, 30.5), toonalgo::Vec2(100.5, 130)}, 6)},
+                                                             200, 160, 1e-9);
+            toonalgo::saveGraph((dir.path() + "/t.json").toStdString(), t);
+        }
+        QCOMPARE(run(cli, {"render", dir.path() + "/t.json", "-o", dir.path() + "/t.png"}).exitCode, 0);
+        const auto r = run(cli, {"vectorize", dir.path() + "/t.png", "-o", dir.path() + "/v.json", "--preview", dir.path() + "/p.png", "--stats", dir.path() + "/s.json"});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        const StrokeGraph v = toonalgo::loadGraph((dir.path() + "/v.json").toStdString());
+        QCOMPARE(v.strokeCount(), 3);
+        QVERIFY(QFile::exists(dir.path() + "/p.png"));
+        // Into an OpenToonz level, and as frame 2 of it.
+        QCOMPARE(run(cli, {"vectorize", dir.path() + "/t.png", "-o", dir.path() + "/v.pli"}).exitCode, 0);
+        QCOMPARE(run(cli, {"vectorize", dir.path() + "/t.png", "-o", dir.path() + "/v.pli", "--frame", "2"}).exitCode, 0);
+        QCOMPARE(toonalgo::readPli(toonalgo::readFile((dir.path() + "/v.pli").toStdString())).frames.size(), size_t(2));
+        QCOMPARE(run(cli, {"vectorize", data + "/bad/empty.json", "-o", dir.path() + "/x.json"}).exitCode, 1);
     }
 
     void demoWritesItsReport()

@@ -71,6 +71,17 @@ PixelCluster clusterPixels(const cv::Mat& input, const ClusteringParams& p, cons
         }
     const int n = static_cast<int>(pos.size());
     out.movingAtStart = n;
+    // A pixel that never meets the opposing band (a gradient of shading, not of a line's edge) would walk
+    // on; no line is wider than the ink's largest inscribed radius, so beyond 1.5× that it is an outlier.
+    cv::Mat ink8, dist;
+    cv::Mat gray8;
+    gray.convertTo(gray8, CV_8U, 255.0);
+    cv::threshold(gray8, ink8, 0, 255, cv::THRESH_BINARY_INV | cv::THRESH_OTSU);
+    cv::distanceTransform(ink8, dist, cv::DIST_L2, cv::DIST_MASK_5);
+    double maxInscribed = 0;
+    cv::minMaxLoc(dist, nullptr, &maxInscribed);
+    const double maxTravel = 1.5 * (maxInscribed + 1.0);
+    std::vector<char> wandered(n, 0);
     std::vector<char> moving(n, 1);
     std::vector<double> travelled(n, 0.0);
     Grid grid(std::max(p.neighbourhood, 1e-3));
@@ -94,6 +105,11 @@ PixelCluster clusterPixels(const cv::Mat& input, const ClusteringParams& p, cons
         for (int i = 0; i < n; ++i) {
             if (!moving[i]) continue;
             if (stop[i]) { moving[i] = 0; continue; }
+            if (travelled[i] + p.step > maxTravel) {
+                moving[i] = 0;
+                wandered[i] = 1;
+                continue;
+            }
             pos[i] += p.step * dir[i];
             travelled[i] += p.step;
             ++stillMoving;
@@ -104,6 +120,8 @@ PixelCluster clusterPixels(const cv::Mat& input, const ClusteringParams& p, cons
     // Outliers: pixels that never moved, or with fewer than two neighbours within the neighbourhood.
     grid.build(pos);
     std::vector<int> neighbours(n, 0);
+    for (int i = 0; i < n; ++i)
+        if (wandered[i]) travelled[i] = 0;  // outliers lend no radius to their neighbours
     std::vector<double> conservative(travelled);
     for (int i = 0; i < n; ++i)
         grid.around(pos[i], [&](int j) {
@@ -112,7 +130,7 @@ PixelCluster clusterPixels(const cv::Mat& input, const ClusteringParams& p, cons
             conservative[i] = std::max(conservative[i], travelled[j]);  // r_i = max r_j over the neighbourhood
         });
     for (int i = 0; i < n; ++i) {
-        if (travelled[i] <= 0 || neighbours[i] < 2) continue;
+        if (travelled[i] <= 0 || wandered[i] || neighbours[i] < 2) continue;
         out.points.push_back(pos[i]);
         out.radius.push_back(conservative[i]);
     }

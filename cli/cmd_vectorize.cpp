@@ -1,0 +1,115 @@
+// toonalgo vectorize — clean line art (a scan or painting) to a stroke graph (seed chapter 4): gradient
+// clustering, topology by MST with loop fixing, base centerlines. Reverse drawing at junctions (the rest
+// of 4.4.3) is not in yet: junction centerlines come from the base method.
+#include "args.h"
+#include "commands.h"
+#include "drawing_input.h"
+#include "progress_bar.h"
+#include "stats.h"
+
+#include "toonalgo/core/atomic_file.h"
+#include "toonalgo/core/error.h"
+#include "toonalgo/io/graph_file.h"
+#include "toonalgo/opentoonz/pli.h"
+#include "toonalgo/render/render.h"
+#include "toonalgo/vectorize/base_centerlines.h"
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <filesystem>
+
+namespace toonalgo::cli {
+
+int runVectorize(const Argv& argv)
+{
+    Args a("vectorize", "IMAGE -o OUT [options]",
+           "Vectorizes a clean line drawing (dark lines on light paper): gradient clustering, topology (MST, pruning,\n"
+           "loop fixing), base centerlines with widths. OUT: .json, .svg, or .pli (OpenToonz; --frame adds to a level).");
+    a.positionals("IMAGE", 1, 1, "a PNG/JPEG/TIFF/BMP image");
+    a.option("-o,--output", "OUT", "the drawing to write (.json, .svg, .pli)");
+    a.option("--frame", "N", "with a .pli output that exists: add the drawing as frame N (default: a new level)", "0");
+    a.option("--preview", "OUT.png", "the result over the image: centerlines in red, nodes by valence");
+    a.option("--stats", "FILE", "write counts and stage timings as JSON");
+    if (!a.parse(argv)) return 0;
+    if (!a.has("--output")) throw UsageError{"missing -o OUT (see 'toonalgo vectorize --help')"};
+    const std::string in = a.inputs()[0], out = a.get("--output");
+    refuseOverwrite(out, a.inputs());
+    Stats stats("vectorize");
+    ProgressBar bar;
+    stats.stage("read");
+    const cv::Mat image = cv::imread(in, cv::IMREAD_UNCHANGED);
+    if (image.empty()) throw Error(in + ": not an image OpenCV can read");
+    cv::Mat gray;
+    if (image.channels() == 4) {  // transparent paper is white
+        cv::Mat bgr(image.size(), CV_8UC3);
+        for (int y = 0; y < image.rows; ++y)
+            for (int x = 0; x < image.cols; ++x) {
+                const cv::Vec4b p = image.at<cv::Vec4b>(y, x);
+                const double al = p[3] / 255.0;
+                for (int k = 0; k < 3; ++k) bgr.at<cv::Vec3b>(y, x)[k] = static_cast<uchar>(std::lround(p[k] * al + 255 * (1 - al)));
+            }
+        cv::cvtColor(bgr, gray, cv::COLOR_BGR2GRAY);
+    } else if (image.channels() == 3) {
+        cv::cvtColor(image, gray, cv::COLOR_BGR2GRAY);
+    } else {
+        gray = image;
+    }
+    if (gray.depth() != CV_8U) gray.convertTo(gray, CV_8U, gray.depth() == CV_16U ? 1.0 / 257.0 : 255.0);
+    stats.count("pixels", static_cast<double>(gray.total()));
+    stats.stage("clustering");
+    const PixelCluster cluster = clusterPixels(gray, ClusteringParams{}, bar.callback());
+    stats.count("moving_pixels", cluster.movingAtStart);
+    stats.count("clustered_pixels", static_cast<double>(cluster.points.size()));
+    stats.stage("topology");
+    bar.update(0.6, "topology");
+    const Topology topo = extractTopology(cluster);
+    stats.count("endpoints", static_cast<double>(topo.endpoints.size()));
+    stats.count("junctions", static_cast<double>(topo.junctions.size()));
+    stats.stage("centerlines");
+    bar.update(0.8, "centerlines");
+    const StrokeGraph g = baseCenterlines(cluster, topo, gray.cols, gray.rows);
+    stats.graphCounts("output", g);
+    stats.stage("write");
+    if (isPli(out)) {
+        PliLevel level;
+        const int frame = a.integer("--frame");
+        if (frame > 0 && std::filesystem::exists(out)) level = readPli(readFile(out));
+        PliFrame f;
+        f.number = frame > 0 ? frame : 1;
+        f.drawing = g;
+        level.frames.erase(std::remove_if(level.frames.begin(), level.frames.end(), [&](const PliFrame& x) { return x.number == f.number && x.suffix.empty(); }),
+                           level.frames.end());
+        level.frames.push_back(std::move(f));
+        std::sort(level.frames.begin(), level.frames.end(), [](const PliFrame& x, const PliFrame& y) { return x.number < y.number; });
+        PliReadOptions cam;
+        cam.cameraWidth = gray.cols;
+        cam.cameraHeight = gray.rows;
+        cam.cameraInches = 16.0 * gray.cols / 1920.0;  // the image's pixels at OpenToonz's default camera scale
+        writeFileAtomically(out, writePli(level, cam));
+    } else {
+        saveGraph(out, g);
+    }
+    if (a.has("--preview")) {
+        stats.stage("preview");
+        const double scale = std::max(1.0, 600.0 / std::max(gray.cols, gray.rows));
+        Raster r(static_cast<int>(std::ceil(gray.cols * scale)), static_cast<int>(std::ceil(gray.rows * scale)), {1, 1, 1, 1});
+        cv::Mat big, cov;
+        cv::resize(gray, big, cv::Size(r.width(), r.height()), 0, 0, cv::INTER_LINEAR);
+        big.convertTo(cov, CV_32F, -1.0 / 255.0, 1.0);  // ink coverage
+        r.fillCoverage(cov, {0.6, 0.6, 0.6, 0.5});
+        RenderOptions opt;
+        opt.scale = scale;
+        opt.showNodes = true;
+        opt.widthScale = 0.25;
+        const Rgba red{0.85, 0.1, 0.1, 1};
+        drawGraph(r, g, opt, &red);
+        drawNodes(r, g, opt);
+        writePng(a.get("--preview"), r);
+    }
+    bar.finish();
+    stats.write(a.get("--stats"));
+    return 0;
+}
+
+}  // namespace toonalgo::cli
