@@ -11,6 +11,7 @@ add_executable(toonalgo_cli
     demo_inbetween.cpp
     demo_opentoonz.cpp
     demo_segment.cpp
+    demo_vectorize.cpp
     cmd_convert.cpp
     cmd_demo.cpp
     cmd_denoise.cpp

@@ -173,6 +173,7 @@ int runDemo(const Argv& argv)
     demoInbetweening(samples, out, report);
     demoDenoising(samples, out, report);
     demoOpenToonz(samples, out, report);
+    demoVectorization(samples, out, report);
     report.write((out / "index.html").string());
     bar.finish();
     std::cout << "demo results written to " << fs::absolute(out).string() << "/index.html\n";

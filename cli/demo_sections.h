@@ -8,6 +8,7 @@
 namespace toonalgo::cli {
 
 void demoDenoising(const std::filesystem::path& samples, const std::filesystem::path& out, DemoReport& report);
+void demoVectorization(const std::filesystem::path& samples, const std::filesystem::path& out, DemoReport& report);
 void demoOpenToonz(const std::filesystem::path& samples, const std::filesystem::path& out, DemoReport& report);
 void demoInbetweening(const std::filesystem::path& samples, const std::filesystem::path& out, DemoReport& report);
 void demoSegmentation(const std::filesystem::path& samples, const std::filesystem::path& out, DemoReport& report);
