@@ -2,6 +2,8 @@
 #include "test_support.h"
 
 #include "toonalgo/core/build_nodes.h"
+#include "toonalgo/core/transform.h"
+#include "toonalgo/io/graph_file.h"
 #include "toonalgo/render/render.h"
 #include "toonalgo/core/resample.h"
 #include "toonalgo/core/spatial_index.h"
@@ -134,6 +136,32 @@ private Q_SLOTS:
         qInfo("centerline error %.3f px (%.1f%% of the 6 px thickness)", error, 100 * error / 6);
         QVERIFY2(error < 0.6, qPrintable(QString::number(error)));
         QVERIFY(widths / 3 > 4 && widths / 3 < 9);
+    }
+
+    void everySegmentOfTwoCyclesGetsACenterline()
+    {
+        // The building-bridge icon as 6 px line art (as `toonalgo demo` draws it): two cycles closed by
+        // the towers and the hanger. Every topology segment must be reachable in the cluster graph, so
+        // each becomes a stroke and every ground-truth line is covered. Regression: an asymmetric cluster
+        // graph (edge only when the lower index's radius reached) left the three verticals unreachable.
+        StrokeGraph truth = loadGraph(std::string(TOONALGO_SAMPLES) + "/tabler/building-bridge.svg");
+        transformGraph(truth, Eigen::Affine2d(Eigen::Scaling(10.0)), false);
+        truth.canvasWidth = truth.canvasHeight = 240;
+        for (int i = 0; i < truth.strokeCount(); ++i)
+            for (double& w : truth.stroke(i).width) w = 6;
+        const PixelCluster c = clusterPixels(grayOf(truth));
+        const Topology t = extractTopology(c);
+        const StrokeGraph g = baseCenterlines(c, t, 240, 240);
+        QCOMPARE(g.strokeCount(), static_cast<int>(t.segments.size()));
+        const StrokeIndex out(g);
+        int missed = 0, samples = 0;
+        for (const Stroke& s : truth.strokes())
+            for (const Vec2& p : resampleSpacing(s, 2.0).points) {
+                missed += out.nearest(p).distance > 4.0;  // ends and junction corners stay within 4 px
+                ++samples;
+            }
+        qInfo("%d of %d ground-truth samples farther than 4 px from the output", missed, samples);
+        QVERIFY2(missed * 20 < samples, qPrintable(QString("%1 of %2 missed").arg(missed).arg(samples)));
     }
 
     void blankImageGivesNothing()

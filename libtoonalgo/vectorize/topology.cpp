@@ -77,18 +77,19 @@ Topology extractTopology(const PixelCluster& c)
     const int n = static_cast<int>(c.points.size());
     if (n == 0) return out;
     const PointKdTree tree(c.points);
-    // Cluster graph: each point to its neighbours within the local stroke thickness.
-    std::vector<Edge> edges;
-    std::vector<double> weights;
+    // Cluster graph: each point to its neighbours within the local stroke thickness, symmetric — i–j is
+    // an edge when either point's radius reaches the other (the loop-fixing rule below is the same).
+    std::set<Edge> edgeSet;
     std::vector<std::pair<size_t, double>> found;
     for (int i = 0; i < n; ++i) {
         tree.within(c.points[i], std::max(1.0, c.radius[i]), found);
         for (const auto& [j, d2] : found)
-            if (static_cast<int>(j) > i) {
-                edges.emplace_back(i, static_cast<int>(j));
-                weights.push_back(std::sqrt(d2));
-            }
+            if (static_cast<int>(j) != i) edgeSet.insert({std::min(i, static_cast<int>(j)), std::max(i, static_cast<int>(j))});
     }
+    std::vector<Edge> edges(edgeSet.begin(), edgeSet.end());
+    std::vector<double> weights;
+    weights.reserve(edges.size());
+    for (auto [a, b] : edges) weights.push_back((c.points[a] - c.points[b]).norm());
     out.clusterEdges = edges;
     const std::vector<Edge> global = mst(n, edges, weights);
     Adjacency adj = adjacency(n, global);
@@ -133,17 +134,35 @@ Topology extractTopology(const PixelCluster& c)
     std::vector<char> isNode(n, 0);
     for (int i = 0; i < n; ++i) {
         if (adj[i].size() == 1) { isNode[i] = 1; out.endpoints.push_back(i); }
-        else if (adj[i].size() >= 3) { isNode[i] = 1; out.junctions.push_back(i); }
+        else if (adj[i].size() >= 3) isNode[i] = 1;
     }
+    // Neighbouring valence-≥3 points are one junction, not a junction and a zero-length segment: merge
+    // them (flood fill over junction–junction edges) and let the group's first point stand for it.
+    std::vector<int> rep(n);
+    for (int i = 0; i < n; ++i) rep[i] = i;
     std::set<Edge> used;
+    for (int i = 0; i < n; ++i) {
+        if (adj[i].size() < 3 || rep[i] != i) continue;
+        out.junctions.push_back(i);
+        std::vector<int> stack = {i};
+        while (!stack.empty()) {
+            const int u = stack.back();
+            stack.pop_back();
+            for (int v : adj[u])
+                if (adj[v].size() >= 3) {
+                    used.insert({std::min(u, v), std::max(u, v)});
+                    if (v != i && rep[v] == v) { rep[v] = i; stack.push_back(v); }
+                }
+        }
+    }
     auto walk = [&](int from, int first) {
         TopologySegment seg;
-        seg.points = {from};
+        seg.points = {rep[from]};
         int prev = from, cur = first;
         used.insert({std::min(from, first), std::max(from, first)});
         while (true) {
+            if (isNode[cur] || cur == from) { seg.points.push_back(rep[cur]); break; }
             seg.points.push_back(cur);
-            if (isNode[cur] || cur == from) break;
             int next = -1;
             for (int nb : adj[cur])
                 if (nb != prev) { next = nb; break; }
