@@ -101,6 +101,14 @@ std::string Args::get(const std::string& name) const
     return it == values_.end() ? s->defaultValue : it->second.back();
 }
 
+std::string Args::required(const std::string& name) const
+{
+    const Spec* s = find(name);
+    if (s && !has(name))
+        throw UsageError{"missing " + s->names.front() + " " + s->valueName + " (see 'toonalgo " + command_ + " --help')"};
+    return get(name);
+}
+
 std::vector<std::string> Args::all(const std::string& name) const
 {
     const Spec* s = find(name);

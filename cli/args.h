@@ -29,6 +29,8 @@ public:
 
     bool has(const std::string& name) const;  // flag set or option given
     std::string get(const std::string& name) const;  // value or default (the last one when repeated)
+    // The value of an option the command cannot run without; UsageError "missing -o OUT (see … --help)".
+    std::string required(const std::string& name) const;
     std::vector<std::string> all(const std::string& name) const;  // every value of a repeated option
     double number(const std::string& name) const;    // parsed, UsageError naming the option if not a number
     int integer(const std::string& name) const;

@@ -95,8 +95,7 @@ int runConvert(const Argv& argv)
     a.option("--format", "json|svg", "LEVEL.pli -o DIR/: the format of the frame files", "json");
     a.option("--stats", "FILE", "write counts and stage timings as JSON");
     if (!a.parse(argv)) return 0;
-    if (!a.has("--output")) throw UsageError{"missing -o OUT (see 'toonalgo convert --help')"};
-    const std::string in = a.inputs()[0], out = a.get("--output");
+    const std::string in = a.inputs()[0], out = a.required("--output");
     refuseOverwrite(out, a.inputs());
     if (isPli(in) && isDirectoryTarget(out)) return levelToFolder(a, in, out);
     if (std::filesystem::is_directory(in)) {

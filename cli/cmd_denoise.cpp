@@ -70,7 +70,7 @@ int runDenoise(const Argv& argv)
     a.option("--animation", "OUT.gif", "the output frames as an animated GIF (12 frames per second)");
     a.option("--stats", "FILE", "write counts and stage timings as JSON");
     if (!a.parse(argv)) return 0;
-    if (!a.has("--output")) throw UsageError{"missing -o OUTDIR (see 'toonalgo denoise --help')"};
+    a.required("--output");
     if (a.has("--animation")) refuseOverwrite(a.get("--animation"), a.inputs());
     const fs::path outDir = a.get("--output");
     // An OpenToonz level: its frames are the animation, the result another level.

@@ -86,8 +86,7 @@ int runInbetween(const Argv& argv)
     if (isPli(a.inputs()[0])) return inbetweenLevel(a);
     if (std::filesystem::path(a.inputs()[0]).extension() == ".tnz") return inbetweenScene(a);
     if (a.inputs().size() < 2) throw UsageError{"missing KEY_B: give two or more keys (see 'toonalgo inbetween --help')"};
-    if (!a.has("--output")) throw UsageError{"missing -o OUTDIR (see 'toonalgo inbetween --help')"};
-    const fs::path outDir = a.get("--output");
+    const fs::path outDir = a.required("--output");
     std::vector<double> times = a.has("--timing") ? parseTiming(a.get("--timing")) : uniformTiming(a.integer("--frames"));
     if (!a.has("--timing") && (a.integer("--frames") < 1 || a.integer("--frames") > 1000)) throw UsageError{"--frames must be in 1 … 1000"};
     const Ease ease = easeOption(a);

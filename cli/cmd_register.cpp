@@ -23,8 +23,7 @@ int runRegister(const Argv& argv)
     a.option("--pins", "PINS.json", "{\"pins\": [{\"from\": [x, y], \"to\": [x, y]}]}: points held where the user put them");
     a.option("--stats", "FILE", "write counts and stage timings as JSON");
     if (!a.parse(argv)) return 0;
-    if (!a.has("--output")) throw UsageError{"missing -o MOTION.json (see 'toonalgo register --help')"};
-    refuseOverwrite(a.get("--output"), a.inputs());
+    refuseOverwrite(a.required("--output"), a.inputs());
     Stats stats("register");
     stats.stage("read");
     const StrokeGraph f1 = loadGraph(a.inputs()[0]), f2 = loadGraph(a.inputs()[1]);

@@ -28,8 +28,7 @@ int runRender(const Argv& argv)
     a.option("--columns", "N", "contact sheet columns", "4");
     a.option("--stats", "FILE", "write counts and stage timings as JSON");
     if (!a.parse(argv)) return 0;
-    if (!a.has("--output")) throw UsageError{"missing -o OUT.png (see 'toonalgo render --help')"};
-    const std::string out = a.get("--output");
+    const std::string out = a.required("--output");
     refuseOverwrite(out, a.inputs());
 
     RenderOptions opt;

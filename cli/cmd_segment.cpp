@@ -66,8 +66,7 @@ int runSegment(const Argv& argv)
     a.option("--stats", "FILE", "write counts and stage timings as JSON");
     if (!a.parse(argv)) return 0;
     if (!a.has("--scribbles")) throw UsageError{"missing --scribbles FILE (see 'toonalgo segment --help')"};
-    if (!a.has("--output")) throw UsageError{"missing -o OUT (see 'toonalgo segment --help')"};
-    const std::string out = a.get("--output");
+    const std::string out = a.required("--output");
     std::vector<std::string> inputs{a.inputs()[0], a.get("--scribbles")};
     refuseOverwrite(out, inputs);
     formatFromPath(out);

@@ -32,8 +32,7 @@ int runVectorize(const Argv& argv)
     a.option("--preview", "OUT.png", "the result over the image: centerlines in red, nodes by valence");
     a.option("--stats", "FILE", "write counts and stage timings as JSON");
     if (!a.parse(argv)) return 0;
-    if (!a.has("--output")) throw UsageError{"missing -o OUT (see 'toonalgo vectorize --help')"};
-    const std::string in = a.inputs()[0], out = a.get("--output");
+    const std::string in = a.inputs()[0], out = a.required("--output");
     refuseOverwrite(out, a.inputs());
     Stats stats("vectorize");
     ProgressBar bar;
