@@ -29,7 +29,9 @@ add_library(toonalgo STATIC
     segment/smart_scribbles.cpp
     vectorize/base_centerlines.cpp
     vectorize/gradient_clustering.cpp
+    vectorize/reverse_drawing.cpp
     vectorize/topology.cpp
+    vectorize/vectorize.cpp
 )
 add_library(ToonAlgo::core ALIAS toonalgo)
 target_include_directories(toonalgo PUBLIC

@@ -33,6 +33,7 @@ ecm_add_tests(
     test_denoise.cpp
     test_pli.cpp
     test_vectorize.cpp
+    test_reverse_drawing.cpp
     LINK_LIBRARIES toonalgo_testsupport
 )
 add_dependencies(test_cli toonalgo_cli)

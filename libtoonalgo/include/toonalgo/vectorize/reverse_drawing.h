@@ -1,0 +1,84 @@
+// toonalgo/vectorize/reverse_drawing.h — stage 4 of the vectorization (seed 4.4.3, "reverse drawing"):
+// at every junction of the base centerlines, grow an ambiguous region until the strokes leaving it no
+// longer overlap, replace the base centerlines inside it by continuous candidates (cubic Hermite curves
+// between each pair of entry points), score each candidate by its stroke-curvature and pick a
+// configuration with Algorithm 1 (threshold t = 50°).
+//
+// Precompute/solve split: analyseJunctions() finds the regions, entries, candidates and the automatic
+// choice; assembleCenterlines() builds the final stroke graph from the regions' current choices, so a
+// junction edit (junction_editing.h) only re-runs the assembly. Works on any stroke graph whose junction
+// nodes and widths are meaningful (the seed notes it can refine thinning results too).
+#pragma once
+
+#include "toonalgo/core/stroke_graph.h"
+
+#include <vector>
+
+namespace toonalgo {
+
+struct ReverseDrawingParams {
+    double turnThreshold = 50.0;  // t (degrees): candidates with a larger stroke-curvature are sharp turns
+    double growStep = 0.25;       // px added to the region's radius per growth step
+    double maxGrowth = 6.0;       // the region's radius stays below this × the largest stroke radius there
+    double spacing = 1.0;         // px between the vertices of the continuous centerlines
+};
+
+// Where a base centerline enters an ambiguous region.
+struct JunctionEntry {
+    StrokeEnd end;              // the base centerline's end at the junction (indices into the base graph)
+    Vec2 point{0, 0};           // intersection of the region's circle with the base centerline (px)
+    Vec2 inward{1, 0};          // unit tangent there, pointing into the region
+    double radius = 0;          // local stroke radius r at the point (px; half the width)
+    double cut = 0;             // arc length of the base centerline removed inside the region (px)
+    bool tip = false;           // the whole branch lies inside the region: the entry is its endpoint
+};
+
+// A continuous candidate centerline CC joining entries a and b (a < b) through the region.
+struct ContinuousCenterline {
+    int a = -1, b = -1;
+    Polyline points;            // from entry a's point to entry b's point
+    std::vector<double> width;  // px, per point
+    double strokeCurvature = 0; // α (degrees), the maximum along the candidate
+};
+
+// A configuration: accepted candidates (indices into `candidates`) and entries whose base centerline
+// is prolonged linearly into the region until it meets an accepted centerline.
+struct JunctionConfiguration {
+    std::vector<int> centerlines;
+    std::vector<int> extended;
+    bool operator==(const JunctionConfiguration& o) const { return centerlines == o.centerlines && extended == o.extended; }
+};
+
+struct AmbiguousRegion {
+    std::vector<int> nodes;         // junction nodes of the base graph it covers (close junctions merge)
+    std::vector<int> innerStrokes;  // base strokes wholly inside it (removed)
+    Vec2 centre{0, 0};
+    double radius = 0;              // px
+    std::vector<JunctionEntry> entries;
+    std::vector<ContinuousCenterline> candidates;  // every pair of entries
+    JunctionConfiguration automatic;               // Algorithm 1's choice
+    JunctionConfiguration chosen;                  // what assembleCenterlines uses (automatic unless edited)
+};
+
+struct ReverseDrawing {
+    StrokeGraph base;
+    std::vector<AmbiguousRegion> regions;
+    ReverseDrawingParams params;
+};
+
+// Regions, entries, candidates with their stroke-curvature, and Algorithm 1's choice for each.
+ReverseDrawing analyseJunctions(const StrokeGraph& base, const ReverseDrawingParams& params = {});
+
+// Algorithm 1: drop candidates above t, accept the straightest until every entry is connected; the
+// entries left over are prolonged linearly.
+JunctionConfiguration selectCenterlines(const AmbiguousRegion& region, double turnThreshold);
+
+// α = 2·arcsin(r / 2c) for the circle through samples r apart (Fig. 4.9), maximum along `points`
+// (degrees). `points` should include a stretch r of the strokes on either side.
+double maxStrokeCurvature(const Polyline& points, double r);
+
+// The final graph: base centerlines trimmed at the regions, the chosen candidates joined to them into
+// continuous strokes, prolonged entries ending on the accepted centerline they meet (a new junction).
+StrokeGraph assembleCenterlines(const ReverseDrawing& drawing);
+
+}  // namespace toonalgo

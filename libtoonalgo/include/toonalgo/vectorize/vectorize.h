@@ -1,0 +1,44 @@
+// toonalgo/vectorize/vectorize.h — the whole vectorization of a clean line drawing (seed chapter 4):
+// optional super-sampling → gradient clustering (4.4.1) → topology (4.4.2) → base centerlines (4.4.3)
+// → reverse drawing at junctions (4.4.3). Each stage has its own header; this runs them in order and
+// times them.
+#pragma once
+
+#include "toonalgo/core/progress.h"
+#include "toonalgo/vectorize/base_centerlines.h"
+#include "toonalgo/vectorize/gradient_clustering.h"
+#include "toonalgo/vectorize/reverse_drawing.h"
+
+#include <opencv2/core.hpp>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace toonalgo {
+
+struct VectorizeParams {
+    ClusteringParams clustering;
+    CenterlineParams centerlines;
+    ReverseDrawingParams reverse;
+    bool reverseDrawing = true;  // false: the seed's "base method"
+    int supersample = 0;         // 1, 2 or 4 samples per pixel along each axis; 0 chooses (see below)
+};
+
+struct VectorizeResult {
+    StrokeGraph graph;            // px of the input image, full widths
+    ReverseDrawing junctions;     // the base graph and its ambiguous regions (empty with the base method)
+    int supersample = 1;          // the factor used
+    int movingPixels = 0, clusteredPixels = 0, endpoints = 0, junctionCount = 0;
+    std::vector<std::pair<std::string, double>> stageSeconds;
+};
+
+// The super-sampling factor for `gray` (CV_8U, dark on light): 4 when the typical stroke is under
+// 1.5 px wide, 2 under 3 px, else 1 — below that, too few pixels move for the clustering (seed 4.5).
+// The typical width is twice the median of the distance-transform ridge over the ink.
+int chooseSupersampling(const cv::Mat& gray);
+
+// `gray`: CV_8U, dark lines on light paper. An empty page gives an empty graph.
+VectorizeResult vectorizeImage(const cv::Mat& gray, const VectorizeParams& params = {}, const ProgressFn& progress = {});
+
+}  // namespace toonalgo

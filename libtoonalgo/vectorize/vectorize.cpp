@@ -1,0 +1,80 @@
+// The vectorization pipeline (seed chapter 4) with super-sampling (4.5) and stage timings.
+#include "toonalgo/vectorize/vectorize.h"
+
+#include "toonalgo/core/transform.h"
+#include "toonalgo/vectorize/topology.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <chrono>
+
+namespace toonalgo {
+
+int chooseSupersampling(const cv::Mat& gray)
+{
+    cv::Mat ink;
+    cv::threshold(gray, ink, 127, 255, cv::THRESH_BINARY_INV);
+    if (cv::countNonZero(ink) == 0) return 1;
+    cv::Mat dist;
+    cv::distanceTransform(ink, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+    // Ridge of the distance transform: pixels not smaller than any 8-neighbour (the inscribed radius).
+    cv::Mat dilated;
+    cv::dilate(dist, dilated, cv::Mat());
+    std::vector<float> ridge;
+    for (int y = 0; y < dist.rows; ++y)
+        for (int x = 0; x < dist.cols; ++x) {
+            const float d = dist.at<float>(y, x);
+            if (d > 0 && d >= dilated.at<float>(y, x)) ridge.push_back(d);
+        }
+    std::nth_element(ridge.begin(), ridge.begin() + ridge.size() / 2, ridge.end());
+    const double width = 2.0 * ridge[ridge.size() / 2];
+    return width < 1.5 ? 4 : width < 3.0 ? 2 : 1;
+}
+
+VectorizeResult vectorizeImage(const cv::Mat& gray, const VectorizeParams& p, const ProgressFn& progress)
+{
+    using Clock = std::chrono::steady_clock;
+    VectorizeResult res;
+    auto t0 = Clock::now();
+    auto lap = [&](const char* stage) {
+        const auto t1 = Clock::now();
+        res.stageSeconds.emplace_back(stage, std::chrono::duration<double>(t1 - t0).count());
+        t0 = t1;
+    };
+    res.supersample = p.supersample > 0 ? p.supersample : chooseSupersampling(gray);
+    cv::Mat work = gray;
+    if (res.supersample > 1) {  // bicubic super-sampling for thin strokes (seed 4.5)
+        cv::resize(gray, work, cv::Size(), res.supersample, res.supersample, cv::INTER_CUBIC);
+        lap("supersample");
+    }
+    const PixelCluster cluster = clusterPixels(work, p.clustering, [&](double f, std::string_view s) { return !progress || progress(0.6 * f, s); });
+    res.movingPixels = cluster.movingAtStart;
+    res.clusteredPixels = static_cast<int>(cluster.points.size());
+    lap("clustering");
+    reportProgress(progress, 0.6, "topology");
+    const Topology topo = extractTopology(cluster);
+    res.endpoints = static_cast<int>(topo.endpoints.size());
+    res.junctionCount = static_cast<int>(topo.junctions.size());
+    lap("topology");
+    reportProgress(progress, 0.75, "centerlines");
+    StrokeGraph base = baseCenterlines(cluster, topo, work.cols, work.rows, p.centerlines);
+    if (res.supersample > 1) {
+        transformGraph(base, Eigen::Affine2d(Eigen::Scaling(1.0 / res.supersample)), true);
+        base.canvasWidth = gray.cols;
+        base.canvasHeight = gray.rows;
+    }
+    lap("centerlines");
+    if (!p.reverseDrawing) {
+        res.graph = std::move(base);
+        return res;
+    }
+    reportProgress(progress, 0.9, "reverse drawing");
+    res.junctions = analyseJunctions(base, p.reverse);
+    res.graph = assembleCenterlines(res.junctions);
+    lap("reverse drawing");
+    reportProgress(progress, 1.0, "reverse drawing");
+    return res;
+}
+
+}  // namespace toonalgo

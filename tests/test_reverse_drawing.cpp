@@ -1,0 +1,177 @@
+// Vectorization, stage 4 (seed 4.4.3): reverse drawing at the junction configurations of Fig. 4.6 —
+// T, X, a smooth fork, a spike, a loop — on synthetic line art whose strokes are known.
+#include "test_support.h"
+
+#include "toonalgo/core/build_nodes.h"
+#include "toonalgo/core/resample.h"
+#include "toonalgo/core/spatial_index.h"
+#include "toonalgo/core/validate.h"
+#include "toonalgo/render/render.h"
+#include "toonalgo/vectorize/vectorize.h"
+
+#include <QTest>
+
+#include <opencv2/imgproc.hpp>
+
+using namespace toonalgo;
+using toonalgo::test::makeStroke;
+
+namespace {
+
+cv::Mat grayOf(const StrokeGraph& g)
+{
+    RenderOptions o;
+    o.ink = {0, 0, 0, 1};
+    cv::Mat gray;
+    cv::cvtColor(renderGraph(g, o).toBgra8(), gray, cv::COLOR_BGRA2GRAY);
+    return gray;
+}
+
+StrokeGraph drawing(std::vector<Stroke> strokes, double w = 200, double h = 160) { return graphFromStrokes(std::move(strokes), w, h, 1e-9); }
+
+int countValence(const StrokeGraph& g, int v)
+{
+    int n = 0;
+    for (const Node& nd : g.nodes()) n += v == 3 ? nd.valence() >= 3 : nd.valence() == v;
+    return n;
+}
+
+// Centerline Error (seed 4.5.1): mean distance of dense output samples to the ground truth (px).
+double centerlineError(const StrokeGraph& out, const StrokeGraph& truth)
+{
+    const StrokeIndex gt(truth);
+    double sum = 0;
+    int n = 0;
+    for (const Stroke& s : out.strokes())
+        for (const Vec2& p : resampleSpacing(s, 0.5).points) {
+            sum += gt.nearest(p).distance;
+            ++n;
+        }
+    return n ? sum / n : 1e9;
+}
+
+Vec2 junctionPosition(const StrokeGraph& g)
+{
+    for (const Node& nd : g.nodes())
+        if (nd.valence() >= 3) return nd.pos;
+    return Vec2(-1e9, -1e9);
+}
+
+}  // namespace
+
+class TestReverseDrawing : public QObject {
+    Q_OBJECT
+private Q_SLOTS:
+    void strokeCurvatureOfACircleIsTheSeedsFormula()
+    {
+        // Samples r apart on a circle of radius c: α = 2·arcsin(r / 2c) (Fig. 4.9c).
+        Polyline circle;
+        for (int k = 0; k <= 400; ++k) circle.emplace_back(20 * std::cos(M_PI * k / 400), 20 * std::sin(M_PI * k / 400));
+        QVERIFY(std::abs(maxStrokeCurvature(circle, 4) - 2 * std::asin(4.0 / 40) * 180 / M_PI) < 0.2);
+        QVERIFY(maxStrokeCurvature({Vec2(0, 0), Vec2(5, 0), Vec2(10, 0), Vec2(20, 0)}, 3) < 1e-9);
+        // A right-angle corner is a 90° turn, whatever the sampling phase.
+        QVERIFY(std::abs(maxStrokeCurvature({Vec2(0, 0), Vec2(10, 0), Vec2(10, 10)}, 3) - 90) < 1);
+    }
+
+    void teeKeepsTheBarAndStopsTheStem()
+    {
+        // A T (Fig. 4.6a/b): the bar is one straight stroke, the stem is prolonged linearly until it
+        // meets it: three strokes at one junction on the true crossing, closer than the base method's.
+        const StrokeGraph truth = drawing({makeStroke({Vec2(20, 30.5), Vec2(180, 30.5)}, 6), makeStroke({Vec2(100.5, 30.5), Vec2(100.5, 130)}, 6)});
+        VectorizeParams base;
+        base.reverseDrawing = false;
+        const VectorizeResult b = vectorizeImage(grayOf(truth), base);
+        const VectorizeResult r = vectorizeImage(grayOf(truth));
+        QVERIFY(findProblems(r.graph).empty());
+        QCOMPARE(r.junctions.regions.size(), size_t(1));
+        const AmbiguousRegion& reg = r.junctions.regions[0];
+        QCOMPARE(reg.entries.size(), size_t(3));
+        QCOMPARE(reg.chosen.centerlines.size(), size_t(1));
+        QCOMPARE(reg.chosen.extended.size(), size_t(1));
+        QCOMPARE(r.graph.strokeCount(), 3);
+        QCOMPARE(countValence(r.graph, 3), 1);
+        const double jr = (junctionPosition(r.graph) - Vec2(100.5, 30.5)).norm(), jb = (junctionPosition(b.graph) - Vec2(100.5, 30.5)).norm();
+        const double cr = centerlineError(r.graph, truth), cb = centerlineError(b.graph, truth);
+        qInfo("T: junction error %.2f px (base %.2f), centerline error %.3f px (base %.3f)", jr, jb, cr, cb);
+        QVERIFY2(jr < 1.0, qPrintable(QString::number(jr)));
+        QVERIFY(jr <= jb + 1e-9);
+        QVERIFY(cr < cb);
+    }
+
+    void crossBecomesTwoContinuousStrokes()
+    {
+        // An X (Fig. 4.6f): two straight candidates are accepted, nothing is prolonged.
+        const StrokeGraph truth = drawing({makeStroke({Vec2(30, 30), Vec2(170, 130)}, 6), makeStroke({Vec2(30, 130), Vec2(170, 30)}, 6)});
+        const VectorizeResult r = vectorizeImage(grayOf(truth));
+        QCOMPARE(r.junctions.regions.size(), size_t(1));
+        QCOMPARE(r.junctions.regions[0].entries.size(), size_t(4));
+        QCOMPARE(r.junctions.regions[0].chosen.centerlines.size(), size_t(2));
+        QCOMPARE(r.graph.strokeCount(), 2);
+        QCOMPARE(countValence(r.graph, 1), 4);
+        const double ce = centerlineError(r.graph, truth);
+        qInfo("X: centerline error %.3f px", ce);
+        QVERIFY(ce < 0.4);
+    }
+
+    void smoothForkJoinsTheBranchTangentially()
+    {
+        // A trunk that goes on straight, and a branch leaving it at 30°: the straight continuation and the
+        // smooth trunk–branch candidate are accepted (both under t); the sharp branch–continuation turn
+        // is not.
+        const StrokeGraph truth = drawing({makeStroke({Vec2(20, 100.5), Vec2(180, 100.5)}, 6),
+                                           makeStroke({Vec2(100, 100.5), Vec2(100 + 80 * std::cos(M_PI / 6), 100.5 - 80 * std::sin(M_PI / 6))}, 6)});
+        const VectorizeResult r = vectorizeImage(grayOf(truth));
+        QCOMPARE(r.junctions.regions.size(), size_t(1));
+        const AmbiguousRegion& reg = r.junctions.regions[0];
+        QCOMPARE(reg.chosen.centerlines.size(), size_t(2));
+        QVERIFY(reg.chosen.extended.empty());
+        for (int ci : reg.chosen.centerlines) QVERIFY(reg.candidates[ci].strokeCurvature <= 50);
+        QCOMPARE(r.graph.strokeCount(), 3);
+    }
+
+    void spikeBecomesTwoStrokesMeetingAtTheTip()
+    {
+        // Two strokes drawn into one tip at 25°: their overlap gives a junction and a short tip branch
+        // (Fig. 4.12a); the straighter candidates run each stroke into the tip.
+        const Vec2 tip(170, 80);
+        const double h = 12.5 * M_PI / 180;
+        const StrokeGraph truth = drawing({makeStroke({tip - 140 * Vec2(std::cos(h), std::sin(h)), tip, tip - 140 * Vec2(std::cos(h), -std::sin(h))}, 6)});
+        VectorizeParams base;
+        base.reverseDrawing = false;
+        const VectorizeResult b = vectorizeImage(grayOf(truth), base);
+        const VectorizeResult r = vectorizeImage(grayOf(truth));
+        qInfo("spike: base %d strokes %d junctions, reverse drawing %d strokes %d junctions", b.graph.strokeCount(), countValence(b.graph, 3),
+              r.graph.strokeCount(), countValence(r.graph, 3));
+        QCOMPARE(countValence(r.graph, 3), 0);
+        QCOMPARE(countValence(r.graph, 1), 2);
+        QCOMPARE(countValence(b.graph, 3), 1);  // the base method keeps the overlap's junction and a tip twig
+        // One stroke turns at the tip: its vertex nearest the tip lies on the spike's axis, and no farther
+        // from the tip than the topology's end retraction (2r plus the round cap).
+        QCOMPARE(r.graph.strokeCount(), 1);
+        Vec2 nearest(0, 0);
+        for (const Vec2& p : r.graph.stroke(0).points)
+            if ((p - tip).norm() < (nearest - tip).norm()) nearest = p;
+        qInfo("spike: turning point %.2f px from the tip, %.2f px off the axis", (nearest - tip).norm(), std::abs(nearest.y() - tip.y()));
+        QVERIFY((nearest - tip).norm() < 2 * 4 + 3);
+        QVERIFY(std::abs(nearest.y() - tip.y()) < 1.0);
+    }
+
+    void loopOnAStrokeKeepsItsJunction()
+    {
+        // A ring that touches a line: a loop at a junction (the loop's two ends both enter the region).
+        Stroke ring;
+        for (int k = 0; k < 96; ++k) ring.points.emplace_back(100 + 30 * std::sin(2 * M_PI * k / 96), 70 - 30 * std::cos(2 * M_PI * k / 96) + 30);
+        ring.closed = true;
+        ring.fillAttributes(6);
+        const StrokeGraph truth = drawing({ring, makeStroke({Vec2(20, 130.5), Vec2(180, 130.5)}, 6)}, 200, 160);
+        const VectorizeResult r = vectorizeImage(grayOf(truth));
+        QVERIFY(findProblems(r.graph).empty());
+        const double ce = centerlineError(r.graph, truth);
+        qInfo("loop on a line: %d strokes, centerline error %.3f px", r.graph.strokeCount(), ce);
+        QVERIFY(ce < 0.6);
+        QVERIFY(r.graph.strokeCount() >= 2 && r.graph.strokeCount() <= 4);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestReverseDrawing)
+#include "test_reverse_drawing.moc"
