@@ -24,6 +24,7 @@ add_executable(toonalgo_cli
     cmd_register.cpp
     cmd_render.cpp
     cmd_vectorize.cpp
+    vectorize_junctions.cpp
     cmd_segment.cpp
 )
 set_target_properties(toonalgo_cli PROPERTIES OUTPUT_NAME toonalgo)

@@ -1,6 +1,6 @@
 // toonalgo vectorize — clean line art (a scan or painting) to a stroke graph (seed chapter 4): gradient
-// clustering, topology by MST with loop fixing, base centerlines. Reverse drawing at junctions (the rest
-// of 4.4.3) is not in yet: junction centerlines come from the base method.
+// clustering, topology by MST with loop fixing, base centerlines, reverse drawing at junctions; the
+// junction listing and edits files (Fig. 4.20) live in vectorize_junctions.cpp.
 #include "args.h"
 #include "commands.h"
 #include "drawing_input.h"
@@ -12,7 +12,9 @@
 #include "toonalgo/io/graph_file.h"
 #include "toonalgo/opentoonz/pli.h"
 #include "toonalgo/render/render.h"
-#include "toonalgo/vectorize/base_centerlines.h"
+#include "toonalgo/vectorize/vectorize.h"
+#include "vectorize_junctions.h"
+#include "json_file.h"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -25,10 +27,17 @@ int runVectorize(const Argv& argv)
 {
     Args a("vectorize", "IMAGE -o OUT [options]",
            "Vectorizes a clean line drawing (dark lines on light paper): gradient clustering, topology (MST, pruning,\n"
-           "loop fixing), base centerlines with widths. OUT: .json, .svg, or .pli (OpenToonz; --frame adds to a level).");
+           "loop fixing), base centerlines with widths, reverse drawing at junctions (Algorithm 1).\n"
+           "OUT: .json, .svg, or .pli (OpenToonz; --frame adds to a level).");
     a.positionals("IMAGE", 1, 1, "a PNG/JPEG/TIFF/BMP image");
     a.option("-o,--output", "OUT", "the drawing to write (.json, .svg, .pli)");
     a.option("--frame", "N", "with a .pli output that exists: add the drawing as frame N (default: a new level)", "0");
+    a.flag("--base", "the seed's base method: no reverse drawing at junctions");
+    a.option("--supersample", "auto|1|2|4", "samples per pixel along each axis (bicubic); auto: 2 or 4 for strokes under 3 or 1.5 px", "auto");
+    a.option("--epsilon", "E", "gradient threshold ε as a share of the largest gradient", "0.1");
+    a.option("--turn-threshold", "DEG", "stroke-curvature t above which a candidate is a sharp turn", "50");
+    a.option("--junctions", "OUT.json", "list the ambiguous junctions, their entry points and each entry's options");
+    a.option("--edits", "EDITS.json", "junction choices: {\"edits\": [{\"junction\", \"entry\", \"option\"}]} (see --junctions)");
     a.option("--preview", "OUT.png", "the result over the image: centerlines in red, nodes by valence");
     a.option("--stats", "FILE", "write counts and stage timings as JSON");
     if (!a.parse(argv)) return 0;
@@ -56,18 +65,37 @@ int runVectorize(const Argv& argv)
     }
     if (gray.depth() != CV_8U) gray.convertTo(gray, CV_8U, gray.depth() == CV_16U ? 1.0 / 257.0 : 255.0);
     stats.count("pixels", static_cast<double>(gray.total()));
-    stats.stage("clustering");
-    const PixelCluster cluster = clusterPixels(gray, ClusteringParams{}, bar.callback());
-    stats.count("moving_pixels", cluster.movingAtStart);
-    stats.count("clustered_pixels", static_cast<double>(cluster.points.size()));
-    stats.stage("topology");
-    bar.update(0.6, "topology");
-    const Topology topo = extractTopology(cluster);
-    stats.count("endpoints", static_cast<double>(topo.endpoints.size()));
-    stats.count("junctions", static_cast<double>(topo.junctions.size()));
-    stats.stage("centerlines");
-    bar.update(0.8, "centerlines");
-    const StrokeGraph g = baseCenterlines(cluster, topo, gray.cols, gray.rows);
+    VectorizeParams params;
+    params.reverseDrawing = !a.has("--base");
+    const std::string ss = a.get("--supersample");
+    if (ss == "auto") params.supersample = 0;
+    else if (ss == "1" || ss == "2" || ss == "4") params.supersample = std::stoi(ss);
+    else throw Error("--supersample: expected auto, 1, 2 or 4, got '" + ss + "'");
+    params.clustering.gradientThreshold = a.number("--epsilon");
+    if (!(params.clustering.gradientThreshold > 0 && params.clustering.gradientThreshold < 1)) throw Error("--epsilon: expected a value in (0, 1)");
+    params.reverse.turnThreshold = a.number("--turn-threshold");
+    if (!(params.reverse.turnThreshold >= 0 && params.reverse.turnThreshold <= 180)) throw Error("--turn-threshold: expected degrees in [0, 180]");
+    if (params.reverseDrawing == false && (a.has("--edits") || a.has("--junctions"))) throw Error("--edits and --junctions need reverse drawing (drop --base)");
+    stats.stage("vectorize");
+    VectorizeResult res = vectorizeImage(gray, params, bar.callback());
+    for (const auto& [stage, seconds] : res.stageSeconds) stats.count("seconds_" + stage, seconds);
+    stats.count("supersample", res.supersample);
+    stats.count("moving_pixels", res.movingPixels);
+    stats.count("clustered_pixels", res.clusteredPixels);
+    stats.count("endpoints", res.endpoints);
+    stats.count("junctions", res.junctionCount);
+    stats.count("ambiguous_regions", static_cast<double>(res.junctions.regions.size()));
+    if (a.has("--edits")) {
+        stats.stage("edits");
+        const nlohmann::ordered_json applied = applyJunctionEdits(res.junctions, a.get("--edits"));
+        stats.count("junction_edits", static_cast<double>(applied.size()));
+        res.graph = assembleCenterlines(res.junctions);
+    }
+    if (a.has("--junctions")) {
+        refuseOverwrite(a.get("--junctions"), a.inputs());
+        writeFileAtomically(a.get("--junctions"), listJunctions(res.junctions).dump(1) + "\n");
+    }
+    const StrokeGraph& g = res.graph;
     stats.graphCounts("output", g);
     stats.stage("write");
     if (isPli(out)) {

@@ -26,19 +26,25 @@ void demoVectorization(const std::filesystem::path& samples, const std::filesyst
     RenderOptions o;
     o.ink = {0, 0, 0, 1};
     writePng((out / "lineart.png").string(), renderGraph(g, o));
-    if (runVectorize({(out / "lineart.png").string(), "-o", (out / "lineart.vector.svg").string(), "--preview",
-                      (out / "lineart.vectorized.png").string(), "--stats", (out / "lineart.stats.json").string()}) != 0)
+    const std::string art = (out / "lineart.png").string();
+    if (runVectorize({art, "-o", (out / "lineart.vector.svg").string(), "--preview", (out / "lineart.vectorized.png").string(), "--stats",
+                      (out / "lineart.stats.json").string()}) != 0 ||
+        runVectorize({art, "--base", "-o", (out / "lineart.base.svg").string(), "--preview", (out / "lineart.base.png").string()}) != 0)
         return;
     const nlohmann::json st = nlohmann::json::parse(readFile((out / "lineart.stats.json").string()));
-    char line[200];
-    std::snprintf(line, sizeof line, "%d strokes, %d endpoints, %d junctions; clustering %.0f ms, topology %.0f ms, centerlines %.0f ms.",
-                  st["counts"]["output_strokes"].get<int>(), st["counts"]["endpoints"].get<int>(), st["counts"]["junctions"].get<int>(),
-                  st["stages_ms"]["clustering"].get<double>(), st["stages_ms"]["topology"].get<double>(), st["stages_ms"]["centerlines"].get<double>());
-    report.section("Vectorization (base method)",
+    const nlohmann::json& c = st["counts"];
+    char line[260];
+    std::snprintf(line, sizeof line,
+                  "%d strokes, %d ambiguous junction regions; clustering %.0f ms, topology %.0f ms, base centerlines %.0f ms, reverse drawing %.0f ms.",
+                  c["output_strokes"].get<int>(), c["ambiguous_regions"].get<int>(), 1000 * c["seconds_clustering"].get<double>(),
+                  1000 * c["seconds_topology"].get<double>(), 1000 * c["seconds_centerlines"].get<double>(), 1000 * c["seconds_reverse drawing"].get<double>());
+    report.section("Vectorization",
                    "An icon rendered as 6 px line art, vectorized back: gradient clustering, MST topology with loop fixing, base "
-                   "centerlines (reverse drawing at junctions is not in yet). " + std::string(line));
+                   "centerlines, then reverse drawing at the junctions (Hermite candidates, stroke-curvature, Algorithm 1 with t = 50°). " +
+                       std::string(line));
     report.figure("lineart.png", "the line art");
-    report.figure("lineart.vectorized.png", "centerlines (red) and nodes over the line art", {"lineart.vector.svg"});
+    report.figure("lineart.vectorized.png", "with reverse drawing: centerlines (red) and nodes", {"lineart.vector.svg"});
+    report.figure("lineart.base.png", "the base method (--base): centerlines bend into the junctions", {"lineart.base.svg"});
 }
 
 }  // namespace toonalgo::cli

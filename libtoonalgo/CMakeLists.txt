@@ -29,6 +29,7 @@ add_library(toonalgo STATIC
     segment/smart_scribbles.cpp
     vectorize/base_centerlines.cpp
     vectorize/gradient_clustering.cpp
+    vectorize/junction_editing.cpp
     vectorize/reverse_drawing.cpp
     vectorize/topology.cpp
     vectorize/vectorize.cpp

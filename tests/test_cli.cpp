@@ -444,6 +444,35 @@ private Q_SLOTS:
         QCOMPARE(run(cli, {"vectorize", dir.path() + "/t.png", "-o", dir.path() + "/v.pli", "--frame", "2"}).exitCode, 0);
         QCOMPARE(toonalgo::readPli(toonalgo::readFile((dir.path() + "/v.pli").toStdString())).frames.size(), size_t(2));
         QCOMPARE(run(cli, {"vectorize", data + "/bad/empty.json", "-o", dir.path() + "/x.json"}).exitCode, 1);
+        // The junction listing, and an edit that joins the stem to the arm of its first sharp option.
+        QCOMPARE(run(cli, {"vectorize", dir.path() + "/t.png", "-o", dir.path() + "/v2.json", "--junctions", dir.path() + "/j.json"}).exitCode, 0);
+        QFile list(dir.path() + "/j.json");
+        QVERIFY(list.open(QIODevice::ReadOnly));
+        const QJsonObject junctions = QJsonDocument::fromJson(list.readAll()).object();
+        QCOMPARE(junctions["format"].toString(), QString("toonalgo-junctions"));
+        const QJsonArray entries = junctions["junctions"].toArray()[0].toObject()["entries"].toArray();
+        QCOMPARE(entries.size(), 3);
+        int stem = -1;
+        for (int k = 0; k < 3; ++k)
+            if (entries[k].toObject()["prolonged"].toBool()) stem = k;
+        QVERIFY(stem >= 0);
+        QFile edits(dir.path() + "/edits.json");
+        QVERIFY(edits.open(QIODevice::WriteOnly));
+        edits.write(QString("{\"edits\": [{\"junction\": 0, \"entry\": %1, \"option\": 1}]}").arg(stem).toUtf8());
+        edits.close();
+        const auto e = run(cli, {"vectorize", dir.path() + "/t.png", "-o", dir.path() + "/v3.json", "--edits", dir.path() + "/edits.json"});
+        QVERIFY2(e.exitCode == 0, qPrintable(e.err));
+        QCOMPARE(toonalgo::loadGraph((dir.path() + "/v3.json").toStdString()).strokeCount(), 3);  // bar + stem-into-arm + arm
+        QVERIFY(toonalgo::loadGraph((dir.path() + "/v3.json").toStdString()).stroke(0).points != v.stroke(0).points ||
+                toonalgo::loadGraph((dir.path() + "/v3.json").toStdString()).stroke(1).points != v.stroke(1).points);
+        QVERIFY(edits.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        edits.write("{\"edits\": [{\"junction\": 0, \"entry\": 0, \"option\": 99}]}");
+        edits.close();
+        const auto bad = run(cli, {"vectorize", dir.path() + "/t.png", "-o", dir.path() + "/v4.json", "--edits", dir.path() + "/edits.json"});
+        QCOMPARE(bad.exitCode, 1);
+        QVERIFY(bad.err.contains("has options 0.."));
+        QCOMPARE(run(cli, {"vectorize", dir.path() + "/t.png", "-o", dir.path() + "/v5.json", "--supersample", "3"}).exitCode, 1);
+        QCOMPARE(run(cli, {"vectorize", dir.path() + "/t.png", "-o", dir.path() + "/v5.json", "--base", "--supersample", "2"}).exitCode, 0);
     }
 
     void demoWritesItsReport()

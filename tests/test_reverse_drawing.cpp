@@ -7,6 +7,7 @@
 #include "toonalgo/core/spatial_index.h"
 #include "toonalgo/core/validate.h"
 #include "toonalgo/render/render.h"
+#include "toonalgo/vectorize/junction_editing.h"
 #include "toonalgo/vectorize/vectorize.h"
 
 #include <QTest>
@@ -154,6 +155,58 @@ private Q_SLOTS:
         qInfo("spike: turning point %.2f px from the tip, %.2f px off the axis", (nearest - tip).norm(), std::abs(nearest.y() - tip.y()));
         QVERIFY((nearest - tip).norm() < 2 * 4 + 3);
         QVERIFY(std::abs(nearest.y() - tip.y()) < 1.0);
+    }
+
+    void ringBecomesOneClosedStroke()
+    {
+        // A loop without junctions: one closed stroke all the way round. Regression: the base
+        // centerline's two half-loop paths took the same side and left a quarter of the ring out.
+        Stroke ring;
+        for (int k = 0; k < 96; ++k) ring.points.emplace_back(100 + 50 * std::cos(2 * M_PI * k / 96), 80 + 50 * std::sin(2 * M_PI * k / 96));
+        ring.closed = true;
+        ring.fillAttributes(6);
+        const StrokeGraph truth = drawing({ring});
+        const VectorizeResult r = vectorizeImage(grayOf(truth));
+        QCOMPARE(r.graph.strokeCount(), 1);
+        QVERIFY(r.graph.stroke(0).closed);
+        const StrokeIndex out(r.graph);
+        double worst = 0;
+        for (const Vec2& p : resampleSpacing(ring, 1.0).points) worst = std::max(worst, out.nearest(p).distance);
+        QVERIFY2(worst < 1.0, qPrintable(QString::number(worst)));
+    }
+
+    void editingAJunctionOffersTheSeedsOrderAndApplies()
+    {
+        // Fig. 4.20 on the T: the stem's options are its smooth candidates (none under t), the
+        // prolongation, then the sharp turns; choosing a turn joins the stem to that arm and leaves the
+        // bar's other arm as the only straight continuation.
+        const StrokeGraph truth = drawing({makeStroke({Vec2(20, 30.5), Vec2(180, 30.5)}, 6), makeStroke({Vec2(100.5, 30.5), Vec2(100.5, 130)}, 6)});
+        VectorizeResult r = vectorizeImage(grayOf(truth));
+        AmbiguousRegion& reg = r.junctions.regions.at(0);
+        int stem = -1;
+        for (int k = 0; k < 3; ++k)
+            if (reg.entries[k].point.y() > 33) stem = k;
+        QVERIFY(stem >= 0);
+        const std::vector<EntryOption> opts = entryOptions(reg, stem, 50);
+        QVERIFY(opts.size() >= 4);
+        QVERIFY(opts[0].extend);  // no candidate of the stem is smooth
+        QVERIFY(opts[1].sharp && opts[1].centerlines.size() == 1);
+        QVERIFY(opts[2].sharp && opts[2].centerlines.size() == 1);
+        QCOMPARE(opts.back().centerlines.size(), size_t(2));
+        QVERIFY(reg.candidates[opts[1].centerlines[0]].strokeCurvature <= reg.candidates[opts[2].centerlines[0]].strokeCurvature);
+        const std::vector<int> changed = applyEntryOption(reg, stem, opts[1]);
+        QCOMPARE(changed.size(), size_t(1));  // the arm the stem now joins
+        QVERIFY(reg.chosen.extended.empty());
+        const StrokeGraph edited = assembleCenterlines(r.junctions);
+        QVERIFY(findProblems(edited).empty());
+        // Bar (one arm continuing through) + stem curving into the other arm, meeting at that arm's
+        // entry point: a junction of valence 3 moved off the crossing.
+        QCOMPARE(countValence(edited, 3), 1);
+        QVERIFY((junctionPosition(edited) - Vec2(100.5, 30.5)).norm() > 2);
+        // Back to the automatic choice: the same graph as before the edit.
+        applyEntryOption(reg, stem, opts[0]);
+        QVERIFY(reg.chosen == reg.automatic);
+        QCOMPARE(assembleCenterlines(r.junctions).strokeCount(), r.graph.strokeCount());
     }
 
     void loopOnAStrokeKeepsItsJunction()

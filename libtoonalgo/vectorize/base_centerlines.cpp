@@ -44,11 +44,20 @@ StrokeGraph baseCenterlines(const PixelCluster& c, const Topology& t, double w, 
     std::vector<std::pair<size_t, double>> found;
     for (const TopologySegment& seg : t.segments) {
         if (seg.points.size() < 2) continue;
-        const int a = seg.points.front(), b = seg.points.back(), mid = seg.points[seg.points.size() / 2];
-        std::vector<int> path = shortestPath(g, a, mid);
-        const std::vector<int> second = shortestPath(g, mid, b);
-        if (path.empty() || second.empty()) continue;
-        path.insert(path.end(), second.begin() + 1, second.end());
+        // Waypoints on the segment force the path along it: its middle (which separates repeated edges
+        // between two junctions), or for a loop its thirds (each third is shorter than the way back).
+        const size_t m = seg.points.size();
+        std::vector<int> stops = {seg.points.front()};
+        if (seg.loop) stops.insert(stops.end(), {seg.points[m / 3], seg.points[2 * m / 3]});
+        else stops.push_back(seg.points[m / 2]);
+        stops.push_back(seg.points.back());
+        std::vector<int> path = {stops.front()};
+        for (size_t k = 0; k + 1 < stops.size() && !path.empty(); ++k) {
+            const std::vector<int> leg = shortestPath(g, stops[k], stops[k + 1]);
+            if (leg.empty()) path.clear();
+            else path.insert(path.end(), leg.begin() + 1, leg.end());
+        }
+        if (path.size() < 2) continue;
         Stroke s;
         for (int i : path) {
             if (!s.points.empty() && (c.points[i] - s.points.back()).norm() < 1e-9) continue;
