@@ -16,12 +16,28 @@ namespace {
 
 using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property, boost::property<boost::edge_weight_t, double>>;
 
-std::vector<int> shortestPath(const Graph& g, int from, int to)
+struct TargetReached {};
+
+// Stops Dijkstra once the target is settled: the legs are short, the graph is the whole drawing.
+struct StopAt : boost::default_dijkstra_visitor {
+    int target;
+    explicit StopAt(int t) : target(t) {}
+    template <class V, class G>
+    void examine_vertex(V u, const G&)
+    {
+        if (static_cast<int>(u) == target) throw TargetReached{};
+    }
+};
+
+std::vector<int> shortestPath(const Graph& g, int from, int to, std::vector<int>& pred, std::vector<double>& dist)
 {
     const size_t n = boost::num_vertices(g);
-    std::vector<int> pred(n);
-    std::vector<double> dist(n);
-    boost::dijkstra_shortest_paths(g, from, boost::predecessor_map(pred.data()).distance_map(dist.data()));
+    pred.resize(n);
+    dist.resize(n);
+    try {
+        boost::dijkstra_shortest_paths(g, from, boost::predecessor_map(pred.data()).distance_map(dist.data()).visitor(StopAt(to)));
+    } catch (const TargetReached&) {
+    }
     std::vector<int> path;
     for (int v = to; v != from; v = pred[v]) {
         if (pred[v] == v) return {};  // unreachable
@@ -42,18 +58,24 @@ StrokeGraph baseCenterlines(const PixelCluster& c, const Topology& t, double w, 
     const PointKdTree tree(c.points);
     std::vector<Stroke> strokes;
     std::vector<std::pair<size_t, double>> found;
+    std::vector<int> pred;
+    std::vector<double> dist;
     for (const TopologySegment& seg : t.segments) {
         if (seg.points.size() < 2) continue;
-        // Waypoints on the segment force the path along it: its middle (which separates repeated edges
-        // between two junctions), or for a loop its thirds (each third is shorter than the way back).
+        // Waypoints on the segment force the path along it (the seed's dummy valence-2 nodes): its thirds,
+        // each shorter than any way round, which separates repeated edges, loops, and cycles through two
+        // junctions next to each other.
         const size_t m = seg.points.size();
+        const bool selfLoop = seg.loop || seg.points.front() == seg.points.back();
+        // A tiny cycle at a node (a triangle the loop fixing left in the skeleton) is no stroke.
+        if (selfLoop && !seg.loop && static_cast<double>(m) < 4 * std::max(1.0, c.radius[seg.points.front()])) continue;
         std::vector<int> stops = {seg.points.front()};
-        if (seg.loop) stops.insert(stops.end(), {seg.points[m / 3], seg.points[2 * m / 3]});
-        else stops.push_back(seg.points[m / 2]);
+        stops.insert(stops.end(), {seg.points[m / 3], seg.points[2 * m / 3]});
         stops.push_back(seg.points.back());
         std::vector<int> path = {stops.front()};
         for (size_t k = 0; k + 1 < stops.size() && !path.empty(); ++k) {
-            const std::vector<int> leg = shortestPath(g, stops[k], stops[k + 1]);
+            if (stops[k] == stops[k + 1]) continue;
+            const std::vector<int> leg = shortestPath(g, stops[k], stops[k + 1], pred, dist);
             if (leg.empty()) path.clear();
             else path.insert(path.end(), leg.begin() + 1, leg.end());
         }
@@ -64,7 +86,7 @@ StrokeGraph baseCenterlines(const PixelCluster& c, const Topology& t, double w, 
             s.points.push_back(c.points[i]);
             s.width.push_back(2.0 * c.radius[i]);
         }
-        s.closed = seg.loop;
+        s.closed = selfLoop;
         if (s.closed && s.points.size() > 1 && (s.points.back() - s.points.front()).norm() < 1e-9) {
             s.points.pop_back();
             s.width.pop_back();

@@ -206,7 +206,8 @@ ReverseDrawing analyseJunctions(const StrokeGraph& g, const ReverseDrawingParams
             for (const StrokeEnd& e : g.node(v).ends) {
                 const Stroke& st = g.stroke(e.stroke);
                 const int other = e.last ? st.from : st.to;
-                if (!st.closed && other != v && nodeRegion[other] == r) {  // joins two nodes of this region
+                const bool shortLink = strokeLength(st) < nodeRadius[st.from] + nodeRadius[st.to];  // the merging rule above
+                if (!st.closed && other != v && nodeRegion[other] == r && shortLink) {  // inside the region
                     if (!e.last) reg.innerStrokes.push_back(e.stroke);
                     continue;
                 }
