@@ -47,6 +47,7 @@ endif()
 add_subdirectory(libtoonalgo)
 add_subdirectory(svg_io)
 add_subdirectory(opentoonz_plugin)
+add_subdirectory(krita_plugin)
 add_subdirectory(cli)
 
 if(TOONALGO_BUILD_BENCH)

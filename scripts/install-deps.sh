@@ -9,6 +9,7 @@ packages=(
     libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
     libpugixml-dev nlohmann-json3-dev libnanoflann-dev
     libgif-dev librsvg2-bin inkscape
+    libzip-dev
 )
 missing=()
 for p in "${packages[@]}"; do

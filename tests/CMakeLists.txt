@@ -14,7 +14,7 @@ target_compile_definitions(toonalgo_testsupport INTERFACE
     TOONALGO_CLI="$<TARGET_FILE:toonalgo_cli>"
     RSVG_CONVERT="${RSVG_CONVERT}"
     INKSCAPE="${INKSCAPE}")
-target_link_libraries(toonalgo_testsupport INTERFACE toonalgo toonalgo_io toonalgo_opentoonz Qt6::Test)
+target_link_libraries(toonalgo_testsupport INTERFACE toonalgo toonalgo_io toonalgo_opentoonz toonalgo_krita Qt6::Test)
 
 ecm_add_tests(
     test_stroke_graph.cpp
@@ -34,6 +34,7 @@ ecm_add_tests(
     test_pli.cpp
     test_vectorize.cpp
     test_reverse_drawing.cpp
+    test_kra.cpp
     LINK_LIBRARIES toonalgo_testsupport
 )
 add_dependencies(test_cli toonalgo_cli)

@@ -1,0 +1,77 @@
+// toonalgo/krita/kra.h — Krita documents (.kra) without Krita: the layer tree of maindoc.xml, vector
+// layers (content.svg, in points) as stroke graphs, paint layers (64×64 tiles, LZF or raw) as images,
+// and new layers added next to the old ones. Every ZIP entry and XML attribute the adapter does not
+// change is written back as it was read (layout notes: ../shared/docs/krita-host.md).
+#pragma once
+
+#include "toonalgo/core/stroke_graph.h"
+
+#include <opencv2/core.hpp>
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace toonalgo {
+
+struct KraLayer {
+    std::string name;
+    std::string nodeType;   // paintlayer, shapelayer, grouplayer, …
+    std::string fileName;   // "layer3": the entry under <image>/layers/
+    int x = 0, y = 0;       // px offset of a paint layer's pixels
+    bool visible = true;
+    std::string path;       // "Group/Child": the names from the top of the tree
+    std::string keyframes;  // the keyframes.xml entry of an animated layer, or empty
+};
+
+class KraDocument {
+public:
+    KraDocument();
+    ~KraDocument();
+    KraDocument(KraDocument&&) noexcept;
+    KraDocument& operator=(KraDocument&&) noexcept;
+
+    // Throws Error "PATH: …" (one line) for files that are not Krita documents.
+    static KraDocument read(const std::string& path);
+    static KraDocument fromBytes(const std::string& bytes, const std::string& name = "document");
+    // The ZIP with `mimetype` first and stored; written atomically.
+    void write(const std::string& path) const;
+    std::string toBytes() const;
+
+    int width() const;   // px
+    int height() const;  // px
+    double dpi() const;  // x-res
+    std::string imageName() const;
+
+    // Every layer, depth first from the top of the stack (as maindoc.xml lists them).
+    std::vector<KraLayer> layers() const;
+    // The layer named `name` (or with that path); Error naming the layers there are otherwise.
+    KraLayer layer(const std::string& name) const;
+
+    // A vector layer's shapes, in px (stroke colours kept in Stroke::color).
+    StrokeGraph vectorLayer(const std::string& name) const;
+    // A paint layer's pixels on the canvas: CV_8UC4 BGRA, width() × height(), transparent outside.
+    cv::Mat paintLayer(const std::string& name) const;
+
+    // New layers go on top of the stack, or inside the group named `parent` (created on top when
+    // missing). Names are made unique. Returns the name used.
+    std::string addVectorLayer(const std::string& name, const StrokeGraph& graph, const std::string& parent = "");
+    std::string addPaintLayer(const std::string& name, const cv::Mat& bgra, const std::string& parent = "");
+
+    // The raw entries (name → bytes), for tests and tools.
+    const std::map<std::string, std::string>& entries() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> d;
+};
+
+// Krita's tile format (VERSION 2, 64×64, LZF-compressed planar or raw interleaved tiles).
+cv::Mat decodeKraTiles(const std::string& data, int pixelSize, int width, int height, int offsetX, int offsetY,
+                       const std::string& defaultPixel = std::string(4, '\0'));
+// Tiles that are not fully transparent, written raw (Krita writes raw tiles where LZF does not pay).
+std::string encodeKraTiles(const cv::Mat& bgra);
+std::string lzfDecompress(const std::string& in, size_t expected);
+
+}  // namespace toonalgo

@@ -1,0 +1,336 @@
+// .kra documents: ZIP entries (libzip), maindoc.xml (pugixml), vector and paint layers.
+#include "toonalgo/krita/kra.h"
+
+#include "toonalgo/core/atomic_file.h"
+#include "toonalgo/core/error.h"
+#include "toonalgo/io/svg_read.h"
+
+#include <pugixml.hpp>
+#include <zip.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <sstream>
+
+namespace toonalgo {
+
+struct KraDocument::Impl {
+    std::map<std::string, std::string> entries;
+    std::vector<std::string> order;  // entry order as read (mimetype first)
+    pugi::xml_document maindoc;
+    std::string source;
+
+    pugi::xml_node image() const { return maindoc.child("DOC").child("IMAGE"); }
+    std::string layerEntry(const std::string& file) const { return std::string(image().attribute("name").as_string()) + "/layers/" + file; }
+    void saveMaindoc()
+    {
+        std::ostringstream out;
+        maindoc.save(out, " ", pugi::format_default, pugi::encoding_utf8);
+        entries["maindoc.xml"] = out.str();
+    }
+    void put(const std::string& name, std::string bytes)
+    {
+        if (!entries.count(name)) order.push_back(name);
+        entries[name] = std::move(bytes);
+    }
+};
+
+KraDocument::KraDocument() : d(std::make_unique<Impl>()) {}
+KraDocument::~KraDocument() = default;
+KraDocument::KraDocument(KraDocument&&) noexcept = default;
+KraDocument& KraDocument::operator=(KraDocument&&) noexcept = default;
+
+KraDocument KraDocument::read(const std::string& path) { return fromBytes(readFile(path), path); }
+
+KraDocument KraDocument::fromBytes(const std::string& bytes, const std::string& name)
+{
+    KraDocument doc;
+    doc.d->source = name;
+    zip_error_t err;
+    zip_error_init(&err);
+    zip_source_t* src = zip_source_buffer_create(bytes.data(), bytes.size(), 0, &err);
+    zip_t* z = src ? zip_open_from_source(src, ZIP_RDONLY, &err) : nullptr;
+    if (!z) {
+        const std::string why = zip_error_strerror(&err);
+        if (src) zip_source_free(src);
+        zip_error_fini(&err);
+        throw Error(name + ": not a Krita document (" + why + ")");
+    }
+    const zip_int64_t n = zip_get_num_entries(z, 0);
+    for (zip_int64_t i = 0; i < n; ++i) {
+        zip_stat_t st;
+        if (zip_stat_index(z, i, 0, &st) != 0) continue;
+        zip_file_t* f = zip_fopen_index(z, i, 0);
+        if (!f) {
+            zip_close(z);
+            throw Error(name + ": cannot read entry " + st.name);
+        }
+        std::string data(st.size, '\0');
+        const zip_int64_t got = st.size ? zip_fread(f, data.data(), st.size) : 0;
+        zip_fclose(f);
+        if (got != static_cast<zip_int64_t>(st.size)) {
+            zip_close(z);
+            throw Error(name + ": truncated entry " + st.name);
+        }
+        doc.d->put(st.name, std::move(data));
+    }
+    zip_close(z);
+    zip_error_fini(&err);
+    const auto mt = doc.d->entries.find("mimetype");
+    if (mt == doc.d->entries.end() || mt->second.rfind("application/x-krita", 0) != 0) throw Error(name + ": not a Krita document (no application/x-krita mimetype)");
+    const auto md = doc.d->entries.find("maindoc.xml");
+    if (md == doc.d->entries.end()) throw Error(name + ": no maindoc.xml");
+    const pugi::xml_parse_result r = doc.d->maindoc.load_buffer(md->second.data(), md->second.size(), pugi::parse_default | pugi::parse_doctype | pugi::parse_declaration);
+    if (!r) throw Error(name + ": maindoc.xml: " + r.description() + " at offset " + std::to_string(r.offset));
+    if (!doc.d->image()) throw Error(name + ": maindoc.xml has no <IMAGE>");
+    return doc;
+}
+
+std::string KraDocument::toBytes() const
+{
+    zip_error_t err;
+    zip_error_init(&err);
+    zip_source_t* out = zip_source_buffer_create(nullptr, 0, 0, &err);
+    zip_t* z = zip_open_from_source(out, ZIP_TRUNCATE, &err);
+    if (!z) throw Error("cannot create the ZIP archive");
+    zip_source_keep(out);
+    std::vector<std::string> names = d->order;
+    // mimetype first and stored: that is how file managers (and Krita) recognise the document.
+    names.erase(std::remove(names.begin(), names.end(), "mimetype"), names.end());
+    names.insert(names.begin(), "mimetype");
+    for (const std::string& name : names) {
+        const std::string& data = d->entries.at(name);
+        zip_source_t* s = zip_source_buffer(z, data.data(), data.size(), 0);
+        const zip_int64_t idx = zip_file_add(z, name.c_str(), s, ZIP_FL_ENC_UTF_8 | ZIP_FL_OVERWRITE);
+        if (idx < 0) {
+            zip_source_free(s);
+            zip_discard(z);
+            throw Error("cannot add " + name + " to the archive");
+        }
+        if (name == "mimetype") zip_set_file_compression(z, idx, ZIP_CM_STORE, 0);
+    }
+    if (zip_close(z) != 0) throw Error("cannot write the ZIP archive");
+    zip_stat_t st;
+    zip_source_stat(out, &st);
+    std::string bytes(st.size, '\0');
+    zip_source_open(out);
+    zip_source_read(out, bytes.data(), st.size);
+    zip_source_close(out);
+    zip_source_free(out);
+    zip_error_fini(&err);
+    return bytes;
+}
+
+void KraDocument::write(const std::string& path) const { writeFileAtomically(path, toBytes()); }
+
+int KraDocument::width() const { return d->image().attribute("width").as_int(); }
+int KraDocument::height() const { return d->image().attribute("height").as_int(); }
+double KraDocument::dpi() const { return d->image().attribute("x-res").as_double(72.0); }
+std::string KraDocument::imageName() const { return d->image().attribute("name").as_string(); }
+const std::map<std::string, std::string>& KraDocument::entries() const { return d->entries; }
+
+namespace {
+
+void collect(const pugi::xml_node& layers, const std::string& prefix, std::vector<KraLayer>& out)
+{
+    for (pugi::xml_node l : layers.children("layer")) {
+        KraLayer k;
+        k.name = l.attribute("name").as_string();
+        k.nodeType = l.attribute("nodetype").as_string();
+        k.fileName = l.attribute("filename").as_string();
+        k.x = l.attribute("x").as_int();
+        k.y = l.attribute("y").as_int();
+        k.visible = l.attribute("visible").as_int(1) != 0;
+        k.path = prefix.empty() ? k.name : prefix + "/" + k.name;
+        k.keyframes = l.attribute("keyframes").as_string();
+        out.push_back(k);
+        if (pugi::xml_node sub = l.child("layers")) collect(sub, k.path, out);
+    }
+}
+
+pugi::xml_node findLayerNode(pugi::xml_node layers, const std::string& name)
+{
+    for (pugi::xml_node l : layers.children("layer")) {
+        if (name == l.attribute("name").as_string()) return l;
+        if (pugi::xml_node sub = l.child("layers"))
+            if (pugi::xml_node f = findLayerNode(sub, name)) return f;
+    }
+    return {};
+}
+
+std::string uuid()
+{
+    static std::mt19937_64 rng(std::random_device{}());
+    char buf[40];
+    const unsigned long long a = rng(), b = rng();
+    std::snprintf(buf, sizeof buf, "{%08llx-%04llx-4%03llx-a%03llx-%012llx}", a >> 32, (a >> 16) & 0xffff, a & 0xfff, (b >> 48) & 0xfff, b & 0xffffffffffffULL);
+    return buf;
+}
+
+std::string fmt(double v)
+{
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.4f", v);
+    std::string s = buf;
+    s.erase(s.find_last_not_of('0') + 1);
+    if (!s.empty() && s.back() == '.') s.pop_back();
+    return s == "-0" ? "0" : s;
+}
+
+}  // namespace
+
+std::vector<KraLayer> KraDocument::layers() const
+{
+    std::vector<KraLayer> out;
+    collect(d->image().child("layers"), "", out);
+    return out;
+}
+
+KraLayer KraDocument::layer(const std::string& name) const
+{
+    std::string names;
+    for (const KraLayer& l : layers()) {
+        if (l.name == name || l.path == name) return l;
+        names += (names.empty() ? "" : ", ") + l.path + " (" + l.nodeType + ")";
+    }
+    throw Error(d->source + ": no layer '" + name + "' (layers: " + names + ")");
+}
+
+StrokeGraph KraDocument::vectorLayer(const std::string& name) const
+{
+    const KraLayer l = layer(name);
+    if (l.nodeType != "shapelayer") throw Error(d->source + ": layer '" + name + "' is a " + l.nodeType + ", not a vector layer");
+    const auto it = d->entries.find(d->layerEntry(l.fileName) + ".shapelayer/content.svg");
+    StrokeGraph g;
+    if (it != d->entries.end() && !it->second.empty()) {
+        SvgReadOptions o;
+        o.dpi = dpi();  // content.svg is in points
+        g = readSvg(it->second, o);
+    }
+    g.canvasWidth = width();
+    g.canvasHeight = height();
+    return g;
+}
+
+cv::Mat KraDocument::paintLayer(const std::string& name) const
+{
+    const KraLayer l = layer(name);
+    if (l.nodeType != "paintlayer") throw Error(d->source + ": layer '" + name + "' is a " + l.nodeType + ", not a paint layer");
+    const std::string entry = d->layerEntry(l.fileName);
+    const auto it = d->entries.find(entry);
+    if (it == d->entries.end()) throw Error(d->source + ": the pixels of layer '" + name + "' (" + entry + ") are missing");
+    const auto def = d->entries.find(entry + ".defaultpixel");
+    try {
+        return decodeKraTiles(it->second, 4, width(), height(), l.x, l.y, def != d->entries.end() ? def->second : std::string(4, '\0'));
+    } catch (const Error& e) {
+        throw Error(d->source + ": layer '" + name + "': " + e.what());
+    }
+}
+
+namespace {
+
+std::string uniqueName(const std::vector<KraLayer>& layers, const std::string& base)
+{
+    auto taken = [&](const std::string& n) { return std::any_of(layers.begin(), layers.end(), [&](const KraLayer& l) { return l.name == n; }); };
+    if (!taken(base)) return base;
+    for (int k = 2;; ++k)
+        if (!taken(base + " " + std::to_string(k))) return base + " " + std::to_string(k);
+}
+
+std::string freshFileName(const std::vector<KraLayer>& layers)
+{
+    int top = 0;
+    for (const KraLayer& l : layers)
+        if (l.fileName.rfind("layer", 0) == 0) top = std::max(top, std::atoi(l.fileName.c_str() + 5));
+    return "layer" + std::to_string(top + 1);
+}
+
+pugi::xml_node newLayerNode(pugi::xml_node layers, const std::string& name, const std::string& type, const std::string& file)
+{
+    pugi::xml_node l = layers.prepend_child("layer");  // maindoc lists the top of the stack first
+    for (const auto& [k, v] : std::vector<std::pair<const char*, std::string>>{{"y", "0"}, {"name", name}, {"colorlabel", "0"}, {"compositeop", "normal"},
+                                                                              {"collapsed", "0"}, {"intimeline", "0"}, {"locked", "0"}, {"opacity", "255"},
+                                                                              {"filename", file}, {"channelflags", ""}, {"visible", "1"}, {"nodetype", type},
+                                                                              {"uuid", uuid()}, {"x", "0"}})
+        l.append_attribute(k) = v.c_str();
+    if (type == "paintlayer") {
+        l.append_attribute("onionskin") = "0";
+        l.append_attribute("channellockflags") = "";
+        l.append_attribute("colorspacename") = "RGBA";
+    }
+    return l;
+}
+
+}  // namespace
+
+namespace {
+
+pugi::xml_node parentLayers(pugi::xml_node image, const std::vector<KraLayer>& all, const std::string& parent, std::vector<KraLayer>& fresh)
+{
+    pugi::xml_node top = image.child("layers");
+    if (parent.empty()) return top;
+    pugi::xml_node g = findLayerNode(top, parent);
+    if (g && std::string(g.attribute("nodetype").as_string()) != "grouplayer") g = {};
+    if (!g) {
+        const std::string file = freshFileName(all);
+        g = newLayerNode(top, uniqueName(all, parent), "grouplayer", file);
+        g.append_attribute("passthrough") = "0";
+        fresh.push_back({parent, "grouplayer", file});
+    }
+    pugi::xml_node sub = g.child("layers");
+    return sub ? sub : g.append_child("layers");
+}
+
+}  // namespace
+
+std::string KraDocument::addVectorLayer(const std::string& name, const StrokeGraph& graph, const std::string& parent)
+{
+    std::vector<KraLayer> all = layers(), fresh;
+    pugi::xml_node where = parentLayers(d->image(), all, parent, fresh);
+    all.insert(all.end(), fresh.begin(), fresh.end());
+    const std::string file = freshFileName(all), used = uniqueName(all, name);
+    newLayerNode(where, used, "shapelayer", file);
+    // content.svg in points, as Krita writes it: one open path per stroke, round caps and joins.
+    const double k = 72.0 / dpi();
+    std::ostringstream svg;
+    svg << "<?xml version=\"1.0\" standalone=\"no\"?>\n"
+        << "<!DOCTYPE svg PUBLIC \"-//W3C//DTD SVG 20010904//EN\" \"http://www.w3.org/TR/2001/REC-SVG-20010904/DTD/svg10.dtd\">\n"
+        << "<!-- Created using ToonAlgo -->\n"
+        << "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" xmlns:krita=\"http://krita.org/namespaces/svg/krita\" "
+           "xmlns:sodipodi=\"http://sodipodi.sourceforge.net/DTD/sodipodi-0.dtd\" width=\""
+        << fmt(width() * k) << "pt\" height=\"" << fmt(height() * k) << "pt\" viewBox=\"0 0 " << fmt(width() * k) << " " << fmt(height() * k) << "\">\n"
+        << "<defs/>\n";
+    int id = 0;
+    for (const Stroke& s : graph.strokes()) {
+        if (s.points.empty()) continue;
+        svg << "<path id=\"shape" << id++ << "\" krita:type=\"toonalgo-stroke\" fill=\"none\" stroke=\"" << (s.color.empty() ? "#000000" : s.color)
+            << "\" stroke-opacity=\"1\" stroke-width=\"" << fmt(std::max(0.01, s.meanWidth()) * k)
+            << "\" stroke-linecap=\"round\" stroke-linejoin=\"round\" d=\"";
+        for (int i = 0; i < s.size(); ++i) svg << (i ? " L" : "M") << fmt(s.points[i].x() * k) << " " << fmt(s.points[i].y() * k);
+        if (s.closed) svg << " Z";
+        svg << "\"/>\n";
+    }
+    svg << "</svg>\n";
+    d->put(d->layerEntry(file) + ".shapelayer/content.svg", svg.str());
+    d->saveMaindoc();
+    return used;
+}
+
+std::string KraDocument::addPaintLayer(const std::string& name, const cv::Mat& bgra, const std::string& parent)
+{
+    if (bgra.type() != CV_8UC4 || bgra.cols != width() || bgra.rows != height())
+        throw Error("addPaintLayer: expected a " + std::to_string(width()) + "×" + std::to_string(height()) + " BGRA image");
+    std::vector<KraLayer> all = layers(), fresh;
+    pugi::xml_node where = parentLayers(d->image(), all, parent, fresh);
+    all.insert(all.end(), fresh.begin(), fresh.end());
+    const std::string file = freshFileName(all), used = uniqueName(all, name);
+    newLayerNode(where, used, "paintlayer", file);
+    d->put(d->layerEntry(file), encodeKraTiles(bgra));
+    d->put(d->layerEntry(file) + ".defaultpixel", std::string(4, '\0'));
+    d->saveMaindoc();
+    return used;
+}
+
+}  // namespace toonalgo
