@@ -25,10 +25,11 @@ add_executable(toonalgo_cli
     cmd_render.cpp
     cmd_vectorize.cpp
     vectorize_junctions.cpp
+    kra_output.cpp
     cmd_segment.cpp
 )
 set_target_properties(toonalgo_cli PROPERTIES OUTPUT_NAME toonalgo)
 target_compile_definitions(toonalgo_cli PRIVATE TOONALGO_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
 find_package(GIF REQUIRED)  # giflib, for animation previews
-target_link_libraries(toonalgo_cli PRIVATE toonalgo toonalgo_io toonalgo_opentoonz nlohmann_json::nlohmann_json GIF::GIF)
+target_link_libraries(toonalgo_cli PRIVATE toonalgo toonalgo_io toonalgo_opentoonz toonalgo_krita nlohmann_json::nlohmann_json GIF::GIF)
 install(TARGETS toonalgo_cli ${KDE_INSTALL_TARGETS_DEFAULT_ARGS})

@@ -4,6 +4,7 @@
 #include "commands.h"
 #include "progress_bar.h"
 #include "stats.h"
+#include "kra_output.h"
 
 #include "toonalgo/core/error.h"
 #include "toonalgo/io/graph_file.h"
@@ -13,6 +14,7 @@
 
 #include <filesystem>
 #include <map>
+#include <optional>
 
 namespace fs = std::filesystem;
 
@@ -47,9 +49,12 @@ int runSegment(const Argv& argv)
            "minimised by successive binary max-flow cuts). Scribbles: strokes with a label (JSON) or a stroke colour /\n"
            "data-label (SVG); a scribble's locality property (\"local\", \"global\", \"speed\") overrides --locality.\n"
            "A labelled drawing works as scribbles for the next one (on-the-fly labelling).");
-    a.positionals("DRAWING", 1, 1, "the drawing (.json, .svg, .scap)");
+    a.positionals("DRAWING", 1, 1, "the drawing (.json, .svg, .scap), or a Krita document (.kra) with --layer");
     a.option("--scribbles", "FILE", "the scribbles (.json, .svg, .scap)");
-    a.option("-o,--output", "OUT", "the labelled drawing (.json, .svg, .scap)");
+    a.option("--layer", "NAME", "with a .kra: the vector layer to segment");
+    a.option("--scribbles-layer", "NAME", "with a .kra: the vector layer of scribbles (stroke colours are labels)");
+    a.option("-o,--output", "OUT", "the labelled drawing (.json, .svg, .scap); with a .kra input a new .kra: one vector\n"
+             "layer per label in a group named after the source layer (with --masks, area masks as paint layers)");
     a.option("--locality", "MODE", "global, local or speed (eq. 5.7, from the scribble's timing)", "global");
     a.flag("--no-time", "drop the time term from the smoothness (seed Fig. 5.16)");
     a.flag("--split", "split strokes where the label changes instead of taking the majority label");
@@ -65,11 +70,14 @@ int runSegment(const Argv& argv)
     }());
     a.option("--stats", "FILE", "write counts and stage timings as JSON");
     if (!a.parse(argv)) return 0;
-    if (!a.has("--scribbles")) throw UsageError{"missing --scribbles FILE (see 'toonalgo segment --help')"};
+    const bool kra = isKra(a.inputs()[0]);
+    if (kra && (!a.has("--layer") || !a.has("--scribbles-layer"))) throw UsageError{"a .kra input needs --layer NAME and --scribbles-layer NAME"};
+    if (!kra && !a.has("--scribbles")) throw UsageError{"missing --scribbles FILE (see 'toonalgo segment --help')"};
     const std::string out = a.required("--output");
-    std::vector<std::string> inputs{a.inputs()[0], a.get("--scribbles")};
+    std::vector<std::string> inputs{a.inputs()[0], kra ? a.inputs()[0] : a.get("--scribbles")};
     refuseOverwrite(out, inputs);
-    formatFromPath(out);
+    if (kra && !isKra(out)) throw UsageError{"a .kra input is written to a new .kra (-o OUT.kra)"};
+    if (!kra) formatFromPath(out);
     if (a.has("--preview")) refuseOverwrite(a.get("--preview"), inputs);
 
     ScribbleParams params;
@@ -92,8 +100,10 @@ int runSegment(const Argv& argv)
     Stats stats("segment");
     ProgressBar bar;
     stats.stage("read");
-    StrokeGraph drawing = loadGraph(a.inputs()[0]);
-    const StrokeGraph scribbles = loadGraph(a.get("--scribbles"));
+    std::optional<KraDocument> doc;
+    if (kra) doc = KraDocument::read(a.inputs()[0]);
+    StrokeGraph drawing = kra ? doc->vectorLayer(a.get("--layer")) : loadGraph(a.inputs()[0]);
+    const StrokeGraph scribbles = kra ? doc->vectorLayer(a.get("--scribbles-layer")) : loadGraph(a.get("--scribbles"));
     stats.graphCounts("input", drawing);
     stats.count("scribbles", scribbles.strokeCount());
 
@@ -153,6 +163,14 @@ int runSegment(const Argv& argv)
         }
         return c;
     };
+    if (kra) {
+        stats.stage("write");
+        writeLabelLayers(*doc, drawing, labeling.labels, colours, a.get("--layer"), a.has("--masks"), bar.callback());
+        doc->write(out);
+        bar.finish();
+        stats.write(a.get("--stats"));
+        return 0;
+    }
     if (a.has("--masks")) {
         stats.stage("masks");
         const fs::path dir = a.get("--masks");

@@ -14,38 +14,21 @@
 #include "toonalgo/render/render.h"
 #include "toonalgo/vectorize/vectorize.h"
 #include "vectorize_junctions.h"
+#include "kra_output.h"
 #include "json_file.h"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <filesystem>
+#include <optional>
 
 namespace toonalgo::cli {
+namespace {
 
-int runVectorize(const Argv& argv)
+// Gray line art from an image file: colour converted, alpha composited on white paper, 8 bit.
+cv::Mat readLineArt(const std::string& in)
 {
-    Args a("vectorize", "IMAGE -o OUT [options]",
-           "Vectorizes a clean line drawing (dark lines on light paper): gradient clustering, topology (MST, pruning,\n"
-           "loop fixing), base centerlines with widths, reverse drawing at junctions (Algorithm 1).\n"
-           "OUT: .json, .svg, or .pli (OpenToonz; --frame adds to a level).");
-    a.positionals("IMAGE", 1, 1, "a PNG/JPEG/TIFF/BMP image");
-    a.option("-o,--output", "OUT", "the drawing to write (.json, .svg, .pli)");
-    a.option("--frame", "N", "with a .pli output that exists: add the drawing as frame N (default: a new level)", "0");
-    a.flag("--base", "the seed's base method: no reverse drawing at junctions");
-    a.option("--supersample", "auto|1|2|4", "samples per pixel along each axis (bicubic); auto: 2 or 4 for strokes under 3 or 1.5 px", "auto");
-    a.option("--epsilon", "E", "gradient threshold ε as a share of the largest gradient", "0.1");
-    a.option("--turn-threshold", "DEG", "stroke-curvature t above which a candidate is a sharp turn", "50");
-    a.option("--junctions", "OUT.json", "list the ambiguous junctions, their entry points and each entry's options");
-    a.option("--edits", "EDITS.json", "junction choices: {\"edits\": [{\"junction\", \"entry\", \"option\"}]} (see --junctions)");
-    a.option("--preview", "OUT.png", "the result over the image: centerlines in red, nodes by valence");
-    a.option("--stats", "FILE", "write counts and stage timings as JSON");
-    if (!a.parse(argv)) return 0;
-    const std::string in = a.inputs()[0], out = a.required("--output");
-    refuseOverwrite(out, a.inputs());
-    Stats stats("vectorize");
-    ProgressBar bar;
-    stats.stage("read");
     const cv::Mat image = cv::imread(in, cv::IMREAD_UNCHANGED);
     if (image.empty()) throw Error(in + ": not an image OpenCV can read");
     cv::Mat gray;
@@ -64,6 +47,41 @@ int runVectorize(const Argv& argv)
         gray = image;
     }
     if (gray.depth() != CV_8U) gray.convertTo(gray, CV_8U, gray.depth() == CV_16U ? 1.0 / 257.0 : 255.0);
+    return gray;
+}
+
+}  // namespace
+
+int runVectorize(const Argv& argv)
+{
+    Args a("vectorize", "IMAGE -o OUT [options]",
+           "Vectorizes a clean line drawing (dark lines on light paper): gradient clustering, topology (MST, pruning,\n"
+           "loop fixing), base centerlines with widths, reverse drawing at junctions (Algorithm 1).\n"
+           "OUT: .json, .svg, or .pli (OpenToonz; --frame adds to a level).");
+    a.positionals("IMAGE", 1, 1, "a PNG/JPEG/TIFF/BMP image, or a Krita document (.kra) with --layer");
+    a.option("-o,--output", "OUT", "the drawing to write (.json, .svg, .pli; .kra: the input document with a new vector layer)");
+    a.option("--layer", "NAME", "with a .kra input: the paint layer of line art");
+    a.option("--frame", "N", "with a .pli output that exists: add the drawing as frame N (default: a new level)", "0");
+    a.flag("--base", "the seed's base method: no reverse drawing at junctions");
+    a.option("--supersample", "auto|1|2|4", "samples per pixel along each axis (bicubic); auto: 2 or 4 for strokes under 3 or 1.5 px", "auto");
+    a.option("--epsilon", "E", "gradient threshold ε as a share of the largest gradient", "0.1");
+    a.option("--turn-threshold", "DEG", "stroke-curvature t above which a candidate is a sharp turn", "50");
+    a.option("--junctions", "OUT.json", "list the ambiguous junctions, their entry points and each entry's options");
+    a.option("--edits", "EDITS.json", "junction choices: {\"edits\": [{\"junction\", \"entry\", \"option\"}]} (see --junctions)");
+    a.option("--preview", "OUT.png", "the result over the image: centerlines in red, nodes by valence");
+    a.option("--stats", "FILE", "write counts and stage timings as JSON");
+    if (!a.parse(argv)) return 0;
+    const std::string in = a.inputs()[0], out = a.required("--output");
+    refuseOverwrite(out, a.inputs());
+    Stats stats("vectorize");
+    ProgressBar bar;
+    stats.stage("read");
+    const bool kra = isKra(in);
+    if (kra && !a.has("--layer")) throw UsageError{"a .kra input needs --layer NAME (the paint layer of line art)"};
+    if (isKra(out) && !kra) throw UsageError{"-o .kra needs a .kra input (the document the layer is added to)"};
+    std::optional<KraDocument> doc;
+    if (kra) doc = KraDocument::read(in);
+    const cv::Mat gray = kra ? paintLayerAsLineArt(*doc, a.get("--layer")) : readLineArt(in);
     stats.count("pixels", static_cast<double>(gray.total()));
     VectorizeParams params;
     params.reverseDrawing = !a.has("--base");
@@ -98,7 +116,10 @@ int runVectorize(const Argv& argv)
     const StrokeGraph& g = res.graph;
     stats.graphCounts("output", g);
     stats.stage("write");
-    if (isPli(out)) {
+    if (isKra(out)) {
+        doc->addVectorLayer(a.get("--layer") + " centerlines", g);
+        doc->write(out);
+    } else if (isPli(out)) {
         PliLevel level;
         const int frame = a.integer("--frame");
         if (frame > 0 && std::filesystem::exists(out)) level = readPli(readFile(out));

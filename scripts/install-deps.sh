@@ -11,6 +11,10 @@ packages=(
     libgif-dev librsvg2-bin inkscape
     libzip-dev
 )
+# --with-krita: also Krita 5 and its Python (the real-host tests of the Krita adapter; about 700 MB).
+if [ "${1:-}" = "--with-krita" ]; then
+    packages+=(krita python3-pyqt5 python3-sip xvfb xauth)
+fi
 missing=()
 for p in "${packages[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -7,6 +7,7 @@
 #include "toonalgo/denoise/resketch.h"
 #include "toonalgo/core/atomic_file.h"
 #include "toonalgo/io/graph_file.h"
+#include "toonalgo/krita/kra.h"
 #include "toonalgo/opentoonz/pli.h"
 #include "toonalgo/opentoonz/tnz.h"
 
@@ -473,6 +474,54 @@ private Q_SLOTS:
         QVERIFY(bad.err.contains("has options 0.."));
         QCOMPARE(run(cli, {"vectorize", dir.path() + "/t.png", "-o", dir.path() + "/v5.json", "--supersample", "3"}).exitCode, 1);
         QCOMPARE(run(cli, {"vectorize", dir.path() + "/t.png", "-o", dir.path() + "/v5.json", "--base", "--supersample", "2"}).exitCode, 0);
+    }
+
+    void kritaDocumentWorkflows()
+    {
+        // vectorize: the Ink paint layer of a Krita-saved document becomes a new vector layer; segment: a
+        // sketch layer and a scribble layer give one vector layer per label (plus area masks) in a group.
+        QTemporaryDir dir;
+
+        const QString tee = data + "/krita/tee.kra";
+        const auto v = run(cli, {"vectorize", tee, "--layer", "Ink", "-o", dir.path() + "/v.kra"});
+        QVERIFY2(v.exitCode == 0, qPrintable(v.err));
+        const toonalgo::KraDocument vd = toonalgo::KraDocument::read((dir.path() + "/v.kra").toStdString());
+        QCOMPARE(vd.vectorLayer("Ink centerlines").strokeCount(), 3);
+        QCOMPARE(vd.layers().size(), size_t(4));
+        QCOMPARE(run(cli, {"vectorize", tee, "--layer", "Ink", "-o", tee}).exitCode, 1);  // never onto its input
+        {
+            toonalgo::KraDocument doc = toonalgo::KraDocument::read(tee.toStdString());
+            using toonalgo::Vec2;
+            using toonalgo::test::makeStroke;
+            toonalgo::StrokeGraph sketch, scribbles;
+            sketch.canvasWidth = scribbles.canvasWidth = 200;
+            sketch.canvasHeight = scribbles.canvasHeight = 160;
+            for (int k = 0; k < 4; ++k) {  // two groups of strokes: left and right
+                sketch.addStrokeWithNodes(makeStroke({Vec2(20 + 4 * k, 20), Vec2(22 + 4 * k, 140)}, 2));
+                sketch.addStrokeWithNodes(makeStroke({Vec2(160 + 4 * k, 20), Vec2(158 + 4 * k, 140)}, 2));
+            }
+            toonalgo::Stroke red = makeStroke({Vec2(27, 30), Vec2(29, 130)}, 3), blue = makeStroke({Vec2(166, 30), Vec2(164, 130)}, 3);
+            red.color = "#ff0000";
+            blue.color = "#0000ff";
+            scribbles.addStrokeWithNodes(red);
+            scribbles.addStrokeWithNodes(blue);
+            doc.addVectorLayer("Pencil", sketch);
+            doc.addVectorLayer("Scribbles", scribbles);
+            doc.write((dir.path() + "/in.kra").toStdString());
+        }
+        const auto s = run(cli, {"segment", dir.path() + "/in.kra", "--layer", "Pencil", "--scribbles-layer", "Scribbles", "--masks", "x", "-o", dir.path() + "/s.kra"});
+        QVERIFY2(s.exitCode == 0, qPrintable(s.err));
+        const toonalgo::KraDocument sd = toonalgo::KraDocument::read((dir.path() + "/s.kra").toStdString());
+        QCOMPARE(sd.layer("Pencil labels").nodeType, std::string("grouplayer"));
+        const toonalgo::StrokeGraph left = sd.vectorLayer("Pencil labels/#ff0000"), right = sd.vectorLayer("Pencil labels/#0000ff");
+        QCOMPARE(left.strokeCount(), 4);
+        QCOMPARE(right.strokeCount(), 4);
+        for (const toonalgo::Stroke& st : left.strokes()) QVERIFY(st.points[0].x() < 100);
+        QCOMPARE(sd.vectorLayer("Pencil").strokeCount(), 8);  // the original is kept
+        QCOMPARE(sd.layer("Pencil labels/#ff0000 area").nodeType, std::string("paintlayer"));
+        const auto bad = run(cli, {"segment", dir.path() + "/in.kra", "--layer", "Pencil", "-o", dir.path() + "/t.kra"});
+        QCOMPARE(bad.exitCode, 2);
+        QVERIFY(bad.err.contains("--scribbles-layer"));
     }
 
     void demoWritesItsReport()

@@ -1,0 +1,68 @@
+#include "kra_output.h"
+
+#include "toonalgo/core/color.h"
+#include "toonalgo/segment/lazybrush.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+namespace toonalgo::cli {
+
+bool isKra(const std::string& path)
+{
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return ext == ".kra";
+}
+
+void writeLabelLayers(KraDocument& doc, const StrokeGraph& labelled, const std::vector<std::string>& labels, const std::map<std::string, Rgba>& colours,
+                      const std::string& source, bool masks, const ProgressFn& progress)
+{
+    const std::string group = source + " labels";
+    for (size_t l = 1; l < labels.size(); ++l) {  // label 0 is the background
+        reportProgress(progress, static_cast<double>(l) / labels.size(), "layers");
+        const std::string& label = labels[l];
+        const Rgba colour = colours.count(label) ? colours.at(label) : labelColor(label);
+        std::vector<Stroke> strokes;
+        for (const Stroke& s : labelled.strokes())
+            if (s.label == label) {
+                Stroke c = s;
+                c.color = formatColor(colour);
+                strokes.push_back(std::move(c));
+            }
+        StrokeGraph g;
+        g.canvasWidth = labelled.canvasWidth;
+        g.canvasHeight = labelled.canvasHeight;
+        for (Stroke& s : strokes) g.addStrokeWithNodes(std::move(s));
+        doc.addVectorLayer(label, g, group);
+        if (!masks) continue;
+        LazyBrushParams lp;
+        lp.scale = static_cast<double>(doc.width()) / std::max(1.0, labelled.canvasWidth);
+        const cv::Mat mask = lazyBrushMask(labelled, label, lp);
+        cv::Mat bgra(doc.height(), doc.width(), CV_8UC4, cv::Scalar(0, 0, 0, 0));
+        for (int y = 0; y < bgra.rows && y < mask.rows; ++y)
+            for (int x = 0; x < bgra.cols && x < mask.cols; ++x) {
+                const uchar m = mask.at<uchar>(y, x);
+                if (!m) continue;
+                bgra.at<cv::Vec4b>(y, x) = cv::Vec4b(static_cast<uchar>(std::lround(255 * colour.b)), static_cast<uchar>(std::lround(255 * colour.g)),
+                                                     static_cast<uchar>(std::lround(255 * colour.r)), m);
+            }
+        doc.addPaintLayer(label + " area", bgra, group);
+    }
+}
+
+cv::Mat paintLayerAsLineArt(const KraDocument& doc, const std::string& layer)
+{
+    const cv::Mat bgra = doc.paintLayer(layer);
+    cv::Mat gray(bgra.size(), CV_8U);
+    for (int y = 0; y < bgra.rows; ++y)
+        for (int x = 0; x < bgra.cols; ++x) {
+            const cv::Vec4b p = bgra.at<cv::Vec4b>(y, x);
+            const double a = p[3] / 255.0, v = 0.114 * p[0] + 0.587 * p[1] + 0.299 * p[2];
+            gray.at<uchar>(y, x) = static_cast<uchar>(std::lround(v * a + 255 * (1 - a)));  // transparent paper is white
+        }
+    return gray;
+}
+
+}  // namespace toonalgo::cli

@@ -1,0 +1,24 @@
+// cli/kra_output.h — what the commands write into Krita documents (manuals/krita.md).
+#pragma once
+
+#include "toonalgo/core/progress.h"
+#include "toonalgo/krita/kra.h"
+#include "toonalgo/core/color.h"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace toonalgo::cli {
+
+bool isKra(const std::string& path);
+
+// Smart Scribbles results: one vector layer per label (strokes in the label's colour) inside a group
+// "<source> labels"; with `masks`, a LazyBrush area mask per label as a paint layer in the same group.
+void writeLabelLayers(KraDocument& doc, const StrokeGraph& labelled, const std::vector<std::string>& labels,
+                      const std::map<std::string, Rgba>& colours, const std::string& source, bool masks, const ProgressFn& progress);
+
+// The pixels of a paint layer as gray line art on white paper (CV_8U).
+cv::Mat paintLayerAsLineArt(const KraDocument& doc, const std::string& layer);
+
+}  // namespace toonalgo::cli
