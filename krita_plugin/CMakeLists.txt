@@ -6,3 +6,22 @@ add_library(toonalgo_krita STATIC src/kra.cpp src/kra_tiles.cpp)
 add_library(ToonAlgo::krita ALIAS toonalgo_krita)
 target_include_directories(toonalgo_krita PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(toonalgo_krita PUBLIC toonalgo toonalgo_io PRIVATE pugixml::pugixml PkgConfig::LIBZIP)
+
+# The Python module for the plugin, against Debian's python3.11 (the Python Krita 5.1.5 embeds).
+option(TOONALGO_PYTHON "Build the toonalgo Python module (pybind11) for the Krita plugin" ON)
+if(TOONALGO_PYTHON)
+    if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3.11)
+        set(Python3_EXECUTABLE /usr/bin/python3.11)  # Debian's, not another python3 on PATH
+    endif()
+    find_package(Python3 3.11 COMPONENTS Interpreter Development.Module)
+    find_package(pybind11 CONFIG)
+    if(Python3_FOUND AND pybind11_FOUND)
+        pybind11_add_module(toonalgo_python MODULE python/toonalgo_module.cpp)
+        set_target_properties(toonalgo_python PROPERTIES OUTPUT_NAME toonalgo LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
+        target_link_libraries(toonalgo_python PRIVATE toonalgo toonalgo_io toonalgo_krita)
+        # Python's symbols resolve when the interpreter loads the module: lift KDE's --no-undefined.
+        target_link_options(toonalgo_python PRIVATE "LINKER:-z,undefs")
+    else()
+        message(STATUS "toonalgo Python module: skipped (needs python3-dev and pybind11-dev)")
+    endif()
+endif()

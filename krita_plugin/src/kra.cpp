@@ -277,7 +277,11 @@ pugi::xml_node parentLayers(pugi::xml_node image, const std::vector<KraLayer>& a
         const std::string file = freshFileName(all);
         g = newLayerNode(top, uniqueName(all, parent), "grouplayer", file);
         g.append_attribute("passthrough") = "0";
-        fresh.push_back({parent, "grouplayer", file});
+        KraLayer made;
+        made.name = parent;
+        made.nodeType = "grouplayer";
+        made.fileName = file;
+        fresh.push_back(made);
     }
     pugi::xml_node sub = g.child("layers");
     return sub ? sub : g.append_child("layers");
@@ -285,22 +289,17 @@ pugi::xml_node parentLayers(pugi::xml_node image, const std::vector<KraLayer>& a
 
 }  // namespace
 
-std::string KraDocument::addVectorLayer(const std::string& name, const StrokeGraph& graph, const std::string& parent)
+std::string kritaShapesSvg(const StrokeGraph& graph, int width, int height, double dpi)
 {
-    std::vector<KraLayer> all = layers(), fresh;
-    pugi::xml_node where = parentLayers(d->image(), all, parent, fresh);
-    all.insert(all.end(), fresh.begin(), fresh.end());
-    const std::string file = freshFileName(all), used = uniqueName(all, name);
-    newLayerNode(where, used, "shapelayer", file);
-    // content.svg in points, as Krita writes it: one open path per stroke, round caps and joins.
-    const double k = 72.0 / dpi();
+    // In points, as Krita writes content.svg: one path per stroke, round caps and joins.
+    const double k = 72.0 / dpi;
     std::ostringstream svg;
     svg << "<?xml version=\"1.0\" standalone=\"no\"?>\n"
         << "<!DOCTYPE svg PUBLIC \"-//W3C//DTD SVG 20010904//EN\" \"http://www.w3.org/TR/2001/REC-SVG-20010904/DTD/svg10.dtd\">\n"
         << "<!-- Created using ToonAlgo -->\n"
         << "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" xmlns:krita=\"http://krita.org/namespaces/svg/krita\" "
            "xmlns:sodipodi=\"http://sodipodi.sourceforge.net/DTD/sodipodi-0.dtd\" width=\""
-        << fmt(width() * k) << "pt\" height=\"" << fmt(height() * k) << "pt\" viewBox=\"0 0 " << fmt(width() * k) << " " << fmt(height() * k) << "\">\n"
+        << fmt(width * k) << "pt\" height=\"" << fmt(height * k) << "pt\" viewBox=\"0 0 " << fmt(width * k) << " " << fmt(height * k) << "\">\n"
         << "<defs/>\n";
     int id = 0;
     for (const Stroke& s : graph.strokes()) {
@@ -313,7 +312,17 @@ std::string KraDocument::addVectorLayer(const std::string& name, const StrokeGra
         svg << "\"/>\n";
     }
     svg << "</svg>\n";
-    d->put(d->layerEntry(file) + ".shapelayer/content.svg", svg.str());
+    return svg.str();
+}
+
+std::string KraDocument::addVectorLayer(const std::string& name, const StrokeGraph& graph, const std::string& parent)
+{
+    std::vector<KraLayer> all = layers(), fresh;
+    pugi::xml_node where = parentLayers(d->image(), all, parent, fresh);
+    all.insert(all.end(), fresh.begin(), fresh.end());
+    const std::string file = freshFileName(all), used = uniqueName(all, name);
+    newLayerNode(where, used, "shapelayer", file);
+    d->put(d->layerEntry(file) + ".shapelayer/content.svg", kritaShapesSvg(graph, width(), height(), dpi()));
     d->saveMaindoc();
     return used;
 }

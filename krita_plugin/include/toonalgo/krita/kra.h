@@ -67,6 +67,10 @@ private:
     std::unique_ptr<Impl> d;
 };
 
+// Shapes as Krita stores and pastes them (content.svg, VectorLayer.addShapesFromSvg): SVG in points
+// for a width × height px canvas at `dpi`, one round-capped path per stroke in its colour.
+std::string kritaShapesSvg(const StrokeGraph& graph, int width, int height, double dpi);
+
 // Krita's tile format (VERSION 2, 64×64, LZF-compressed planar or raw interleaved tiles).
 cv::Mat decodeKraTiles(const std::string& data, int pixelSize, int width, int height, int offsetX, int offsetY,
                        const std::string& defaultPixel = std::string(4, '\0'));

@@ -1,0 +1,246 @@
+// The `toonalgo` Python module (pybind11): the core's stroke graph, SVG/JSON exchange and each toolset,
+// for the Krita plugin (Krita 5.1.5: Python 3.11, Qt5 — the core has no Qt, so it loads there). Pixels
+// travel as bytes (BGRA, row-major), so the plugin needs neither numpy nor a copy of any algorithm.
+// Long calls release the GIL; progress callbacks take it back and may return False to cancel.
+#include "toonalgo/core/error.h"
+#include "toonalgo/core/progress.h"
+#include "toonalgo/denoise/temporal_noise.h"
+#include "toonalgo/inbetween/session.h"
+#include "toonalgo/io/json_graph.h"
+#include "toonalgo/io/svg_read.h"
+#include "toonalgo/io/svg_write.h"
+#include "toonalgo/krita/kra.h"
+#include "toonalgo/render/render.h"
+#include "toonalgo/segment/lazybrush.h"
+#include "toonalgo/segment/smart_scribbles.h"
+#include "toonalgo/vectorize/vectorize.h"
+
+#include <pybind11/functional.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <cstring>
+
+namespace py = pybind11;
+using namespace toonalgo;
+
+namespace {
+
+// A Python progress callable as a ProgressFn: called with the GIL held; False (not None) cancels.
+ProgressFn progressOf(const py::object& callback)
+{
+    if (callback.is_none()) return {};
+    return [callback](double fraction, std::string_view stage) {
+        py::gil_scoped_acquire gil;
+        const py::object r = callback(fraction, std::string(stage));
+        return !(r.is(py::bool_(false)));
+    };
+}
+
+cv::Mat bgraOf(const py::bytes& data, int width, int height)
+{
+    const std::string_view v(data);
+    if (width <= 0 || height <= 0 || v.size() != static_cast<size_t>(width) * height * 4)
+        throw Error("pixels: expected " + std::to_string(width) + "×" + std::to_string(height) + "×4 bytes (BGRA), got " + std::to_string(v.size()));
+    cv::Mat m(height, width, CV_8UC4);
+    std::memcpy(m.data, v.data(), v.size());
+    return m;
+}
+
+cv::Mat grayOnWhite(const cv::Mat& bgra)
+{
+    cv::Mat gray(bgra.size(), CV_8U);
+    for (int y = 0; y < bgra.rows; ++y)
+        for (int x = 0; x < bgra.cols; ++x) {
+            const cv::Vec4b p = bgra.at<cv::Vec4b>(y, x);
+            const double a = p[3] / 255.0, v = 0.114 * p[0] + 0.587 * p[1] + 0.299 * p[2];
+            gray.at<uchar>(y, x) = static_cast<uchar>(std::lround(v * a + 255 * (1 - a)));
+        }
+    return gray;
+}
+
+py::bytes bytesOf(const cv::Mat& m)
+{
+    const cv::Mat c = m.isContinuous() ? m : m.clone();
+    return py::bytes(reinterpret_cast<const char*>(c.data), c.total() * c.elemSize());
+}
+
+std::vector<std::pair<double, double>> pointsOf(const Stroke& s)
+{
+    std::vector<std::pair<double, double>> out;
+    for (const Vec2& p : s.points) out.emplace_back(p.x(), p.y());
+    return out;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(toonalgo, m)
+{
+    m.doc() = "ToonAlgo: vectorization, Smart Scribbles, BetweenIT inbetweening and temporal noise control on stroke graphs";
+    static py::exception<Error> error(m, "Error");
+    static py::exception<Cancelled> cancelled(m, "Cancelled", error.ptr());
+    py::register_exception_translator([](std::exception_ptr p) {
+        try {
+            if (p) std::rethrow_exception(p);
+        } catch (const Cancelled& e) {
+            cancelled(e.what());
+        } catch (const Error& e) {
+            error(e.what());
+        }
+    });
+
+    py::class_<Stroke>(m, "Stroke")
+        .def_property_readonly("points", &pointsOf, "[(x, y), …] in px")
+        .def_readonly("width", &Stroke::width, "full width per point (px)")
+        .def_readonly("time", &Stroke::time)
+        .def_readonly("closed", &Stroke::closed)
+        .def_readwrite("color", &Stroke::color)
+        .def_readwrite("label", &Stroke::label)
+        .def_readwrite("layer", &Stroke::layer)
+        .def_readonly("id", &Stroke::id);
+
+    py::class_<StrokeGraph>(m, "Graph")
+        .def(py::init([](double w, double h) {
+                 StrokeGraph g;
+                 g.canvasWidth = w;
+                 g.canvasHeight = h;
+                 return g;
+             }),
+             py::arg("width"), py::arg("height"))
+        .def_readwrite("width", &StrokeGraph::canvasWidth)
+        .def_readwrite("height", &StrokeGraph::canvasHeight)
+        .def_property_readonly("strokes", [](const StrokeGraph& g) { return g.strokes(); })
+        .def("__len__", &StrokeGraph::strokeCount)
+        .def_property_readonly("node_count", &StrokeGraph::nodeCount)
+        .def("valences", [](const StrokeGraph& g) {
+            std::vector<int> v;
+            for (const Node& n : g.nodes()) v.push_back(n.valence());
+            return v;
+        })
+        .def(
+            "add_stroke",
+            [](StrokeGraph& g, const std::vector<std::pair<double, double>>& pts, double width, const std::string& color, const std::string& label, bool closed) {
+                if (pts.size() < 2) throw Error("add_stroke: a stroke needs at least 2 points");
+                Stroke s;
+                for (const auto& [x, y] : pts) s.points.emplace_back(x, y);
+                s.width.assign(s.points.size(), width);
+                s.color = color;
+                s.label = label;
+                s.closed = closed;
+                if (closed) return g.addStroke(std::move(s)), g.strokeCount() - 1;
+                return g.addStrokeWithNodes(std::move(s));
+            },
+            py::arg("points"), py::arg("width") = 1.0, py::arg("color") = "", py::arg("label") = "", py::arg("closed") = false)
+        .def_static(
+            "from_svg", [](const std::string& text, double dpi) {
+                SvgReadOptions o;
+                o.dpi = dpi;
+                return readSvg(text, o);
+            },
+            py::arg("text"), py::arg("dpi") = 96.0, "an SVG document (Krita's vector layers: dpi = the document's resolution)")
+        .def_static("from_json", [](const std::string& text) { return readJsonGraph(text); }, py::arg("text"))
+        .def("to_json", [](const StrokeGraph& g) { return writeJsonGraph(g); })
+        .def(
+            "to_svg", [](const StrokeGraph& g, bool outlines) {
+                SvgWriteOptions o;
+                o.outlines = outlines;
+                return writeSvg(g, o);
+            },
+            py::arg("outlines") = false)
+        .def(
+            "to_krita_svg", [](const StrokeGraph& g, int w, int h, double dpi) { return kritaShapesSvg(g, w, h, dpi); }, py::arg("width"),
+            py::arg("height"), py::arg("dpi"), "SVG in points for VectorLayer.addShapesFromSvg")
+        .def(
+            "render", [](const StrokeGraph& g, int w, int h) {
+                RenderOptions o;
+                o.background = {0, 0, 0, 0};
+                o.colorMode = ColorMode::StrokeColor;
+                o.ink = {0, 0, 0, 1};
+                StrokeGraph c = g;
+                c.canvasWidth = w;
+                c.canvasHeight = h;
+                return bytesOf(renderGraph(c, o).toBgra8());
+            },
+            py::arg("width"), py::arg("height"), "BGRA bytes, transparent paper");
+
+    m.def(
+        "vectorize",
+        [](const py::bytes& bgra, int width, int height, bool base, double turnThreshold, int supersample, const py::object& progress) {
+            const cv::Mat gray = grayOnWhite(bgraOf(bgra, width, height));
+            VectorizeParams p;
+            p.reverseDrawing = !base;
+            p.reverse.turnThreshold = turnThreshold;
+            p.supersample = supersample;
+            const ProgressFn fn = progressOf(progress);
+            py::gil_scoped_release release;
+            return vectorizeImage(gray, p, fn).graph;
+        },
+        py::arg("pixels"), py::arg("width"), py::arg("height"), py::arg("base") = false, py::arg("turn_threshold") = 50.0, py::arg("supersample") = 0,
+        py::arg("progress") = py::none(), "line art (BGRA bytes; dark on light, transparency is paper) → centerline graph (seed ch. 4)");
+
+    m.def(
+        "segment",
+        [](const StrokeGraph& drawing, const StrokeGraph& scribbles, const std::string& locality, bool split, const py::object& progress) {
+            Locality loc = Locality::Global;
+            if (locality == "local") loc = Locality::Local;
+            else if (locality == "speed") loc = Locality::Speed;
+            else if (locality != "global") throw Error("locality must be 'global', 'local' or 'speed'");
+            const ProgressFn fn = progressOf(progress);
+            StrokeGraph out = drawing;
+            std::vector<std::string> labels;
+            {
+                py::gil_scoped_release release;
+                SmartScribbles solver(drawing, ScribbleParams{}, fn);
+                solver.addScribbles(scribbles, loc);
+                const Labeling l = solver.solve();
+                applyLabels(out, solver, l, split);
+                labels.assign(l.labels.begin() + 1, l.labels.end());
+            }
+            return py::make_tuple(out, labels);
+        },
+        py::arg("drawing"), py::arg("scribbles"), py::arg("locality") = "global", py::arg("split") = false, py::arg("progress") = py::none(),
+        "Smart Scribbles (seed ch. 5): (labelled drawing, labels); a scribble's label is its label, else its colour");
+
+    m.def(
+        "area_mask",
+        [](const StrokeGraph& drawing, const std::string& label, int width, int height) {
+            LazyBrushParams p;
+            p.scale = drawing.canvasWidth > 0 ? width / drawing.canvasWidth : 1.0;
+            cv::Mat mask;
+            {
+                py::gil_scoped_release release;
+                mask = lazyBrushMask(drawing, label, p);
+            }
+            cv::Mat out(height, width, CV_8U, cv::Scalar(0));
+            mask(cv::Rect(0, 0, std::min(width, mask.cols), std::min(height, mask.rows))).copyTo(out(cv::Rect(0, 0, std::min(width, mask.cols), std::min(height, mask.rows))));
+            return bytesOf(out);
+        },
+        py::arg("drawing"), py::arg("label"), py::arg("width"), py::arg("height"), "LazyBrush area of a label: width×height bytes, 255 inside");
+
+    m.def(
+        "inbetween",
+        [](const StrokeGraph& a, const StrokeGraph& b, int count) {
+            if (count < 0) throw Error("inbetween: count must be ≥ 0");
+            std::vector<StrokeGraph> out;
+            py::gil_scoped_release release;
+            InbetweenSession s(a, b);
+            for (int k = 1; k <= count; ++k) out.push_back(s.frame(static_cast<double>(k) / (count + 1)));
+            return out;
+        },
+        py::arg("key_a"), py::arg("key_b"), py::arg("count"), "BetweenIT (seed ch. 6): `count` evenly timed inbetweens");
+
+    m.def(
+        "denoise",
+        [](const std::vector<StrokeGraph>& frames, double level, int window, const py::object& progress) {
+            if (frames.size() < 2) throw Error("denoise: needs at least 2 frames");
+            NoiseParams p;
+            p.window = window;
+            const ProgressFn fn = progressOf(progress);
+            py::gil_scoped_release release;
+            const std::vector<StrokeGraph> clean = noiseFree(frames, p, fn);
+            return reduceNoise(frames, clean, std::vector<double>(frames.size(), level), p.registration, fn);
+        },
+        py::arg("frames"), py::arg("level") = 1.0, py::arg("window") = 7, py::arg("progress") = py::none(),
+        "temporal noise control (seed ch. 7): frames at noise-reduction level 0..1");
+}
