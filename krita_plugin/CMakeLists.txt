@@ -16,11 +16,14 @@ if(TOONALGO_PYTHON)
     find_package(Python3 3.11 COMPONENTS Interpreter Development.Module)
     find_package(pybind11 CONFIG)
     if(Python3_FOUND AND pybind11_FOUND)
+        # Python's symbols resolve when the interpreter loads the module: drop KDE's --no-undefined here
+        # (this directory's modules only).
+        string(REPLACE "-Wl,--no-undefined" "" CMAKE_MODULE_LINKER_FLAGS "${CMAKE_MODULE_LINKER_FLAGS}")
+        string(REPLACE "-Wl,--no-undefined" "" CMAKE_SHARED_LINKER_FLAGS "${CMAKE_SHARED_LINKER_FLAGS}")
         pybind11_add_module(toonalgo_python MODULE python/toonalgo_module.cpp)
+        set(TOONALGO_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE INTERNAL "the Python the module is built for")
         set_target_properties(toonalgo_python PROPERTIES OUTPUT_NAME toonalgo LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
         target_link_libraries(toonalgo_python PRIVATE toonalgo toonalgo_io toonalgo_krita)
-        # Python's symbols resolve when the interpreter loads the module: lift KDE's --no-undefined.
-        target_link_options(toonalgo_python PRIVATE "LINKER:-z,undefs")
     else()
         message(STATUS "toonalgo Python module: skipped (needs python3-dev and pybind11-dev)")
     endif()

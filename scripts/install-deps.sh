@@ -9,7 +9,7 @@ packages=(
     libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
     libpugixml-dev nlohmann-json3-dev libnanoflann-dev
     libgif-dev librsvg2-bin inkscape
-    libzip-dev
+    libzip-dev python3-dev pybind11-dev
 )
 # --with-krita: also Krita 5 and its Python (the real-host tests of the Krita adapter; about 700 MB).
 if [ "${1:-}" = "--with-krita" ]; then

@@ -35,6 +35,20 @@ ecm_add_tests(
     test_vectorize.cpp
     test_reverse_drawing.cpp
     test_kra.cpp
+    test_krita_plugin.cpp
     LINK_LIBRARIES toonalgo_testsupport
 )
 add_dependencies(test_cli toonalgo_cli)
+
+# The plugin test needs the Python module's path (empty when it is not built).
+set(_toonalgo_module "")
+if(TARGET toonalgo_python)
+    set(_toonalgo_module "$<TARGET_FILE:toonalgo_python>")
+    add_dependencies(test_krita_plugin toonalgo_python)
+    # The plugin's logic with the module, without Krita.
+    add_test(NAME test_krita_logic COMMAND ${TOONALGO_PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/krita_plugin/tests/test_logic.py -v)
+    set_tests_properties(test_krita_logic PROPERTIES ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:toonalgo_python>")
+endif()
+target_compile_definitions(test_krita_plugin PRIVATE TOONALGO_PYTHON_MODULE="${_toonalgo_module}" TOONALGO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                     TOONALGO_BINARY_DIR="${CMAKE_BINARY_DIR}")
+set_tests_properties(test_krita_plugin PROPERTIES TIMEOUT 400)

@@ -220,15 +220,18 @@ PYBIND11_MODULE(toonalgo, m)
 
     m.def(
         "inbetween",
-        [](const StrokeGraph& a, const StrokeGraph& b, int count) {
+        [](const StrokeGraph& a, const StrokeGraph& b, int count, double seedRadius) {
             if (count < 0) throw Error("inbetween: count must be ≥ 0");
             std::vector<StrokeGraph> out;
             py::gil_scoped_release release;
-            InbetweenSession s(a, b);
+            MatchParams mp;
+            mp.seedRadius = seedRadius;
+            InbetweenSession s(a, b, mp);
             for (int k = 1; k <= count; ++k) out.push_back(s.frame(static_cast<double>(k) / (count + 1)));
             return out;
         },
-        py::arg("key_a"), py::arg("key_b"), py::arg("count"), "BetweenIT (seed ch. 6): `count` evenly timed inbetweens");
+        py::arg("key_a"), py::arg("key_b"), py::arg("count"), py::arg("seed_radius") = 0.25,
+        "BetweenIT (seed ch. 6): `count` evenly timed inbetweens; seed_radius: how far (share of the diagonal) a stroke may move");
 
     m.def(
         "denoise",

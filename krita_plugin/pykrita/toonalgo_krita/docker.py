@@ -1,0 +1,158 @@
+"""The ToonAlgo docker: Smart Scribbles, Vectorize line art, Inbetween and Denoise, with the choices
+remembered in Krita's settings."""
+from krita import DockWidget, Krita
+from PyQt5.QtWidgets import (QCheckBox, QComboBox, QDoubleSpinBox, QFormLayout, QGroupBox, QLabel, QPushButton,
+                             QVBoxLayout, QWidget)
+
+from . import host
+from .progress import run_with_progress
+
+SETTINGS = "toonalgo"
+
+
+def _setting(key, default):
+    return Krita.instance().readSetting(SETTINGS, key, default)
+
+
+def _save(key, value):
+    Krita.instance().writeSetting(SETTINGS, key, str(value))
+
+
+class ToonAlgoDocker(DockWidget):
+    def __init__(self):
+        super().__init__()
+        self.setWindowTitle("ToonAlgo")
+        root = QWidget(self)
+        box = QVBoxLayout(root)
+
+        seg = QGroupBox("Smart Scribbles")
+        f = QFormLayout(seg)
+        self.sketch = QComboBox()
+        self.scribbles = QComboBox()
+        self.local = QCheckBox("Local scribbles (only nearby strokes)")
+        self.local.setChecked(_setting("local", "false") == "true")
+        self.masks = QCheckBox("Area masks (LazyBrush)")
+        self.masks.setChecked(_setting("masks", "false") == "true")
+        self.segment_button = QPushButton("Segment")
+        self.segment_button.clicked.connect(self.smart_scribbles)
+        f.addRow("Sketch (vector)", self.sketch)
+        f.addRow("Scribbles", self.scribbles)
+        f.addRow(self.local)
+        f.addRow(self.masks)
+        f.addRow(self.segment_button)
+        box.addWidget(seg)
+
+        vec = QGroupBox("Vectorize line art")
+        f = QFormLayout(vec)
+        self.ink = QComboBox()
+        self.base = QCheckBox("Base method (no reverse drawing)")
+        self.base.setChecked(_setting("base", "false") == "true")
+        self.vectorize_button = QPushButton("Vectorize")
+        self.vectorize_button.clicked.connect(self.vectorize)
+        f.addRow("Line art (paint)", self.ink)
+        f.addRow(self.base)
+        f.addRow(self.vectorize_button)
+        box.addWidget(vec)
+
+        anim = QGroupBox("Animation")
+        f = QFormLayout(anim)
+        self.animated = QComboBox()
+        self.level = QDoubleSpinBox()
+        self.level.setRange(0.0, 1.0)
+        self.level.setSingleStep(0.25)
+        self.level.setValue(float(_setting("level", "1.0")))
+        self.inbetween_button = QPushButton("Inbetween keys")
+        self.inbetween_button.clicked.connect(self.inbetween)
+        self.denoise_button = QPushButton("Denoise")
+        self.denoise_button.clicked.connect(self.denoise)
+        f.addRow("Animated paint layer", self.animated)
+        f.addRow(self.inbetween_button)
+        f.addRow("Noise reduction", self.level)
+        f.addRow(self.denoise_button)
+        box.addWidget(anim)
+
+        self.status = QLabel("")
+        self.status.setWordWrap(True)
+        box.addWidget(self.status)
+        refresh = QPushButton("Refresh layers")
+        refresh.clicked.connect(self.refresh)
+        box.addWidget(refresh)
+        box.addStretch(1)
+        self.setWidget(root)
+
+    # Krita calls this when the active view changes.
+    def canvasChanged(self, canvas):
+        self.refresh()
+
+    def _fill(self, combo, names, key):
+        wanted = combo.currentText() or _setting(key, "")
+        combo.clear()
+        combo.addItems(names)
+        if wanted in names:
+            combo.setCurrentText(wanted)
+
+    def refresh(self):
+        doc = Krita.instance().activeDocument()
+        if doc is None:
+            for c in (self.sketch, self.scribbles, self.ink, self.animated):
+                c.clear()
+            return
+        vectors = host.layer_names(doc, ("vectorlayer",))
+        paints = host.layer_names(doc, ("paintlayer",))
+        self._fill(self.sketch, vectors, "sketch")
+        self._fill(self.scribbles, vectors + paints, "scribbles")
+        self._fill(self.ink, paints, "ink")
+        self._fill(self.animated, [p for p in paints if host.find_node(doc, p).animated()], "animated")
+
+    def _doc(self):
+        doc = Krita.instance().activeDocument()
+        if doc is None:
+            self.status.setText("Open a document first.")
+        return doc
+
+    def smart_scribbles(self):
+        doc = self._doc()
+        if doc is None:
+            return None
+        for key, value in (("sketch", self.sketch.currentText()), ("scribbles", self.scribbles.currentText()),
+                           ("local", str(self.local.isChecked()).lower()), ("masks", str(self.masks.isChecked()).lower())):
+            _save(key, value)
+        result = run_with_progress(self, "Smart Scribbles", lambda p: host.run_smart_scribbles(
+            doc, self.sketch.currentText(), self.scribbles.currentText(), self.local.isChecked(), self.masks.isChecked(), p))
+        if result is not None:
+            self.status.setText("Smart Scribbles: %d labels, %d strokes left unlabelled." % (len(result.layers), result.unlabelled))
+            self.refresh()
+        return result
+
+    def vectorize(self):
+        doc = self._doc()
+        if doc is None:
+            return None
+        _save("ink", self.ink.currentText())
+        _save("base", str(self.base.isChecked()).lower())
+        count = run_with_progress(self, "Vectorize", lambda p: host.run_vectorize(doc, self.ink.currentText(), self.base.isChecked(), p))
+        if count is not None:
+            self.status.setText("Vectorize: %d strokes in a new vector layer." % count)
+            self.refresh()
+        return count
+
+    def inbetween(self):
+        doc = self._doc()
+        if doc is None:
+            return None
+        _save("animated", self.animated.currentText())
+        n = run_with_progress(self, "Inbetween", lambda p: host.run_inbetween(doc, self.animated.currentText(), p))
+        if n is not None:
+            self.status.setText("Inbetween: %d new frames." % n)
+        return n
+
+    def denoise(self):
+        doc = self._doc()
+        if doc is None:
+            return None
+        _save("animated", self.animated.currentText())
+        _save("level", self.level.value())
+        n = run_with_progress(self, "Denoise", lambda p: host.run_denoise(doc, self.animated.currentText(), self.level.value(), p))
+        if n is not None:
+            self.status.setText("Denoise: %d frames." % n)
+        return n

@@ -1,0 +1,135 @@
+"""The plugin's work, without Krita: layer data in (SVG text, BGRA bytes), layer data out.
+
+Everything here runs on the `toonalgo` module (the C++ core); no algorithm is written in Python. The
+Krita side (docker.py) only reads layers, shows progress and creates the result layers, so this file
+is tested with the module alone (krita_plugin/tests/test_logic.py).
+"""
+from dataclasses import dataclass, field
+from typing import Callable, Dict, List, Optional
+
+import toonalgo
+
+Progress = Optional[Callable[[float, str], Optional[bool]]]
+
+
+@dataclass
+class LabelLayer:
+    label: str       # the scribbles' colour ("#rrggbb") or label
+    color: str       # the colour the strokes get
+    svg: str         # shapes for VectorLayer.addShapesFromSvg (points)
+    strokes: int
+    mask: Optional[bytes] = None  # BGRA area fill (LazyBrush) or None
+
+
+@dataclass
+class SegmentResult:
+    layers: List[LabelLayer] = field(default_factory=list)
+    unlabelled: int = 0
+
+
+def _hex(b: int, g: int, r: int) -> str:
+    return "#%02x%02x%02x" % (r, g, b)
+
+
+def scribbles_from_pixels(bgra: bytes, width: int, height: int, min_pixels: int = 12) -> "toonalgo.Graph":
+    """Scribbles painted on a paint layer: each painted colour is a label. The pixels of a colour are
+    vectorized into centerlines (the core's vectorization), which become that colour's scribbles."""
+    if len(bgra) != width * height * 4:
+        raise ValueError("scribble pixels: expected %d bytes, got %d" % (width * height * 4, len(bgra)))
+    counts: Dict[int, int] = {}
+    for i in range(0, len(bgra), 4):
+        if bgra[i + 3] < 128:
+            continue
+        key = (bgra[i] >> 3) << 10 | (bgra[i + 1] >> 3) << 5 | (bgra[i + 2] >> 3)
+        counts[key] = counts.get(key, 0) + 1
+    scribbles = toonalgo.Graph(width, height)
+    for key, n in sorted(counts.items(), key=lambda kv: -kv[1]):
+        if n < min_pixels:
+            continue
+        # The colour's pixels as black line art on white.
+        art = bytearray(b"\xff\xff\xff\xff" * (width * height))
+        sums = [0, 0, 0]
+        for i in range(0, len(bgra), 4):
+            if bgra[i + 3] >= 128 and ((bgra[i] >> 3) << 10 | (bgra[i + 1] >> 3) << 5 | (bgra[i + 2] >> 3)) == key:
+                art[i:i + 3] = b"\x00\x00\x00"
+                sums[0] += bgra[i]
+                sums[1] += bgra[i + 1]
+                sums[2] += bgra[i + 2]
+        color = _hex(sums[0] // n, sums[1] // n, sums[2] // n)
+        for s in toonalgo.vectorize(bytes(art), width, height, base=True).strokes:
+            if len(s.points) >= 2:
+                scribbles.add_stroke(s.points, max(1.0, sum(s.width) / len(s.width)), color)
+    return scribbles
+
+
+def smart_scribbles(sketch_svg: str, scribbles: "toonalgo.Graph", width: int, height: int, dpi: float,
+                    locality: str = "global", masks: bool = False, progress: Progress = None) -> SegmentResult:
+    """Smart Scribbles on a vector layer: one LabelLayer per label (strokes in the label's colour),
+    with an area mask each when `masks`. Strokes no scribble claims stay unlabelled (the background)."""
+    drawing = toonalgo.Graph.from_svg(sketch_svg, dpi)
+    drawing.width, drawing.height = width, height
+    if len(drawing) == 0:
+        raise ValueError("the sketch layer has no strokes")
+    if len(scribbles) == 0:
+        raise ValueError("the scribble layer has no scribbles")
+    labelled, labels = toonalgo.segment(drawing, scribbles, locality, False, progress)
+    colours = {}
+    for s in scribbles.strokes:
+        colours.setdefault(s.label or s.color, s.color or "#000000")
+    out = SegmentResult()
+    for label in labels:
+        part = toonalgo.Graph(width, height)
+        for s in labelled.strokes:
+            if s.label == label:
+                part.add_stroke(s.points, sum(s.width) / len(s.width), colours.get(label, "#000000"), label, s.closed)
+        layer = LabelLayer(label, colours.get(label, "#000000"), part.to_krita_svg(width, height, dpi), len(part))
+        if masks:
+            alpha = toonalgo.area_mask(labelled, label, width, height)
+            c = colours.get(label, "#000000").lstrip("#")
+            r, g, b = int(c[0:2], 16), int(c[2:4], 16), int(c[4:6], 16)
+            pixels = bytearray(width * height * 4)
+            for i, a in enumerate(alpha):
+                if a:
+                    pixels[4 * i:4 * i + 4] = bytes((b, g, r, a))
+            layer.mask = bytes(pixels)
+        out.layers.append(layer)
+    out.unlabelled = sum(1 for s in labelled.strokes if not s.label)
+    return out
+
+
+def vectorize_pixels(bgra: bytes, width: int, height: int, dpi: float, base: bool = False,
+                     progress: Progress = None):
+    """Line art of a paint layer → (shapes SVG for a new vector layer, stroke count)."""
+    graph = toonalgo.vectorize(bgra, width, height, base=base, progress=progress)
+    return graph.to_krita_svg(width, height, dpi), len(graph)
+
+
+def inbetween_keys(keys: Dict[int, bytes], width: int, height: int, progress: Progress = None) -> Dict[int, bytes]:
+    """An animated paint layer's keyframes (time → BGRA) → BGRA frames for every time strictly between
+    consecutive keys: each key vectorized, BetweenIT inbetweens rendered back."""
+    times = sorted(keys)
+    if len(times) < 2:
+        raise ValueError("inbetweening needs at least two keyframes")
+    graphs = {}
+    for n, t in enumerate(times):
+        if progress and progress(0.5 * n / len(times), "vectorizing keys") is False:
+            raise toonalgo.Cancelled("cancelled by the user")
+        graphs[t] = toonalgo.vectorize(keys[t], width, height)
+    frames = {}
+    for n, (a, b) in enumerate(zip(times, times[1:])):
+        if progress and progress(0.5 + 0.5 * n / (len(times) - 1), "inbetweening") is False:
+            raise toonalgo.Cancelled("cancelled by the user")
+        for k, g in enumerate(toonalgo.inbetween(graphs[a], graphs[b], b - a - 1)):
+            frames[a + 1 + k] = g.render(width, height)
+    return frames
+
+
+def denoise_frames(frames: Dict[int, bytes], width: int, height: int, level: float = 1.0,
+                   progress: Progress = None) -> Dict[int, bytes]:
+    """Sketchy frames (time → BGRA) → the same times with their temporal noise reduced to `level`."""
+    times = sorted(frames)
+    if len(times) < 2:
+        raise ValueError("temporal noise control needs at least two frames")
+    graphs = [toonalgo.vectorize(frames[t], width, height, base=True) for t in times]
+    clean = toonalgo.denoise(graphs, level, 7, progress)
+    return {t: g.render(width, height) for t, g in zip(times, clean)}

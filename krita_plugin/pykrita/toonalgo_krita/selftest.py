@@ -1,0 +1,66 @@
+"""Drives the plugin inside real Krita for the integration test (tests/test_krita_plugin.cpp): with
+TOONALGO_KRITA_SELFTEST=job.json set, once the main window exists, the document is opened in a view,
+the docker's Smart Scribbles and Vectorize run on the named layers, screenshots are taken, the result
+is saved, and Krita exits with status 0 (kritarunner-style exits would hide a Python exception)."""
+import json
+import os
+import traceback
+
+from krita import Krita
+from PyQt5.QtCore import QTimer
+from PyQt5.QtWidgets import QApplication
+
+_job = None
+
+
+def arm(path):
+    global _job
+    _job = path
+    Krita.instance().notifier().windowCreated.connect(lambda: QTimer.singleShot(1500, _run))
+
+
+def _wait(ms):
+    timer = QTimer()
+    timer.setSingleShot(True)
+    timer.start(ms)
+    while timer.isActive():
+        QApplication.processEvents()
+
+
+def _run():
+    result = {"ok": False}
+    job = {}
+    try:
+        with open(_job) as f:
+            job = json.load(f)
+        app = Krita.instance()
+        window = app.activeWindow()
+        doc = app.openDocument(job["document"])
+        window.addView(doc)
+        app.setActiveDocument(doc)
+        window.qwindow().show()
+        _wait(1000)
+        docker = next(d for d in app.dockers() if d.objectName() == "toonalgo_docker")
+        docker.show()
+        docker.refresh()
+        docker.sketch.setCurrentText(job["sketch"])
+        docker.scribbles.setCurrentText(job["scribbles"])
+        docker.masks.setChecked(True)
+        docker.ink.setCurrentText(job["ink"])
+        segmented = docker.smart_scribbles()
+        vectorized = docker.vectorize()
+        _wait(1500)  # vector layers rasterize asynchronously
+        docker.grab().save(job["docker_screenshot"])
+        window.qwindow().grab().save(job["window_screenshot"])
+        result["labels"] = [layer.label for layer in segmented.layers] if segmented else None
+        result["vectorized_strokes"] = vectorized
+        result["status"] = docker.status.text()
+        doc.setBatchmode(True)
+        result["saved"] = bool(doc.saveAs(job["output"]))
+        doc.waitForDone()
+        result["ok"] = segmented is not None and vectorized is not None and result["saved"]
+    except Exception:
+        result["error"] = traceback.format_exc()
+    with open(job.get("result", _job + ".result.json"), "w") as f:
+        json.dump(result, f, indent=1)
+    os._exit(0 if result["ok"] else 1)

@@ -1,0 +1,100 @@
+"""The plugin's logic with the toonalgo module and no Krita (run by ctest: test_krita_logic).
+
+Layer data goes in as Krita hands it over (SVG in points, BGRA bytes) and must come out as layers Krita
+can take (SVG in points, BGRA bytes)."""
+import os
+import sys
+import unittest
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "pykrita", "toonalgo_krita"))
+
+import toonalgo  # noqa: E402
+import logic  # noqa: E402
+
+W, H, DPI = 200, 160, 300.0
+
+
+def sketch_svg():
+    """Two groups of four strokes, as a Krita vector layer (points at 300 dpi)."""
+    g = toonalgo.Graph(W, H)
+    for k in range(4):
+        g.add_stroke([(20 + 4 * k, 20), (22 + 4 * k, 140)], 2)
+        g.add_stroke([(160 + 4 * k, 20), (158 + 4 * k, 140)], 2)
+    return g.to_krita_svg(W, H, DPI)
+
+
+def painted(rects):
+    """BGRA pixels with filled rectangles (x0, y0, x1, y1, (b, g, r))."""
+    px = bytearray(W * H * 4)
+    for x0, y0, x1, y1, (b, g, r) in rects:
+        for y in range(y0, y1):
+            for x in range(x0, x1):
+                px[4 * (y * W + x):4 * (y * W + x) + 4] = bytes((b, g, r, 255))
+    return bytes(px)
+
+
+class LogicTest(unittest.TestCase):
+    def test_vector_scribbles_split_the_sketch_by_colour(self):
+        scribbles = toonalgo.Graph(W, H)
+        scribbles.add_stroke([(27, 30), (29, 130)], 3, "#ff0000")
+        scribbles.add_stroke([(166, 30), (164, 130)], 3, "#0000ff")
+        result = logic.smart_scribbles(sketch_svg(), scribbles, W, H, DPI, masks=True)
+        by_label = {layer.label: layer for layer in result.layers}
+        self.assertEqual(sorted(by_label), ["#0000ff", "#ff0000"])
+        self.assertEqual(by_label["#ff0000"].strokes, 4)
+        self.assertEqual(by_label["#0000ff"].strokes, 4)
+        self.assertEqual(result.unlabelled, 0)
+        # The layer's shapes read back at the document's resolution lie on the left.
+        left = toonalgo.Graph.from_svg(by_label["#ff0000"].svg, DPI)
+        self.assertTrue(all(s.points[0][0] < 100 for s in left.strokes))
+        self.assertTrue(all(s.color == "#ff0000" for s in left.strokes))
+        # The area mask is red where the left group encloses paper, transparent on the right.
+        mask = by_label["#ff0000"].mask
+        self.assertEqual(len(mask), W * H * 4)
+        inside = 4 * (80 * W + 25)
+        self.assertEqual(tuple(mask[inside:inside + 4]), (0, 0, 255, 255))
+        right = 4 * (80 * W + 165)
+        self.assertEqual(mask[right + 3], 0)
+
+    def test_painted_scribbles_become_labelled_centerlines(self):
+        px = painted([(25, 30, 31, 130, (0, 0, 255)), (162, 30, 168, 130, (255, 0, 0))])
+        scribbles = logic.scribbles_from_pixels(px, W, H)
+        colours = sorted({s.color for s in scribbles.strokes})
+        self.assertEqual(colours, ["#0000ff", "#ff0000"])
+        result = logic.smart_scribbles(sketch_svg(), scribbles, W, H, DPI)
+        self.assertEqual(sorted(layer.strokes for layer in result.layers), [4, 4])
+
+    def test_vectorize_a_paint_layer(self):
+        px = painted([(20, 28, 180, 33, (0, 0, 0)), (98, 30, 103, 130, (0, 0, 0))])  # a T, black on transparent
+        svg, count = logic.vectorize_pixels(px, W, H, DPI)
+        self.assertEqual(count, 3)
+        g = toonalgo.Graph.from_svg(svg, DPI)
+        self.assertEqual(len(g), 3)
+        xs = [p[0] for s in g.strokes for p in s.points]
+        self.assertLess(min(xs), 30)
+        self.assertGreater(max(xs), 170)
+
+    def test_inbetween_keys_fill_the_gap(self):
+        a = painted([(60, 70, 100, 75, (0, 0, 0))])  # a dash moving right by 40 px
+        b = painted([(100, 70, 140, 75, (0, 0, 0))])
+        frames = logic.inbetween_keys({0: a, 4: b}, W, H)
+        self.assertEqual(sorted(frames), [1, 2, 3])
+        # The middle inbetween's ink sits half way: centred on x = 100.
+        mid = frames[2]
+        xs = [(i // 4) % W for i in range(0, len(mid), 4) if mid[i + 3] > 128]
+        self.assertTrue(xs)
+        self.assertLess(abs(sum(xs) / len(xs) - 100), 3)
+
+    def test_errors_are_clear(self):
+        with self.assertRaises(ValueError):
+            logic.scribbles_from_pixels(b"\x00" * 10, W, H)
+        with self.assertRaises(ValueError):
+            logic.smart_scribbles(toonalgo.Graph(W, H).to_krita_svg(W, H, DPI), toonalgo.Graph(W, H), W, H, DPI)
+        with self.assertRaises(toonalgo.Error):
+            toonalgo.segment(toonalgo.Graph(W, H), toonalgo.Graph(W, H), "sideways")
+        with self.assertRaises(toonalgo.Cancelled):
+            logic.vectorize_pixels(painted([(20, 28, 180, 33, (0, 0, 0))]), W, H, DPI, progress=lambda f, s: False)
+
+
+if __name__ == "__main__":
+    unittest.main()

@@ -1,0 +1,114 @@
+// The Krita plugin inside real Krita 5 (issue 8): install it into a private HOME with
+// krita_plugin/install.sh, start Krita under Xvfb, let the plugin's self-test drive the docker (Smart
+// Scribbles, then Vectorize) on a document, save; reopen the result and check the layers and shapes.
+// Skipped when Krita, Xvfb or the Python module is missing; .ci/run installs them.
+#include "test_support.h"
+
+#include "toonalgo/krita/kra.h"
+
+#include <QDir>
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace toonalgo;
+
+class TestKritaPlugin : public QObject {
+    Q_OBJECT
+private Q_SLOTS:
+    void smartScribblesAndVectorizeThroughTheDocker()
+    {
+        const QString krita = QStandardPaths::findExecutable("krita"), xvfb = QStandardPaths::findExecutable("xvfb-run");
+        if (krita.isEmpty() || xvfb.isEmpty()) QSKIP("needs krita and xvfb-run (apt-get install krita python3-pyqt5 xvfb xauth)");
+        const QString module = QStringLiteral(TOONALGO_PYTHON_MODULE);
+        if (module.isEmpty() || !QFile::exists(module)) QSKIP("the toonalgo Python module was not built (python3-dev, pybind11-dev)");
+        QTemporaryDir dir;
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        for (const char* k : {"HOME", "XDG_CONFIG_HOME", "XDG_DATA_HOME", "XDG_CACHE_HOME", "TMPDIR", "XDG_RUNTIME_DIR"}) {
+            QDir().mkpath(dir.path() + "/env/" + k);
+            env.insert(k, dir.path() + "/env/" + k);
+        }
+        // Install exactly as a user would.
+        QProcess install;
+        install.setProcessEnvironment(env);
+        install.start("bash", {QStringLiteral(TOONALGO_SOURCE_DIR) + "/krita_plugin/install.sh", "--module", module});
+        QVERIFY(install.waitForFinished(60000));
+        QVERIFY2(install.exitCode() == 0, install.readAllStandardError().constData());
+        const QString data = dir.path() + "/env/XDG_DATA_HOME/krita";
+        QVERIFY(QFile::exists(data + "/pykrita/toonalgo_krita/__init__.py"));
+        QVERIFY(QFile::exists(data + "/pykrita/toonalgo_krita.desktop"));
+        QVERIFY(QFile::exists(data + "/actions/toonalgo_krita.action"));
+        QFile rc(dir.path() + "/env/XDG_CONFIG_HOME/kritarc");
+        QVERIFY(rc.open(QIODevice::ReadOnly));
+        QVERIFY(rc.readAll().contains("[python]\nenable_toonalgo_krita=true"));
+        rc.close();
+        QFile display(dir.path() + "/env/XDG_CONFIG_HOME/kritadisplayrc");  // the OpenGL canvas crashes under Xvfb
+        QVERIFY(display.open(QIODevice::WriteOnly));
+        display.write("[General]\nOpenGLRenderer=none\n");
+        display.close();
+
+        // The document: Krita's own tee.kra plus a sketch of two groups of strokes and two scribbles.
+        KraDocument doc = KraDocument::read(std::string(TOONALGO_TEST_DATA) + "/krita/tee.kra");
+        StrokeGraph sketch, scribbles;
+        sketch.canvasWidth = scribbles.canvasWidth = 200;
+        sketch.canvasHeight = scribbles.canvasHeight = 160;
+        for (int k = 0; k < 4; ++k) {
+            sketch.addStrokeWithNodes(test::makeStroke({Vec2(20 + 4 * k, 20), Vec2(22 + 4 * k, 140)}, 2));
+            sketch.addStrokeWithNodes(test::makeStroke({Vec2(160 + 4 * k, 20), Vec2(158 + 4 * k, 140)}, 2));
+        }
+        Stroke red = test::makeStroke({Vec2(27, 30), Vec2(29, 130)}, 3), blue = test::makeStroke({Vec2(166, 30), Vec2(164, 130)}, 3);
+        red.color = "#ff0000";
+        blue.color = "#0000ff";
+        scribbles.addStrokeWithNodes(red);
+        scribbles.addStrokeWithNodes(blue);
+        doc.addVectorLayer("Pencil", sketch);
+        doc.addVectorLayer("Scribbles", scribbles);
+        doc.write((dir.path() + "/in.kra").toStdString());
+
+        const QString shots = QStringLiteral(TOONALGO_BINARY_DIR) + "/krita-screenshots";
+        QDir().mkpath(shots);
+        QJsonObject job{{"document", dir.path() + "/in.kra"}, {"output", dir.path() + "/out.kra"}, {"sketch", "Pencil"}, {"scribbles", "Scribbles"},
+                        {"ink", "Ink"}, {"docker_screenshot", shots + "/docker.png"}, {"window_screenshot", shots + "/window.png"},
+                        {"result", dir.path() + "/result.json"}};
+        QFile jf(dir.path() + "/job.json");
+        QVERIFY(jf.open(QIODevice::WriteOnly));
+        jf.write(QJsonDocument(job).toJson());
+        jf.close();
+        env.insert("TOONALGO_KRITA_SELFTEST", dir.path() + "/job.json");
+        env.insert("QT_QPA_PLATFORM", "xcb");
+        QProcess k;
+        k.setProcessEnvironment(env);
+        k.setProcessChannelMode(QProcess::MergedChannels);
+        k.start(xvfb, {"-a", "-s", "-screen 0 1600x1000x24", krita, "--nosplash"});
+        QVERIFY(k.waitForStarted());
+        if (!k.waitForFinished(300000)) {
+            k.kill();
+            QFAIL("Krita did not finish within 5 minutes");
+        }
+        QFile rf(dir.path() + "/result.json");
+        QVERIFY2(rf.open(QIODevice::ReadOnly), qPrintable("no result from the plugin; Krita said: " + QString::fromUtf8(k.readAll().right(3000))));
+        const QJsonObject result = QJsonDocument::fromJson(rf.readAll()).object();
+        QVERIFY2(result["ok"].toBool(), qPrintable(result["error"].toString() + result["status"].toString()));
+        QCOMPARE(k.exitCode(), 0);
+
+        // Krita saved it: our reader finds the plugin's layers with the right shapes.
+        const KraDocument out = KraDocument::read((dir.path() + "/out.kra").toStdString());
+        QCOMPARE(out.layer("Pencil labels").nodeType, std::string("grouplayer"));
+        const StrokeGraph left = out.vectorLayer("Pencil labels/#ff0000"), right = out.vectorLayer("Pencil labels/#0000ff");
+        QCOMPARE(left.strokeCount(), 4);
+        QCOMPARE(right.strokeCount(), 4);
+        for (const Stroke& s : left.strokes()) QVERIFY(s.points.front().x() < 100);
+        QCOMPARE(out.layer("Pencil labels/#ff0000 area").nodeType, std::string("paintlayer"));
+        QCOMPARE(out.vectorLayer("Pencil").strokeCount(), 8);  // the original is untouched
+        QCOMPARE(out.vectorLayer("Ink centerlines").strokeCount(), 3);
+        QCOMPARE(result["vectorized_strokes"].toInt(), 3);
+        QVERIFY(QFile::exists(shots + "/docker.png"));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestKritaPlugin)
+#include "test_krita_plugin.moc"
