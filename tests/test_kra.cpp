@@ -109,15 +109,61 @@ private Q_SLOTS:
         QVERIFY(back.entries().count("mimetype"));
     }
 
+    void readsTheAnimationKritaSaved()
+    {
+        // anim.kra: keys at 0 and 4 (frame files layer2 and layer2.f3, as Krita names them), a dash moving right by 40 px.
+        const KraDocument doc = KraDocument::read(std::string(TOONALGO_TEST_DATA) + "/krita/anim.kra");
+        const std::map<int, cv::Mat> frames = doc.paintLayerFrames("Paint Layer 1");
+        QCOMPARE(frames.size(), size_t(2));
+        QVERIFY(frames.count(0) && frames.count(4));
+        for (const auto& [t, m] : frames) {
+            double sx = 0;
+            int n = 0;
+            for (int y = 0; y < m.rows; ++y)
+                for (int x = 0; x < m.cols; ++x)
+                    if (m.at<cv::Vec4b>(y, x)[3] > 128) {
+                        sx += x + 0.5;
+                        ++n;
+                    }
+            QVERIFY(n > 150);
+            QVERIFY2(std::abs(sx / n - (t == 0 ? 80 : 120)) < 1.5, qPrintable(QString::number(sx / n)));
+        }
+    }
+
+    void animatedLayersRoundTrip()
+    {
+        KraDocument doc = KraDocument::read(kTee);
+        std::map<int, cv::Mat> frames;
+        for (int t : {0, 3, 6}) {
+            cv::Mat m(doc.height(), doc.width(), CV_8UC4, cv::Scalar(0, 0, 0, 0));
+            cv::circle(m, cv::Point(40 + 20 * t, 80), 10, cv::Scalar(0, 0, 0, 255), cv::FILLED);
+            frames[t] = m;
+        }
+        doc.addAnimatedPaintLayer("Anim", frames);
+        const KraDocument back = KraDocument::fromBytes(doc.toBytes());
+        const std::map<int, cv::Mat> read = back.paintLayerFrames("Anim");
+        QCOMPARE(read.size(), size_t(3));
+        for (const auto& [t, m] : frames) QCOMPARE(cv::countNonZero(read.at(t).reshape(1) != m.reshape(1)), 0);
+        QCOMPARE(back.paintLayerFrames("Ink").size(), size_t(1));  // a still layer: one frame at 0
+    }
+
     void kritaOpensWhatWeWrite()
     {
         // Real Krita: reopen a document we wrote and list its layers and shapes (kritarunner, headless).
         const QString runner = QStandardPaths::findExecutable("kritarunner");
         if (runner.isEmpty()) QSKIP("Krita is not installed (apt-get install krita python3-pyqt5); .ci/run installs it");
         QTemporaryDir dir;
+        if (qEnvironmentVariableIsSet("KEEP")) { dir.setAutoRemove(false); qInfo("dir %s", qPrintable(dir.path())); }
         KraDocument doc = KraDocument::read(kTee);
         const VectorizeResult v = vectorizeImage(grayOnWhite(doc.paintLayer("Ink")));
         doc.addVectorLayer("Centerlines", v.graph);
+        std::map<int, cv::Mat> frames;
+        for (int t : {0, 4}) {
+            cv::Mat m(doc.height(), doc.width(), CV_8UC4, cv::Scalar(0, 0, 0, 0));
+            cv::rectangle(m, cv::Rect(20 + 10 * t, 60, 30, 8), cv::Scalar(0, 0, 0, 255), cv::FILLED);
+            frames[t] = m;
+        }
+        doc.addAnimatedPaintLayer("Anim", frames);
         doc.write((dir.path() + "/ours.kra").toStdString());
         QFile script(dir.path() + "/inspect.py");
         QVERIFY(script.open(QIODevice::WriteOnly));
@@ -128,7 +174,14 @@ private Q_SLOTS:
                      "        doc = Krita.instance().openDocument(args[0])\n"
                      "        layers = {n.name(): n for n in doc.rootNode().childNodes()}\n"
                      "        shapes = layers['Centerlines'].shapes()\n"
-                     "        open(args[1], 'w').write('%d %s %d\\n' % (len(shapes), layers['Centerlines'].type(), doc.width()))\n"
+                     "        anim = layers['Anim']\n"
+                     "        keys = [t for t in range(0, 10) if anim.hasKeyframeAtTime(t)]\n"
+                     "        px = bytes(anim.pixelDataAtTime(0, 0, doc.width(), doc.height(), 4))\n"
+                     "        ink = sum(1 for i in range(3, len(px), 4) if px[i] == 255)\n"
+                     "        doc.setBatchmode(True)\n"
+                     "        doc.saveAs(args[2])\n"
+                     "        doc.waitForDone()\n"
+                     "        open(args[1], 'w').write('%d %s %d %s %d\\n' % (len(shapes), layers['Centerlines'].type(), doc.width(), keys, ink))\n"
                      "        status = 0\n"
                      "    except Exception as e:\n"
                      "        open(args[1], 'w').write('error %r\\n' % e)\n"
@@ -143,13 +196,19 @@ private Q_SLOTS:
         env.insert("QT_QPA_PLATFORM", "offscreen");
         env.insert("PYTHONPATH", dir.path());
         p.setProcessEnvironment(env);
-        p.start(runner, {"-s", "inspect", "-f", "main", dir.path() + "/ours.kra", dir.path() + "/result.txt"});
-        QVERIFY(p.waitForFinished(180000));
+        p.start(runner, {"-s", "inspect", "-f", "main", dir.path() + "/ours.kra", dir.path() + "/result.txt", dir.path() + "/resaved.kra"});
+        QVERIFY(p.waitForFinished(60000));
         QFile result(dir.path() + "/result.txt");
         QVERIFY2(result.open(QIODevice::ReadOnly), qPrintable(QString::fromUtf8(p.readAllStandardError().right(2000))));
         const QString line = QString::fromUtf8(result.readAll()).trimmed();
         QCOMPARE(p.exitCode(), 0);
-        QCOMPARE(line, QString("3 vectorlayer 200"));
+        QCOMPARE(line, QString("3 vectorlayer 200 [0, 4] %1").arg(30 * 8));  // our keyframes, the t = 4 pixels
+        // Krita's own save of it (frame files renamed as Krita names them) reads back the same frames.
+        const KraDocument resaved = KraDocument::read((dir.path() + "/resaved.kra").toStdString());
+        const std::map<int, cv::Mat> back = resaved.paintLayerFrames("Anim");
+        QCOMPARE(back.size(), size_t(2));
+        for (const auto& [t, m] : frames) QCOMPARE(cv::countNonZero(back.at(t).reshape(1) != m.reshape(1)), 0);
+        QCOMPARE(resaved.vectorLayer("Centerlines").strokeCount(), 3);
     }
 };
 

@@ -30,6 +30,17 @@ struct KraDocument::Impl {
         maindoc.save(out, " ", pugi::format_default, pugi::encoding_utf8);
         entries["maindoc.xml"] = out.str();
     }
+    // The colour profile a new paint layer carries: Krita will not open a paint layer without its
+    // <file>.icc (it waits on a dialog). Taken from the document (its own profile or another layer's).
+    std::string profile() const
+    {
+        const std::string base = std::string(image().attribute("name").as_string());
+        const auto doc = entries.find(base + "/annotations/icc");
+        if (doc != entries.end()) return doc->second;
+        for (const auto& [name, bytes] : entries)
+            if (name.size() > 4 && name.compare(name.size() - 4, 4, ".icc") == 0) return bytes;
+        return {};
+    }
     void put(const std::string& name, std::string bytes)
     {
         if (!entries.count(name)) order.push_back(name);
@@ -229,6 +240,41 @@ cv::Mat KraDocument::paintLayer(const std::string& name) const
     }
 }
 
+std::map<int, cv::Mat> KraDocument::paintLayerFrames(const std::string& name) const
+{
+    const KraLayer l = layer(name);
+    if (l.nodeType != "paintlayer") throw Error(d->source + ": layer '" + name + "' is a " + l.nodeType + ", not a paint layer");
+    std::map<int, cv::Mat> out;
+    if (l.keyframes.empty()) {
+        out[0] = paintLayer(name);
+        return out;
+    }
+    const std::string entry = d->layerEntry(l.keyframes);
+    const auto it = d->entries.find(entry);
+    if (it == d->entries.end()) throw Error(d->source + ": the keyframes of layer '" + name + "' (" + entry + ") are missing");
+    pugi::xml_document kx;
+    if (!kx.load_buffer(it->second.data(), it->second.size())) throw Error(d->source + ": " + entry + " is not XML");
+    // <keyframes><channel name="content"><keyframe time="5" frame="layerN.f1"><offset x y/></keyframe>…
+    for (pugi::xml_node ch : kx.document_element().children("channel")) {
+        if (std::string(ch.attribute("name").as_string()) != "content") continue;
+        for (pugi::xml_node k : ch.children("keyframe")) {
+            const std::string frame = d->layerEntry(k.attribute("frame").as_string());
+            const auto f = d->entries.find(frame);
+            if (f == d->entries.end()) throw Error(d->source + ": keyframe " + k.attribute("time").as_string() + " of layer '" + name + "': " + frame + " is missing");
+            const pugi::xml_node off = k.child("offset");
+            const auto def = d->entries.find(frame + ".defaultpixel");
+            try {
+                out[k.attribute("time").as_int()] = decodeKraTiles(f->second, 4, width(), height(), l.x + off.attribute("x").as_int(), l.y + off.attribute("y").as_int(),
+                                                                   def != d->entries.end() ? def->second : std::string(4, '\0'));
+            } catch (const Error& e) {
+                throw Error(d->source + ": layer '" + name + "', keyframe " + k.attribute("time").as_string() + ": " + e.what());
+            }
+        }
+    }
+    if (out.empty()) throw Error(d->source + ": layer '" + name + "' has a keyframes file without content keyframes");
+    return out;
+}
+
 namespace {
 
 std::string uniqueName(const std::vector<KraLayer>& layers, const std::string& base)
@@ -338,6 +384,70 @@ std::string KraDocument::addPaintLayer(const std::string& name, const cv::Mat& b
     newLayerNode(where, used, "paintlayer", file);
     d->put(d->layerEntry(file), encodeKraTiles(bgra));
     d->put(d->layerEntry(file) + ".defaultpixel", std::string(4, '\0'));
+    if (const std::string icc = d->profile(); !icc.empty()) d->put(d->layerEntry(file) + ".icc", icc);
+    d->saveMaindoc();
+    return used;
+}
+
+std::string KraDocument::addAnimatedPaintLayer(const std::string& name, const std::map<int, cv::Mat>& frames, const std::string& parent)
+{
+    if (frames.empty()) throw Error("addAnimatedPaintLayer: no frames");
+    for (const auto& [t, m] : frames)
+        if (t < 0 || m.type() != CV_8UC4 || m.cols != width() || m.rows != height())
+            throw Error("addAnimatedPaintLayer: frame " + std::to_string(t) + " is not a " + std::to_string(width()) + "×" + std::to_string(height()) + " BGRA image at a time ≥ 0");
+    std::vector<KraLayer> all = layers(), fresh;
+    pugi::xml_node where = parentLayers(d->image(), all, parent, fresh);
+    all.insert(all.end(), fresh.begin(), fresh.end());
+    const std::string file = freshFileName(all), used = uniqueName(all, name);
+    pugi::xml_node node = newLayerNode(where, used, "paintlayer", file);
+    node.append_attribute("keyframes") = (file + ".keyframes.xml").c_str();
+    // The layer's own pixels are its first keyframe.
+    d->put(d->layerEntry(file), encodeKraTiles(frames.begin()->second));
+    d->put(d->layerEntry(file) + ".defaultpixel", std::string(4, '\0'));
+    if (const std::string icc = d->profile(); !icc.empty()) d->put(d->layerEntry(file) + ".icc", icc);
+    pugi::xml_document kx;
+    pugi::xml_node decl = kx.append_child(pugi::node_declaration);
+    decl.append_attribute("version") = "1.0";
+    decl.append_attribute("encoding") = "UTF-8";
+    kx.append_child(pugi::node_doctype).set_value(
+        "keyframes PUBLIC '-//KDE//DTD krita-keyframes 1.0//EN' 'http://www.calligra.org/DTD/krita-keyframes-1.0.dtd'");
+    pugi::xml_node root = kx.append_child("keyframes");
+    root.append_attribute("xmlns") = "http://www.calligra.org/DTD/krita-keyframes";
+    pugi::xml_node channel = root.append_child("channel");
+    channel.append_attribute("name") = "content";
+    // As Krita saves: the first keyframe is the layer's own file, the others layerN.f1, layerN.f2, …
+    int n = 0;
+    for (const auto& [t, m] : frames) {
+        const std::string frame = n == 0 ? file : file + ".f" + std::to_string(n);
+        ++n;
+        pugi::xml_node k = channel.append_child("keyframe");
+        k.append_attribute("color-label") = 0;
+        k.append_attribute("frame") = frame.c_str();
+        k.append_attribute("time") = t;
+        pugi::xml_node off = k.append_child("offset");
+        off.append_attribute("type") = "point";
+        off.append_attribute("x") = 0;
+        off.append_attribute("y") = 0;
+        if (n > 1) {
+            d->put(d->layerEntry(frame), encodeKraTiles(m));
+            d->put(d->layerEntry(frame) + ".defaultpixel", std::string(4, '\0'));
+        }
+    }
+    std::ostringstream xml;
+    kx.save(xml, " ", pugi::format_default, pugi::encoding_utf8);
+    d->put(d->layerEntry(file + ".keyframes.xml"), xml.str());
+    // Make the document's animation range cover the new frames.
+    pugi::xml_node anim = d->image().child("animation");
+    if (!anim) anim = d->image().append_child("animation");
+    pugi::xml_node range = anim.child("range");
+    if (!range) {
+        range = anim.append_child("range");
+        range.append_attribute("from") = 0;
+        range.append_attribute("to") = 0;
+        range.append_attribute("type") = "timerange";
+    }
+    const int last = frames.rbegin()->first;
+    if (range.attribute("to").as_int() < last) range.attribute("to").set_value(last);
     d->saveMaindoc();
     return used;
 }

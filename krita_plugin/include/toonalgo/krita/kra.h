@@ -53,11 +53,17 @@ public:
     StrokeGraph vectorLayer(const std::string& name) const;
     // A paint layer's pixels on the canvas: CV_8UC4 BGRA, width() × height(), transparent outside.
     cv::Mat paintLayer(const std::string& name) const;
+    // An animated paint layer's keyframes (keyframes.xml): time → BGRA pixels on the canvas. A layer
+    // without keyframes gives {0: its pixels}.
+    std::map<int, cv::Mat> paintLayerFrames(const std::string& name) const;
 
     // New layers go on top of the stack, or inside the group named `parent` (created on top when
     // missing). Names are made unique. Returns the name used.
     std::string addVectorLayer(const std::string& name, const StrokeGraph& graph, const std::string& parent = "");
     std::string addPaintLayer(const std::string& name, const cv::Mat& bgra, const std::string& parent = "");
+    // An animated paint layer, one keyframe per entry (time → BGRA canvas image); the document's
+    // animation range grows to cover the last time.
+    std::string addAnimatedPaintLayer(const std::string& name, const std::map<int, cv::Mat>& frames, const std::string& parent = "");
 
     // The raw entries (name → bytes), for tests and tools.
     const std::map<std::string, std::string>& entries() const;
