@@ -82,7 +82,8 @@ private Q_SLOTS:
         env.insert("QT_QPA_PLATFORM", "xcb");
         QProcess k;
         k.setProcessEnvironment(env);
-        k.setProcessChannelMode(QProcess::MergedChannels);
+        k.setStandardOutputFile(dir.path() + "/krita.log");  // a full pipe would block Krita
+        k.setStandardErrorFile(dir.path() + "/krita.log", QIODevice::Append);
         k.start(xvfb, {"-a", "-s", "-screen 0 1600x1000x24", krita, "--nosplash"});
         QVERIFY(k.waitForStarted());
         if (!k.waitForFinished(300000)) {
@@ -90,7 +91,9 @@ private Q_SLOTS:
             QFAIL("Krita did not finish within 5 minutes");
         }
         QFile rf(dir.path() + "/result.json");
-        QVERIFY2(rf.open(QIODevice::ReadOnly), qPrintable("no result from the plugin; Krita said: " + QString::fromUtf8(k.readAll().right(3000))));
+        QFile log(dir.path() + "/krita.log");
+        log.open(QIODevice::ReadOnly);
+        QVERIFY2(rf.open(QIODevice::ReadOnly), qPrintable("no result from the plugin; Krita said: " + QString::fromUtf8(log.readAll().right(3000))));
         const QJsonObject result = QJsonDocument::fromJson(rf.readAll()).object();
         QVERIFY2(result["ok"].toBool(), qPrintable(result["error"].toString() + result["status"].toString()));
         QCOMPARE(k.exitCode(), 0);
