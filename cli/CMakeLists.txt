@@ -26,6 +26,7 @@ add_executable(toonalgo_cli
     cmd_vectorize.cpp
     vectorize_junctions.cpp
     kra_output.cpp
+    inbetween_kra.cpp
     cmd_segment.cpp
 )
 set_target_properties(toonalgo_cli PROPERTIES OUTPUT_NAME toonalgo)

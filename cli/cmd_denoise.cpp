@@ -5,6 +5,7 @@
 #include "commands.h"
 #include "progress_bar.h"
 #include "stats.h"
+#include "kra_output.h"
 
 #include "toonalgo/core/atomic_file.h"
 #include "toonalgo/core/error.h"
@@ -17,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -58,7 +60,8 @@ int runDenoise(const Argv& argv)
            "(0: the input, 1: noise-free). Frames are written with their input names into OUTDIR.\n"
            "OpenToonz: toonalgo denoise LEVEL.pli -o OUT.pli takes the level's frames and writes a new level.");
     a.positionals("FRAME...", 1, -1, "the frames of the animation in order (.json, .svg, .scap), or one .pli level");
-    a.option("-o,--output", "OUTDIR", "folder for the frames (created)");
+    a.option("-o,--output", "OUTDIR", "folder for the frames (created); a .pli for a level; a .kra for a Krita document");
+    a.option("--layer", "NAME", "with a .kra: the animated paint layer; its frames go into a new layer '<NAME> denoised'");
     a.option("--window", "W", "uniform sampling of representative frames", "7");
     a.option("--keys", "K1,K2,...", "representative frames (0-based) instead of --window");
     a.option("--level", "L", "noise reduction for every frame, 0 … 1", "1");
@@ -75,11 +78,16 @@ int runDenoise(const Argv& argv)
     const fs::path outDir = a.get("--output");
     // An OpenToonz level: its frames are the animation, the result another level.
     const bool levelMode = a.inputs().size() == 1 && isPli(a.inputs()[0]);
+    // A Krita document: the keyframes of an animated paint layer, the result a new layer.
+    const bool kraMode = a.inputs().size() == 1 && isKra(a.inputs()[0]);
+    if (kraMode && !isKra(outDir.string())) throw UsageError{"a .kra document denoises into a new .kra: -o OUT.kra"};
+    if (kraMode && !a.has("--layer")) throw UsageError{"a .kra input needs --layer NAME (an animated paint layer)"};
+    if (kraMode) refuseOverwrite(outDir.string(), a.inputs());
     if (levelMode && outDir.extension() != ".pli") throw UsageError{"a .pli level denoises into a .pli level: -o OUT.pli"};
     if (levelMode) refuseOverwrite(outDir.string(), a.inputs());
     if (a.has("--contact-sheet")) refuseOverwrite(a.get("--contact-sheet"), a.inputs());
     for (const std::string& in : a.inputs())
-        if (!(a.inputs().size() == 1 && isPli(in)) && fs::exists(outDir / fs::path(in).filename()) && fs::equivalent(outDir / fs::path(in).filename(), in))
+        if (!levelMode && !kraMode && fs::exists(outDir / fs::path(in).filename()) && fs::equivalent(outDir / fs::path(in).filename(), in))
             throw Error("refusing to overwrite the input " + in + " (choose another output folder)");
 
     NoiseParams np;
@@ -91,7 +99,16 @@ int runDenoise(const Argv& argv)
     stats.stage("read");
     std::vector<StrokeGraph> frames;
     PliLevel level;
-    if (levelMode) {
+    std::optional<KraDocument> doc;
+    std::vector<int> times;
+    if (kraMode) {
+        doc = KraDocument::read(a.inputs()[0]);
+        for (auto& [t, g] : vectorizeKeyframes(*doc, a.get("--layer"), bar.callback())) {
+            times.push_back(t);
+            frames.push_back(std::move(g));
+        }
+        if (frames.size() < 2) throw Error(a.inputs()[0] + ": layer '" + a.get("--layer") + "' has " + std::to_string(frames.size()) + " keyframe; denoising needs two or more");
+    } else if (levelMode) {
         try {
             level = readPli(readFile(a.inputs()[0]));
         } catch (const Error& e) {
@@ -143,7 +160,17 @@ int runDenoise(const Argv& argv)
     }
     stats.stage("write");
     double outStrokes = 0;
-    if (levelMode) {
+    if (kraMode) {
+        const std::map<int, cv::Mat> input = doc->paintLayerFrames(a.get("--layer"));
+        std::map<int, cv::Mat> pixels;
+        for (int k = 0; k < n; ++k) {
+            outStrokes += out[k].strokeCount();
+            // Level 0: the frame exactly as it was painted.
+            pixels[times[k]] = levels[k] <= 0 && !a.has("--baseline") ? input.at(times[k]) : renderLayerPixels(out[k], doc->width(), doc->height());
+        }
+        doc->addAnimatedPaintLayer(a.get("--layer") + " denoised", pixels);
+        doc->write(outDir.string());
+    } else if (levelMode) {
         for (int k = 0; k < n; ++k) {
             outStrokes += out[k].strokeCount();
             if (levels[k] <= 0 && !a.has("--baseline")) continue;  // level 0: the frame as it was, every byte

@@ -1,6 +1,8 @@
 // toonalgo inbetween — BetweenIT inbetweens between consecutive keys (seed chapter 6).
 #include "args.h"
 #include "inbetween_edits.h"
+#include "inbetween_kra.h"
+#include "kra_output.h"
 #include "drawing_input.h"
 #include "inbetween_level.h"
 #include "inbetween_scene.h"
@@ -67,8 +69,10 @@ int runInbetween(const Argv& argv)
            "junctions smooth. Writes OUTDIR/inbetween_0001.<ext> … (the keys' format) and OUTDIR/report.json.\n"
            "OpenToonz: toonalgo inbetween LEVEL.pli --keys 1,5,9 -o OUT.pli fills the frames between the keys;\n"
            "toonalgo inbetween SCENE.tnz --column 1 -o OUT.tnz takes keys and timing from the xsheet.");
-    a.positionals("KEY...", 1, -1, "two or more keys (.json, .svg, .scap) in time order, or one OpenToonz .pli level with --keys");
-    a.option("--keys", "K1,K2,...", "with a .pli level: its key frame numbers; the frames between them are filled");
+    a.positionals("KEY...", 1, -1, "two or more keys (.json, .svg, .scap) in time order, one OpenToonz .pli level with --keys,\n"
+                  "or one Krita document (.kra) with --layer (an animated paint layer)");
+    a.option("--keys", "K1,K2,...", "with a .pli level: its key frame numbers; with a .kra: keyframe times (default: all)");
+    a.option("--layer", "NAME", "with a .kra: the animated paint layer; a new layer '<NAME> inbetweens' gets every frame");
     a.option("--column", "N", "with a .tnz scene: the xsheet column (1-based) to inbetween", "1");
     a.option("--drawings", "DIR", "with a .tnz scene: the project's +drawings folder");
     a.flag("--in-place", "with a .pli level or .tnz scene: replace it (atomically, the old file kept as .bak)");
@@ -84,6 +88,7 @@ int runInbetween(const Argv& argv)
     a.option("--stats", "FILE", "write counts and stage timings as JSON");
     if (!a.parse(argv)) return 0;
     if (isPli(a.inputs()[0])) return inbetweenLevel(a);
+    if (isKra(a.inputs()[0])) return inbetweenKra(a);
     if (std::filesystem::path(a.inputs()[0]).extension() == ".tnz") return inbetweenScene(a);
     if (a.inputs().size() < 2) throw UsageError{"missing KEY_B: give two or more keys (see 'toonalgo inbetween --help')"};
     const fs::path outDir = a.required("--output");

@@ -1,7 +1,9 @@
 #include "kra_output.h"
 
 #include "toonalgo/core/color.h"
+#include "toonalgo/render/render.h"
 #include "toonalgo/segment/lazybrush.h"
+#include "toonalgo/vectorize/vectorize.h"
 
 #include <algorithm>
 #include <cmath>
@@ -52,9 +54,33 @@ void writeLabelLayers(KraDocument& doc, const StrokeGraph& labelled, const std::
     }
 }
 
-cv::Mat paintLayerAsLineArt(const KraDocument& doc, const std::string& layer)
+cv::Mat paintLayerAsLineArt(const KraDocument& doc, const std::string& layer) { return lineArtOf(doc.paintLayer(layer)); }
+
+std::map<int, StrokeGraph> vectorizeKeyframes(const KraDocument& doc, const std::string& layer, const ProgressFn& progress)
 {
-    const cv::Mat bgra = doc.paintLayer(layer);
+    const std::map<int, cv::Mat> frames = doc.paintLayerFrames(layer);
+    std::map<int, StrokeGraph> out;
+    size_t k = 0;
+    for (const auto& [t, bgra] : frames) {
+        reportProgress(progress, static_cast<double>(k++) / frames.size(), "vectorizing frames");
+        out[t] = vectorizeImage(lineArtOf(bgra)).graph;
+    }
+    return out;
+}
+
+cv::Mat renderLayerPixels(const StrokeGraph& drawing, int width, int height)
+{
+    StrokeGraph g = drawing;
+    g.canvasWidth = width;
+    g.canvasHeight = height;
+    RenderOptions o;
+    o.background = {0, 0, 0, 0};
+    o.ink = {0, 0, 0, 1};
+    return renderGraph(g, o).toBgra8();
+}
+
+cv::Mat lineArtOf(const cv::Mat& bgra)
+{
     cv::Mat gray(bgra.size(), CV_8U);
     for (int y = 0; y < bgra.rows; ++y)
         for (int x = 0; x < bgra.cols; ++x) {

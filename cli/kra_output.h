@@ -20,5 +20,13 @@ void writeLabelLayers(KraDocument& doc, const StrokeGraph& labelled, const std::
 
 // The pixels of a paint layer as gray line art on white paper (CV_8U).
 cv::Mat paintLayerAsLineArt(const KraDocument& doc, const std::string& layer);
+cv::Mat lineArtOf(const cv::Mat& bgra);
+
+// Each keyframe of an animated paint layer vectorized (time → centerline graph), with progress.
+std::map<int, StrokeGraph> vectorizeKeyframes(const KraDocument& doc, const std::string& layer, const ProgressFn& progress);
+
+// A drawing rendered back as paint-layer pixels: its strokes' colours (default black) on transparent
+// paper, width × height BGRA.
+cv::Mat renderLayerPixels(const StrokeGraph& drawing, int width, int height);
 
 }  // namespace toonalgo::cli

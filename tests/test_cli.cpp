@@ -524,6 +524,40 @@ private Q_SLOTS:
         QVERIFY(bad.err.contains("--scribbles-layer"));
     }
 
+    void kritaAnimationWorkflows()
+    {
+        // anim.kra (saved by Krita): keys at 0 and 4, a dash moving from x 60–100 to 100–140.
+        QTemporaryDir dir;
+        const QString anim = data + "/krita/anim.kra";
+        const auto r = run(cli, {"inbetween", anim, "--layer", "Paint Layer 1", "-o", dir.path() + "/ib.kra"});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        const toonalgo::KraDocument ib = toonalgo::KraDocument::read((dir.path() + "/ib.kra").toStdString());
+        const std::map<int, cv::Mat> frames = ib.paintLayerFrames("Paint Layer 1 inbetweens");
+        QCOMPARE(frames.size(), size_t(5));
+        for (const auto& [t, m] : frames) {
+            double sx = 0;
+            int n = 0;
+            for (int y = 0; y < m.rows; ++y)
+                for (int x = 0; x < m.cols; ++x)
+                    if (m.at<cv::Vec4b>(y, x)[3] > 128) {
+                        sx += x + 0.5;
+                        ++n;
+                    }
+            QVERIFY(n > 100);
+            QVERIFY2(std::abs(sx / n - (80 + 10 * t)) < 2.0, qPrintable(QString("t %1: centroid %2").arg(t).arg(sx / n)));  // the dash moves evenly
+        }
+        QCOMPARE(ib.paintLayerFrames("Paint Layer 1").size(), size_t(2));  // the source layer is kept
+        // Denoise at level 0 keeps every frame exactly; the result is a new animated layer.
+        const auto d = run(cli, {"denoise", anim, "--layer", "Paint Layer 1", "--level", "0", "-o", dir.path() + "/dn.kra"});
+        QVERIFY2(d.exitCode == 0, qPrintable(d.err));
+        const toonalgo::KraDocument dn = toonalgo::KraDocument::read((dir.path() + "/dn.kra").toStdString());
+        const std::map<int, cv::Mat> in = dn.paintLayerFrames("Paint Layer 1"), calm = dn.paintLayerFrames("Paint Layer 1 denoised");
+        QCOMPARE(calm.size(), size_t(2));
+        for (const auto& [t, m] : in) QCOMPARE(cv::countNonZero(calm.at(t).reshape(1) != m.reshape(1)), 0);
+        QCOMPARE(run(cli, {"inbetween", anim, "--layer", "Paint Layer 1", "--keys", "0,3", "-o", dir.path() + "/x.kra"}).exitCode, 1);  // no key at 3
+        QCOMPARE(run(cli, {"inbetween", anim, "-o", dir.path() + "/x.kra"}).exitCode, 2);  // --layer missing
+    }
+
     void demoWritesItsReport()
     {
         QTemporaryDir dir;
