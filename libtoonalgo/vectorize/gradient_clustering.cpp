@@ -7,39 +7,46 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
 
 namespace toonalgo {
 namespace {
 
-// Points bucketed in cells of `cell` px, rebuilt as they move.
+// Points bucketed in cells of `cell` px over the image (a counting sort into a dense array, rebuilt as
+// they move; points that leave the image fall into the border cells).
 class Grid {
 public:
-    explicit Grid(double cell) : cell_(cell) {}
+    Grid(double cell, int width, int height)
+        : cell_(cell), nx_(std::max(1, static_cast<int>(std::ceil(width / cell)))), ny_(std::max(1, static_cast<int>(std::ceil(height / cell)))),
+          start_(static_cast<size_t>(nx_) * ny_ + 1)
+    {
+    }
     void build(const std::vector<Vec2>& pts)
     {
-        cells_.clear();
-        for (size_t i = 0; i < pts.size(); ++i) cells_[key(pts[i])].push_back(static_cast<int>(i));
+        cellOf_.resize(pts.size());
+        std::fill(start_.begin(), start_.end(), 0);
+        for (size_t i = 0; i < pts.size(); ++i) ++start_[(cellOf_[i] = index(pts[i])) + 1];
+        for (size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
+        items_.resize(pts.size());
+        std::vector<int> fill(start_.begin(), start_.end() - 1);
+        for (size_t i = 0; i < pts.size(); ++i) items_[fill[cellOf_[i]]++] = static_cast<int>(i);
     }
     template <class F> void around(const Vec2& p, F f) const
     {
-        const long long cx = static_cast<long long>(std::floor(p.x() / cell_)), cy = static_cast<long long>(std::floor(p.y() / cell_));
-        for (long long dy = -1; dy <= 1; ++dy)
-            for (long long dx = -1; dx <= 1; ++dx) {
-                auto it = cells_.find(pack(cx + dx, cy + dy));
-                if (it == cells_.end()) continue;
-                for (int j : it->second) f(j);
+        const int cx = clampX(p.x()), cy = clampY(p.y());
+        for (int y = std::max(0, cy - 1); y <= std::min(ny_ - 1, cy + 1); ++y)
+            for (int x = std::max(0, cx - 1); x <= std::min(nx_ - 1, cx + 1); ++x) {
+                const size_t c = static_cast<size_t>(y) * nx_ + x;
+                for (int k = start_[c]; k < start_[c + 1]; ++k) f(items_[k]);
             }
     }
 
 private:
-    static unsigned long long pack(long long x, long long y) { return static_cast<unsigned long long>(x) * 0x9E3779B97F4A7C15ULL ^ static_cast<unsigned long long>(y); }
-    unsigned long long key(const Vec2& p) const
-    {
-        return pack(static_cast<long long>(std::floor(p.x() / cell_)), static_cast<long long>(std::floor(p.y() / cell_)));
-    }
+    int clampX(double x) const { return std::clamp(static_cast<int>(std::floor(x / cell_)), 0, nx_ - 1); }
+    int clampY(double y) const { return std::clamp(static_cast<int>(std::floor(y / cell_)), 0, ny_ - 1); }
+    int index(const Vec2& p) const { return clampY(p.y()) * nx_ + clampX(p.x()); }
     double cell_;
-    std::unordered_map<unsigned long long, std::vector<int>> cells_;
+    int nx_, ny_;
+    std::vector<int> start_, items_, cellOf_;
 };
 
 }  // namespace
@@ -84,7 +91,7 @@ PixelCluster clusterPixels(const cv::Mat& input, const ClusteringParams& p, cons
     std::vector<char> wandered(n, 0);
     std::vector<char> moving(n, 1);
     std::vector<double> travelled(n, 0.0);
-    Grid grid(std::max(p.neighbourhood, 1e-3));
+    Grid grid(std::max(p.neighbourhood, 1e-3), gray.cols, gray.rows);
     const double r2 = p.neighbourhood * p.neighbourhood;
     int stillMoving = n;
     int it = 0;

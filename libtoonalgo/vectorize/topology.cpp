@@ -3,8 +3,7 @@
 
 #include "toonalgo/core/point_kdtree.h"
 
-#include <boost/graph/adjacency_list.hpp>
-#include <boost/graph/kruskal_min_spanning_tree.hpp>
+#include <boost/pending/disjoint_sets.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -14,17 +13,28 @@
 namespace toonalgo {
 namespace {
 
-using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property, boost::property<boost::edge_weight_t, double>>;
 using Edge = std::pair<int, int>;
 
+// Kruskal's MST: edges sorted once by weight, Boost's disjoint sets for the components. (Boost.Graph's
+// kruskal_minimum_spanning_tree pops a binary heap of all edges, which was half the vectorization time
+// on a 10^6-edge cluster graph.)
 std::vector<Edge> mst(int n, const std::vector<Edge>& edges, const std::vector<double>& weights)
 {
-    Graph g(n);
-    for (size_t k = 0; k < edges.size(); ++k) boost::add_edge(edges[k].first, edges[k].second, weights[k], g);
-    std::vector<boost::graph_traits<Graph>::edge_descriptor> tree;
-    boost::kruskal_minimum_spanning_tree(g, std::back_inserter(tree));
+    std::vector<int> order(edges.size());
+    for (size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return weights[a] < weights[b]; });
+    std::vector<int> rank(n, 0), parent(n);
+    boost::disjoint_sets<int*, int*> sets(rank.data(), parent.data());
+    for (int v = 0; v < n; ++v) sets.make_set(v);
     std::vector<Edge> out;
-    for (const auto& e : tree) out.emplace_back(static_cast<int>(boost::source(e, g)), static_cast<int>(boost::target(e, g)));
+    out.reserve(n > 0 ? n - 1 : 0);
+    for (int k : order) {
+        const int a = sets.find_set(edges[k].first), b = sets.find_set(edges[k].second);
+        if (a == b) continue;
+        sets.link(a, b);
+        out.push_back(edges[k]);
+        if (static_cast<int>(out.size()) == n - 1) break;
+    }
     return out;
 }
 
@@ -79,14 +89,15 @@ Topology extractTopology(const PixelCluster& c)
     const PointKdTree tree(c.points);
     // Cluster graph: each point to its neighbours within the local stroke thickness, symmetric — i–j is
     // an edge when either point's radius reaches the other (the loop-fixing rule below is the same).
-    std::set<Edge> edgeSet;
+    std::vector<Edge> edges;
     std::vector<std::pair<size_t, double>> found;
     for (int i = 0; i < n; ++i) {
         tree.within(c.points[i], std::max(1.0, c.radius[i]), found);
         for (const auto& [j, d2] : found)
-            if (static_cast<int>(j) != i) edgeSet.insert({std::min(i, static_cast<int>(j)), std::max(i, static_cast<int>(j))});
+            if (static_cast<int>(j) != i) edges.emplace_back(std::min(i, static_cast<int>(j)), std::max(i, static_cast<int>(j)));
     }
-    std::vector<Edge> edges(edgeSet.begin(), edgeSet.end());
+    std::sort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
     std::vector<double> weights;
     weights.reserve(edges.size());
     for (auto [a, b] : edges) weights.push_back((c.points[a] - c.points[b]).norm());
