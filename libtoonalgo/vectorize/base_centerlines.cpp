@@ -5,23 +5,37 @@
 #include "toonalgo/core/point_kdtree.h"
 #include "toonalgo/core/resample.h"
 
-#include <boost/graph/adjacency_list.hpp>
-#include <boost/graph/dijkstra_shortest_paths.hpp>
+#include <boost/graph/compressed_sparse_row_graph.hpp>
+#include <boost/graph/dijkstra_shortest_paths_no_color_map.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace toonalgo {
 namespace {
 
-using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property, boost::property<boost::edge_weight_t, double>>;
+// The full cluster graph, both directions of each edge, in Boost's compressed sparse row form (built in
+// one pass; an adjacency_list allocates per vertex and took longer to build than the searches).
+struct Length {
+    double value = 0;
+};
+using Graph = boost::compressed_sparse_row_graph<boost::directedS, boost::no_property, Length>;
 
 struct TargetReached {};
 
-// Stops Dijkstra once the target is settled: the legs are short, the graph is the whole drawing.
-struct StopAt : boost::default_dijkstra_visitor {
+// Dijkstra from one point to another that touches only what it visits: the legs are short and the graph
+// is the whole drawing, so the O(n) initialisation of every run would dominate. `dist` must hold +inf
+// everywhere on entry and does again on return.
+struct LegSearch : boost::default_dijkstra_visitor {
     int target;
-    explicit StopAt(int t) : target(t) {}
+    std::vector<int>* touched;
+    LegSearch(int t, std::vector<int>* seen) : target(t), touched(seen) {}
+    template <class V, class G>
+    void discover_vertex(V u, const G&)
+    {
+        touched->push_back(static_cast<int>(u));
+    }
     template <class V, class G>
     void examine_vertex(V u, const G&)
     {
@@ -32,19 +46,31 @@ struct StopAt : boost::default_dijkstra_visitor {
 std::vector<int> shortestPath(const Graph& g, int from, int to, std::vector<int>& pred, std::vector<double>& dist)
 {
     const size_t n = boost::num_vertices(g);
-    pred.resize(n);
-    dist.resize(n);
+    if (pred.size() != n) {
+        pred.assign(n, -1);
+        dist.assign(n, std::numeric_limits<double>::infinity());
+    }
+    std::vector<int> touched = {from};
+    dist[from] = 0;
+    pred[from] = from;
+    bool reached = false;
     try {
-        boost::dijkstra_shortest_paths(g, from, boost::predecessor_map(pred.data()).distance_map(dist.data()).visitor(StopAt(to)));
+        boost::dijkstra_shortest_paths_no_color_map_no_init(g, from, pred.data(), dist.data(), boost::get(&Length::value, g), boost::get(boost::vertex_index, g),
+                                                            std::less<double>(), std::plus<double>(), std::numeric_limits<double>::infinity(), 0.0,
+                                                            LegSearch(to, &touched));
     } catch (const TargetReached&) {
+        reached = true;
     }
     std::vector<int> path;
-    for (int v = to; v != from; v = pred[v]) {
-        if (pred[v] == v) return {};  // unreachable
-        path.push_back(v);
+    if (reached || from == to) {
+        for (int v = to; v != from; v = pred[v]) path.push_back(v);
+        path.push_back(from);
+        std::reverse(path.begin(), path.end());
     }
-    path.push_back(from);
-    std::reverse(path.begin(), path.end());
+    for (int v : touched) {
+        dist[v] = std::numeric_limits<double>::infinity();
+        pred[v] = -1;
+    }
     return path;
 }
 
@@ -53,8 +79,18 @@ std::vector<int> shortestPath(const Graph& g, int from, int to, std::vector<int>
 StrokeGraph baseCenterlines(const PixelCluster& c, const Topology& t, double w, double h, const CenterlineParams& p)
 {
     const int n = static_cast<int>(c.points.size());
-    Graph g(n);
-    for (const auto& [a, b] : t.clusterEdges) boost::add_edge(a, b, (c.points[a] - c.points[b]).norm(), g);
+    std::vector<std::pair<int, int>> arcs;
+    std::vector<Length> lengths;
+    arcs.reserve(2 * t.clusterEdges.size());
+    lengths.reserve(2 * t.clusterEdges.size());
+    for (const auto& [a, b] : t.clusterEdges) {
+        const double d = (c.points[a] - c.points[b]).norm();
+        arcs.emplace_back(a, b);
+        arcs.emplace_back(b, a);
+        lengths.push_back({d});
+        lengths.push_back({d});
+    }
+    const Graph g(boost::edges_are_unsorted_multi_pass, arcs.begin(), arcs.end(), lengths.begin(), static_cast<size_t>(n));
     const PointKdTree tree(c.points);
     std::vector<Stroke> strokes;
     std::vector<std::pair<size_t, double>> found;

@@ -20,19 +20,24 @@ using Edge = std::pair<int, int>;
 // on a 10^6-edge cluster graph.)
 std::vector<Edge> mst(int n, const std::vector<Edge>& edges, const std::vector<double>& weights)
 {
-    std::vector<int> order(edges.size());
-    for (size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return weights[a] < weights[b]; });
+    struct Weighted {
+        double w;
+        int k;
+        bool operator<(const Weighted& o) const { return w < o.w || (w == o.w && k < o.k); }
+    };
+    std::vector<Weighted> order(edges.size());  // keys beside their indices: the sort stays in cache
+    for (size_t k = 0; k < order.size(); ++k) order[k] = {weights[k], static_cast<int>(k)};
+    std::sort(order.begin(), order.end());
     std::vector<int> rank(n, 0), parent(n);
     boost::disjoint_sets<int*, int*> sets(rank.data(), parent.data());
     for (int v = 0; v < n; ++v) sets.make_set(v);
     std::vector<Edge> out;
     out.reserve(n > 0 ? n - 1 : 0);
-    for (int k : order) {
-        const int a = sets.find_set(edges[k].first), b = sets.find_set(edges[k].second);
+    for (const Weighted& e : order) {
+        const int a = sets.find_set(edges[e.k].first), b = sets.find_set(edges[e.k].second);
         if (a == b) continue;
         sets.link(a, b);
-        out.push_back(edges[k]);
+        out.push_back(edges[e.k]);
         if (static_cast<int>(out.size()) == n - 1) break;
     }
     return out;
@@ -92,12 +97,14 @@ Topology extractTopology(const PixelCluster& c)
     std::vector<Edge> edges;
     std::vector<std::pair<size_t, double>> found;
     for (int i = 0; i < n; ++i) {
-        tree.within(c.points[i], std::max(1.0, c.radius[i]), found);
-        for (const auto& [j, d2] : found)
-            if (static_cast<int>(j) != i) edges.emplace_back(std::min(i, static_cast<int>(j)), std::max(i, static_cast<int>(j)));
+        const double ri = std::max(1.0, c.radius[i]);
+        tree.within(c.points[i], ri, found);
+        for (const auto& [jj, d2] : found) {
+            const int j = static_cast<int>(jj);
+            // Each pair once: from the lower index, or from the higher one when only its radius reaches.
+            if (j > i || (j < i && d2 > std::max(1.0, c.radius[j]) * std::max(1.0, c.radius[j]))) edges.emplace_back(std::min(i, j), std::max(i, j));
+        }
     }
-    std::sort(edges.begin(), edges.end());
-    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
     std::vector<double> weights;
     weights.reserve(edges.size());
     for (auto [a, b] : edges) weights.push_back((c.points[a] - c.points[b]).norm());
