@@ -5,16 +5,28 @@
 //       Tabler outline icons (exact centerlines) rendered as line art at 3 scales × 2 stroke widths, then
 //       vectorized with reverse drawing and with --base. Seed 4.5.1 metrics: Centerline Error and Salient
 //       Points Error as % of the stroke width, salient point counts, precision/recall/F at 1–5 px, chamfer.
+//   bench_vectorize hanzi HANZI_DIR [--max N]
+//       hanzi-writer-data glyphs: the stroke outlines filled at 256 px, the medians as approximate
+//       centerlines (stroke width = ink area / median length); the same metrics.
 //   bench_vectorize speed ICON_DIR
 //       grids of icons at 1024² and 2048² (a few hundred strokes): time per stage, single-threaded.
 // ICON_DIR: @tabler/icons' icons/outline (scripts/fetch-datasets.sh) or samples/tabler.
+#include "toonalgo/core/arc_length.h"
+#include "toonalgo/core/atomic_file.h"
 #include "toonalgo/core/build_nodes.h"
 #include "toonalgo/core/resample.h"
 #include "toonalgo/core/spatial_index.h"
 #include "toonalgo/core/transform.h"
 #include "toonalgo/io/graph_file.h"
 #include "toonalgo/render/render.h"
+#include "toonalgo/io/svg_read.h"
 #include "toonalgo/vectorize/vectorize.h"
+
+#include <nlohmann/json.hpp>
+
+#ifdef TOONALGO_HAVE_XIMGPROC
+#include <opencv2/ximgproc.hpp>
+#endif
 
 #include <opencv2/imgproc.hpp>
 
@@ -24,6 +36,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <set>
 #include <string>
 
 using namespace toonalgo;
@@ -156,6 +169,89 @@ struct Tally {
     }
 };
 
+#ifdef TOONALGO_HAVE_XIMGPROC
+// The thinning baseline: Zhang–Suen thinning (OpenCV ximgproc) of the ink (gray < 128), traced into
+// polylines between skeleton pixels of 8-valence ≠ 2; widths from the distance transform.
+StrokeGraph thinningBaseline(const cv::Mat& gray)
+{
+    cv::Mat ink, skel, dist;
+    cv::threshold(gray, ink, 127, 255, cv::THRESH_BINARY_INV);
+    cv::ximgproc::thinning(ink, skel, cv::ximgproc::THINNING_ZHANGSUEN);
+    cv::distanceTransform(ink, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+    const int w = gray.cols, h = gray.rows;
+    auto on = [&](int x, int y) { return x >= 0 && y >= 0 && x < w && y < h && skel.at<uchar>(y, x) != 0; };
+    auto neighbours = [&](int x, int y) {
+        std::vector<int> out;
+        for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx)
+                if ((dx || dy) && on(x + dx, y + dy)) out.push_back((y + dy) * w + x + dx);
+        return out;
+    };
+    // Rutovitz crossing number (0→1 transitions around the 8-neighbourhood): 1 an end, 2 a line, ≥ 3 a
+    // junction; plain neighbour counts call every stair step of a skeleton a junction.
+    auto crossings = [&](int x, int y) {
+        static const int ox[8] = {1, 1, 0, -1, -1, -1, 0, 1}, oy[8] = {0, 1, 1, 1, 0, -1, -1, -1};
+        int n = 0;
+        for (int k = 0; k < 8; ++k) n += !on(x + ox[k], y + oy[k]) && on(x + ox[(k + 1) % 8], y + oy[(k + 1) % 8]);
+        return n;
+    };
+    std::vector<char> isNode(static_cast<size_t>(w) * h, 0);
+    std::vector<int> pixels;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            if (on(x, y)) {
+                pixels.push_back(y * w + x);
+                isNode[y * w + x] = crossings(x, y) != 2;
+            }
+    std::set<std::pair<int, int>> used;
+    std::vector<Stroke> strokes;
+    auto trace = [&](int from, int first) {
+        Stroke s;
+        int prev = from, cur = first;
+        auto add = [&](int p) {
+            s.points.emplace_back(p % w + 0.5, p / w + 0.5);
+            s.width.push_back(2.0 * dist.at<float>(p / w, p % w));
+        };
+        add(from);
+        used.insert({std::min(from, first), std::max(from, first)});
+        while (true) {
+            add(cur);
+            if (isNode[cur] || cur == from) break;
+            int next = -1;  // 4-neighbours first: a diagonal step past one would skip a pixel of the line
+            for (int q : neighbours(cur % w, cur / w))
+                if (q != prev && !used.count({std::min(cur, q), std::max(cur, q)}) && (next < 0 || (q % w == cur % w || q / w == cur / w))) next = q;
+            if (next < 0) break;
+            used.insert({std::min(cur, next), std::max(cur, next)});
+            prev = cur;
+            cur = next;
+        }
+        // Links of a pixel or two between junction pixels are the junction itself, not strokes.
+        if (s.points.size() >= 2 && !(s.points.size() <= 3 && isNode[from] && isNode[cur])) strokes.push_back(std::move(s));
+    };
+    for (int p : pixels)
+        if (isNode[p])
+            for (int q : neighbours(p % w, p / w))
+                if (!used.count({std::min(p, q), std::max(p, q)})) trace(p, q);
+    for (int p : pixels)  // cycles without nodes
+        for (int q : neighbours(p % w, p / w))
+            if (!used.count({std::min(p, q), std::max(p, q)})) trace(p, q);
+    StrokeGraph g = graphFromStrokes(std::move(strokes), w, h, 1.5);  // ends on neighbouring junction pixels meet
+    // Spur pruning, as thinning pipelines do: a branch from a junction to a free end that is shorter
+    // than the stroke is wide is boundary noise.
+    std::vector<int> spurs;
+    for (int i = 0; i < g.strokeCount(); ++i) {
+        const Stroke& st = g.stroke(i);
+        if (st.closed) continue;
+        const int a = g.node(st.from).valence(), b = g.node(st.to).valence();
+        const double wide = std::max(st.width.front(), st.width.back());
+        if (((a == 1 && b >= 3) || (b == 1 && a >= 3)) && strokeLength(st) < wide) spurs.push_back(i);
+    }
+    g.removeStrokes(spurs);
+    g.removeIsolatedNodes();
+    return g;
+}
+#endif
+
 StrokeGraph iconAt(const fs::path& file, double scale, double width)
 {
     StrokeGraph g = loadGraph(file.string());
@@ -168,7 +264,7 @@ StrokeGraph iconAt(const fs::path& file, double scale, double width)
 
 int iconsMode(const std::string& dir, int max)
 {
-    Tally ours, base;
+    Tally ours, base, thin;
     int betterCe = 0, betterSpe = 0, muchWorse = 0, runs = 0;
     for (const fs::path& f : icons(dir, max))
         for (double scale : {8.0, 12.0, 16.0})
@@ -187,6 +283,9 @@ int iconsMode(const std::string& dir, int max)
                 const std::string name = f.stem().string() + "@" + std::to_string(int(scale)) + "/" + std::to_string(int(width));
                 ours.add(so, name);
                 base.add(sb, name);
+#ifdef TOONALGO_HAVE_XIMGPROC
+                thin.add(score(thinningBaseline(gray), truth, width), name);
+#endif
                 betterCe += so.ce < sb.ce;
                 betterSpe += so.spe < sb.spe;
                 muchWorse += so.ce > 1.25 * sb.ce + 0.5 || so.spe > 1.25 * sb.spe + 5;
@@ -196,8 +295,82 @@ int iconsMode(const std::string& dir, int max)
     std::printf("%d drawings (%zu icons × 3 scales × 2 widths)\n", runs, icons(dir, max).size());
     ours.print("reverse drawing");
     base.print("base method");
+    if (thin.n) thin.print("thinning (Z-S)");
     std::printf("reverse drawing better than base: CE on %d of %d, SPE on %d of %d; much worse (CE > 1.25× + 0.5%% or SPE > 1.25× + 5%%) on %d\n", betterCe,
                 runs, betterSpe, runs, muchWorse);
+    return 0;
+}
+
+// A glyph of hanzi-writer-data: outlines (SVG paths in a 1024-unit box, y up from 900) and medians.
+bool hanziGlyph(const fs::path& file, double size, cv::Mat& gray, StrokeGraph& truth, double& width)
+{
+    const nlohmann::json j = nlohmann::json::parse(readFile(file.string()));
+    if (!j.contains("strokes") || !j.contains("medians")) return false;
+    const double k = size / 1024.0;
+    std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + std::to_string(size) + "\" height=\"" + std::to_string(size) +
+                      "\" viewBox=\"0 0 1024 1024\"><g transform=\"translate(0,900) scale(1,-1)\">";
+    for (const auto& d : j["strokes"]) svg += "<path fill=\"#000\" d=\"" + d.get<std::string>() + "\"/>";
+    svg += "</g></svg>";
+    SvgReadOptions o;
+    o.includeUnstroked = true;
+    const StrokeGraph outlines = readSvg(svg, o);
+    gray = cv::Mat(static_cast<int>(size), static_cast<int>(size), CV_8U, cv::Scalar(255));
+    for (const Stroke& s : outlines.strokes()) {
+        std::vector<cv::Point> poly;
+        for (const Vec2& p : s.points) poly.emplace_back(static_cast<int>(std::lround(p.x() * 16)), static_cast<int>(std::lround(p.y() * 16)));
+        cv::fillPoly(gray, std::vector<std::vector<cv::Point>>{poly}, cv::Scalar(0), cv::LINE_AA, 4);
+    }
+    truth = StrokeGraph();
+    truth.canvasWidth = truth.canvasHeight = size;
+    double length = 0;
+    for (const auto& m : j["medians"]) {
+        Stroke s;
+        for (const auto& p : m) s.points.emplace_back(p[0].get<double>() * k, (900.0 - p[1].get<double>()) * k);
+        if (s.points.size() < 2) continue;
+        s.width.assign(s.points.size(), 1.0);
+        length += strokeLength(s);
+        truth.addStrokeWithNodes(std::move(s));
+    }
+    const double ink = static_cast<double>(cv::countNonZero(gray < 128));
+    width = length > 0 ? ink / length : 0;
+    return truth.strokeCount() > 0 && width > 0;
+}
+
+int hanziMode(const std::string& dir, int max)
+{
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(dir))
+        if (e.path().extension() == ".json" && e.path().filename() != "package.json") files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    std::vector<fs::path> picked;
+    for (int i = 0; i < max && !files.empty(); ++i) picked.push_back(files[i * files.size() / max]);
+    Tally ours, base, thin;
+    int betterCe = 0, betterSpe = 0, runs = 0;
+    double widthSum = 0;
+    for (const fs::path& f : picked) {
+        cv::Mat gray;
+        StrokeGraph truth;
+        double width = 0;
+        if (!hanziGlyph(f, 256, gray, truth, width)) continue;
+        VectorizeParams bp;
+        bp.reverseDrawing = false;
+        const Score so = score(vectorizeImage(gray).graph, truth, width), sb = score(vectorizeImage(gray, bp).graph, truth, width);
+        ours.add(so, f.stem().string());
+        base.add(sb, f.stem().string());
+#ifdef TOONALGO_HAVE_XIMGPROC
+        thin.add(score(thinningBaseline(gray), truth, width), f.stem().string());
+#endif
+        betterCe += so.ce < sb.ce;
+        betterSpe += so.spe < sb.spe;
+        widthSum += width;
+        ++runs;
+        if (std::getenv("BENCH_VERBOSE")) std::printf("%-10s width %.1f  CE %6.2f / %6.2f  SPE %7.1f / %7.1f\n", f.stem().string().c_str(), width, so.ce, sb.ce, so.spe, sb.spe);
+    }
+    std::printf("%d glyphs at 256 px (mean stroke width %.1f px; medians are approximate centerlines)\n", runs, runs ? widthSum / runs : 0.0);
+    ours.print("reverse drawing");
+    base.print("base method");
+    if (thin.n) thin.print("thinning (Z-S)");
+    std::printf("reverse drawing better than base: CE on %d of %d, SPE on %d of %d\n", betterCe, runs, betterSpe, runs);
     return 0;
 }
 
@@ -236,7 +409,7 @@ int speedMode(const std::string& dir)
 int main(int argc, char** argv)
 {
     if (argc < 3) {
-        std::fprintf(stderr, "usage: bench_vectorize icons|speed ICON_DIR [--max N]\n");
+        std::fprintf(stderr, "usage: bench_vectorize icons|hanzi|speed DIR [--max N]\n");
         return 2;
     }
     const std::string mode = argv[1], dir = argv[2];
@@ -246,6 +419,7 @@ int main(int argc, char** argv)
     try {
         if (mode == "icons") return iconsMode(dir, max);
         if (mode == "speed") return speedMode(dir);
+        if (mode == "hanzi") return hanziMode(dir, max);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return 1;
