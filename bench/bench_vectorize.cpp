@@ -28,6 +28,7 @@
 #include <opencv2/ximgproc.hpp>
 #endif
 
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -352,6 +353,10 @@ int hanziMode(const std::string& dir, int max)
         StrokeGraph truth;
         double width = 0;
         if (!hanziGlyph(f, 256, gray, truth, width)) continue;
+        if (const char* dump = std::getenv("BENCH_DUMP")) {  // the line art and its truth, for a look
+            cv::imwrite(std::string(dump) + "/" + f.stem().string() + ".png", gray);
+            saveGraph(std::string(dump) + "/" + f.stem().string() + ".truth.json", truth);
+        }
         VectorizeParams bp;
         bp.reverseDrawing = false;
         const Score so = score(vectorizeImage(gray).graph, truth, width), sb = score(vectorizeImage(gray, bp).graph, truth, width);

@@ -62,6 +62,7 @@ int runDenoise(const Argv& argv)
     a.positionals("FRAME...", 1, -1, "the frames of the animation in order (.json, .svg, .scap), or one .pli level");
     a.option("-o,--output", "OUTDIR", "folder for the frames (created); a .pli for a level; a .kra for a Krita document");
     a.option("--layer", "NAME", "with a .kra: the animated paint layer; its frames go into a new layer '<NAME> denoised'");
+    a.flag("--in-place", "with a .kra: add the layer to the document itself (atomically, the old file kept as .bak)");
     a.option("--window", "W", "uniform sampling of representative frames", "7");
     a.option("--keys", "K1,K2,...", "representative frames (0-based) instead of --window");
     a.option("--level", "L", "noise reduction for every frame, 0 … 1", "1");
@@ -73,16 +74,18 @@ int runDenoise(const Argv& argv)
     a.option("--animation", "OUT.gif", "the output frames as an animated GIF (12 frames per second)");
     a.option("--stats", "FILE", "write counts and stage timings as JSON");
     if (!a.parse(argv)) return 0;
-    a.required("--output");
+    const bool inPlace = a.has("--in-place");
+    if (inPlace && !(a.inputs().size() == 1 && isKra(a.inputs()[0]))) throw UsageError{"--in-place works on one .kra document"};
+    if (!inPlace) a.required("--output");
     if (a.has("--animation")) refuseOverwrite(a.get("--animation"), a.inputs());
-    const fs::path outDir = a.get("--output");
+    const fs::path outDir = inPlace ? a.inputs()[0] : a.get("--output");
     // An OpenToonz level: its frames are the animation, the result another level.
     const bool levelMode = a.inputs().size() == 1 && isPli(a.inputs()[0]);
     // A Krita document: the keyframes of an animated paint layer, the result a new layer.
     const bool kraMode = a.inputs().size() == 1 && isKra(a.inputs()[0]);
     if (kraMode && !isKra(outDir.string())) throw UsageError{"a .kra document denoises into a new .kra: -o OUT.kra"};
     if (kraMode && !a.has("--layer")) throw UsageError{"a .kra input needs --layer NAME (an animated paint layer)"};
-    if (kraMode) refuseOverwrite(outDir.string(), a.inputs());
+    if (kraMode && !inPlace) refuseOverwrite(outDir.string(), a.inputs());
     if (levelMode && outDir.extension() != ".pli") throw UsageError{"a .pli level denoises into a .pli level: -o OUT.pli"};
     if (levelMode) refuseOverwrite(outDir.string(), a.inputs());
     if (a.has("--contact-sheet")) refuseOverwrite(a.get("--contact-sheet"), a.inputs());
@@ -169,7 +172,8 @@ int runDenoise(const Argv& argv)
             pixels[times[k]] = levels[k] <= 0 && !a.has("--baseline") ? input.at(times[k]) : renderLayerPixels(out[k], doc->width(), doc->height());
         }
         doc->addAnimatedPaintLayer(a.get("--layer") + " denoised", pixels);
-        doc->write(outDir.string());
+        if (inPlace) replaceFileKeepingBackup(outDir.string(), doc->toBytes());  // the previous document stays as DOC.kra.bak
+        else doc->write(outDir.string());
     } else if (levelMode) {
         for (int k = 0; k < n; ++k) {
             outStrokes += out[k].strokeCount();

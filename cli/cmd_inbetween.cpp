@@ -75,7 +75,7 @@ int runInbetween(const Argv& argv)
     a.option("--layer", "NAME", "with a .kra: the animated paint layer; a new layer '<NAME> inbetweens' gets every frame");
     a.option("--column", "N", "with a .tnz scene: the xsheet column (1-based) to inbetween", "1");
     a.option("--drawings", "DIR", "with a .tnz scene: the project's +drawings folder");
-    a.flag("--in-place", "with a .pli level or .tnz scene: replace it (atomically, the old file kept as .bak)");
+    a.flag("--in-place", "with a .pli level, .tnz scene or .kra document: replace it (atomically, the old file kept as .bak)");
     a.option("-o,--output", "OUTDIR", "folder for the inbetweens (created)");
     a.option("--frames", "N", "inbetweens between each pair of keys, at t = i/(N+1)", "3");
     a.option("--timing", "t1,t2,...", "explicit t values in (0, 1) (a timing chart), instead of --frames");

@@ -6,6 +6,7 @@
 #include "stats.h"
 #include "kra_output.h"
 
+#include "toonalgo/core/atomic_file.h"
 #include "toonalgo/core/error.h"
 #include "toonalgo/io/graph_file.h"
 #include "toonalgo/render/render.h"
@@ -53,6 +54,7 @@ int runSegment(const Argv& argv)
     a.option("--scribbles", "FILE", "the scribbles (.json, .svg, .scap)");
     a.option("--layer", "NAME", "with a .kra: the vector layer to segment");
     a.option("--scribbles-layer", "NAME", "with a .kra: the vector layer of scribbles (stroke colours are labels)");
+    a.flag("--in-place", "with a .kra: add the layers to the document itself (atomically, the old file kept as .bak)");
     a.option("-o,--output", "OUT", "the labelled drawing (.json, .svg, .scap); with a .kra input a new .kra: one vector\n"
              "layer per label in a group named after the source layer (with --masks, area masks as paint layers)");
     a.option("--locality", "MODE", "global, local or speed (eq. 5.7, from the scribble's timing)", "global");
@@ -73,9 +75,11 @@ int runSegment(const Argv& argv)
     const bool kra = isKra(a.inputs()[0]);
     if (kra && (!a.has("--layer") || !a.has("--scribbles-layer"))) throw UsageError{"a .kra input needs --layer NAME and --scribbles-layer NAME"};
     if (!kra && !a.has("--scribbles")) throw UsageError{"missing --scribbles FILE (see 'toonalgo segment --help')"};
-    const std::string out = a.required("--output");
+    const bool inPlace = a.has("--in-place");
+    if (inPlace && !kra) throw UsageError{"--in-place works on a .kra document"};
+    const std::string out = inPlace ? a.inputs()[0] : a.required("--output");
     std::vector<std::string> inputs{a.inputs()[0], kra ? a.inputs()[0] : a.get("--scribbles")};
-    refuseOverwrite(out, inputs);
+    if (!inPlace) refuseOverwrite(out, inputs);
     if (kra && !isKra(out)) throw UsageError{"a .kra input is written to a new .kra (-o OUT.kra)"};
     if (!kra) formatFromPath(out);
     if (a.has("--preview")) refuseOverwrite(a.get("--preview"), inputs);
@@ -166,7 +170,8 @@ int runSegment(const Argv& argv)
     if (kra) {
         stats.stage("write");
         writeLabelLayers(*doc, drawing, labeling.labels, colours, a.get("--layer"), a.has("--masks"), bar.callback());
-        doc->write(out);
+        if (inPlace) replaceFileKeepingBackup(out, doc->toBytes());  // the previous document stays as DOC.kra.bak
+        else doc->write(out);
         bar.finish();
         stats.write(a.get("--stats"));
         return 0;

@@ -61,6 +61,7 @@ int runVectorize(const Argv& argv)
     a.positionals("IMAGE", 1, 1, "a PNG/JPEG/TIFF/BMP image, or a Krita document (.kra) with --layer");
     a.option("-o,--output", "OUT", "the drawing to write (.json, .svg, .pli; .kra: the input document with a new vector layer)");
     a.option("--layer", "NAME", "with a .kra input: the paint layer of line art");
+    a.flag("--in-place", "with a .kra: add the layer to the document itself (atomically, the old file kept as .bak)");
     a.option("--frame", "N", "with a .pli output that exists: add the drawing as frame N (default: a new level)", "0");
     a.flag("--base", "the seed's base method: no reverse drawing at junctions");
     a.option("--supersample", "auto|1|2|4", "samples per pixel along each axis (bicubic); auto: 2 or 4 for strokes under 3 or 1.5 px", "auto");
@@ -71,8 +72,11 @@ int runVectorize(const Argv& argv)
     a.option("--preview", "OUT.png", "the result over the image: centerlines in red, nodes by valence");
     a.option("--stats", "FILE", "write counts and stage timings as JSON");
     if (!a.parse(argv)) return 0;
-    const std::string in = a.inputs()[0], out = a.required("--output");
-    refuseOverwrite(out, a.inputs());
+    const std::string in = a.inputs()[0];
+    const bool inPlace = a.has("--in-place");
+    if (inPlace && !isKra(in)) throw UsageError{"--in-place works on a .kra document"};
+    const std::string out = inPlace ? in : a.required("--output");
+    if (!inPlace) refuseOverwrite(out, a.inputs());
     Stats stats("vectorize");
     ProgressBar bar;
     stats.stage("read");
@@ -118,7 +122,8 @@ int runVectorize(const Argv& argv)
     stats.stage("write");
     if (isKra(out)) {
         doc->addVectorLayer(a.get("--layer") + " centerlines", g);
-        doc->write(out);
+        if (inPlace) replaceFileKeepingBackup(out, doc->toBytes());  // the previous document stays as DOC.kra.bak
+        else doc->write(out);
     } else if (isPli(out)) {
         PliLevel level;
         const int frame = a.integer("--frame");

@@ -6,6 +6,7 @@
 #include "progress_bar.h"
 #include "stats.h"
 
+#include "toonalgo/core/atomic_file.h"
 #include "toonalgo/core/error.h"
 #include "toonalgo/inbetween/session.h"
 #include "toonalgo/krita/kra.h"
@@ -20,9 +21,10 @@ int inbetweenKra(const Args& a)
 {
     const std::string in = a.inputs()[0];
     if (a.inputs().size() != 1) throw UsageError{"give one .kra document (its keyframes are the keys)"};
-    const std::string out = a.required("--output");
-    if (!isKra(out)) throw UsageError{"a .kra input is inbetweened into a new .kra: -o OUT.kra"};
-    refuseOverwrite(out, a.inputs());
+    const bool inPlace = a.has("--in-place");
+    const std::string out = inPlace ? in : a.required("--output");
+    if (!isKra(out)) throw UsageError{"a .kra input is inbetweened into a new .kra: -o OUT.kra (or --in-place)"};
+    if (!inPlace) refuseOverwrite(out, a.inputs());
     if (!a.has("--layer")) throw UsageError{"a .kra input needs --layer NAME (an animated paint layer)"};
     const std::string layer = a.get("--layer");
     const Ease ease = easeOption(a);
@@ -67,7 +69,8 @@ int inbetweenKra(const Args& a)
     stats.count("inbetweens", made);
     stats.stage("write");
     const std::string name = doc.addAnimatedPaintLayer(layer + " inbetweens", frames);
-    doc.write(out);
+    if (inPlace) replaceFileKeepingBackup(out, doc.toBytes());  // the previous document stays as DOC.kra.bak
+    else doc.write(out);
     bar.finish();
     std::printf("%s: layer '%s' with %zu keys and %d inbetweens\n", out.c_str(), name.c_str(), keys.size(), made);
     stats.write(a.get("--stats"));

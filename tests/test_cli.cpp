@@ -489,6 +489,12 @@ private Q_SLOTS:
         QCOMPARE(vd.vectorLayer("Ink centerlines").strokeCount(), 3);
         QCOMPARE(vd.layers().size(), size_t(4));
         QCOMPARE(run(cli, {"vectorize", tee, "--layer", "Ink", "-o", tee}).exitCode, 1);  // never onto its input
+        // … unless asked: --in-place adds the layer to the document and keeps the old one as .kra.bak.
+        QVERIFY(QFile::copy(tee, dir.path() + "/mine.kra"));
+        QFile::setPermissions(dir.path() + "/mine.kra", QFile::ReadOwner | QFile::WriteOwner);
+        QCOMPARE(run(cli, {"vectorize", dir.path() + "/mine.kra", "--layer", "Ink", "--in-place"}).exitCode, 0);
+        QCOMPARE(toonalgo::KraDocument::read((dir.path() + "/mine.kra").toStdString()).vectorLayer("Ink centerlines").strokeCount(), 3);
+        QCOMPARE(toonalgo::KraDocument::read((dir.path() + "/mine.kra.bak").toStdString()).layers().size(), size_t(3));
         {
             toonalgo::KraDocument doc = toonalgo::KraDocument::read(tee.toStdString());
             using toonalgo::Vec2;
