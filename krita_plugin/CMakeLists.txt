@@ -24,6 +24,10 @@ if(TOONALGO_PYTHON)
         set(TOONALGO_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE INTERNAL "the Python the module is built for")
         set_target_properties(toonalgo_python PROPERTIES OUTPUT_NAME toonalgo LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
         target_link_libraries(toonalgo_python PRIVATE toonalgo toonalgo_io toonalgo_krita)
+        # `cmake --build --preset release --target install-krita-plugin` (or uninstall-…): for the current user.
+        add_custom_target(install-krita-plugin COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install.sh --module $<TARGET_FILE:toonalgo_python>
+                          DEPENDS toonalgo_python USES_TERMINAL)
+        add_custom_target(uninstall-krita-plugin COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install.sh --uninstall USES_TERMINAL)
     else()
         message(STATUS "toonalgo Python module: skipped (needs python3-dev and pybind11-dev)")
     endif()

@@ -209,6 +209,33 @@ private Q_SLOTS:
         QCOMPARE(assembleCenterlines(r.junctions).strokeCount(), r.graph.strokeCount());
     }
 
+    void noiseBelowEpsilonAndDegradedPaperChangeNothing()
+    {
+        // The T again, (a) with Gaussian noise whose gradients stay under ε, (b) on gray, uneven paper
+        // (a scan's vignetting), (c) both: the same three strokes at one junction, on the lines.
+        const StrokeGraph truth = drawing({makeStroke({Vec2(20, 30.5), Vec2(180, 30.5)}, 6), makeStroke({Vec2(100.5, 30.5), Vec2(100.5, 130)}, 6)});
+        const cv::Mat clean = grayOf(truth);
+        cv::Mat noise(clean.size(), CV_32F), paper(clean.size(), CV_32F);
+        cv::RNG rng(7);
+        rng.fill(noise, cv::RNG::NORMAL, 0, 3.0);  // σ = 3 grey levels
+        for (int y = 0; y < paper.rows; ++y)
+            for (int x = 0; x < paper.cols; ++x) paper.at<float>(y, x) = static_cast<float>(0.8 + 0.15 * std::sin(x / 60.0) * std::cos(y / 45.0));
+        for (int variant = 0; variant < 3; ++variant) {
+            cv::Mat g;
+            clean.convertTo(g, CV_32F);
+            if (variant != 0) g = g.mul(paper);  // darker, uneven paper; the ink stays dark
+            if (variant != 1) g += noise;
+            cv::Mat g8;
+            g.convertTo(g8, CV_8U);
+            const VectorizeResult r = vectorizeImage(g8);
+            const double ce = centerlineError(r.graph, truth);
+            qInfo("variant %d: %d strokes, %d junctions, CE %.3f px", variant, r.graph.strokeCount(), countValence(r.graph, 3), ce);
+            QCOMPARE(r.graph.strokeCount(), 3);
+            QCOMPARE(countValence(r.graph, 3), 1);
+            QVERIFY(ce < 0.3);
+        }
+    }
+
     void loopOnAStrokeKeepsItsJunction()
     {
         // A ring that touches a line: a loop at a junction (the loop's two ends both enter the region).
