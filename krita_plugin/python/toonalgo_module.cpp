@@ -166,9 +166,12 @@ PYBIND11_MODULE(toonalgo, m)
 
     m.def(
         "vectorize",
-        [](const py::bytes& bgra, int width, int height, bool base, double turnThreshold, int supersample, const py::object& progress) {
+        [](const py::bytes& bgra, int width, int height, bool base, double turnThreshold, int supersample, double epsilon, const py::object& progress) {
             const cv::Mat gray = grayOnWhite(bgraOf(bgra, width, height));
+            if (!(epsilon > 0 && epsilon < 1)) throw Error("vectorize: epsilon must be in (0, 1)");
+            if (supersample != 0 && supersample != 1 && supersample != 2 && supersample != 4) throw Error("vectorize: supersample must be 0 (auto), 1, 2 or 4");
             VectorizeParams p;
+            p.clustering.gradientThreshold = epsilon;
             p.reverseDrawing = !base;
             p.reverse.turnThreshold = turnThreshold;
             p.supersample = supersample;
@@ -177,11 +180,14 @@ PYBIND11_MODULE(toonalgo, m)
             return vectorizeImage(gray, p, fn).graph;
         },
         py::arg("pixels"), py::arg("width"), py::arg("height"), py::arg("base") = false, py::arg("turn_threshold") = 50.0, py::arg("supersample") = 0,
-        py::arg("progress") = py::none(), "line art (BGRA bytes; dark on light, transparency is paper) → centerline graph (seed ch. 4)");
+        py::arg("epsilon") = 0.1, py::arg("progress") = py::none(), "line art (BGRA bytes; dark on light, transparency is paper) → centerline graph (seed ch. 4)");
 
     m.def(
         "segment",
-        [](const StrokeGraph& drawing, const StrokeGraph& scribbles, const std::string& locality, bool split, const py::object& progress) {
+        [](const StrokeGraph& drawing, const StrokeGraph& scribbles, const std::string& locality, bool split, const py::object& progress,
+           const std::map<std::string, double>& parameters) {
+            ScribbleParams params;
+            for (const auto& [name, value] : parameters) params.set(name, value);  // Error for unknown names
             Locality loc = Locality::Global;
             if (locality == "local") loc = Locality::Local;
             else if (locality == "speed") loc = Locality::Speed;
@@ -191,7 +197,7 @@ PYBIND11_MODULE(toonalgo, m)
             std::vector<std::string> labels;
             {
                 py::gil_scoped_release release;
-                SmartScribbles solver(drawing, ScribbleParams{}, fn);
+                SmartScribbles solver(drawing, params, fn);
                 solver.addScribbles(scribbles, loc);
                 const Labeling l = solver.solve();
                 applyLabels(out, solver, l, split);
@@ -200,7 +206,10 @@ PYBIND11_MODULE(toonalgo, m)
             return py::make_tuple(out, labels);
         },
         py::arg("drawing"), py::arg("scribbles"), py::arg("locality") = "global", py::arg("split") = false, py::arg("progress") = py::none(),
-        "Smart Scribbles (seed ch. 5): (labelled drawing, labels); a scribble's label is its label, else its colour");
+        py::arg("parameters") = std::map<std::string, double>{},
+        "Smart Scribbles (seed ch. 5): (labelled drawing, labels); a scribble's label is its label, else its colour.\n"
+        "parameters: energy parameters by name (lambda, sigma_prox_smooth, …, background), Table 5.1 defaults");
+    m.def("scribble_parameters", &ScribbleParams::names, "the names `segment(parameters=…)` accepts");
 
     m.def(
         "area_mask",

@@ -92,6 +92,11 @@ class LogicTest(unittest.TestCase):
             logic.smart_scribbles(toonalgo.Graph(W, H).to_krita_svg(W, H, DPI), toonalgo.Graph(W, H), W, H, DPI)
         with self.assertRaises(toonalgo.Error):
             toonalgo.segment(toonalgo.Graph(W, H), toonalgo.Graph(W, H), "sideways")
+        with self.assertRaises(toonalgo.Error):
+            toonalgo.segment(toonalgo.Graph(W, H), toonalgo.Graph(W, H), "global", parameters={"no_such_parameter": 1.0})
+        self.assertIn("lambda", toonalgo.scribble_parameters())
+        with self.assertRaises(toonalgo.Error):
+            toonalgo.vectorize(b"\x00" * (W * H * 4), W, H, supersample=3)
         with self.assertRaises(toonalgo.Cancelled):
             logic.vectorize_pixels(painted([(20, 28, 180, 33, (0, 0, 0))]), W, H, DPI, progress=lambda f, s: False)
 
