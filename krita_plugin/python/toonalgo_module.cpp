@@ -19,7 +19,10 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <map>
 #include <cstring>
 
 namespace py = pybind11;
@@ -210,6 +213,42 @@ PYBIND11_MODULE(toonalgo, m)
         "Smart Scribbles (seed ch. 5): (labelled drawing, labels); a scribble's label is its label, else its colour.\n"
         "parameters: energy parameters by name (lambda, sigma_prox_smooth, …, background), Table 5.1 defaults");
     m.def("scribble_parameters", &ScribbleParams::names, "the names `segment(parameters=…)` accepts");
+
+    m.def(
+        "colour_layers",
+        [](const py::bytes& bgra, int width, int height, int minPixels) {
+            const cv::Mat m = bgraOf(bgra, width, height);
+            // Opaque pixels grouped by colour (5 bits per channel, so antialiasing shades stay together).
+            std::map<int, std::vector<int>> groups;
+            for (int i = 0; i < width * height; ++i) {
+                const uchar* p = m.data + 4 * static_cast<size_t>(i);
+                if (p[3] < 128) continue;
+                groups[(p[0] >> 3) << 10 | (p[1] >> 3) << 5 | (p[2] >> 3)].push_back(i);
+            }
+            std::vector<std::pair<size_t, int>> bySize;
+            for (const auto& [key, px] : groups)
+                if (static_cast<int>(px.size()) >= minPixels) bySize.emplace_back(px.size(), key);
+            std::sort(bySize.rbegin(), bySize.rend());
+            py::list out;
+            for (const auto& [n, key] : bySize) {
+                long sum[3] = {0, 0, 0};
+                std::string art(static_cast<size_t>(width) * height * 4, '\xff');
+                for (int i : groups[key]) {
+                    const uchar* p = m.data + 4 * static_cast<size_t>(i);
+                    for (int c = 0; c < 3; ++c) {
+                        sum[c] += p[c];
+                        art[4 * static_cast<size_t>(i) + c] = 0;
+                    }
+                }
+                char hex[8];
+                std::snprintf(hex, sizeof hex, "#%02x%02x%02x", static_cast<int>(sum[2] / static_cast<long>(n)), static_cast<int>(sum[1] / static_cast<long>(n)),
+                              static_cast<int>(sum[0] / static_cast<long>(n)));
+                out.append(py::make_tuple(std::string(hex), py::bytes(art)));
+            }
+            return out;
+        },
+        py::arg("pixels"), py::arg("width"), py::arg("height"), py::arg("min_pixels") = 12,
+        "painted colours → [(\"#rrggbb\", that colour's pixels as black line art on white, BGRA)], largest first");
 
     m.def(
         "area_mask",

@@ -27,36 +27,14 @@ class SegmentResult:
     unlabelled: int = 0
 
 
-def _hex(b: int, g: int, r: int) -> str:
-    return "#%02x%02x%02x" % (r, g, b)
-
-
 def scribbles_from_pixels(bgra: bytes, width: int, height: int, min_pixels: int = 12) -> "toonalgo.Graph":
     """Scribbles painted on a paint layer: each painted colour is a label. The pixels of a colour are
     vectorized into centerlines (the core's vectorization), which become that colour's scribbles."""
     if len(bgra) != width * height * 4:
         raise ValueError("scribble pixels: expected %d bytes, got %d" % (width * height * 4, len(bgra)))
-    counts: Dict[int, int] = {}
-    for i in range(0, len(bgra), 4):
-        if bgra[i + 3] < 128:
-            continue
-        key = (bgra[i] >> 3) << 10 | (bgra[i + 1] >> 3) << 5 | (bgra[i + 2] >> 3)
-        counts[key] = counts.get(key, 0) + 1
     scribbles = toonalgo.Graph(width, height)
-    for key, n in sorted(counts.items(), key=lambda kv: -kv[1]):
-        if n < min_pixels:
-            continue
-        # The colour's pixels as black line art on white.
-        art = bytearray(b"\xff\xff\xff\xff" * (width * height))
-        sums = [0, 0, 0]
-        for i in range(0, len(bgra), 4):
-            if bgra[i + 3] >= 128 and ((bgra[i] >> 3) << 10 | (bgra[i + 1] >> 3) << 5 | (bgra[i + 2] >> 3)) == key:
-                art[i:i + 3] = b"\x00\x00\x00"
-                sums[0] += bgra[i]
-                sums[1] += bgra[i + 1]
-                sums[2] += bgra[i + 2]
-        color = _hex(sums[0] // n, sums[1] // n, sums[2] // n)
-        for s in toonalgo.vectorize(bytes(art), width, height, base=True).strokes:
+    for color, art in toonalgo.colour_layers(bgra, width, height, min_pixels):
+        for s in toonalgo.vectorize(art, width, height, base=True).strokes:
             if len(s.points) >= 2:
                 scribbles.add_stroke(s.points, max(1.0, sum(s.width) / len(s.width)), color)
     return scribbles
