@@ -15,6 +15,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <opencv2/imgproc.hpp>
+
 using namespace toonalgo;
 
 class TestKritaPlugin : public QObject {
@@ -67,31 +69,42 @@ private Q_SLOTS:
         scribbles.addStrokeWithNodes(blue);
         doc.addVectorLayer("Pencil", sketch);
         doc.addVectorLayer("Scribbles", scribbles);
+        std::map<int, cv::Mat> keys;  // a 5 px dash moving right by 40 px between keys 0 and 4
+        for (int t : {0, 4}) {
+            cv::Mat m(doc.height(), doc.width(), CV_8UC4, cv::Scalar(0, 0, 0, 0));
+            cv::rectangle(m, cv::Rect(60 + 10 * t, 120, 40, 5), cv::Scalar(0, 0, 0, 255), cv::FILLED);
+            keys[t] = m;
+        }
+        doc.addAnimatedPaintLayer("Anim", keys);
         doc.write((dir.path() + "/in.kra").toStdString());
 
         const QString shots = QStringLiteral(TOONALGO_BINARY_DIR) + "/krita-screenshots";
         QDir().mkpath(shots);
         QJsonObject job{{"document", dir.path() + "/in.kra"}, {"output", dir.path() + "/out.kra"}, {"sketch", "Pencil"}, {"scribbles", "Scribbles"},
-                        {"ink", "Ink"}, {"docker_screenshot", shots + "/docker.png"}, {"window_screenshot", shots + "/window.png"},
-                        {"result", dir.path() + "/result.json"}};
+                        {"ink", "Ink"}, {"animated", "Anim"}, {"docker_screenshot", shots + "/docker.png"}, {"window_screenshot", shots + "/window.png"},
+                        {"result", dir.path() + "/result.json"}, {"trace", shots + "/trace.txt"}};
+        QFile::remove(shots + "/trace.txt");
         QFile jf(dir.path() + "/job.json");
         QVERIFY(jf.open(QIODevice::WriteOnly));
         jf.write(QJsonDocument(job).toJson());
         jf.close();
         env.insert("TOONALGO_KRITA_SELFTEST", dir.path() + "/job.json");
+        env.insert("TOONALGO_KRITA_TRACE", shots + "/trace.txt");
         env.insert("QT_QPA_PLATFORM", "xcb");
         QProcess k;
         k.setProcessEnvironment(env);
-        k.setStandardOutputFile(dir.path() + "/krita.log");  // a full pipe would block Krita
-        k.setStandardErrorFile(dir.path() + "/krita.log", QIODevice::Append);
+        k.setStandardOutputFile(shots + "/krita.log");  // a full pipe would block Krita; kept for a look
+        k.setStandardErrorFile(shots + "/krita.log", QIODevice::Append);
         k.start(xvfb, {"-a", "-s", "-screen 0 1600x1000x24", krita, "--nosplash"});
         QVERIFY(k.waitForStarted());
-        if (!k.waitForFinished(300000)) {
+        if (!k.waitForFinished(180000)) {
             k.kill();
-            QFAIL("Krita did not finish within 5 minutes");
+            QFile trace(shots + "/trace.txt");
+            trace.open(QIODevice::ReadOnly);
+            QFAIL(qPrintable("Krita did not finish within 3 minutes; the plugin got to: " + QString::fromUtf8(trace.readAll()).simplified()));
         }
         QFile rf(dir.path() + "/result.json");
-        QFile log(dir.path() + "/krita.log");
+        QFile log(shots + "/krita.log");
         log.open(QIODevice::ReadOnly);
         QVERIFY2(rf.open(QIODevice::ReadOnly), qPrintable("no result from the plugin; Krita said: " + QString::fromUtf8(log.readAll().right(3000))));
         const QJsonObject result = QJsonDocument::fromJson(rf.readAll()).object();
@@ -109,6 +122,23 @@ private Q_SLOTS:
         QCOMPARE(out.vectorLayer("Pencil").strokeCount(), 8);  // the original is untouched
         QCOMPARE(out.vectorLayer("Ink centerlines").strokeCount(), 3);
         QCOMPARE(result["vectorized_strokes"].toInt(), 3);
+        // The docker's Inbetween: a new animated layer (made by Krita) with the keys 0, 4 and the three
+        // inbetweens between them; the dash moves evenly.
+        QCOMPARE(result["inbetweens"].toInt(), 3);
+        const std::map<int, cv::Mat> frames = out.paintLayerFrames("Anim inbetweens");
+        QCOMPARE(frames.size(), size_t(5));
+        for (const auto& [t, m] : frames) {
+            double sx = 0;
+            int n = 0;
+            for (int y = 0; y < m.rows; ++y)
+                for (int x = 0; x < m.cols; ++x)
+                    if (m.at<cv::Vec4b>(y, x)[3] > 128) {
+                        sx += x + 0.5;
+                        ++n;
+                    }
+            QVERIFY(n > 100);
+            QVERIFY2(std::abs(sx / n - (80 + 10 * t)) < 2.5, qPrintable(QString("t %1: centroid %2").arg(t).arg(sx / n)));
+        }
         QVERIFY(QFile::exists(shots + "/docker.png"));
     }
 };

@@ -1,9 +1,20 @@
 """Reading and writing Krita layers for the tools (libkis, Krita 5.1.5)."""
+import os
+
 from krita import Krita
+from PyQt5.QtWidgets import QApplication
 
 import toonalgo
 
 from . import logic
+
+
+def trace(stage):
+    """Where long GUI work got to, for the integration test (TOONALGO_KRITA_TRACE=file)."""
+    path = os.environ.get("TOONALGO_KRITA_TRACE")
+    if path:
+        with open(path, "a") as f:
+            f.write(stage + "\n")
 
 
 def all_nodes(doc):
@@ -113,25 +124,49 @@ def keyframes_of(doc, node):
 
 
 def write_animated_layer(doc, source, name, frames):
-    """A new animated paint layer with one keyframe per frame (needs a window: keyframes are created
-    by Krita's add_blank_frame action)."""
-    app = Krita.instance()
-    layer = doc.createNode(unique_name(doc, name), "paintlayer")
-    source.parentNode().addChildNode(layer, source)
-    doc.setActiveNode(layer)
-    for t in sorted(frames):
-        doc.setCurrentTime(t)
-        app.action("add_blank_frame").trigger()
-        layer.setPixelData(frames[t], 0, 0, doc.width(), doc.height())
+    """A new animated paint layer with one keyframe per frame (time → BGRA). Krita 5.1's Python API
+    cannot add keyframes to a layer directly, and in the GUI its keyframe actions act on whatever layer
+    the view has current; so the frames go through Document.importAnimation (one PNG per frame). Times
+    with no frame of their own hold the previous one, as Krita shows them anyway."""
+    import tempfile
+
+    from PyQt5.QtGui import QImage
+
+    times = sorted(frames)
+    before = {node.uniqueId() for _, node in all_nodes(doc)}
+    w, h = doc.width(), doc.height()
+    with tempfile.TemporaryDirectory(prefix="toonalgo-") as tmp:
+        paths = []
+        current = frames[times[0]]
+        for t in range(times[0], times[-1] + 1):
+            current = frames.get(t, current)
+            path = os.path.join(tmp, "frame%05d.png" % t)
+            image = QImage(current, w, h, 4 * w, QImage.Format_ARGB32)  # BGRA bytes are ARGB32 words
+            if not image.save(path):
+                raise ValueError("could not write a temporary frame to %s" % tmp)
+            paths.append(path)
+        trace("import %d frames from %d" % (len(paths), times[0]))
+        if not doc.importAnimation(paths, times[0], 1):
+            raise ValueError("Krita could not import the frames")
+        QApplication.processEvents()
+    fresh = [node for _, node in all_nodes(doc) if node.uniqueId() not in before and node.type() == "paintlayer"]
+    if not fresh:
+        raise ValueError("Krita did not create the animated layer")
+    layer = fresh[0]
+    layer.setName(unique_name(doc, name))
     doc.refreshProjection()
+    trace("layer %s" % layer.name())
     return layer
 
 
 def run_inbetween(doc, layer_name, progress):
     node = find_node(doc, layer_name)
     keys = keyframes_of(doc, node)
+    trace("keys %s" % sorted(keys))
     frames = logic.inbetween_keys(keys, doc.width(), doc.height(), progress)
-    write_animated_layer(doc, node, node.name() + " inbetweens", frames)
+    trace("inbetweens %s" % sorted(frames))
+    # As the command line does: the new layer holds the keys with their own pixels and the inbetweens.
+    write_animated_layer(doc, node, node.name() + " inbetweens", {**keys, **frames})
     return len(frames)
 
 

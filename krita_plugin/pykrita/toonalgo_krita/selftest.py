@@ -27,6 +27,12 @@ def _wait(ms):
         QApplication.processEvents()
 
 
+def _trace(job, stage):
+    if job.get("trace"):
+        with open(job["trace"], "a") as f:
+            f.write(stage + "\n")
+
+
 def _run():
     result = {"ok": False}
     job = {}
@@ -40,6 +46,10 @@ def _run():
         app.setActiveDocument(doc)
         window.qwindow().show()
         _wait(1000)
+        # A failure must end the test, not wait on a message box nobody will close.
+        from PyQt5.QtWidgets import QMessageBox
+
+        QMessageBox.warning = lambda parent, title, text, *rest: _trace(job, "message: " + text)
         docker = next(d for d in app.dockers() if d.objectName() == "toonalgo_docker")
         docker.show()
         docker.refresh()
@@ -47,18 +57,29 @@ def _run():
         docker.scribbles.setCurrentText(job["scribbles"])
         docker.masks.setChecked(True)
         docker.ink.setCurrentText(job["ink"])
+        _trace(job, "segment")
         segmented = docker.smart_scribbles()
+        _trace(job, "vectorize")
         vectorized = docker.vectorize()
+        inbetweens = None
+        if job.get("animated"):
+            docker.refresh()
+            docker.animated.setCurrentText(job["animated"])
+            _trace(job, "inbetween")
+            inbetweens = docker.inbetween()
+            _trace(job, "inbetween done")
+        result["inbetweens"] = inbetweens
         _wait(1500)  # vector layers rasterize asynchronously
         docker.grab().save(job["docker_screenshot"])
         window.qwindow().grab().save(job["window_screenshot"])
         result["labels"] = [layer.label for layer in segmented.layers] if segmented else None
         result["vectorized_strokes"] = vectorized
         result["status"] = docker.status.text()
+        _trace(job, "save")
         doc.setBatchmode(True)
         result["saved"] = bool(doc.saveAs(job["output"]))
         doc.waitForDone()
-        result["ok"] = segmented is not None and vectorized is not None and result["saved"]
+        result["ok"] = segmented is not None and vectorized is not None and result["saved"] and (inbetweens is not None or not job.get("animated"))
     except Exception:
         result["error"] = traceback.format_exc()
     with open(job.get("result", _job + ".result.json"), "w") as f:
