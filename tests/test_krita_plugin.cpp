@@ -108,7 +108,9 @@ private Q_SLOTS:
         log.open(QIODevice::ReadOnly);
         QVERIFY2(rf.open(QIODevice::ReadOnly), qPrintable("no result from the plugin; Krita said: " + QString::fromUtf8(log.readAll().right(3000))));
         const QJsonObject result = QJsonDocument::fromJson(rf.readAll()).object();
-        QVERIFY2(result["ok"].toBool(), qPrintable(result["error"].toString() + result["status"].toString()));
+        QFile trace(shots + "/trace.txt");
+        trace.open(QIODevice::ReadOnly);
+        QVERIFY2(result["ok"].toBool(), qPrintable(result["error"].toString() + result["status"].toString() + " | trace: " + QString::fromUtf8(trace.readAll()).simplified()));
         QCOMPARE(k.exitCode(), 0);
 
         // Krita saved it: our reader finds the plugin's layers with the right shapes.

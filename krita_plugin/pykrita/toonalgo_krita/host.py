@@ -1,5 +1,6 @@
 """Reading and writing Krita layers for the tools (libkis, Krita 5.1.5)."""
 import os
+import time
 
 from krita import Krita
 from PyQt5.QtWidgets import QApplication
@@ -148,8 +149,14 @@ def write_animated_layer(doc, source, name, frames):
         trace("import %d frames from %d" % (len(paths), times[0]))
         if not doc.importAnimation(paths, times[0], 1):
             raise ValueError("Krita could not import the frames")
-        QApplication.processEvents()
-    fresh = [node for _, node in all_nodes(doc) if node.uniqueId() not in before and node.type() == "paintlayer"]
+        doc.waitForDone()
+        fresh = []
+        for _ in range(500):  # the import may finish through the event loop: wait for the layer (≤ 5 s)
+            QApplication.processEvents()
+            fresh = [node for _, node in all_nodes(doc) if node.uniqueId() not in before and node.type() == "paintlayer"]
+            if fresh:
+                break
+            time.sleep(0.01)
     if not fresh:
         raise ValueError("Krita did not create the animated layer")
     layer = fresh[0]
