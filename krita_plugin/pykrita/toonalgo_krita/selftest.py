@@ -68,6 +68,11 @@ def _run():
             _trace(job, "inbetween")
             inbetweens = docker.inbetween()
             _trace(job, "inbetween done")
+            docker.refresh()
+            docker.animated.setCurrentText(job["animated"])
+            docker.level.setValue(1.0)
+            result["denoised"] = docker.denoise()
+            _trace(job, "denoise done")
         result["inbetweens"] = inbetweens
         _wait(1500)  # vector layers rasterize asynchronously
         docker.grab().save(job["docker_screenshot"])
@@ -79,7 +84,7 @@ def _run():
         doc.setBatchmode(True)
         result["saved"] = bool(doc.saveAs(job["output"]))
         doc.waitForDone()
-        result["ok"] = segmented is not None and vectorized is not None and result["saved"] and (inbetweens is not None or not job.get("animated"))
+        result["ok"] = segmented is not None and vectorized is not None and result["saved"] and (not job.get("animated") or (inbetweens is not None and result.get("denoised") is not None))
     except Exception:
         result["error"] = traceback.format_exc()
     with open(job.get("result", _job + ".result.json"), "w") as f:
