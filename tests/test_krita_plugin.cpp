@@ -13,7 +13,11 @@
 #include <QProcess>
 #include <QStandardPaths>
 #include <QTemporaryDir>
+#include <QCoreApplication>
 #include <QTest>
+
+#include <csignal>
+#include <sys/types.h>
 
 #include <opencv2/imgproc.hpp>
 
@@ -91,17 +95,28 @@ private Q_SLOTS:
         env.insert("TOONALGO_KRITA_SELFTEST", dir.path() + "/job.json");
         env.insert("TOONALGO_KRITA_TRACE", shots + "/trace.txt");
         env.insert("QT_QPA_PLATFORM", "xcb");
+        // Krita and its Xvfb run in a session of their own, so a timeout kills all of them. xvfb-run -a
+        // can race another X server starting at the same moment (a parallel test run): one retry on a
+        // different display when Krita could not even connect.
         QProcess k;
         k.setProcessEnvironment(env);
         k.setStandardOutputFile(shots + "/krita.log");  // a full pipe would block Krita; kept for a look
         k.setStandardErrorFile(shots + "/krita.log", QIODevice::Append);
-        k.start(xvfb, {"-a", "-s", "-screen 0 1600x1000x24", krita, "--nosplash"});
-        QVERIFY(k.waitForStarted());
-        if (!k.waitForFinished(180000)) {
-            k.kill();
-            QFile trace(shots + "/trace.txt");
-            trace.open(QIODevice::ReadOnly);
-            QFAIL(qPrintable("Krita did not finish within 3 minutes; the plugin got to: " + QString::fromUtf8(trace.readAll()).simplified()));
+        for (int attempt = 0; attempt < 2; ++attempt) {
+            const QString display = QString::number(200 + (QCoreApplication::applicationPid() * 7 + attempt * 13) % 700);
+            k.start("setsid", {"-w", xvfb, "-n", display, "-s", "-screen 0 1600x1000x24", krita, "--nosplash"});
+            QVERIFY(k.waitForStarted());
+            if (!k.waitForFinished(180000)) {
+                ::kill(-static_cast<pid_t>(k.processId()), SIGKILL);
+                k.waitForFinished(5000);
+                QFile trace(shots + "/trace.txt");
+                trace.open(QIODevice::ReadOnly);
+                QFAIL(qPrintable("Krita did not finish within 3 minutes; the plugin got to: " + QString::fromUtf8(trace.readAll()).simplified()));
+            }
+            QFile log(shots + "/krita.log");
+            log.open(QIODevice::ReadOnly);
+            if (QFile::exists(dir.path() + "/result.json") || !log.readAll().contains("could not connect to display")) break;
+            qInfo("Krita could not reach the X server on :%s; trying another display", qPrintable(display));
         }
         QFile rf(dir.path() + "/result.json");
         QFile log(shots + "/krita.log");
