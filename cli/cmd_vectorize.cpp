@@ -24,34 +24,6 @@
 #include <optional>
 
 namespace toonalgo::cli {
-namespace {
-
-// Gray line art from an image file: colour converted, alpha composited on white paper, 8 bit.
-cv::Mat readLineArt(const std::string& in)
-{
-    const cv::Mat image = cv::imread(in, cv::IMREAD_UNCHANGED);
-    if (image.empty()) throw Error(in + ": not an image OpenCV can read");
-    cv::Mat gray;
-    if (image.channels() == 4) {  // transparent paper is white
-        cv::Mat bgr(image.size(), CV_8UC3);
-        for (int y = 0; y < image.rows; ++y)
-            for (int x = 0; x < image.cols; ++x) {
-                const cv::Vec4b p = image.at<cv::Vec4b>(y, x);
-                const double al = p[3] / 255.0;
-                for (int k = 0; k < 3; ++k) bgr.at<cv::Vec3b>(y, x)[k] = static_cast<uchar>(std::lround(p[k] * al + 255 * (1 - al)));
-            }
-        cv::cvtColor(bgr, gray, cv::COLOR_BGR2GRAY);
-    } else if (image.channels() == 3) {
-        cv::cvtColor(image, gray, cv::COLOR_BGR2GRAY);
-    } else {
-        gray = image;
-    }
-    if (gray.depth() != CV_8U) gray.convertTo(gray, CV_8U, gray.depth() == CV_16U ? 1.0 / 257.0 : 255.0);
-    return gray;
-}
-
-}  // namespace
-
 int runVectorize(const Argv& argv)
 {
     Args a("vectorize", "IMAGE -o OUT [options]",
@@ -85,7 +57,14 @@ int runVectorize(const Argv& argv)
     if (isKra(out) && !kra) throw UsageError{"-o .kra needs a .kra input (the document the layer is added to)"};
     std::optional<KraDocument> doc;
     if (kra) doc = KraDocument::read(in);
-    const cv::Mat gray = kra ? paintLayerAsLineArt(*doc, a.get("--layer")) : readLineArt(in);
+    cv::Mat gray;
+    if (kra) {
+        gray = lineArtOnWhite(doc->paintLayer(a.get("--layer")));
+    } else {
+        const cv::Mat image = cv::imread(in, cv::IMREAD_UNCHANGED);
+        if (image.empty()) throw Error(in + ": not an image OpenCV can read");
+        gray = lineArtOnWhite(image);
+    }
     stats.count("pixels", static_cast<double>(gray.total()));
     VectorizeParams params;
     params.reverseDrawing = !a.has("--base");

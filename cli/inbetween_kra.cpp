@@ -51,7 +51,7 @@ int inbetweenKra(const Args& a)
     std::map<int, StrokeGraph> graphs;
     for (size_t k = 0; k < keys.size(); ++k) {
         bar.update(0.5 * k / keys.size(), "vectorizing keys");
-        graphs[keys[k]] = vectorizeImage(lineArtOf(pixels.at(keys[k]))).graph;
+        graphs[keys[k]] = vectorizeImage(lineArtOnWhite(pixels.at(keys[k]))).graph;
     }
     stats.stage("inbetween");
     std::map<int, cv::Mat> frames;

@@ -54,8 +54,6 @@ void writeLabelLayers(KraDocument& doc, const StrokeGraph& labelled, const std::
     }
 }
 
-cv::Mat paintLayerAsLineArt(const KraDocument& doc, const std::string& layer) { return lineArtOf(doc.paintLayer(layer)); }
-
 std::map<int, StrokeGraph> vectorizeKeyframes(const KraDocument& doc, const std::string& layer, const ProgressFn& progress)
 {
     const std::map<int, cv::Mat> frames = doc.paintLayerFrames(layer);
@@ -63,7 +61,7 @@ std::map<int, StrokeGraph> vectorizeKeyframes(const KraDocument& doc, const std:
     size_t k = 0;
     for (const auto& [t, bgra] : frames) {
         reportProgress(progress, static_cast<double>(k++) / frames.size(), "vectorizing frames");
-        out[t] = vectorizeImage(lineArtOf(bgra)).graph;
+        out[t] = vectorizeImage(lineArtOnWhite(bgra)).graph;
     }
     return out;
 }
@@ -77,18 +75,6 @@ cv::Mat renderLayerPixels(const StrokeGraph& drawing, int width, int height)
     o.background = {0, 0, 0, 0};
     o.ink = {0, 0, 0, 1};
     return renderGraph(g, o).toBgra8();
-}
-
-cv::Mat lineArtOf(const cv::Mat& bgra)
-{
-    cv::Mat gray(bgra.size(), CV_8U);
-    for (int y = 0; y < bgra.rows; ++y)
-        for (int x = 0; x < bgra.cols; ++x) {
-            const cv::Vec4b p = bgra.at<cv::Vec4b>(y, x);
-            const double a = p[3] / 255.0, v = 0.114 * p[0] + 0.587 * p[1] + 0.299 * p[2];
-            gray.at<uchar>(y, x) = static_cast<uchar>(std::lround(v * a + 255 * (1 - a)));  // transparent paper is white
-        }
-    return gray;
 }
 
 }  // namespace toonalgo::cli

@@ -18,10 +18,6 @@ bool isKra(const std::string& path);
 void writeLabelLayers(KraDocument& doc, const StrokeGraph& labelled, const std::vector<std::string>& labels,
                       const std::map<std::string, Rgba>& colours, const std::string& source, bool masks, const ProgressFn& progress);
 
-// The pixels of a paint layer as gray line art on white paper (CV_8U).
-cv::Mat paintLayerAsLineArt(const KraDocument& doc, const std::string& layer);
-cv::Mat lineArtOf(const cv::Mat& bgra);
-
 // Each keyframe of an animated paint layer vectorized (time → centerline graph), with progress.
 std::map<int, StrokeGraph> vectorizeKeyframes(const KraDocument& doc, const std::string& layer, const ProgressFn& progress);
 

@@ -541,16 +541,9 @@ private Q_SLOTS:
         const std::map<int, cv::Mat> frames = ib.paintLayerFrames("Paint Layer 1 inbetweens");
         QCOMPARE(frames.size(), size_t(5));
         for (const auto& [t, m] : frames) {
-            double sx = 0;
-            int n = 0;
-            for (int y = 0; y < m.rows; ++y)
-                for (int x = 0; x < m.cols; ++x)
-                    if (m.at<cv::Vec4b>(y, x)[3] > 128) {
-                        sx += x + 0.5;
-                        ++n;
-                    }
+            const auto [cx, n] = toonalgo::test::inkCentroid(m);
             QVERIFY(n > 100);
-            QVERIFY2(std::abs(sx / n - (80 + 10 * t)) < 2.0, qPrintable(QString("t %1: centroid %2").arg(t).arg(sx / n)));  // the dash moves evenly
+            QVERIFY2(std::abs(cx - (80 + 10 * t)) < 2.0, qPrintable(QString("t %1: centroid %2").arg(t).arg(cx)));  // the dash moves evenly
         }
         QCOMPARE(ib.paintLayerFrames("Paint Layer 1").size(), size_t(2));  // the source layer is kept
         // Denoise at level 0 keeps every frame exactly; the result is a new animated layer.

@@ -33,18 +33,6 @@ int darkPixels(const cv::Mat& bgra)
     return n;
 }
 
-cv::Mat grayOnWhite(const cv::Mat& bgra)
-{
-    cv::Mat gray(bgra.size(), CV_8U);
-    for (int y = 0; y < bgra.rows; ++y)
-        for (int x = 0; x < bgra.cols; ++x) {
-            const cv::Vec4b p = bgra.at<cv::Vec4b>(y, x);
-            const double a = p[3] / 255.0, v = (0.114 * p[0] + 0.587 * p[1] + 0.299 * p[2]);
-            gray.at<uchar>(y, x) = static_cast<uchar>(std::lround(v * a + 255 * (1 - a)));
-        }
-    return gray;
-}
-
 }  // namespace
 
 class TestKra : public QObject {
@@ -86,7 +74,7 @@ private Q_SLOTS:
     {
         KraDocument doc = KraDocument::read(kTee);
         const std::map<std::string, std::string> before = doc.entries();
-        const VectorizeResult v = vectorizeImage(grayOnWhite(doc.paintLayer("Ink")));
+        const VectorizeResult v = vectorizeImage(lineArtOnWhite(doc.paintLayer("Ink")));
         QCOMPARE(v.graph.strokeCount(), 3);
         QCOMPARE(doc.addVectorLayer("Ink", v.graph, "Ink vectorized"), std::string("Ink 2"));  // names stay unique
         cv::Mat mask(doc.height(), doc.width(), CV_8UC4, cv::Scalar(0, 0, 0, 0));
@@ -117,16 +105,9 @@ private Q_SLOTS:
         QCOMPARE(frames.size(), size_t(2));
         QVERIFY(frames.count(0) && frames.count(4));
         for (const auto& [t, m] : frames) {
-            double sx = 0;
-            int n = 0;
-            for (int y = 0; y < m.rows; ++y)
-                for (int x = 0; x < m.cols; ++x)
-                    if (m.at<cv::Vec4b>(y, x)[3] > 128) {
-                        sx += x + 0.5;
-                        ++n;
-                    }
+            const auto [cx, n] = toonalgo::test::inkCentroid(m);
             QVERIFY(n > 150);
-            QVERIFY2(std::abs(sx / n - (t == 0 ? 80 : 120)) < 1.5, qPrintable(QString::number(sx / n)));
+            QVERIFY2(std::abs(cx - (t == 0 ? 80 : 120)) < 1.5, qPrintable(QString::number(cx)));
         }
     }
 
@@ -154,7 +135,7 @@ private Q_SLOTS:
         if (runner.isEmpty()) QSKIP("Krita is not installed (apt-get install krita python3-pyqt5); .ci/run installs it");
         QTemporaryDir dir;
         KraDocument doc = KraDocument::read(kTee);
-        const VectorizeResult v = vectorizeImage(grayOnWhite(doc.paintLayer("Ink")));
+        const VectorizeResult v = vectorizeImage(lineArtOnWhite(doc.paintLayer("Ink")));
         doc.addVectorLayer("Centerlines", v.graph);
         std::map<int, cv::Mat> frames;
         for (int t : {0, 4}) {

@@ -145,16 +145,9 @@ private Q_SLOTS:
         const std::map<int, cv::Mat> frames = out.paintLayerFrames("Anim inbetweens");
         QCOMPARE(frames.size(), size_t(5));
         for (const auto& [t, m] : frames) {
-            double sx = 0;
-            int n = 0;
-            for (int y = 0; y < m.rows; ++y)
-                for (int x = 0; x < m.cols; ++x)
-                    if (m.at<cv::Vec4b>(y, x)[3] > 128) {
-                        sx += x + 0.5;
-                        ++n;
-                    }
+            const auto [cx, n] = toonalgo::test::inkCentroid(m);
             QVERIFY(n > 100);
-            QVERIFY2(std::abs(sx / n - (80 + 10 * t)) < 2.5, qPrintable(QString("t %1: centroid %2").arg(t).arg(sx / n)));
+            QVERIFY2(std::abs(cx - (80 + 10 * t)) < 2.5, qPrintable(QString("t %1: centroid %2").arg(t).arg(cx)));
         }
         // The docker's Denoise: a new layer over the same times; its last key still sits at the key's place.
         QCOMPARE(result["denoised"].toInt(), 2);
@@ -162,16 +155,9 @@ private Q_SLOTS:
         QVERIFY(calm.count(0) && calm.count(4));
         for (int t : {0, 4}) {
             const cv::Mat& m = calm.at(t);
-            double sx = 0;
-            int n = 0;
-            for (int y = 0; y < m.rows; ++y)
-                for (int x = 0; x < m.cols; ++x)
-                    if (m.at<cv::Vec4b>(y, x)[3] > 128) {
-                        sx += x + 0.5;
-                        ++n;
-                    }
+            const auto [cx, n] = toonalgo::test::inkCentroid(m);
             QVERIFY(n > 100);
-            QVERIFY2(std::abs(sx / n - (80 + 10 * t)) < 2.5, qPrintable(QString("denoised t %1: centroid %2").arg(t).arg(sx / n)));
+            QVERIFY2(std::abs(cx - (80 + 10 * t)) < 2.5, qPrintable(QString("denoised t %1: centroid %2").arg(t).arg(cx)));
         }
         QVERIFY(QFile::exists(shots + "/docker.png"));
     }

@@ -3,6 +3,8 @@
 
 #include "toonalgo/core/stroke_graph.h"
 
+#include <opencv2/core.hpp>
+
 #include <QProcess>
 #include <QString>
 #include <QStringList>
@@ -11,6 +13,25 @@
 #include <vector>
 
 namespace toonalgo::test {
+
+// Mean x of a BGRA picture's ink (alpha > 128) and how many pixels it has: where a moving drawing is.
+struct InkCentroid {
+    double x = 0;
+    int pixels = 0;
+};
+inline InkCentroid inkCentroid(const cv::Mat& bgra)
+{
+    InkCentroid c;
+    double sx = 0;
+    for (int y = 0; y < bgra.rows; ++y)
+        for (int x = 0; x < bgra.cols; ++x)
+            if (bgra.at<cv::Vec4b>(y, x)[3] > 128) {
+                sx += x + 0.5;
+                ++c.pixels;
+            }
+    c.x = c.pixels ? sx / c.pixels : 0;
+    return c;
+}
 
 inline Stroke makeStroke(std::vector<Vec2> pts, double width = 2.0)
 {

@@ -51,18 +51,6 @@ cv::Mat bgraOf(const py::bytes& data, int width, int height)
     return m;
 }
 
-cv::Mat grayOnWhite(const cv::Mat& bgra)
-{
-    cv::Mat gray(bgra.size(), CV_8U);
-    for (int y = 0; y < bgra.rows; ++y)
-        for (int x = 0; x < bgra.cols; ++x) {
-            const cv::Vec4b p = bgra.at<cv::Vec4b>(y, x);
-            const double a = p[3] / 255.0, v = 0.114 * p[0] + 0.587 * p[1] + 0.299 * p[2];
-            gray.at<uchar>(y, x) = static_cast<uchar>(std::lround(v * a + 255 * (1 - a)));
-        }
-    return gray;
-}
-
 py::bytes bytesOf(const cv::Mat& m)
 {
     const cv::Mat c = m.isContinuous() ? m : m.clone();
@@ -170,7 +158,7 @@ PYBIND11_MODULE(toonalgo, m)
     m.def(
         "vectorize",
         [](const py::bytes& bgra, int width, int height, bool base, double turnThreshold, int supersample, double epsilon, const py::object& progress) {
-            const cv::Mat gray = grayOnWhite(bgraOf(bgra, width, height));
+            const cv::Mat gray = lineArtOnWhite(bgraOf(bgra, width, height));
             if (!(epsilon > 0 && epsilon < 1)) throw Error("vectorize: epsilon must be in (0, 1)");
             if (supersample != 0 && supersample != 1 && supersample != 2 && supersample != 4) throw Error("vectorize: supersample must be 0 (auto), 1, 2 or 4");
             VectorizeParams p;

@@ -335,6 +335,26 @@ pugi::xml_node parentLayers(pugi::xml_node image, const std::vector<KraLayer>& a
 
 }  // namespace
 
+namespace {
+
+// A new <layer> on top of the stack or in group `parent`: its node, its file name and its unique name.
+struct NewLayer {
+    pugi::xml_node node;
+    std::string file, name;
+};
+
+NewLayer placeLayer(pugi::xml_node image, const std::vector<KraLayer>& existing, const std::string& name, const std::string& type, const std::string& parent)
+{
+    std::vector<KraLayer> all = existing, fresh;
+    pugi::xml_node where = parentLayers(image, all, parent, fresh);
+    all.insert(all.end(), fresh.begin(), fresh.end());
+    NewLayer l{{}, freshFileName(all), uniqueName(all, name)};
+    l.node = newLayerNode(where, l.name, type, l.file);
+    return l;
+}
+
+}  // namespace
+
 std::string kritaShapesSvg(const StrokeGraph& graph, int width, int height, double dpi)
 {
     // In points, as Krita writes content.svg: one path per stroke, round caps and joins.
@@ -363,11 +383,8 @@ std::string kritaShapesSvg(const StrokeGraph& graph, int width, int height, doub
 
 std::string KraDocument::addVectorLayer(const std::string& name, const StrokeGraph& graph, const std::string& parent)
 {
-    std::vector<KraLayer> all = layers(), fresh;
-    pugi::xml_node where = parentLayers(d->image(), all, parent, fresh);
-    all.insert(all.end(), fresh.begin(), fresh.end());
-    const std::string file = freshFileName(all), used = uniqueName(all, name);
-    newLayerNode(where, used, "shapelayer", file);
+    const NewLayer l = placeLayer(d->image(), layers(), name, "shapelayer", parent);
+    const std::string &file = l.file, &used = l.name;
     d->put(d->layerEntry(file) + ".shapelayer/content.svg", kritaShapesSvg(graph, width(), height(), dpi()));
     d->saveMaindoc();
     return used;
@@ -377,11 +394,8 @@ std::string KraDocument::addPaintLayer(const std::string& name, const cv::Mat& b
 {
     if (bgra.type() != CV_8UC4 || bgra.cols != width() || bgra.rows != height())
         throw Error("addPaintLayer: expected a " + std::to_string(width()) + "×" + std::to_string(height()) + " BGRA image");
-    std::vector<KraLayer> all = layers(), fresh;
-    pugi::xml_node where = parentLayers(d->image(), all, parent, fresh);
-    all.insert(all.end(), fresh.begin(), fresh.end());
-    const std::string file = freshFileName(all), used = uniqueName(all, name);
-    newLayerNode(where, used, "paintlayer", file);
+    const NewLayer l = placeLayer(d->image(), layers(), name, "paintlayer", parent);
+    const std::string &file = l.file, &used = l.name;
     d->put(d->layerEntry(file), encodeKraTiles(bgra));
     d->put(d->layerEntry(file) + ".defaultpixel", std::string(4, '\0'));
     if (const std::string icc = d->profile(); !icc.empty()) d->put(d->layerEntry(file) + ".icc", icc);
@@ -395,11 +409,9 @@ std::string KraDocument::addAnimatedPaintLayer(const std::string& name, const st
     for (const auto& [t, m] : frames)
         if (t < 0 || m.type() != CV_8UC4 || m.cols != width() || m.rows != height())
             throw Error("addAnimatedPaintLayer: frame " + std::to_string(t) + " is not a " + std::to_string(width()) + "×" + std::to_string(height()) + " BGRA image at a time ≥ 0");
-    std::vector<KraLayer> all = layers(), fresh;
-    pugi::xml_node where = parentLayers(d->image(), all, parent, fresh);
-    all.insert(all.end(), fresh.begin(), fresh.end());
-    const std::string file = freshFileName(all), used = uniqueName(all, name);
-    pugi::xml_node node = newLayerNode(where, used, "paintlayer", file);
+    const NewLayer l = placeLayer(d->image(), layers(), name, "paintlayer", parent);
+    const std::string &file = l.file, &used = l.name;
+    pugi::xml_node node = l.node;
     node.append_attribute("keyframes") = (file + ".keyframes.xml").c_str();
     // The layer's own pixels are its first keyframe.
     d->put(d->layerEntry(file), encodeKraTiles(frames.begin()->second));

@@ -7,9 +7,32 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 
 namespace toonalgo {
+
+cv::Mat lineArtOnWhite(const cv::Mat& image)
+{
+    cv::Mat img = image;
+    if (img.depth() != CV_8U) img.convertTo(img, CV_8U, img.depth() == CV_16U ? 1.0 / 257.0 : 255.0);
+    cv::Mat gray;
+    if (img.channels() == 4) {  // transparent paper is white
+        cv::Mat bgr(img.size(), CV_8UC3);
+        for (int y = 0; y < img.rows; ++y)
+            for (int x = 0; x < img.cols; ++x) {
+                const cv::Vec4b p = img.at<cv::Vec4b>(y, x);
+                const double al = p[3] / 255.0;
+                for (int k = 0; k < 3; ++k) bgr.at<cv::Vec3b>(y, x)[k] = static_cast<uchar>(std::lround(p[k] * al + 255 * (1 - al)));
+            }
+        cv::cvtColor(bgr, gray, cv::COLOR_BGR2GRAY);
+    } else if (img.channels() == 3) {
+        cv::cvtColor(img, gray, cv::COLOR_BGR2GRAY);
+    } else {
+        gray = img;
+    }
+    return gray;
+}
 
 int chooseSupersampling(const cv::Mat& gray)
 {

@@ -38,6 +38,10 @@ struct VectorizeResult {
 // The typical width is twice the median of the distance-transform ridge over the ink.
 int chooseSupersampling(const cv::Mat& gray);
 
+// Any image (gray, BGR or BGRA; 8, 16 bit or float) as the 8-bit gray line art vectorizeImage takes:
+// transparency is composited onto white paper.
+cv::Mat lineArtOnWhite(const cv::Mat& image);
+
 // `gray`: CV_8U, dark lines on light paper. An empty page gives an empty graph.
 VectorizeResult vectorizeImage(const cv::Mat& gray, const VectorizeParams& params = {}, const ProgressFn& progress = {});
 
