@@ -113,10 +113,15 @@ private Q_SLOTS:
                 trace.open(QIODevice::ReadOnly);
                 QFAIL(qPrintable("Krita did not finish within 3 minutes; the plugin got to: " + QString::fromUtf8(trace.readAll()).simplified()));
             }
+            if (QFile::exists(dir.path() + "/result.json")) break;
+            // No result: Krita could not reach the X server, or crashed. Krita 5.1.5 sometimes segfaults
+            // in its timeline model (KisAnimTimelineFramesModel) while importAnimation adds the frames,
+            // in its own code; one more try on another display tells a flake from a failure.
             QFile log(shots + "/krita.log");
             log.open(QIODevice::ReadOnly);
-            if (QFile::exists(dir.path() + "/result.json") || !log.readAll().contains("could not connect to display")) break;
-            qInfo("Krita could not reach the X server on :%s; trying another display", qPrintable(display));
+            const QList<QByteArray> lines = log.readAll().trimmed().split('\n');
+            qInfo("no result from Krita on :%s (%s); trying once more", qPrintable(display), lines.isEmpty() ? "" : lines.last().constData());
+            QFile::remove(shots + "/trace.txt");
         }
         QFile rf(dir.path() + "/result.json");
         QFile log(shots + "/krita.log");

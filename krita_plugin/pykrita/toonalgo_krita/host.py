@@ -146,6 +146,12 @@ def write_animated_layer(doc, source, name, frames):
             if not image.save(path):
                 raise ValueError("could not write a temporary frame to %s" % tmp)
             paths.append(path)
+        # Let Krita's views and timeline catch up with the layers added before: its timeline model can
+        # crash when frames arrive while it is still updating.
+        settle = time.time() + 0.5
+        while time.time() < settle:
+            QApplication.processEvents()
+            time.sleep(0.01)
         trace("import %d frames from %d" % (len(paths), times[0]))
         if not doc.importAnimation(paths, times[0], 1):
             raise ValueError("Krita could not import the frames")
