@@ -51,5 +51,5 @@ if(TARGET toonalgo_python)
 endif()
 target_compile_definitions(test_krita_plugin PRIVATE TOONALGO_PYTHON_MODULE="${_toonalgo_module}" TOONALGO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                      TOONALGO_BINARY_DIR="${CMAKE_BINARY_DIR}")
-# Alone: under load Krita 5.1.5 can crash in its own timeline model while frames are imported.
+# Alone: real Krita under Xvfb is heavy, and its windows should not race another test's display.
 set_tests_properties(test_krita_plugin PROPERTIES TIMEOUT 400 RUN_SERIAL TRUE)

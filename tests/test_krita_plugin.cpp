@@ -114,13 +114,16 @@ private Q_SLOTS:
                 QFAIL(qPrintable("Krita did not finish within 3 minutes; the plugin got to: " + QString::fromUtf8(trace.readAll()).simplified()));
             }
             if (QFile::exists(dir.path() + "/result.json")) break;
-            // No result: Krita could not reach the X server, or crashed. Krita 5.1.5 sometimes segfaults
-            // in its timeline model (KisAnimTimelineFramesModel) while importAnimation adds the frames,
-            // in its own code; one more try on another display tells a flake from a failure.
+            // No result: Krita could not reach the X server (another one starting on the same display),
+            // or crashed; one more try on another display tells a flake from a failure.
             QFile log(shots + "/krita.log");
             log.open(QIODevice::ReadOnly);
             const QList<QByteArray> lines = log.readAll().trimmed().split('\n');
-            qInfo("no result from Krita on :%s (%s); trying once more", qPrintable(display), lines.isEmpty() ? "" : lines.last().constData());
+            QFile failedTrace(shots + "/trace.txt");
+            failedTrace.open(QIODevice::ReadOnly);
+            qInfo("no result from Krita on :%s (%s) after: %s; trying once more", qPrintable(display), lines.isEmpty() ? "" : lines.last().constData(),
+                  qPrintable(QString::fromUtf8(failedTrace.readAll()).simplified().right(300)));
+            failedTrace.close();
             QFile::remove(shots + "/trace.txt");
         }
         QFile rf(dir.path() + "/result.json");

@@ -270,6 +270,20 @@ PYBIND11_MODULE(toonalgo, m)
         "BetweenIT (seed ch. 6): `count` evenly timed inbetweens; seed_radius: how far (share of the diagonal) a stroke may move");
 
     m.def(
+        "add_animated_layer",
+        [](const std::string& source, const std::string& output, const std::string& name, const std::map<int, py::bytes>& frames) {
+            if (frames.empty()) throw Error("add_animated_layer: no frames");
+            KraDocument doc = KraDocument::read(source);
+            std::map<int, cv::Mat> images;
+            for (const auto& [t, data] : frames) images[t] = bgraOf(data, doc.width(), doc.height());
+            py::gil_scoped_release release;
+            doc.addAnimatedPaintLayer(name, images);
+            doc.write(output);
+        },
+        py::arg("source"), py::arg("output"), py::arg("name"), py::arg("frames"),
+        "a copy of the .kra `source` with a new animated paint layer on top: one keyframe per {time: BGRA bytes}, written to `output`");
+
+    m.def(
         "denoise",
         [](const std::vector<StrokeGraph>& frames, double level, int window, const py::object& progress) {
             if (frames.size() < 2) throw Error("denoise: needs at least 2 frames");

@@ -85,6 +85,35 @@ class LogicTest(unittest.TestCase):
         self.assertTrue(xs)
         self.assertLess(abs(sum(xs) / len(xs) - 100), 3)
 
+    def test_animated_layer_is_written_into_a_krita_document(self):
+        """The plugin's route to new keyframes: a copy of a Krita-saved document with the frames as a
+        layer of one keyframe per time, laid out as Krita saves them."""
+        import tempfile
+        import xml.etree.ElementTree as ET
+        import zipfile
+        source = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tests", "data", "krita", "tee.kra")
+        with zipfile.ZipFile(source) as z:
+            image = ET.fromstring(z.read("maindoc.xml")).find("{*}IMAGE")
+        w, h = int(image.get("width")), int(image.get("height"))
+        frame = bytes(w * h * 4)
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "out.kra")
+            toonalgo.add_animated_layer(source, out, "Moves", {0: frame, 3: frame, 7: frame})
+            with open(source, "rb") as f, zipfile.ZipFile(out) as z:
+                self.assertEqual(z.namelist()[0], "mimetype")
+                layers = ET.fromstring(z.read("maindoc.xml")).find("{*}IMAGE").find("{*}layers")
+                top = layers[0]
+                self.assertEqual((top.get("name"), top.get("nodetype")), ("Moves", "paintlayer"))
+                keys = [n for n in z.namelist() if n.endswith(top.get("keyframes"))]
+                self.assertEqual(len(keys), 1)
+                times = [int(k.get("time")) for k in ET.fromstring(z.read(keys[0])).findall(".//{*}keyframe")]
+                self.assertEqual(times, [0, 3, 7])
+                self.assertEqual(len(layers), len(ET.fromstring(zipfile.ZipFile(f).read("maindoc.xml")).find("{*}IMAGE").find("{*}layers")) + 1)
+            with self.assertRaises(toonalgo.Error):  # the frames must match the document's size
+                toonalgo.add_animated_layer(source, out, "Bad", {0: b"\x00" * 16})
+            with self.assertRaises(toonalgo.Error):
+                toonalgo.add_animated_layer(source, out, "None", {})
+
     def test_errors_are_clear(self):
         with self.assertRaises(ValueError):
             logic.scribbles_from_pixels(b"\x00" * 10, W, H)

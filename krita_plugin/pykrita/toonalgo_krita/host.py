@@ -1,9 +1,7 @@
 """Reading and writing Krita layers for the tools (libkis, Krita 5.1.5)."""
 import os
-import time
 
 from krita import Krita
-from PyQt5.QtWidgets import QApplication
 
 import toonalgo
 
@@ -125,48 +123,45 @@ def keyframes_of(doc, node):
 
 
 def write_animated_layer(doc, source, name, frames):
-    """A new animated paint layer with one keyframe per frame (time → BGRA). Krita 5.1's Python API
-    cannot add keyframes to a layer directly, and in the GUI its keyframe actions act on whatever layer
-    the view has current; so the frames go through Document.importAnimation (one PNG per frame). Times
-    with no frame of their own hold the previous one, as Krita shows them anyway."""
+    """A new animated paint layer above `source` with one keyframe per frame (time → BGRA bytes).
+
+    Krita 5.1's Python API cannot add keyframes, and Document.importAnimation crashes Krita's timeline
+    model now and then (KisAnimTimelineFramesModel; about one run in two on a loaded machine). So the
+    layer is built off-screen: an empty document that Krita saves (its colour profile and layout are
+    Krita's own), the keyframes written into that file by the toonalgo module's .kra writer, the file
+    opened without a view and its layer cloned into `doc` — one node insertion, as when the user
+    duplicates an animated layer."""
     import tempfile
 
-    from PyQt5.QtGui import QImage
-
-    times = sorted(frames)
-    before = {node.uniqueId() for _, node in all_nodes(doc)}
-    w, h = doc.width(), doc.height()
+    app = Krita.instance()
+    layer_name = unique_name(doc, name)
     with tempfile.TemporaryDirectory(prefix="toonalgo-") as tmp:
-        paths = []
-        current = frames[times[0]]
-        for t in range(times[0], times[-1] + 1):
-            current = frames.get(t, current)
-            path = os.path.join(tmp, "frame%05d.png" % t)
-            image = QImage(current, w, h, 4 * w, QImage.Format_ARGB32)  # BGRA bytes are ARGB32 words
-            if not image.save(path):
-                raise ValueError("could not write a temporary frame to %s" % tmp)
-            paths.append(path)
-        # Let Krita's views and timeline catch up with the layers added before: its timeline model can
-        # crash when frames arrive while it is still updating.
-        settle = time.time() + 0.5
-        while time.time() < settle:
-            QApplication.processEvents()
-            time.sleep(0.01)
-        trace("import %d frames from %d" % (len(paths), times[0]))
-        if not doc.importAnimation(paths, times[0], 1):
-            raise ValueError("Krita could not import the frames")
-        doc.waitForDone()
-        fresh = []
-        for _ in range(500):  # the import may finish through the event loop: wait for the layer (≤ 5 s)
-            QApplication.processEvents()
-            fresh = [node for _, node in all_nodes(doc) if node.uniqueId() not in before and node.type() == "paintlayer"]
-            if fresh:
-                break
-            time.sleep(0.01)
-    if not fresh:
-        raise ValueError("Krita did not create the animated layer")
-    layer = fresh[0]
-    layer.setName(unique_name(doc, name))
+        blank_path, built_path = os.path.join(tmp, "blank.kra"), os.path.join(tmp, "frames.kra")
+        blank = app.createDocument(doc.width(), doc.height(), "toonalgo frames", "RGBA", "U8", "", float(doc.resolution()))
+        blank.setBatchmode(True)
+        saved = blank.saveAs(blank_path)
+        blank.close()
+        if not saved:
+            raise ValueError("Krita could not save a temporary document in %s" % tmp)
+        trace("build %d frames" % len(frames))
+        toonalgo.add_animated_layer(blank_path, built_path, layer_name, frames)
+        built = app.openDocument(built_path)
+        if built is None:
+            raise ValueError("Krita could not open the frames it was given (%s)" % built_path)
+        try:
+            built.waitForDone()
+            made = built.nodeByName(layer_name)
+            if made is None:
+                raise ValueError("the frames document has no layer '%s'" % layer_name)
+            layer = made.clone()
+            source.parentNode().addChildNode(layer, source)
+        finally:
+            built.close()
+    layer.setName(layer_name)
+    last = max(frames)
+    if doc.fullClipRangeEndTime() < last:
+        doc.setFullClipRangeEndTime(last)
+    doc.waitForDone()
     doc.refreshProjection()
     trace("layer %s" % layer.name())
     return layer
