@@ -10,6 +10,9 @@
 //       centerlines (stroke width = ink area / median length); the same metrics.
 //   bench_vectorize speed ICON_DIR
 //       grids of icons at 1024² and 2048² (a few hundred strokes): time per stage, single-threaded.
+//   bench_vectorize selection ICON_DIR [--max N]
+//       Algorithm 1's selection accuracy against continuations labelled from the exact centerlines, and
+//       its misclassification as a function of t (the seed's Fig. 4.13), in vectorize_selection.cpp.
 // ICON_DIR: @tabler/icons' icons/outline (scripts/fetch-datasets.sh) or samples/tabler.
 #include "toonalgo/core/arc_length.h"
 #include "toonalgo/core/atomic_file.h"
@@ -21,6 +24,7 @@
 #include "toonalgo/render/render.h"
 #include "toonalgo/io/svg_read.h"
 #include "toonalgo/vectorize/vectorize.h"
+#include "vectorize_icons.h"
 
 #include <nlohmann/json.hpp>
 
@@ -43,7 +47,7 @@
 using namespace toonalgo;
 namespace fs = std::filesystem;
 
-namespace {
+namespace toonalgo::bench {
 
 std::vector<fs::path> icons(const std::string& dir, int max)
 {
@@ -67,6 +71,28 @@ cv::Mat grayOf(const StrokeGraph& g)
     cv::cvtColor(renderGraph(g, o).toBgra8(), gray, cv::COLOR_BGRA2GRAY);
     return gray;
 }
+
+StrokeGraph iconAt(const fs::path& file, double scale, double width)
+{
+    StrokeGraph g = loadGraph(file.string());
+    transformGraph(g, Eigen::Affine2d(Eigen::Scaling(scale)), false);
+    g.canvasWidth = g.canvasHeight = 24 * scale;
+    for (int i = 0; i < g.strokeCount(); ++i)
+        for (double& w : g.stroke(i).width) w = width;
+    return g;
+}
+
+}  // namespace toonalgo::bench
+
+using namespace toonalgo::bench;
+
+namespace toonalgo {
+int selectionMode(const std::string& dir, int max);  // vectorize_selection.cpp
+}
+
+namespace {
+
+VectorizeParams oursParams;  // reverse drawing; --turn-threshold sets its t
 
 // Salient points the same way for ground truth and output: nodes of valence ≠ 2 and crossings of
 // strokes (an X vectorized as two continuous strokes has no node), merged within 1 px.
@@ -253,16 +279,6 @@ StrokeGraph thinningBaseline(const cv::Mat& gray)
 }
 #endif
 
-StrokeGraph iconAt(const fs::path& file, double scale, double width)
-{
-    StrokeGraph g = loadGraph(file.string());
-    transformGraph(g, Eigen::Affine2d(Eigen::Scaling(scale)), false);
-    g.canvasWidth = g.canvasHeight = 24 * scale;
-    for (int i = 0; i < g.strokeCount(); ++i)
-        for (double& w : g.stroke(i).width) w = width;
-    return g;
-}
-
 int iconsMode(const std::string& dir, int max)
 {
     Tally ours, base, thin;
@@ -280,7 +296,7 @@ int iconsMode(const std::string& dir, int max)
                 const cv::Mat gray = grayOf(truth);
                 VectorizeParams bp;
                 bp.reverseDrawing = false;
-                const Score so = score(vectorizeImage(gray).graph, truth, width), sb = score(vectorizeImage(gray, bp).graph, truth, width);
+                const Score so = score(vectorizeImage(gray, oursParams).graph, truth, width), sb = score(vectorizeImage(gray, bp).graph, truth, width);
                 const std::string name = f.stem().string() + "@" + std::to_string(int(scale)) + "/" + std::to_string(int(width));
                 ours.add(so, name);
                 base.add(sb, name);
@@ -359,7 +375,7 @@ int hanziMode(const std::string& dir, int max)
         }
         VectorizeParams bp;
         bp.reverseDrawing = false;
-        const Score so = score(vectorizeImage(gray).graph, truth, width), sb = score(vectorizeImage(gray, bp).graph, truth, width);
+        const Score so = score(vectorizeImage(gray, oursParams).graph, truth, width), sb = score(vectorizeImage(gray, bp).graph, truth, width);
         ours.add(so, f.stem().string());
         base.add(sb, f.stem().string());
 #ifdef TOONALGO_HAVE_XIMGPROC
@@ -414,17 +430,19 @@ int speedMode(const std::string& dir)
 int main(int argc, char** argv)
 {
     if (argc < 3) {
-        std::fprintf(stderr, "usage: bench_vectorize icons|hanzi|speed DIR [--max N]\n");
+        std::fprintf(stderr, "usage: bench_vectorize icons|hanzi|speed|selection DIR [--max N]\n");
         return 2;
     }
     const std::string mode = argv[1], dir = argv[2];
     int max = 60;
     for (int i = 3; i + 1 < argc; ++i)
         if (std::string(argv[i]) == "--max") max = std::stoi(argv[i + 1]);
+        else if (std::string(argv[i]) == "--turn-threshold") oursParams.reverse.turnThreshold = std::stod(argv[i + 1]);
     try {
         if (mode == "icons") return iconsMode(dir, max);
         if (mode == "speed") return speedMode(dir);
         if (mode == "hanzi") return hanziMode(dir, max);
+        if (mode == "selection") return selectionMode(dir, max);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return 1;

@@ -38,7 +38,7 @@ int runVectorize(const Argv& argv)
     a.flag("--base", "the seed's base method: no reverse drawing at junctions");
     a.option("--supersample", "auto|1|2|4", "samples per pixel along each axis (bicubic); auto: 2 or 4 for strokes under 3 or 1.5 px", "auto");
     a.option("--epsilon", "E", "gradient threshold ε as a share of the largest gradient", "0.1");
-    a.option("--turn-threshold", "DEG", "stroke-curvature t above which a candidate is a sharp turn", "50");
+    a.option("--turn-threshold", "DEG", "stroke-curvature t above which a candidate is a sharp turn (calibrated; the seed's value is 50)", "20");
     a.option("--junctions", "OUT.json", "list the ambiguous junctions, their entry points and each entry's options");
     a.option("--edits", "EDITS.json", "junction choices: {\"edits\": [{\"junction\", \"entry\", \"option\"}]} (see --junctions)");
     a.option("--preview", "OUT.png", "the result over the image: centerlines in red, nodes by valence");

@@ -40,7 +40,7 @@ void demoVectorization(const std::filesystem::path& samples, const std::filesyst
                   1000 * c["seconds_topology"].get<double>(), 1000 * c["seconds_centerlines"].get<double>(), 1000 * c["seconds_reverse drawing"].get<double>());
     report.section("Vectorization",
                    "An icon rendered as 6 px line art, vectorized back: gradient clustering, MST topology with loop fixing, base "
-                   "centerlines, then reverse drawing at the junctions (Hermite candidates, stroke-curvature, Algorithm 1 with t = 50°). " +
+                   "centerlines, then reverse drawing at the junctions (Hermite candidates, stroke-curvature, Algorithm 1 with t = 20°). " +
                        std::string(line));
     report.figure("lineart.png", "the line art");
     report.figure("lineart.vectorized.png", "with reverse drawing: centerlines (red) and nodes", {"lineart.vector.svg"});

@@ -99,6 +99,36 @@ private Q_SLOTS:
         QVERIFY(cr < cb);
     }
 
+    void lineEndingOnACircleStaysATee()
+    {
+        // The case that made the seed's t = 50° fail on icons (manuals/vectorization.md): a line ending
+        // on a curve. The circle's arms continue each other, the line is prolonged onto the circle, and
+        // the junction stays where the line meets it.
+        Stroke ring;
+        for (int k = 0; k < 120; ++k) ring.points.emplace_back(100 + 45 * std::cos(2 * M_PI * k / 120), 80 + 45 * std::sin(2 * M_PI * k / 120));
+        ring.closed = true;
+        ring.fillAttributes(6);
+        const StrokeGraph truth = drawing({ring, makeStroke({Vec2(100, 35), Vec2(100, 5)}, 6)}, 200, 160);
+        const VectorizeResult r = vectorizeImage(grayOf(truth));
+        QVERIFY(findProblems(r.graph).empty());
+        QCOMPARE(r.junctions.regions.size(), size_t(1));
+        const AmbiguousRegion& reg = r.junctions.regions[0];
+        QCOMPARE(reg.chosen.centerlines.size(), size_t(1));
+        const ContinuousCenterline& kept = reg.candidates[reg.chosen.centerlines[0]];
+        QVERIFY(reg.entries[kept.a].point.y() > 30 && reg.entries[kept.b].point.y() > 30);  // arm to arm, not the line
+        QCOMPARE(reg.chosen.extended.size(), size_t(1));
+        QCOMPARE(countValence(r.graph, 3), 1);
+        VectorizeParams base;
+        base.reverseDrawing = false;
+        const VectorizeResult b = vectorizeImage(grayOf(truth), base);
+        const double jr = (junctionPosition(r.graph) - Vec2(100, 35)).norm(), jb = (junctionPosition(b.graph) - Vec2(100, 35)).norm();
+        const double cr = centerlineError(r.graph, truth), cb = centerlineError(b.graph, truth);
+        qInfo("line on a circle: junction error %.2f px (base %.2f), centerline error %.3f px (base %.3f)", jr, jb, cr, cb);
+        QVERIFY2(jr < 1.0, qPrintable(QString::number(jr)));
+        QVERIFY(jr <= jb + 0.1);
+        QVERIFY(cr < 0.25 && cr <= cb);
+    }
+
     void crossBecomesTwoContinuousStrokes()
     {
         // An X (Fig. 4.6f): two straight candidates are accepted, nothing is prolonged.
@@ -126,7 +156,7 @@ private Q_SLOTS:
         const AmbiguousRegion& reg = r.junctions.regions[0];
         QCOMPARE(reg.chosen.centerlines.size(), size_t(2));
         QVERIFY(reg.chosen.extended.empty());
-        for (int ci : reg.chosen.centerlines) QVERIFY(reg.candidates[ci].strokeCurvature <= 50);
+        for (int ci : reg.chosen.centerlines) QVERIFY(reg.candidates[ci].strokeCurvature <= ReverseDrawingParams{}.turnThreshold);
         QCOMPARE(r.graph.strokeCount(), 3);
     }
 
@@ -187,7 +217,7 @@ private Q_SLOTS:
         for (int k = 0; k < 3; ++k)
             if (reg.entries[k].point.y() > 33) stem = k;
         QVERIFY(stem >= 0);
-        const std::vector<EntryOption> opts = entryOptions(reg, stem, 50);
+        const std::vector<EntryOption> opts = entryOptions(reg, stem, ReverseDrawingParams{}.turnThreshold);
         QVERIFY(opts.size() >= 4);
         QVERIFY(opts[0].extend);  // no candidate of the stem is smooth
         QVERIFY(opts[1].sharp && opts[1].centerlines.size() == 1);

@@ -170,7 +170,7 @@ PYBIND11_MODULE(toonalgo, m)
             py::gil_scoped_release release;
             return vectorizeImage(gray, p, fn).graph;
         },
-        py::arg("pixels"), py::arg("width"), py::arg("height"), py::arg("base") = false, py::arg("turn_threshold") = 50.0, py::arg("supersample") = 0,
+        py::arg("pixels"), py::arg("width"), py::arg("height"), py::arg("base") = false, py::arg("turn_threshold") = ReverseDrawingParams{}.turnThreshold, py::arg("supersample") = 0,
         py::arg("epsilon") = 0.1, py::arg("progress") = py::none(), "line art (BGRA bytes; dark on light, transparency is paper) → centerline graph (seed ch. 4)");
 
     m.def(

@@ -122,7 +122,9 @@ StrokeGraph baseCenterlines(const PixelCluster& c, const Topology& t, double w, 
             s.points.push_back(c.points[i]);
             s.width.push_back(2.0 * c.radius[i]);
         }
-        s.closed = selfLoop;
+        // Only a ring with no node on it is a closed stroke; a loop at a junction leaves and returns to
+        // that node, so it stays an open stroke whose two ends are fixed there (valence 2 from the loop).
+        s.closed = seg.loop;
         if (s.closed && s.points.size() > 1 && (s.points.back() - s.points.front()).norm() < 1e-9) {
             s.points.pop_back();
             s.width.pop_back();

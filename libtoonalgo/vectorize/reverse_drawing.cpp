@@ -266,10 +266,11 @@ ReverseDrawing analyseJunctions(const StrokeGraph& g, const ReverseDrawingParams
                     const double f = cum.back() > 0 ? s / cum.back() : 0.0;
                     cc.width.push_back(2 * ((1 - f) * ea.radius + f * eb.radius));
                 }
-                // Stroke-curvature over the candidate and a stretch r of the strokes it joins. r is the
-                // stroke's thickness as drawn, the full width (Fig. 4.9 compares visible thicknesses): with
-                // the radius, a T's right-angle candidates score ≈ 40° and t = 50° would accept them.
-                const double rr = std::max(1.0, ea.radius + eb.radius);
+                // Stroke-curvature over the candidate and a stretch r of the strokes it joins, r the local
+                // stroke radius (Fig. 4.9c). The Hermite curve's short tangents (d/3) put its turn into two
+                // bends near the entries, so α reads about half the turn between the entry tangents: a
+                // right angle scores ≈ 40°. Hence t is calibrated for this α (reverse_drawing.h).
+                const double rr = std::max(1.0, 0.5 * (ea.radius + eb.radius));
                 Polyline ext;
                 ext.push_back(ea.point - rr * ea.inward);
                 ext.insert(ext.end(), cc.points.begin(), cc.points.end());
@@ -450,7 +451,17 @@ StrokeGraph assembleCenterlines(const ReverseDrawing& rd)
             }
             Vec2 q = reg.centre;
             if (std::abs(A.determinant()) > 1e-6) q = A.ldlt().solve(bb);
-            if ((q - reg.centre).norm() > reg.radius) q = reg.centre;  // near-parallel lines
+            // Lines that do not pass near one point (entries on tight curves, whose tangents turn inside
+            // the region) or near-parallel ones: meet at the base junction instead.
+            double spreadSq = 0, radius = 0;
+            for (int ei : reg.chosen.extended) {
+                const JunctionEntry& e = reg.entries.at(ei);
+                const Vec2 off = q - e.point;
+                spreadSq += (off - off.dot(e.inward) * e.inward).squaredNorm();
+                radius += e.radius;
+            }
+            const double k = static_cast<double>(reg.chosen.extended.size());
+            if ((q - reg.centre).norm() > reg.radius || std::sqrt(spreadSq / k) > radius / k) q = reg.centre;
             meeting = q;
         }
         for (int ei : reg.chosen.extended) {

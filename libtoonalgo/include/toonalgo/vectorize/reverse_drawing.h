@@ -2,7 +2,8 @@
 // at every junction of the base centerlines, grow an ambiguous region until the strokes leaving it no
 // longer overlap, replace the base centerlines inside it by continuous candidates (cubic Hermite curves
 // between each pair of entry points), score each candidate by its stroke-curvature and pick a
-// configuration with Algorithm 1 (threshold t = 50°).
+// configuration with Algorithm 1 (threshold t; the seed's 50° is for its own curvature sampling, ours is
+// calibrated the way the seed chose it, Fig. 4.13: see manuals/vectorization.md).
 //
 // Precompute/solve split: analyseJunctions() finds the regions, entries, candidates and the automatic
 // choice; assembleCenterlines() builds the final stroke graph from the regions' current choices, so a
@@ -17,7 +18,10 @@
 namespace toonalgo {
 
 struct ReverseDrawingParams {
-    double turnThreshold = 50.0;  // t (degrees): candidates with a larger stroke-curvature are sharp turns
+    // t (degrees): candidates with a larger stroke-curvature are sharp turns. 20° minimises Algorithm 1's
+    // misclassified candidates on 1,284 labelled ones (bench_vectorize selection, the seed's Fig. 4.13
+    // procedure); at the seed's 50° our α accepts most right angles (α ≈ half the turn, see the .cpp).
+    double turnThreshold = 20.0;
     double growStep = 0.25;       // px added to the region's radius per growth step
     double maxGrowth = 6.0;       // the region's radius stays below this × the largest stroke radius there
     double spacing = 1.0;         // px between the vertices of the continuous centerlines
