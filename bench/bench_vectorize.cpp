@@ -294,6 +294,8 @@ int iconsMode(const std::string& dir, int max)
                 }
                 if (truth.strokeCount() == 0) continue;
                 const cv::Mat gray = grayOf(truth);
+                if (const char* save = std::getenv("BENCH_SAVE"))  // the inputs, to look at with toonalgo vectorize --preview
+                    cv::imwrite((fs::path(save) / (f.stem().string() + "@" + std::to_string(int(scale)) + "-" + std::to_string(int(width)) + ".png")).string(), gray);
                 VectorizeParams bp;
                 bp.reverseDrawing = false;
                 const Score so = score(vectorizeImage(gray, oursParams).graph, truth, width), sb = score(vectorizeImage(gray, bp).graph, truth, width);

@@ -98,15 +98,27 @@ StrokeGraph baseCenterlines(const PixelCluster& c, const Topology& t, double w, 
     std::vector<double> dist;
     for (const TopologySegment& seg : t.segments) {
         if (seg.points.size() < 2) continue;
-        // Waypoints on the segment force the path along it (the seed's dummy valence-2 nodes): its thirds,
-        // each shorter than any way round, which separates repeated edges, loops, and cycles through two
-        // junctions next to each other.
+        // Waypoints on the segment force the path along it (the seed's dummy valence-2 nodes): at least its
+        // thirds, which separate repeated edges, loops and cycles through two junctions next to each other,
+        // and one every kWaypointRadii local radii, so that a stroke passing close to itself (a sharp
+        // corner near a junction) cannot be short-cut through the ink between two waypoints.
         const size_t m = seg.points.size();
         const bool selfLoop = seg.loop || seg.points.front() == seg.points.back();
         // A tiny cycle at a node (a triangle the loop fixing left in the skeleton) is no stroke.
         if (selfLoop && !seg.loop && static_cast<double>(m) < 4 * std::max(1.0, c.radius[seg.points.front()])) continue;
+        std::vector<double> along(m, 0.0);
+        double radiusSum = 0;
+        for (size_t k = 0; k < m; ++k) {
+            if (k) along[k] = along[k - 1] + (c.points[seg.points[k]] - c.points[seg.points[k - 1]]).norm();
+            radiusSum += std::max(1.0, c.radius[seg.points[k]]);
+        }
+        constexpr double kWaypointRadii = 12.0;
+        const int pieces = std::max(3, static_cast<int>(along.back() / (kWaypointRadii * radiusSum / m)));
         std::vector<int> stops = {seg.points.front()};
-        stops.insert(stops.end(), {seg.points[m / 3], seg.points[2 * m / 3]});
+        for (int k = 1, at = 0; k < pieces; ++k) {
+            while (at + 1 < static_cast<int>(m) && along[at] < along.back() * k / pieces) ++at;
+            if (at > 0 && at + 1 < static_cast<int>(m) && seg.points[at] != stops.back()) stops.push_back(seg.points[at]);
+        }
         stops.push_back(seg.points.back());
         std::vector<int> path = {stops.front()};
         for (size_t k = 0; k + 1 < stops.size() && !path.empty(); ++k) {
