@@ -6,6 +6,8 @@
 #include <boost/pending/disjoint_sets.hpp>
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 #include <cmath>
 #include <map>
 #include <set>
@@ -15,29 +17,52 @@ namespace {
 
 using Edge = std::pair<int, int>;
 
-// Kruskal's MST: edges sorted once by weight, Boost's disjoint sets for the components. (Boost.Graph's
+// The edge indices ordered by (weight, index). Weights are distances (≥ 0), so their float bit patterns
+// order as the numbers do: a stable LSD radix sort on those 32 bits, three passes of 11 bits, replaces a
+// comparison sort of 10^6–10^7 edges (a quarter of the topology time at 2048²). Small inputs use std::sort.
+std::vector<int> edgeOrder(const std::vector<double>& weights)
+{
+    const size_t m = weights.size();
+    std::vector<uint64_t> keys(m), spare(m);
+    for (size_t k = 0; k < m; ++k) {
+        const float w = static_cast<float>(std::max(0.0, weights[k]));
+        uint32_t bits;
+        std::memcpy(&bits, &w, sizeof bits);
+        keys[k] = (static_cast<uint64_t>(bits) << 32) | static_cast<uint32_t>(k);
+    }
+    if (m < 4096) {
+        std::sort(keys.begin(), keys.end());
+    } else {
+        constexpr int kBits = 11, kBuckets = 1 << kBits;
+        for (int pass = 0; pass < 3; ++pass) {
+            const int shift = 32 + pass * kBits;
+            std::vector<size_t> start(kBuckets + 1, 0);
+            for (uint64_t key : keys) ++start[((key >> shift) & (kBuckets - 1)) + 1];
+            for (int b = 0; b < kBuckets; ++b) start[b + 1] += start[b];
+            for (uint64_t key : keys) spare[start[(key >> shift) & (kBuckets - 1)]++] = key;
+            keys.swap(spare);  // stable: equal weights keep ascending indices
+        }
+    }
+    std::vector<int> order(m);
+    for (size_t k = 0; k < m; ++k) order[k] = static_cast<int>(keys[k] & 0xffffffffu);
+    return order;
+}
+
+// Kruskal's MST: edges ordered once by weight, Boost's disjoint sets for the components. (Boost.Graph's
 // kruskal_minimum_spanning_tree pops a binary heap of all edges, which was half the vectorization time
 // on a 10^6-edge cluster graph.)
 std::vector<Edge> mst(int n, const std::vector<Edge>& edges, const std::vector<double>& weights)
 {
-    struct Weighted {
-        double w;
-        int k;
-        bool operator<(const Weighted& o) const { return w < o.w || (w == o.w && k < o.k); }
-    };
-    std::vector<Weighted> order(edges.size());  // keys beside their indices: the sort stays in cache
-    for (size_t k = 0; k < order.size(); ++k) order[k] = {weights[k], static_cast<int>(k)};
-    std::sort(order.begin(), order.end());
     std::vector<int> rank(n, 0), parent(n);
     boost::disjoint_sets<int*, int*> sets(rank.data(), parent.data());
     for (int v = 0; v < n; ++v) sets.make_set(v);
     std::vector<Edge> out;
     out.reserve(n > 0 ? n - 1 : 0);
-    for (const Weighted& e : order) {
-        const int a = sets.find_set(edges[e.k].first), b = sets.find_set(edges[e.k].second);
+    for (int k : edgeOrder(weights)) {
+        const int a = sets.find_set(edges[k].first), b = sets.find_set(edges[k].second);
         if (a == b) continue;
         sets.link(a, b);
-        out.push_back(edges[e.k]);
+        out.push_back(edges[k]);
         if (static_cast<int>(out.size()) == n - 1) break;
     }
     return out;
