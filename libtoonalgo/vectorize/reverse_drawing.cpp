@@ -237,8 +237,22 @@ ReverseDrawing analyseJunctions(const StrokeGraph& g, const ReverseDrawingParams
                 allCapped = allCapped && capped;
                 // Tangent from the stroke outside the region, over 4r: the base centerline bends towards
                 // the other branches near the junction, which would take up to 10° off a T's right angle.
+                // On a curve the chord over 4r turns by half its arc, so the tangent is that at the entry
+                // of the parabola through the entry and the points 2r and 4r out (Lagrange, by arc
+                // length); the same three points give the stroke's curvature there (Menger).
                 const double probe = std::max(2.0, 4 * je.radius);
                 Vec2 dir = je.tip ? (b.walk.point(je.cut - probe) - je.point) : (je.point - b.walk.point(je.cut + probe));
+                if (!je.tip) {
+                    const Vec2 a = je.point, m = b.walk.point(je.cut + 0.5 * probe), z = b.walk.point(je.cut + probe);
+                    const double s1 = (m - a).norm(), s2 = s1 + (z - m).norm();
+                    if (s1 > 1e-9 && s2 - s1 > 1e-9) {
+                        const Vec2 d0 = a * (-(s1 + s2) / (s1 * s2)) + m * (s2 / (s1 * (s2 - s1))) + z * (-s1 / (s2 * (s2 - s1)));
+                        if (d0.norm() > 1e-9) dir = -d0;
+                    }
+                    const double sides = (m - a).norm() * (z - m).norm() * (z - a).norm();
+                    const double area2 = std::abs((m - a).x() * (z - a).y() - (m - a).y() * (z - a).x());
+                    je.curvature = sides > 1e-12 ? 2 * area2 / sides : 0.0;
+                }
                 if (dir.norm() < 1e-9) dir = centre - je.point;
                 je.inward = dir.norm() > 1e-9 ? Vec2(dir.normalized()) : Vec2(1, 0);
                 entries.push_back(je);
@@ -259,8 +273,8 @@ ReverseDrawing analyseJunctions(const StrokeGraph& g, const ReverseDrawingParams
                 ContinuousCenterline cc;
                 cc.a = a;
                 cc.b = b;
-                const Polyline curve = hermite(ea.point, ea.inward, eb.point, -eb.inward, 64);
-                cc.points = resamplePolyline(curve, std::min(p.spacing, std::max(0.25, (eb.point - ea.point).norm() / 4)));
+                const double spacing = std::min(p.spacing, std::max(0.25, (eb.point - ea.point).norm() / 4));
+                cc.points = resamplePolyline(hermite(ea.point, ea.inward, eb.point, -eb.inward, 64), spacing);
                 const std::vector<double> cum = cumulativeArcLength(cc.points, false);
                 for (double s : cum) {
                     const double f = cum.back() > 0 ? s / cum.back() : 0.0;
@@ -451,17 +465,21 @@ StrokeGraph assembleCenterlines(const ReverseDrawing& rd)
             }
             Vec2 q = reg.centre;
             if (std::abs(A.determinant()) > 1e-6) q = A.ldlt().solve(bb);
-            // Lines that do not pass near one point (entries on tight curves, whose tangents turn inside
-            // the region) or near-parallel ones: meet at the base junction instead.
+            // Meet at the base junction instead where straight prolongations cannot say where the strokes
+            // meet: lines that do not pass near one point, near-parallel ones, or a stroke curving so much
+            // that its line leaves it by more than half its radius before the meeting point (a line on a
+            // small circle: the circle's tangents cross outside it).
             double spreadSq = 0, radius = 0;
+            bool curved = false;
             for (int ei : reg.chosen.extended) {
                 const JunctionEntry& e = reg.entries.at(ei);
                 const Vec2 off = q - e.point;
                 spreadSq += (off - off.dot(e.inward) * e.inward).squaredNorm();
                 radius += e.radius;
+                curved = curved || 0.5 * e.curvature * off.squaredNorm() > 0.5 * e.radius;
             }
             const double k = static_cast<double>(reg.chosen.extended.size());
-            if ((q - reg.centre).norm() > reg.radius || std::sqrt(spreadSq / k) > radius / k) q = reg.centre;
+            if (curved || (q - reg.centre).norm() > reg.radius || std::sqrt(spreadSq / k) > radius / k) q = reg.centre;
             meeting = q;
         }
         for (int ei : reg.chosen.extended) {

@@ -34,6 +34,7 @@ struct JunctionEntry {
     Vec2 inward{1, 0};          // unit tangent there, pointing into the region
     double radius = 0;          // local stroke radius r at the point (px; half the width)
     double cut = 0;             // arc length of the base centerline removed inside the region (px)
+    double curvature = 0;       // of the base centerline over the 4r outside the region (1/px, unsigned)
     bool tip = false;           // the whole branch lies inside the region: the entry is its endpoint
 };
 
