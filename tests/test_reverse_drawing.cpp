@@ -129,6 +129,28 @@ private Q_SLOTS:
         QVERIFY(cr < 0.25 && cr <= cb);
     }
 
+    void freeEndsReachTheTrueEnds()
+    {
+        // The leaf pruning cuts up to 2r off every branch; the prolongation over the clustered pixels
+        // brings a round-capped line's ends back to its centerline's ends.
+        for (double width : {4.0, 6.0, 10.0}) {
+            const StrokeGraph truth = drawing({makeStroke({Vec2(30, 80.5), Vec2(170, 80.5)}, width)});
+            CenterlineParams cut;
+            cut.extendEnds = false;
+            VectorizeParams noExtension;
+            noExtension.centerlines = cut;
+            const VectorizeResult r = vectorizeImage(grayOf(truth)), before = vectorizeImage(grayOf(truth), noExtension);
+            QCOMPARE(r.graph.strokeCount(), 1);
+            const Stroke& s = r.graph.stroke(0);
+            const double left = std::min(s.points.front().x(), s.points.back().x()), right = std::max(s.points.front().x(), s.points.back().x());
+            const Stroke& b = before.graph.stroke(0);
+            const double shortBefore = 140 - std::abs(b.points.back().x() - b.points.front().x());
+            qInfo("width %.0f: ends %.2f and %.2f px from the truth (%.2f px short in all without the prolongation)", width, left - 30, 170 - right, shortBefore);
+            QVERIFY2(std::abs(left - 30) < 1.0 && std::abs(170 - right) < 1.0, qPrintable(QString("%1 %2").arg(left).arg(right)));
+            QVERIFY(shortBefore > 0.5 * width);  // the prolongation is what brought them back
+        }
+    }
+
     void crossBecomesTwoContinuousStrokes()
     {
         // An X (Fig. 4.6f): two straight candidates are accepted, nothing is prolonged.
@@ -176,15 +198,16 @@ private Q_SLOTS:
         QCOMPARE(countValence(r.graph, 3), 0);
         QCOMPARE(countValence(r.graph, 1), 2);
         QCOMPARE(countValence(b.graph, 3), 1);  // the base method keeps the overlap's junction and a tip twig
-        // One stroke turns at the tip: its vertex nearest the tip lies on the spike's axis, and no farther
-        // from the tip than the topology's end retraction (2r plus the round cap).
+        // One stroke turns at the tip: its vertex nearest the tip lies on the spike's axis, or at the tip
+        // itself (the free end of the tip branch is prolonged to the tip), and never farther from it than
+        // the topology's end retraction (2r plus the round cap).
         QCOMPARE(r.graph.strokeCount(), 1);
         Vec2 nearest(0, 0);
         for (const Vec2& p : r.graph.stroke(0).points)
             if ((p - tip).norm() < (nearest - tip).norm()) nearest = p;
         qInfo("spike: turning point %.2f px from the tip, %.2f px off the axis", (nearest - tip).norm(), std::abs(nearest.y() - tip.y()));
         QVERIFY((nearest - tip).norm() < 2 * 4 + 3);
-        QVERIFY(std::abs(nearest.y() - tip.y()) < 1.0);
+        QVERIFY(std::abs(nearest.y() - tip.y()) < 1.0 || (nearest - tip).norm() < 1.5);
     }
 
     void ringBecomesOneClosedStroke()

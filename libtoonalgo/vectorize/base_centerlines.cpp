@@ -1,6 +1,7 @@
 // Base centerlines (seed 4.4.3, eq. 4.1 and 4.2).
 #include "toonalgo/vectorize/base_centerlines.h"
 
+#include "toonalgo/core/arc_length.h"
 #include "toonalgo/core/build_nodes.h"
 #include "toonalgo/core/point_kdtree.h"
 #include "toonalgo/core/resample.h"
@@ -169,6 +170,37 @@ StrokeGraph baseCenterlines(const PixelCluster& c, const Topology& t, double w, 
             }
             s.points = next;
         }
+        // Pruning shortened every branch by up to its thickness 2r (4.4.2), but the clustered pixels of
+        // a round end gather at the true centerline end: prolong free ends along their tangent while
+        // cluster points lie on the way.
+        if (!s.closed && p.extendEnds)
+            for (bool last : {false, true}) {
+                const int node = last ? seg.points.back() : seg.points.front();
+                if (std::find(t.endpoints.begin(), t.endpoints.end(), node) == t.endpoints.end() || s.size() < 2) continue;
+                const Vec2 tip = last ? s.points.back() : s.points.front();
+                const double r = std::max(1.0, 0.5 * (last ? s.width.back() : s.width.front()));
+                const std::vector<double> cum = cumulativeArcLength(s.points, false);
+                const double L = cum.back(), probe = std::min(2 * r, L);
+                const Vec2 back = sampleStroke(s, cum, last ? L - probe : probe).point;
+                if ((tip - back).norm() < 1e-9) continue;
+                const Vec2 dir = (tip - back).normalized();
+                const double near = 0.5 * std::max(1.0, 0.5 * r);  // how close a cluster point must be
+                double reach = 0;
+                for (double step = 0.5; step <= 3 * r; step += 0.5) {
+                    tree.within(tip + step * dir, near, found);
+                    if (found.empty()) break;
+                    reach = step;
+                }
+                reach -= near;  // the last ray point seen lies up to `near` beyond the last cluster point
+                if (reach < 0.5) continue;
+                const double w = last ? s.width.back() : s.width.front();
+                const int steps = static_cast<int>(std::ceil(reach - 1e-9));  // 1 px apart, the last at `reach`
+                for (int k = 1; k <= steps; ++k) {
+                    const Vec2 q = tip + std::min<double>(k, reach) * dir;
+                    if (last) s.points.push_back(q), s.width.push_back(w);
+                    else s.points.insert(s.points.begin(), q), s.width.insert(s.width.begin(), w);
+                }
+            }
         strokes.push_back(std::move(s));
     }
     return graphFromStrokes(std::move(strokes), w, h, 1e-6);

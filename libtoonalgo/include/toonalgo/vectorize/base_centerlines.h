@@ -14,6 +14,7 @@ namespace toonalgo {
 struct CenterlineParams {
     int smoothingIterations = 3;
     double spacing = 1.0;  // px between the vertices of the result
+    bool extendEnds = true;  // prolong free ends over the clustered pixels the leaf pruning cut off
 };
 
 StrokeGraph baseCenterlines(const PixelCluster& cluster, const Topology& topology, double canvasWidth, double canvasHeight,
