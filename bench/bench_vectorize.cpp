@@ -9,7 +9,8 @@
 //       hanzi-writer-data glyphs: the stroke outlines filled at 256 px, the medians as approximate
 //       centerlines (stroke width = ink area / median length); the same metrics.
 //   bench_vectorize speed ICON_DIR
-//       grids of icons at 1024² and 2048² (a few hundred strokes): time per stage, single-threaded.
+//       grids of icons at 1024² and 2048² (a few hundred strokes): time per stage, single-threaded, the
+//       median of five runs.
 //   bench_vectorize selection ICON_DIR [--max N]
 //       Algorithm 1's selection accuracy against continuations labelled from the exact centerlines, and
 //       its misclassification as a function of t (the seed's Fig. 4.13), in vectorize_selection.cpp.
@@ -417,10 +418,17 @@ int speedMode(const std::string& dir)
             }
         const size_t n = strokes.size();
         const cv::Mat gray = grayOf(graphFromStrokes(std::move(strokes), size, size, 1e-6));
-        const auto t0 = std::chrono::steady_clock::now();
-        const VectorizeResult r = vectorizeImage(gray);
-        const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        std::printf("%d² with %zu strokes (%d ink pixels moving): %.2f s —", size, n, r.movingPixels, total);
+        // This is a shared virtual machine whose speed drifts by ±20 % over minutes: five runs, and the
+        // one of median total time is reported, with the fastest.
+        std::vector<std::pair<double, VectorizeResult>> runs;
+        for (int rep = 0; rep < 5; ++rep) {
+            const auto t0 = std::chrono::steady_clock::now();
+            VectorizeResult r = vectorizeImage(gray);
+            runs.emplace_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), std::move(r));
+        }
+        std::sort(runs.begin(), runs.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+        const auto& [total, r] = runs[runs.size() / 2];
+        std::printf("%d² with %zu strokes (%d ink pixels moving): median %.2f s (fastest %.2f s) —", size, n, r.movingPixels, total, runs.front().first);
         for (const auto& [stage, s] : r.stageSeconds) std::printf(" %s %.0f ms", stage.c_str(), 1000 * s);
         std::printf("; %d output strokes\n", r.graph.strokeCount());
     }

@@ -32,12 +32,19 @@ public:
     }
     template <class F> void around(const Vec2& p, F f) const
     {
+        any(p, [&](int j) { f(j); return false; });
+    }
+    // Whether `pred` holds for a point in the 3×3 cells around p; stops at the first that does.
+    template <class F> bool any(const Vec2& p, F pred) const
+    {
         const int cx = clampX(p.x()), cy = clampY(p.y());
         for (int y = std::max(0, cy - 1); y <= std::min(ny_ - 1, cy + 1); ++y)
             for (int x = std::max(0, cx - 1); x <= std::min(nx_ - 1, cx + 1); ++x) {
                 const size_t c = static_cast<size_t>(y) * nx_ + x;
-                for (int k = start_[c]; k < start_[c + 1]; ++k) f(items_[k]);
+                for (int k = start_[c]; k < start_[c + 1]; ++k)
+                    if (pred(items_[k])) return true;
             }
+        return false;
     }
 
 private:
@@ -101,11 +108,9 @@ PixelCluster clusterPixels(const cv::Mat& input, const ClusteringParams& p, cons
         std::vector<char> stop(n, 0);
         for (int i = 0; i < n; ++i) {
             if (!moving[i]) continue;
-            grid.around(pos[i], [&](int j) {
-                if (stop[i] || j == i) return;
+            stop[i] = grid.any(pos[i], [&](int j) {
                 const Vec2 d = pos[j] - pos[i];
-                if (d.squaredNorm() > r2) return;
-                if (dir[i].dot(dir[j]) < 0 && d.dot(dir[i]) < 0) stop[i] = 1;
+                return j != i && d.squaredNorm() <= r2 && dir[i].dot(dir[j]) < 0 && d.dot(dir[i]) < 0;
             });
         }
         stillMoving = 0;
