@@ -258,14 +258,76 @@ private Q_SLOTS:
                 const int before = a.tagCounts.count(t) ? a.tagCounts.at(t) : 0, after = b.tagCounts.count(t) ? b.tagCounts.at(t) : 0;
                 QVERIFY2(before == after, qPrintable(QString("%1: tag %2: %3 → %4").arg(name).arg(t).arg(before).arg(after)));
             }
-            for (size_t f = 0; f < a.frames.size(); ++f) QCOMPARE(test::graphDifference(b.frames[f].drawing, a.frames[f].drawing), std::string());
+            for (size_t f = 0; f < a.frames.size(); ++f) {
+                QCOMPARE(test::graphDifference(b.frames[f].drawing, a.frames[f].drawing), std::string());
+                QVERIFY(b.frames[f].fills == a.frames[f].fills);
+            }
         }
         // A modified frame is encoded from its graph instead (and loses what the graph cannot hold).
         PliLevel m = level("arrow.pli");
         m.frames[0].modified = true;
         QCOMPARE(readPli(writePli(m)).tagCounts.count(21), size_t(0));
-        // Old levels (5.5) are re-encoded: their frame layout differs from 71.0.
+        // Old levels (5.5) cannot be copied: their frame layout differs from 71.0 (see the next test).
         QVERIFY(!level("ant.pli").framesCopyable());
+    }
+
+    void oldLevelsKeepTheirFillsWhenTranscoded()
+    {
+        // Every stock level of 5.5 or 6.4 (little-endian, not copyable): unchanged frames are rewritten
+        // tag by tag in 71.0's layout. Their fill regions come back branch for branch, outline options
+        // and groups stay, the control points are exact (the flattened strokes are the same points)
+        // and the widths within the 1/255 thickness step.
+        int levels = 0, withFills = 0;
+        size_t branches = 0;
+        for (const auto& e : std::filesystem::recursive_directory_iterator(std::string(TOONALGO_TEST_DATA) + "/opentoonz/library")) {
+            if (e.path().extension() != ".pli") continue;
+            const PliLevel a = readPli(readFile(e.path().string()));
+            if (!a.framesTranscodable()) continue;
+            ++levels;
+            const PliLevel b = readPli(writePli(a));
+            const QString name = QString::fromStdString(e.path().filename().string());
+            QCOMPARE(b.versionMajor, 71);
+            QVERIFY(b.framesCopyable());
+            for (int t : {10, 14, 17, 21, 23, 24}) {
+                // COLOR and GROUP tags: the palette group and our colours are counted too, so at least.
+                const int before = a.tagCounts.count(t) ? a.tagCounts.at(t) : 0, after = b.tagCounts.count(t) ? b.tagCounts.at(t) : 0;
+                QVERIFY2(t == 14 || t == 17 ? after >= before : after == before, qPrintable(QString("%1: tag %2: %3 → %4").arg(name).arg(t).arg(before).arg(after)));
+            }
+            bool fills = false;
+            QCOMPARE(b.frames.size(), a.frames.size());
+            for (size_t f = 0; f < a.frames.size(); ++f) {
+                const PliFrame &fa = a.frames[f], &fb = b.frames[f];
+                QCOMPARE(fb.number, fa.number);
+                QVERIFY2(fb.fills == fa.fills, qPrintable(name + " frame " + QString::number(fa.number)));
+                fills = fills || !fa.fills.empty();
+                // The source decodes to a plausible region graph: parameters in [0, 1], branches pointing
+                // inside the list, strokes of the frame — or negative indices, OpenToonz's autoclose
+                // (gap-closing) virtual strokes.
+                for (const PliFillBranch& br : fa.fills) {
+                    QVERIFY2(br.w >= 0 && br.w <= 1 && br.stroke < fa.drawing.strokeCount() && br.next < fa.fills.size() && br.intersection != 0,
+                             qPrintable(name + QString(": branch stroke %1 w %2 next %3").arg(br.stroke).arg(br.w).arg(br.next)));
+                }
+                branches += fa.fills.size();
+                const StrokeGraph &ga = fa.drawing, &gb = fb.drawing;
+                QCOMPARE(gb.strokeCount(), ga.strokeCount());
+                for (int i = 0; i < ga.strokeCount(); ++i) {
+                    const Stroke &sa = ga.stroke(i), &sb = gb.stroke(i);
+                    QVERIFY2(sb.points == sa.points, qPrintable(name + ": stroke points"));
+                    QCOMPARE(sb.label, sa.label);
+                    QCOMPARE(sb.properties.at("pli_style"), sa.properties.at("pli_style"));
+                    double maxW = 0, worst = 0;
+                    for (double w : sa.width) maxW = std::max(maxW, w);
+                    for (int k = 0; k < sa.size(); ++k) worst = std::max(worst, std::abs(sb.width[k] - sa.width[k]));
+                    QVERIFY2(worst <= maxW / 255.0 + 1e-9, qPrintable(name + QString(": width off by %1 of %2").arg(worst).arg(maxW)));
+                }
+            }
+            withFills += fills;
+            // The 71.0 file is then copied as it is: writing again changes nothing.
+            QCOMPARE(writePli(readPli(writePli(b))), writePli(b));
+        }
+        qInfo("%d old levels transcoded, %d with fill regions (%zu branches) kept", levels, withFills, branches);
+        QCOMPARE(levels, 52);
+        QCOMPARE(withFills, 31);
     }
 
     void paletteRead()

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <functional>
 #include <map>
@@ -69,7 +70,7 @@ public:
         if (atLeast(5, 8)) level_.creator = string();
         u32();  // file length: ignored, garbage in some stock files
         const int frameCount = u16();
-        if (!atLeast(5, 7)) oldMaxThickness_ = u8();
+        if (!atLeast(5, 7)) level_.headerMaxThickness = static_cast<int>(oldMaxThickness_ = u8());
         const int s = atLeast(6, 5) ? u8() : 2;
         const int i = u8(), d = u8();
         level_.autocloseTolerance = (s - 1) * (i + d / 100.0);
@@ -216,6 +217,7 @@ private:
             width_ = 2;  // the reader starts every frame at W = 2 (§1)
             current_ = PliFrame();
             current_.rawBegin = start;
+            current_.sourcePrecision = precision_;
             frameHeader(current_);
             chains_.clear();
             colors_.clear();
@@ -231,8 +233,9 @@ private:
         }
         case THICK_QUADRATIC_CHAIN:
         case THICK_QUADRATIC_LOOP: chains_[start] = chain(len, type == THICK_QUADRATIC_LOOP); break;
+        case INTERSECTION_DATA: fills(); break;
         case IMAGE: image(); break;
-        default: break;  // TEXT, INTERSECTION_DATA, OUTLINE_OPTIONS, BITMAP, …: not geometry
+        default: break;  // TEXT, OUTLINE_OPTIONS, BITMAP, …: not geometry
         }
     }
 
@@ -279,6 +282,35 @@ private:
             c.quads.push_back(q);
         }
         return c;
+    }
+
+    // §4 INTERSECTION_DATA: raw u32 count; per branch sdyn stroke, sdyn ±(intersection + 1), udyn next,
+    // u16 style, w as one byte (0x80: 0, 0x81: 1) or 8 (high u32 big-endian, then low u32 little-endian).
+    void fills()
+    {
+        const unsigned long count = u32();
+        for (unsigned long k = 0; k < count; ++k) {
+            PliFillBranch b;
+            b.stroke = sdyn(width_);
+            b.intersection = sdyn(width_);
+            b.next = udyn(width_);
+            b.style = u16();
+            need(1);
+            const unsigned char first = static_cast<unsigned char>(b_[pos_]);
+            if (first == 0x80 || first == 0x81) {
+                b.w = first == 0x81 ? 1.0 : 0.0;
+                ++pos_;
+            } else {
+                need(8);
+                uint64_t hi = 0, lo = 0;
+                for (int i = 0; i < 4; ++i) hi = hi << 8 | static_cast<unsigned char>(b_[pos_ + i]);
+                for (int i = 3; i >= 0; --i) lo = lo << 8 | static_cast<unsigned char>(b_[pos_ + 4 + i]);
+                const uint64_t bits = hi << 32 | lo;
+                std::memcpy(&b.w, &bits, sizeof b.w);
+                pos_ += 8;
+            }
+            current_.fills.push_back(b);
+        }
     }
 
     // §4 STYLE: params, then name / tag id / colour.
@@ -360,6 +392,9 @@ private:
         };
         for (size_t o : objects) walk(o, "");
         f.rawBegin = current_.rawBegin;
+        f.sourcePrecision = current_.sourcePrecision;
+        f.fills = std::move(current_.fills);
+        current_.fills.clear();
         f.rawEnd = end_;  // the IMAGE tag ends the frame
         f.drawing = graphFromStrokes(std::move(strokes), opt_.cameraWidth, opt_.cameraHeight,
                                      1e-6 * std::hypot(opt_.cameraWidth, opt_.cameraHeight));
@@ -444,6 +479,12 @@ bool PliLevel::framesCopyable() const
 {
     const bool from66 = versionMajor > 6 || (versionMajor == 6 && versionMinor >= 6);
     return !bigEndian && from66 && versionMajor < 150 && !source.empty();
+}
+
+bool PliLevel::framesTranscodable() const
+{
+    const bool from66 = versionMajor > 6 || (versionMajor == 6 && versionMinor >= 6);
+    return !bigEndian && !from66 && !source.empty();
 }
 
 }  // namespace toonalgo

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <map>
 
 namespace toonalgo {
@@ -33,7 +34,9 @@ public:
         width_ = 2;
         palette(level);
         for (const PliFrame& f : level.frames) {
-            if (level.framesCopyable() && !f.modified && f.rawEnd > f.rawBegin && f.rawEnd <= level.source.size()) copyFrame(level.source, f);
+            const bool raw = !f.modified && f.rawEnd > f.rawBegin && f.rawEnd <= level.source.size();
+            if (raw && level.framesCopyable()) copyFrame(level.source, f);
+            else if (raw && level.framesTranscodable()) transcodeFrame(level, f);
             else frame(f);
         }
         out_ += static_cast<char>(0);  // END_CNTRL
@@ -343,6 +346,178 @@ private:
             if (needed != w) out_ += static_cast<char>(w == 1 ? 1 : w == 2 ? 2 : 3);
         }
         width_ = w;
+    }
+
+    // A frame of an older little-endian level (5.5–6.5) rewritten tag by tag in 71.0's layout (§3, §4):
+    // the frame header gains its letter byte; chains are decoded with the source's rules (thickness
+    // scheme, precision scale) and re-encoded at precision 16384 (the points stay exact for the usual
+    // source scales, powers of two) with thickness requantised; every dynamic integer — colours,
+    // groups, fill branches, outline options — is rewritten at W = 4; fill regions (INTERSECTION_DATA)
+    // are kept, their strokes keeping their indices since the objects keep their order.
+    void transcodeFrame(const PliLevel& level, const PliFrame& f)
+    {
+        const std::string& src = level.source;
+        const bool modern = level.versionMajor > 5 || (level.versionMajor == 5 && level.versionMinor >= 7);
+        std::map<size_t, size_t> moved;  // old tag offset → new
+        size_t pos = f.rawBegin;
+        int w = 2;
+        double precision = f.sourcePrecision > 0 ? f.sourcePrecision : 128;
+        auto byteAt = [&](size_t at) {
+            if (at >= f.rawEnd) throw Error("pli: frame " + std::to_string(f.number) + ": a tag runs past the frame");
+            return static_cast<unsigned char>(src[at]);
+        };
+        auto uAt = [&](size_t at, int width) {
+            unsigned long v = 0;
+            for (int k = 0; k < width; ++k) v |= static_cast<unsigned long>(byteAt(at + k)) << (8 * k);
+            return v;
+        };
+        auto sAt = [&](size_t at, int width) {
+            const unsigned long v = uAt(at, width), sign = 1ul << (8 * width - 1);
+            const long magnitude = static_cast<long>(v & (sign - 1));
+            return (v & sign) ? -magnitude : magnitude;
+        };
+        constexpr int W = 4;
+        size_t precisionTag = 0;
+        while (pos < f.rawEnd) {
+            const size_t start = pos;
+            const unsigned first = byteAt(pos++);
+            unsigned type, code;
+            if (first != 0xFF) {
+                type = first & 0x3F;
+                code = first >> 6;
+            } else {
+                const unsigned t = static_cast<unsigned>(uAt(pos, 2));
+                pos += 2;
+                type = t & 0x3FFF;
+                code = t >> 14;
+            }
+            size_t len = 0;
+            if (code == 1) len = byteAt(pos++);
+            else if (code == 2) { len = uAt(pos, 2); pos += 2; }
+            else if (code == 3) { len = uAt(pos, 4); pos += 4; }
+            const size_t at0 = pos, end = pos + len;
+            pos = end;
+            if (type >= 1 && type <= 3) { w = type == 1 ? 1 : type == 2 ? 2 : 4; continue; }
+            auto head = [&](std::string& p) {
+                putU16To(p, static_cast<unsigned>(f.number));
+                p += f.suffix.empty() ? '\0' : f.suffix[0];
+            };
+            std::string p;
+            switch (type) {
+            case 22: {  // IMAGE_BEGIN, the SET_DATA byte readers skip, W = 4 for the rest, our precision
+                head(p);
+                moved[start] = tag(22, p);
+                out_ += static_cast<char>(2);
+                out_ += static_cast<char>(3);
+                width_ = W;
+                std::string prec;
+                sdyn(prec, 16384, W);
+                precisionTag = tag(25, prec);  // the IMAGE's first object, as OpenToonz writes it
+                continue;
+            }
+            case 25:  // PRECISION_SCALE: ours, the chains below are converted to it
+                precision = static_cast<double>(sAt(at0, w));
+                sdyn(p, 16384, W);
+                break;
+            case 10:
+            case 23: {  // THICK_QUADRATIC_CHAIN / LOOP
+                const size_t n = modern ? (len >= size_t(2 * w + 2) ? (len - 2 * w - 2) / (4 * w + 2) : 0)
+                                        : (len >= size_t(2 * w + 1) ? (len - 2 * w - 1) / (4 * w + 3) : 0);
+                size_t at = at0;
+                const double ratio = (modern ? byteAt(at++) : level.headerMaxThickness) / 255.0;
+                std::vector<std::pair<long, long>> pts;
+                std::vector<double> thick;
+                const double k = 16384.0 / (precision > 0 ? precision : 128);
+                long x = sAt(at, w), y = sAt(at + w, w);
+                at += 2 * w;
+                pts.emplace_back(std::lround(x * k), std::lround(y * k));
+                thick.push_back(byteAt(at++) * ratio);
+                for (size_t q = 0; q < n; ++q) {
+                    x += sAt(at, w);
+                    y += sAt(at + w, w);
+                    at += 2 * w;
+                    pts.emplace_back(std::lround(x * k), std::lround(y * k));
+                    if (modern) thick.push_back(byteAt(at++) * ratio);
+                    else { thick.push_back(uAt(at, 2) / 256.0 * ratio); at += 2; }
+                    x += sAt(at, w);
+                    y += sAt(at + w, w);
+                    at += 2 * w;
+                    pts.emplace_back(std::lround(x * k), std::lround(y * k));
+                    thick.push_back(byteAt(at++) * ratio);
+                }
+                double maxT = 0;
+                for (double t : thick) maxT = std::max(maxT, t);
+                const int M = std::clamp(static_cast<int>(std::ceil(maxT)), 1, 255);
+                p += static_cast<char>(M);
+                auto tb = [&](double t) { return static_cast<char>(std::clamp(std::lround(t / M * 255.0), 0l, 255l)); };
+                sdyn(p, pts[0].first, W);
+                sdyn(p, pts[0].second, W);
+                p += tb(thick[0]);
+                for (size_t i = 1; i < pts.size(); ++i) {
+                    sdyn(p, pts[i].first - pts[i - 1].first, W);
+                    sdyn(p, pts[i].second - pts[i - 1].second, W);
+                    p += tb(thick[i]);
+                }
+                break;
+            }
+            case 17:  // COLOR: style, attribute, style ids
+                p += static_cast<char>(byteAt(at0));
+                p += static_cast<char>(byteAt(at0 + 1));
+                for (size_t at = at0 + 2; at + w <= end; at += w) udyn(p, uAt(at, w), W);
+                break;
+            case 14:    // GROUP: type, offsets
+            case 16: {  // IMAGE: frame header, offsets
+                size_t at = at0;
+                if (type == 14) p += static_cast<char>(byteAt(at++));
+                else {
+                    head(p);
+                    at += 2;  // before 6.6 the frame header is the number alone
+                    udyn(p, precisionTag, W);
+                }
+                for (; at + w <= end; at += w) {
+                    auto it = moved.find(uAt(at, w));
+                    if (it == moved.end()) throw Error("pli: frame " + std::to_string(f.number) + " refers to a tag outside it");
+                    udyn(p, it->second, W);
+                }
+                break;
+            }
+            case 21: {  // INTERSECTION_DATA: the fill regions, as read
+                putU32To(p, f.fills.size());
+                for (const PliFillBranch& b : f.fills) {
+                    sdyn(p, b.stroke, W);
+                    sdyn(p, b.intersection, W);
+                    udyn(p, b.next, W);
+                    putU16To(p, b.style);
+                    if (b.w == 0.0 || b.w == 1.0) p += static_cast<char>(b.w == 1.0 ? 0x81 : 0x80);
+                    else {
+                        uint64_t bits;
+                        std::memcpy(&bits, &b.w, sizeof bits);
+                        for (int i = 3; i >= 0; --i) p += static_cast<char>((bits >> (32 + 8 * i)) & 0xff);
+                        for (int i = 0; i < 4; ++i) p += static_cast<char>((bits >> (8 * i)) & 0xff);
+                    }
+                }
+                break;
+            }
+            case 24:  // OUTLINE_OPTIONS: cap, join, miters
+                p += static_cast<char>(byteAt(at0));
+                p += static_cast<char>(byteAt(at0 + 1));
+                sdyn(p, sAt(at0 + 2, w), W);
+                sdyn(p, sAt(at0 + 2 + w, w), W);
+                break;
+            case 26:  // AUTOCLOSE_TOLERANCE
+                sdyn(p, sAt(at0, w), W);
+                break;
+            default:  // TEXT, BITMAP, …: as they are
+                moved[start] = out_.size();
+                out_ += src.substr(start, end - start);
+                continue;
+            }
+            moved[start] = tag(type, p);
+        }
+    }
+    static void putU32To(std::string& p, unsigned long v)
+    {
+        for (int k = 0; k < 4; ++k) p += static_cast<char>((v >> (8 * k)) & 0xff);
     }
 
     const PliLevel* level_ = nullptr;

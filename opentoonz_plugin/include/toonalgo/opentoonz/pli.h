@@ -30,6 +30,20 @@ struct PliStyle {
     std::string raw;  // the STYLE tag's payload as read (written back as is: textures, flags, …)
 };
 
+// One branch of a frame's fill regions as OpenToonz stores them (INTERSECTION_DATA, notes §4): the
+// serialized region graph of its vector image, whose fill styles are the frame's colours of areas.
+struct PliFillBranch {
+    long stroke = 0;            // stroke index in the frame's load order
+    long intersection = 0;      // ±(intersection index + 1), the sign telling getting in or out
+    unsigned long next = 0;     // next branch
+    unsigned style = 0;         // fill style id
+    double w = 0;               // parameter on the stroke, [0, 1]
+    bool operator==(const PliFillBranch& o) const
+    {
+        return stroke == o.stroke && intersection == o.intersection && next == o.next && style == o.style && w == o.w;
+    }
+};
+
 struct PliFrame {
     int number = 0;
     std::string suffix;  // letter or suffix of the frame id ("a", "b", …), empty when none
@@ -38,6 +52,8 @@ struct PliFrame {
     // written back from these bytes (fill regions, outline options and all), only its offsets moved.
     size_t rawBegin = 0, rawEnd = 0;
     bool modified = false;  // set after changing `drawing` of a frame that was read
+    std::vector<PliFillBranch> fills;  // as read (written back with unmodified frames)
+    double sourcePrecision = 128;      // the precision scale in force when the frame began (it persists)
 };
 
 struct PliLevel {
@@ -49,8 +65,12 @@ struct PliLevel {
     std::vector<PliFrame> frames;  // sorted by frame id
     std::string source;            // the bytes read (for the frames written back unchanged)
     std::map<int, int> tagCounts;  // tags by type, as read (diagnostics, tests)
+    int headerMaxThickness = 255;  // versions before 5.7: the header's thickness scale
     // Frames of 6.6 ≤ version < 150, little-endian, can be copied into a 71.0/120.0 file.
     bool framesCopyable() const;
+    // Frames of older little-endian versions (5.5–6.5) are transcoded tag by tag into 71.0 instead:
+    // control points exact, thickness requantised, fill regions and outline options kept.
+    bool framesTranscodable() const;
 };
 
 struct PliReadOptions {
@@ -71,7 +91,8 @@ PliLevel readPli(std::string_view bytes, const PliReadOptions& options = {});
 // middle), quantised once on absolute points so deltas do not drift; widths to 1/255 of the
 // stroke's largest. Frames read from a compatible file and not modified are copied tag by tag (their
 // fill regions, outline options and everything else kept), with their internal offsets relocated;
-// styles read from a file are written back from their raw bytes.
+// unmodified frames of older little-endian levels are transcoded tag by tag (framesTranscodable);
+// styles read from a compatible file are written back from their raw bytes.
 std::string writePli(const PliLevel& level, const PliReadOptions& options = {});
 
 }  // namespace toonalgo
