@@ -13,6 +13,47 @@
 namespace toonalgo {
 namespace {
 
+// A tag of a little-endian source frame (§2): where it starts, its payload, its end, its type.
+struct SourceTag {
+    size_t start = 0, payload = 0, end = 0;
+    unsigned type = 0;
+};
+
+// The tag at `pos`, which must lie within [pos, limit); throws naming the frame otherwise.
+SourceTag sourceTag(const std::string& src, size_t pos, size_t limit, int frame)
+{
+    auto need = [&](size_t at, size_t n) {
+        if (at + n > limit) throw Error("pli: frame " + std::to_string(frame) + ": a tag runs past the frame");
+    };
+    auto le = [&](size_t at, int n) {
+        need(at, static_cast<size_t>(n));
+        unsigned long v = 0;
+        for (int k = 0; k < n; ++k) v |= static_cast<unsigned long>(static_cast<unsigned char>(src[at + k])) << (8 * k);
+        return v;
+    };
+    SourceTag t;
+    t.start = pos;
+    const unsigned first = static_cast<unsigned>(le(pos++, 1));
+    unsigned code;
+    if (first != 0xFF) {
+        t.type = first & 0x3F;
+        code = first >> 6;
+    } else {
+        const unsigned v = static_cast<unsigned>(le(pos, 2));
+        pos += 2;
+        t.type = v & 0x3FFF;
+        code = v >> 14;
+    }
+    size_t len = 0;
+    if (code == 1) len = le(pos++, 1);
+    else if (code == 2) { len = le(pos, 2); pos += 2; }
+    else if (code == 3) { len = le(pos, 4); pos += 4; }
+    need(pos, len);
+    t.payload = pos;
+    t.end = pos + len;
+    return t;
+}
+
 class Writer {
 public:
     explicit Writer(const PliReadOptions& o) : opt_(o), k_(o.cameraWidth / (o.cameraInches * o.unitsPerInch)) {}
@@ -291,31 +332,16 @@ private:
         std::map<size_t, size_t> moved;  // old tag offset → new
         size_t pos = f.rawBegin;
         int w = 2;  // readers start every frame at W = 2
-        auto u16at = [&](size_t at) { return static_cast<unsigned>(static_cast<unsigned char>(src[at]) | static_cast<unsigned char>(src[at + 1]) << 8); };
         auto udynAt = [&](size_t at, int width) {
             unsigned long v = 0;
             for (int k = 0; k < width; ++k) v |= static_cast<unsigned long>(static_cast<unsigned char>(src[at + k])) << (8 * k);
             return v;
         };
         while (pos < f.rawEnd) {
-            const size_t start = pos;
-            const unsigned first = static_cast<unsigned char>(src[pos++]);
-            unsigned type, code;
-            if (first != 0xFF) {
-                type = first & 0x3F;
-                code = first >> 6;
-            } else {
-                const unsigned t = u16at(pos);
-                pos += 2;
-                type = t & 0x3FFF;
-                code = t >> 14;
-            }
-            size_t len = 0;
-            if (code == 1) len = static_cast<unsigned char>(src[pos++]);
-            else if (code == 2) { len = u16at(pos); pos += 2; }
-            else if (code == 3) { len = udynAt(pos, 4); pos += 4; }
-            const size_t payload = pos;
-            pos += len;
+            const SourceTag t = sourceTag(src, pos, f.rawEnd, f.number);
+            const size_t start = t.start, payload = t.payload, len = t.end - t.payload;
+            const unsigned type = t.type;
+            pos = t.end;
             if (type >= 1 && type <= 3) {  // SET_DATA
                 w = type == 1 ? 1 : type == 2 ? 2 : 4;
                 out_ += src.substr(start, pos - start);
@@ -379,23 +405,9 @@ private:
         constexpr int W = 4;
         size_t precisionTag = 0;
         while (pos < f.rawEnd) {
-            const size_t start = pos;
-            const unsigned first = byteAt(pos++);
-            unsigned type, code;
-            if (first != 0xFF) {
-                type = first & 0x3F;
-                code = first >> 6;
-            } else {
-                const unsigned t = static_cast<unsigned>(uAt(pos, 2));
-                pos += 2;
-                type = t & 0x3FFF;
-                code = t >> 14;
-            }
-            size_t len = 0;
-            if (code == 1) len = byteAt(pos++);
-            else if (code == 2) { len = uAt(pos, 2); pos += 2; }
-            else if (code == 3) { len = uAt(pos, 4); pos += 4; }
-            const size_t at0 = pos, end = pos + len;
+            const SourceTag t = sourceTag(src, pos, f.rawEnd, f.number);
+            const size_t start = t.start, at0 = t.payload, end = t.end, len = t.end - t.payload;
+            const unsigned type = t.type;
             pos = end;
             if (type >= 1 && type <= 3) { w = type == 1 ? 1 : type == 2 ? 2 : 4; continue; }
             auto head = [&](std::string& p) {
