@@ -4,9 +4,11 @@
 #include "drawing_input.h"
 
 #include "toonalgo/core/arc_length.h"
+#include "toonalgo/core/atomic_file.h"
 #include "toonalgo/core/components.h"
 #include "toonalgo/core/validate.h"
 #include "toonalgo/io/graph_file.h"
+#include "toonalgo/opentoonz/pli.h"
 
 #include <nlohmann/json.hpp>
 
@@ -20,7 +22,7 @@ namespace toonalgo::cli {
 int runInfo(const Argv& argv)
 {
     Args a("info", "IN [--json]", "Prints counts: strokes, vertices, nodes by valence, components, canvas, labels, layers.");
-    a.positionals("IN", 1, 1, "the drawing (.json, .svg, .scap)");
+    a.positionals("IN", 1, 1, "the drawing (.json, .svg, .scap, .pli: also the level's version, frames and fill regions)");
     a.flag("--json", "print a JSON object instead of text");
     a.option("--frame", "N", "OpenToonz .pli input: the frame number (default: the first)", "0");
     if (!a.parse(argv)) return 0;
@@ -57,6 +59,28 @@ int runInfo(const Argv& argv)
     j["labels"] = labels;
     j["layers"] = layers;
     j["problems"] = problems;
+    // An OpenToonz level: its version, and per frame the strokes and fill-region branches, with what a
+    // write does to the frames it leaves unchanged.
+    std::string levelText;
+    if (isPli(a.inputs()[0])) {
+        const PliLevel level = readPli(readFile(a.inputs()[0]));  // loadDrawing read it once already
+        nlohmann::ordered_json frames = nlohmann::ordered_json::array();
+        for (const PliFrame& f : level.frames)
+            frames.push_back({{"id", std::to_string(f.number) + f.suffix}, {"strokes", f.drawing.strokeCount()}, {"fill_branches", f.fills.size()}});
+        const char* unchanged = level.framesCopyable() ? "copied" : level.framesTranscodable() ? "transcoded, fills kept" : "re-encoded, fills lost";
+        j["level"] = {{"version", std::to_string(level.versionMajor) + "." + std::to_string(level.versionMinor)},
+                      {"big_endian", level.bigEndian},
+                      {"creator", level.creator},
+                      {"styles", level.styles.size()},
+                      {"unchanged_frames_on_write", unchanged},
+                      {"frames", frames}};
+        levelText = "level       version " + j["level"]["version"].get<std::string>() + (level.bigEndian ? " (big-endian)" : "") + ", " +
+                    std::to_string(level.frames.size()) + " frames, " + std::to_string(level.styles.size()) + " styles; unchanged frames are " +
+                    unchanged + " on write\n";
+        for (const PliFrame& f : level.frames)
+            levelText += "  frame " + std::to_string(f.number) + f.suffix + ": " + std::to_string(f.drawing.strokeCount()) + " strokes, " +
+                         std::to_string(f.fills.size()) + " fill branches\n";
+    }
     if (a.has("--json")) {
         std::cout << j.dump(2) << "\n";
         return 0;
@@ -71,6 +95,7 @@ int runInfo(const Argv& argv)
     std::printf("labels      %zu\nlayers      %zu\n", labels.size(), layers.size());
     std::printf("problems    %zu\n", problems.size());
     for (const std::string& p : problems) std::printf("  %s\n", p.c_str());
+    std::fputs(levelText.c_str(), stdout);
     return 0;
 }
 

@@ -336,6 +336,20 @@ private Q_SLOTS:
         QVERIFY((ib.frames[0].drawing.stroke(0).points.front() - k1).norm() < 1e-3);
         QVERIFY(toonalgo::test::graphDifference(ib.frames[1].drawing, in.frames[1].drawing) != "");
         QVERIFY(ib.frames[1].drawing.strokeCount() >= 10);
+        // The keys and the frames after them keep their fill regions (this 5.5 level is transcoded);
+        // the new inbetweens have none. `info` reports both.
+        QVERIFY(!in.frames[0].fills.empty());
+        QVERIFY(ib.frames[0].fills == in.frames[0].fills && ib.frames[3].fills == in.frames[3].fills && ib.frames[6].fills == in.frames[6].fills);
+        QVERIFY(ib.frames[1].fills.empty());
+        const auto info = run(cli, {"info", out, "--json"});
+        QCOMPARE(info.exitCode, 0);
+        const QJsonObject lv = QJsonDocument::fromJson(info.out.toUtf8()).object()["level"].toObject();
+        QCOMPARE(lv["version"].toString(), QString("71.0"));
+        QCOMPARE(lv["frames"].toArray().size(), 7);
+        QCOMPARE(lv["frames"].toArray()[0].toObject()["fill_branches"].toInt(), static_cast<int>(in.frames[0].fills.size()));
+        QCOMPARE(lv["frames"].toArray()[1].toObject()["fill_branches"].toInt(), 0);
+        const auto infoIn = run(cli, {"info", level, "--json"});
+        QCOMPARE(QJsonDocument::fromJson(infoIn.out.toUtf8()).object()["level"].toObject()["unchanged_frames_on_write"].toString(), QString("transcoded, fills kept"));
         QCOMPARE(run(cli, {"inbetween", level, "--keys", "1,40", "-o", out}).exitCode, 1);       // no frame 40
         // A real two-frame level (pare.pli, frames 1 and 2): no free numbers between the keys, so the
         // three inbetweens become frames 1a, 1b, 1c — a valid level OpenToonz can expose.
