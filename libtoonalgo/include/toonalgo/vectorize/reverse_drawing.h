@@ -19,7 +19,7 @@ namespace toonalgo {
 
 struct ReverseDrawingParams {
     // t (degrees): candidates with a larger stroke-curvature are sharp turns. 20° minimises Algorithm 1's
-    // misclassified candidates on 1,284 labelled ones (bench_vectorize selection, the seed's Fig. 4.13
+    // misclassified candidates on 1,532 labelled ones (bench_vectorize selection, the seed's Fig. 4.13
     // procedure); at the seed's 50° our α accepts most right angles (α ≈ half the turn, see the .cpp).
     double turnThreshold = 20.0;
     double growStep = 0.25;       // px added to the region's radius per growth step
