@@ -503,6 +503,10 @@ private Q_SLOTS:
         QCOMPARE(vd.vectorLayer("Ink centerlines").strokeCount(), 3);
         QCOMPARE(vd.layers().size(), size_t(4));
         QCOMPARE(run(cli, {"vectorize", tee, "--layer", "Ink", "-o", tee}).exitCode, 1);  // never onto its input
+        // The same T in a 16-bit document Krita saved: the same three centerlines.
+        const auto v16 = run(cli, {"vectorize", data + "/krita/tee16.kra", "--layer", "Ink", "-o", dir.path() + "/v16.kra"});
+        QVERIFY2(v16.exitCode == 0, qPrintable(v16.err));
+        QCOMPARE(toonalgo::KraDocument::read((dir.path() + "/v16.kra").toStdString()).vectorLayer("Ink centerlines").strokeCount(), 3);
         // … unless asked: --in-place adds the layer to the document and keeps the old one as .kra.bak.
         QVERIFY(QFile::copy(tee, dir.path() + "/mine.kra"));
         QFile::setPermissions(dir.path() + "/mine.kra", QFile::ReadOwner | QFile::WriteOwner);

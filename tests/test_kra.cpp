@@ -56,6 +56,27 @@ private Q_SLOTS:
         QCOMPARE(doc.vectorLayer("Sketch").strokeCount(), 0);  // Krita saved it empty
     }
 
+    void readsSixteenBitLayersKritaSaved()
+    {
+        // make_tee16.py: the same T in a 16-bit RGBA document, plus a 10 × 10 grey square of 0x8080.
+        const KraDocument doc = KraDocument::read(std::string(TOONALGO_TEST_DATA) + "/krita/tee16.kra");
+        QCOMPARE(doc.layer("Ink").colorSpace, std::string("RGBA16"));
+        const cv::Mat ink = doc.paintLayer("Ink");
+        QCOMPARE(ink.type(), CV_8UC4);
+        QCOMPARE(darkPixels(ink), 5 * 160 + 5 * 100 - 15);
+        QCOMPARE(ink.at<cv::Vec4b>(60, 50), cv::Vec4b(255, 255, 255, 255));
+        QCOMPARE(ink.at<cv::Vec4b>(105, 155), cv::Vec4b(128, 128, 128, 255));  // 0x8080 / 257 = 128
+        QCOMPARE(doc.paintLayerFrames("Ink").size(), size_t(1));
+        // Other colour spaces: a clear error naming the layer and the space.
+        try {
+            cv::Mat bad = decodeKraTiles("VERSION 2\nTILEWIDTH 64\nTILEHEIGHT 64\nPIXELSIZE 16\nDATA 0\n", 16, 4, 4, 0, 0);
+            QFAIL("no error");
+        } catch (const Error& e) {
+            QVERIFY(std::string(e.what()).find("only 8- and 16-bit RGBA") != std::string::npos);
+        }
+        QVERIFY_THROWS_EXCEPTION(Error, decodeKraTiles("VERSION 2\nTILEWIDTH 64\nTILEHEIGHT 64\nPIXELSIZE 8\nDATA 0\n", 4, 4, 4, 0, 0));
+    }
+
     void badInputGivesOneLineErrors()
     {
         QVERIFY_THROWS_EXCEPTION(Error, KraDocument::fromBytes("not a zip", "x.kra"));

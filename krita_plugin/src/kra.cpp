@@ -154,6 +154,7 @@ void collect(const pugi::xml_node& layers, const std::string& prefix, std::vecto
         k.x = l.attribute("x").as_int();
         k.y = l.attribute("y").as_int();
         k.visible = l.attribute("visible").as_int(1) != 0;
+        k.colorSpace = l.attribute("colorspacename").as_string();
         k.path = prefix.empty() ? k.name : prefix + "/" + k.name;
         k.keyframes = l.attribute("keyframes").as_string();
         out.push_back(k);
@@ -225,6 +226,18 @@ StrokeGraph KraDocument::vectorLayer(const std::string& name) const
     return g;
 }
 
+namespace {
+
+// Bytes per pixel of the paint-layer colour spaces we read: 8- and 16-bit (integer) RGBA.
+int readablePixelSize(const KraLayer& l, const std::string& source)
+{
+    if (l.colorSpace.empty() || l.colorSpace == "RGBA") return 4;
+    if (l.colorSpace == "RGBA16") return 8;
+    throw Error(source + ": layer '" + l.name + "' is in colour space " + l.colorSpace + ": only 8- and 16-bit RGBA paint layers are read");
+}
+
+}  // namespace
+
 cv::Mat KraDocument::paintLayer(const std::string& name) const
 {
     const KraLayer l = layer(name);
@@ -234,7 +247,8 @@ cv::Mat KraDocument::paintLayer(const std::string& name) const
     if (it == d->entries.end()) throw Error(d->source + ": the pixels of layer '" + name + "' (" + entry + ") are missing");
     const auto def = d->entries.find(entry + ".defaultpixel");
     try {
-        return decodeKraTiles(it->second, 4, width(), height(), l.x, l.y, def != d->entries.end() ? def->second : std::string(4, '\0'));
+        const int bytes = readablePixelSize(l, d->source);
+        return decodeKraTiles(it->second, bytes, width(), height(), l.x, l.y, def != d->entries.end() ? def->second : std::string(bytes, '\0'));
     } catch (const Error& e) {
         throw Error(d->source + ": layer '" + name + "': " + e.what());
     }
@@ -264,8 +278,9 @@ std::map<int, cv::Mat> KraDocument::paintLayerFrames(const std::string& name) co
             const pugi::xml_node off = k.child("offset");
             const auto def = d->entries.find(frame + ".defaultpixel");
             try {
-                out[k.attribute("time").as_int()] = decodeKraTiles(f->second, 4, width(), height(), l.x + off.attribute("x").as_int(), l.y + off.attribute("y").as_int(),
-                                                                   def != d->entries.end() ? def->second : std::string(4, '\0'));
+                const int bytes = readablePixelSize(l, d->source);
+                out[k.attribute("time").as_int()] = decodeKraTiles(f->second, bytes, width(), height(), l.x + off.attribute("x").as_int(), l.y + off.attribute("y").as_int(),
+                                                                   def != d->entries.end() ? def->second : std::string(bytes, '\0'));
             } catch (const Error& e) {
                 throw Error(d->source + ": layer '" + name + "', keyframe " + k.attribute("time").as_string() + ": " + e.what());
             }

@@ -44,10 +44,22 @@ std::string lzfDecompress(const std::string& in, size_t expected)
 
 cv::Mat decodeKraTiles(const std::string& data, int pixelSize, int width, int height, int ox, int oy, const std::string& def)
 {
-    if (pixelSize != 4) throw Error("only 8-bit RGBA paint layers are supported (pixel size " + std::to_string(pixelSize) + ")");
+    if (pixelSize != 4 && pixelSize != 8) throw Error("only 8- and 16-bit RGBA paint layers are read (pixel size " + std::to_string(pixelSize) + ")");
+    const int expectedSize = pixelSize;
+    // One pixel of `pixelSize` interleaved bytes → 8-bit BGRA: 16-bit channels are little-endian and
+    // rounded (v / 257).
+    auto to8 = [&](const char* p, uchar* o) {
+        for (int c = 0; c < 4; ++c) {
+            if (pixelSize == 4) o[c] = static_cast<uchar>(p[c]);
+            else {
+                const unsigned v = static_cast<unsigned char>(p[2 * c]) | static_cast<unsigned char>(p[2 * c + 1]) << 8;
+                o[c] = static_cast<uchar>((v + 128) / 257);
+            }
+        }
+    };
     cv::Mat out(height, width, CV_8UC4);
-    const cv::Vec4b fill(def.size() >= 4 ? static_cast<uchar>(def[0]) : 0, def.size() >= 4 ? static_cast<uchar>(def[1]) : 0,
-                         def.size() >= 4 ? static_cast<uchar>(def[2]) : 0, def.size() >= 4 ? static_cast<uchar>(def[3]) : 0);
+    cv::Vec4b fill(0, 0, 0, 0);
+    if (def.size() >= static_cast<size_t>(pixelSize)) to8(def.data(), fill.val);
     out.setTo(cv::Scalar(fill[0], fill[1], fill[2], fill[3]));
     size_t pos = 0;
     auto line = [&]() {
@@ -73,6 +85,8 @@ cv::Mat decodeKraTiles(const std::string& data, int pixelSize, int width, int he
         else if (key == "DATA") in >> count;
         else throw Error("tile data: unexpected header line '" + l + "'");
     }
+    if (pixelSize != expectedSize)
+        throw Error("tile data: " + std::to_string(pixelSize) + " bytes per pixel, but the layer's colour space has " + std::to_string(expectedSize));
     if (tw <= 0 || th <= 0 || tw > 4096 || th > 4096) throw Error("tile data: bad tile size");
     const size_t tileBytes = static_cast<size_t>(tw) * th * pixelSize;
     for (int t = 0; t < count; ++t) {
@@ -104,7 +118,7 @@ cv::Mat decodeKraTiles(const std::string& data, int pixelSize, int width, int he
             for (int c = 0; c < tw; ++c) {
                 const int px = ox + x + c;
                 if (px < 0 || px >= width) continue;
-                std::memcpy(out.ptr<uchar>(py) + 4 * px, pixels.data() + (static_cast<size_t>(r) * tw + c) * 4, 4);
+                to8(pixels.data() + (static_cast<size_t>(r) * tw + c) * pixelSize, out.ptr<uchar>(py) + 4 * px);
             }
         }
     }

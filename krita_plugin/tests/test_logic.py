@@ -114,6 +114,22 @@ class LogicTest(unittest.TestCase):
             with self.assertRaises(toonalgo.Error):
                 toonalgo.add_animated_layer(source, out, "None", {})
 
+    def test_sixteen_bit_layers_convert_both_ways(self):
+        """Krita hands 16-bit RGBA layers over as little-endian channels: 8-bit in is the high byte,
+        8-bit out repeats the byte (255 → 0xffff, 128 → 0x8080)."""
+        sixteen = bytes([0x34, 0x12, 0xff, 0xff, 0x80, 0x80, 0x00, 0xff])
+        self.assertEqual(logic.to_bgra8(sixteen, "U16"), bytes([0x12, 0xff, 0x80, 0xff]))
+        self.assertEqual(logic.from_bgra8(bytes([0, 128, 255, 255]), "U16"), bytes([0, 0, 128, 128, 255, 255, 255, 255]))
+        eight = painted([(20, 28, 180, 33, (0, 0, 0))])
+        self.assertEqual(logic.to_bgra8(logic.from_bgra8(eight, "U16"), "U16"), eight)
+        self.assertEqual(logic.to_bgra8(eight, "U8"), eight)
+        # A 16-bit layer's line art vectorizes like the 8-bit one.
+        svg8, n8 = logic.vectorize_pixels(eight, W, H, DPI)
+        svg16, n16 = logic.vectorize_pixels(logic.to_bgra8(logic.from_bgra8(eight, "U16"), "U16"), W, H, DPI)
+        self.assertEqual((svg16, n16), (svg8, n8))
+        with self.assertRaises(ValueError):
+            logic.to_bgra8(sixteen, "F16")
+
     def test_errors_are_clear(self):
         with self.assertRaises(ValueError):
             logic.scribbles_from_pixels(b"\x00" * 10, W, H)

@@ -43,11 +43,12 @@ def layer_names(doc, kinds):
 
 
 def pixels(doc, node, time=None):
+    """A paint layer's pixels as 8-bit BGRA bytes (8- and 16-bit RGBA layers)."""
+    if node.colorModel() != "RGBA" or node.colorDepth() not in ("U8", "U16"):
+        raise ValueError("layer '%s' is %s/%s: only 8- and 16-bit RGBA paint layers are supported" % (node.name(), node.colorModel(), node.colorDepth()))
     w, h = doc.width(), doc.height()
     data = node.pixelDataAtTime(0, 0, w, h, time) if time is not None else node.pixelData(0, 0, w, h)
-    if node.colorDepth() != "U8" or node.colorModel() != "RGBA":
-        raise ValueError("layer '%s' is %s/%s: only 8-bit RGBA paint layers are supported" % (node.name(), node.colorModel(), node.colorDepth()))
-    return bytes(data)
+    return logic.to_bgra8(data, node.colorDepth())
 
 
 def unique_name(doc, base):
@@ -76,7 +77,7 @@ def add_vector_layer(doc, parent, name, svg, above=None):
 def add_paint_layer(doc, parent, name, bgra, above=None):
     layer = doc.createNode(unique_name(doc, name), "paintlayer")
     parent.addChildNode(layer, above)
-    layer.setPixelData(bgra, 0, 0, doc.width(), doc.height())
+    layer.setPixelData(logic.from_bgra8(bgra, layer.colorDepth()), 0, 0, doc.width(), doc.height())
     return layer
 
 

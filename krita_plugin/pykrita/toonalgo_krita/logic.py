@@ -27,6 +27,28 @@ class SegmentResult:
     unlabelled: int = 0
 
 
+def to_bgra8(data: bytes, depth: str) -> bytes:
+    """Krita's pixel bytes of an RGBA layer ("U8" or "U16", little-endian channels) as 8-bit BGRA:
+    16-bit channels keep their high byte."""
+    if depth == "U8":
+        return bytes(data)
+    if depth == "U16":
+        return bytes(data)[1::2]
+    raise ValueError("%s layers are not supported: only 8- and 16-bit RGBA" % depth)
+
+
+def from_bgra8(bgra: bytes, depth: str) -> bytes:
+    """8-bit BGRA as Krita's pixel bytes of that depth: a 16-bit channel repeats the byte (b · 257)."""
+    if depth == "U8":
+        return bgra
+    if depth == "U16":
+        out = bytearray(2 * len(bgra))
+        out[0::2] = bgra
+        out[1::2] = bgra
+        return bytes(out)
+    raise ValueError("%s layers are not supported: only 8- and 16-bit RGBA" % depth)
+
+
 def scribbles_from_pixels(bgra: bytes, width: int, height: int, min_pixels: int = 12) -> "toonalgo.Graph":
     """Scribbles painted on a paint layer: each painted colour is a label. The pixels of a colour are
     vectorized into centerlines (the core's vectorization), which become that colour's scribbles."""

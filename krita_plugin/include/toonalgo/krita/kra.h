@@ -23,6 +23,7 @@ struct KraLayer {
     bool visible = true;
     std::string path;       // "Group/Child": the names from the top of the tree
     std::string keyframes;  // the keyframes.xml entry of an animated layer, or empty
+    std::string colorSpace; // a paint layer's colorspacename: RGBA (8-bit), RGBA16, RGBAF16, …
 };
 
 class KraDocument {
@@ -77,7 +78,9 @@ private:
 // for a width × height px canvas at `dpi`, one round-capped path per stroke in its colour.
 std::string kritaShapesSvg(const StrokeGraph& graph, int width, int height, double dpi);
 
-// Krita's tile format (VERSION 2, 64×64, LZF-compressed planar or raw interleaved tiles).
+// Krita's tile format (VERSION 2, 64×64, LZF-compressed planar or raw interleaved tiles) → 8-bit BGRA.
+// pixelSize: 4 for 8-bit RGBA, 8 for 16-bit RGBA (little-endian channels, rounded to 8 bits); the
+// data's PIXELSIZE must agree. defaultPixel: pixelSize bytes.
 cv::Mat decodeKraTiles(const std::string& data, int pixelSize, int width, int height, int offsetX, int offsetY,
                        const std::string& defaultPixel = std::string(4, '\0'));
 // Tiles that are not fully transparent, written raw (Krita writes raw tiles where LZF does not pay).
