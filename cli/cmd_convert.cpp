@@ -27,12 +27,7 @@ bool isDirectoryTarget(const std::string& path)
 // LEVEL.pli -o DIR/: one drawing per frame (DIR/<level>_0001.json, …_0001a.json for lettered frames).
 int levelToFolder(const Args& a, const std::string& in, const std::string& dir)
 {
-    PliLevel level;
-    try {
-        level = readPli(readFile(in));
-    } catch (const Error& e) {
-        throw Error(in + ": " + e.what());
-    }
+    const PliLevel level = loadLevel(in);
     std::filesystem::create_directories(dir);
     const std::string ext = a.get("--format") == "svg" ? ".svg" : ".json";
     for (const PliFrame& f : level.frames) {

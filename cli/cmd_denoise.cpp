@@ -112,11 +112,7 @@ int runDenoise(const Argv& argv)
         }
         if (frames.size() < 2) throw Error(a.inputs()[0] + ": layer '" + a.get("--layer") + "' has " + std::to_string(frames.size()) + " keyframe; denoising needs two or more");
     } else if (levelMode) {
-        try {
-            level = readPli(readFile(a.inputs()[0]));
-        } catch (const Error& e) {
-            throw Error(a.inputs()[0] + ": " + e.what());
-        }
+        level = loadLevel(a.inputs()[0]);
         for (const PliFrame& f : level.frames) frames.push_back(f.drawing);
         if (frames.empty()) throw Error(a.inputs()[0] + ": the level has no frames");
     } else {

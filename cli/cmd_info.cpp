@@ -4,17 +4,16 @@
 #include "drawing_input.h"
 
 #include "toonalgo/core/arc_length.h"
-#include "toonalgo/core/atomic_file.h"
 #include "toonalgo/core/components.h"
 #include "toonalgo/core/validate.h"
 #include "toonalgo/io/graph_file.h"
-#include "toonalgo/opentoonz/pli.h"
 
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <set>
 
 namespace toonalgo::cli {
@@ -26,7 +25,9 @@ int runInfo(const Argv& argv)
     a.flag("--json", "print a JSON object instead of text");
     a.option("--frame", "N", "OpenToonz .pli input: the frame number (default: the first)", "0");
     if (!a.parse(argv)) return 0;
-    const StrokeGraph g = loadDrawing(a.inputs()[0], a.integer("--frame"));
+    const std::string path = a.inputs()[0];
+    const std::optional<PliLevel> level = isPli(path) ? std::optional<PliLevel>(loadLevel(path)) : std::nullopt;
+    const StrokeGraph g = level ? levelFrame(*level, a.integer("--frame"), path) : loadDrawing(path);
 
     std::map<int, int> valence;
     for (const Node& n : g.nodes()) ++valence[n.valence()];
@@ -62,22 +63,21 @@ int runInfo(const Argv& argv)
     // An OpenToonz level: its version, and per frame the strokes and fill-region branches, with what a
     // write does to the frames it leaves unchanged.
     std::string levelText;
-    if (isPli(a.inputs()[0])) {
-        const PliLevel level = readPli(readFile(a.inputs()[0]));  // loadDrawing read it once already
+    if (level) {
         nlohmann::ordered_json frames = nlohmann::ordered_json::array();
-        for (const PliFrame& f : level.frames)
+        for (const PliFrame& f : level->frames)
             frames.push_back({{"id", std::to_string(f.number) + f.suffix}, {"strokes", f.drawing.strokeCount()}, {"fill_branches", f.fills.size()}});
-        const char* unchanged = level.framesCopyable() ? "copied" : level.framesTranscodable() ? "transcoded, fills kept" : "re-encoded, fills lost";
-        j["level"] = {{"version", std::to_string(level.versionMajor) + "." + std::to_string(level.versionMinor)},
-                      {"big_endian", level.bigEndian},
-                      {"creator", level.creator},
-                      {"styles", level.styles.size()},
+        const char* unchanged = level->framesCopyable() ? "copied" : level->framesTranscodable() ? "transcoded, fills kept" : "re-encoded, fills lost";
+        j["level"] = {{"version", std::to_string(level->versionMajor) + "." + std::to_string(level->versionMinor)},
+                      {"big_endian", level->bigEndian},
+                      {"creator", level->creator},
+                      {"styles", level->styles.size()},
                       {"unchanged_frames_on_write", unchanged},
                       {"frames", frames}};
-        levelText = "level       version " + j["level"]["version"].get<std::string>() + (level.bigEndian ? " (big-endian)" : "") + ", " +
-                    std::to_string(level.frames.size()) + " frames, " + std::to_string(level.styles.size()) + " styles; unchanged frames are " +
+        levelText = "level       version " + j["level"]["version"].get<std::string>() + (level->bigEndian ? " (big-endian)" : "") + ", " +
+                    std::to_string(level->frames.size()) + " frames, " + std::to_string(level->styles.size()) + " styles; unchanged frames are " +
                     unchanged + " on write\n";
-        for (const PliFrame& f : level.frames)
+        for (const PliFrame& f : level->frames)
             levelText += "  frame " + std::to_string(f.number) + f.suffix + ": " + std::to_string(f.drawing.strokeCount()) + " strokes, " +
                          std::to_string(f.fills.size()) + " fill branches\n";
     }

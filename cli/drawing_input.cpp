@@ -17,21 +17,30 @@ bool isPli(const std::string& path)
     return ext == ".pli";
 }
 
-StrokeGraph loadDrawing(const std::string& path, int frame)
+PliLevel loadLevel(const std::string& path)
 {
-    if (!isPli(path)) return loadGraph(path);
-    PliLevel level;
     try {
-        level = readPli(readFile(path));
+        return readPli(readFile(path));
     } catch (const Error& e) {
         throw Error(path + ": " + e.what());
     }
+}
+
+const StrokeGraph& levelFrame(const PliLevel& level, int frame, const std::string& path)
+{
     if (level.frames.empty()) throw Error(path + ": the level has no frames");
     if (frame == 0) return level.frames.front().drawing;
     for (const PliFrame& f : level.frames)
         if (f.number == frame) return f.drawing;
     throw Error(path + ": no frame " + std::to_string(frame) + " (the level has frames " + std::to_string(level.frames.front().number) +
                 " to " + std::to_string(level.frames.back().number) + ")");
+}
+
+StrokeGraph loadDrawing(const std::string& path, int frame)
+{
+    if (!isPli(path)) return loadGraph(path);
+    const PliLevel level = loadLevel(path);
+    return levelFrame(level, frame, path);
 }
 
 }  // namespace toonalgo::cli

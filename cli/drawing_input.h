@@ -3,6 +3,7 @@
 #pragma once
 
 #include "toonalgo/core/stroke_graph.h"
+#include "toonalgo/opentoonz/pli.h"
 
 #include <string>
 
@@ -11,5 +12,8 @@ namespace toonalgo::cli {
 // `frame`: for .pli, the frame number to read (0: the level's first frame). Errors name the file.
 StrokeGraph loadDrawing(const std::string& path, int frame = 0);
 bool isPli(const std::string& path);
+// A .pli level, and one of its frames' drawing (0: the first), with errors naming the file.
+PliLevel loadLevel(const std::string& path);
+const StrokeGraph& levelFrame(const PliLevel& level, int frame, const std::string& path);
 
 }  // namespace toonalgo::cli

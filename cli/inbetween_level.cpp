@@ -1,4 +1,5 @@
 #include "inbetween_level.h"
+#include "drawing_input.h"
 
 #include "commands.h"
 #include "inbetween_edits.h"
@@ -39,12 +40,7 @@ int inbetweenLevel(const Args& a)
 
     Stats stats("inbetween");
     stats.stage("read");
-    PliLevel level;
-    try {
-        level = readPli(readFile(in));
-    } catch (const Error& e) {
-        throw Error(in + ": " + e.what());
-    }
+    PliLevel level = loadLevel(in);
     std::map<int, size_t> byNumber;
     for (size_t i = 0; i < level.frames.size(); ++i) byNumber[level.frames[i].number] = i;
     for (int k : keys)

@@ -1,4 +1,5 @@
 #include "inbetween_scene.h"
+#include "drawing_input.h"
 #include "inbetween_level.h"
 
 #include "commands.h"
@@ -77,12 +78,7 @@ int inbetweenScene(const Args& a)
     if (!level) throw Error(in + ": column " + std::to_string(column) + " refers to a level the scene does not define");
     const fs::path levelPath = resolveLevelPath(level->path, fs::path(in).parent_path(), a.get("--drawings"));
     if (levelPath.extension() != ".pli") throw Error(in + ": level '" + level->name + "' is not a vector level (.pli): " + levelPath.string());
-    PliLevel pli;
-    try {
-        pli = readPli(readFile(levelPath.string()));
-    } catch (const Error& e) {
-        throw Error(levelPath.string() + ": " + e.what());
-    }
+    PliLevel pli = loadLevel(levelPath.string());
 
     // Keys: runs of rows showing one drawing; a run held for n rows gets n − 1 inbetweens towards the next key.
     struct Key { int drawing; int row; int length; };

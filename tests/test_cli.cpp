@@ -502,11 +502,11 @@ private Q_SLOTS:
         const toonalgo::KraDocument vd = toonalgo::KraDocument::read((dir.path() + "/v.kra").toStdString());
         QCOMPARE(vd.vectorLayer("Ink centerlines").strokeCount(), 3);
         QCOMPARE(vd.layers().size(), size_t(4));
-        QCOMPARE(run(cli, {"vectorize", tee, "--layer", "Ink", "-o", tee}).exitCode, 1);  // never onto its input
         // The same T in a 16-bit document Krita saved: the same three centerlines.
         const auto v16 = run(cli, {"vectorize", data + "/krita/tee16.kra", "--layer", "Ink", "-o", dir.path() + "/v16.kra"});
         QVERIFY2(v16.exitCode == 0, qPrintable(v16.err));
         QCOMPARE(toonalgo::KraDocument::read((dir.path() + "/v16.kra").toStdString()).vectorLayer("Ink centerlines").strokeCount(), 3);
+        QCOMPARE(run(cli, {"vectorize", tee, "--layer", "Ink", "-o", tee}).exitCode, 1);  // never onto its input
         // … unless asked: --in-place adds the layer to the document and keeps the old one as .kra.bak.
         QVERIFY(QFile::copy(tee, dir.path() + "/mine.kra"));
         QFile::setPermissions(dir.path() + "/mine.kra", QFile::ReadOwner | QFile::WriteOwner);
@@ -515,22 +515,9 @@ private Q_SLOTS:
         QCOMPARE(toonalgo::KraDocument::read((dir.path() + "/mine.kra.bak").toStdString()).layers().size(), size_t(3));
         {
             toonalgo::KraDocument doc = toonalgo::KraDocument::read(tee.toStdString());
-            using toonalgo::Vec2;
-            using toonalgo::test::makeStroke;
-            toonalgo::StrokeGraph sketch, scribbles;
-            sketch.canvasWidth = scribbles.canvasWidth = 200;
-            sketch.canvasHeight = scribbles.canvasHeight = 160;
-            for (int k = 0; k < 4; ++k) {  // two groups of strokes: left and right
-                sketch.addStrokeWithNodes(makeStroke({Vec2(20 + 4 * k, 20), Vec2(22 + 4 * k, 140)}, 2));
-                sketch.addStrokeWithNodes(makeStroke({Vec2(160 + 4 * k, 20), Vec2(158 + 4 * k, 140)}, 2));
-            }
-            toonalgo::Stroke red = makeStroke({Vec2(27, 30), Vec2(29, 130)}, 3), blue = makeStroke({Vec2(166, 30), Vec2(164, 130)}, 3);
-            red.color = "#ff0000";
-            blue.color = "#0000ff";
-            scribbles.addStrokeWithNodes(red);
-            scribbles.addStrokeWithNodes(blue);
-            doc.addVectorLayer("Pencil", sketch);
-            doc.addVectorLayer("Scribbles", scribbles);
+            const toonalgo::test::LabelledSketch scene = toonalgo::test::labelledSketch();
+            doc.addVectorLayer("Pencil", scene.sketch);
+            doc.addVectorLayer("Scribbles", scene.scribbles);
             doc.write((dir.path() + "/in.kra").toStdString());
         }
         const auto s = run(cli, {"segment", dir.path() + "/in.kra", "--layer", "Pencil", "--scribbles-layer", "Scribbles", "--masks", "x", "-o", dir.path() + "/s.kra"});

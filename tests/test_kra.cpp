@@ -58,7 +58,7 @@ private Q_SLOTS:
 
     void readsSixteenBitLayersKritaSaved()
     {
-        // make_tee16.py: the same T in a 16-bit RGBA document, plus a 10 × 10 grey square of 0x8080.
+        // make_tee.py with U16: the same T in a 16-bit RGBA document, plus a 10 × 10 grey square of 0x8080.
         const KraDocument doc = KraDocument::read(std::string(TOONALGO_TEST_DATA) + "/krita/tee16.kra");
         QCOMPARE(doc.layer("Ink").colorSpace, std::string("RGBA16"));
         const cv::Mat ink = doc.paintLayer("Ink");
@@ -159,11 +159,7 @@ private Q_SLOTS:
         const VectorizeResult v = vectorizeImage(lineArtOnWhite(doc.paintLayer("Ink")));
         doc.addVectorLayer("Centerlines", v.graph);
         std::map<int, cv::Mat> frames;
-        for (int t : {0, 4}) {
-            cv::Mat m(doc.height(), doc.width(), CV_8UC4, cv::Scalar(0, 0, 0, 0));
-            cv::rectangle(m, cv::Rect(20 + 10 * t, 60, 30, 8), cv::Scalar(0, 0, 0, 255), cv::FILLED);
-            frames[t] = m;
-        }
+        for (int t : {0, 4}) frames[t] = test::dashFrame(doc.width(), doc.height(), 20 + 10 * t, 60, 30, 8);
         doc.addAnimatedPaintLayer("Anim", frames);
         doc.write((dir.path() + "/ours.kra").toStdString());
         QFile script(dir.path() + "/toonalgo_inspect.py");

@@ -19,7 +19,6 @@
 #include <csignal>
 #include <sys/types.h>
 
-#include <opencv2/imgproc.hpp>
 
 using namespace toonalgo;
 
@@ -59,26 +58,11 @@ private Q_SLOTS:
 
         // The document: Krita's own tee.kra plus a sketch of two groups of strokes and two scribbles.
         KraDocument doc = KraDocument::read(std::string(TOONALGO_TEST_DATA) + "/krita/tee.kra");
-        StrokeGraph sketch, scribbles;
-        sketch.canvasWidth = scribbles.canvasWidth = 200;
-        sketch.canvasHeight = scribbles.canvasHeight = 160;
-        for (int k = 0; k < 4; ++k) {
-            sketch.addStrokeWithNodes(test::makeStroke({Vec2(20 + 4 * k, 20), Vec2(22 + 4 * k, 140)}, 2));
-            sketch.addStrokeWithNodes(test::makeStroke({Vec2(160 + 4 * k, 20), Vec2(158 + 4 * k, 140)}, 2));
-        }
-        Stroke red = test::makeStroke({Vec2(27, 30), Vec2(29, 130)}, 3), blue = test::makeStroke({Vec2(166, 30), Vec2(164, 130)}, 3);
-        red.color = "#ff0000";
-        blue.color = "#0000ff";
-        scribbles.addStrokeWithNodes(red);
-        scribbles.addStrokeWithNodes(blue);
-        doc.addVectorLayer("Pencil", sketch);
-        doc.addVectorLayer("Scribbles", scribbles);
+        const test::LabelledSketch scene = test::labelledSketch();
+        doc.addVectorLayer("Pencil", scene.sketch);
+        doc.addVectorLayer("Scribbles", scene.scribbles);
         std::map<int, cv::Mat> keys;  // a 5 px dash moving right by 40 px between keys 0 and 4
-        for (int t : {0, 4}) {
-            cv::Mat m(doc.height(), doc.width(), CV_8UC4, cv::Scalar(0, 0, 0, 0));
-            cv::rectangle(m, cv::Rect(60 + 10 * t, 120, 40, 5), cv::Scalar(0, 0, 0, 255), cv::FILLED);
-            keys[t] = m;
-        }
+        for (int t : {0, 4}) keys[t] = test::dashFrame(doc.width(), doc.height(), 60 + 10 * t, 120, 40, 5);
         doc.addAnimatedPaintLayer("Anim", keys);
         doc.write((dir.path() + "/in.kra").toStdString());
 

@@ -41,6 +41,36 @@ inline Stroke makeStroke(std::vector<Vec2> pts, double width = 2.0)
     return s;
 }
 
+// The Smart Scribbles scene of the Krita tests (200 × 160 px): two groups of four pencil strokes, left
+// and right, and one scribble across each, red on the left and blue on the right.
+struct LabelledSketch {
+    StrokeGraph sketch, scribbles;
+};
+inline LabelledSketch labelledSketch()
+{
+    LabelledSketch l;
+    l.sketch.canvasWidth = l.scribbles.canvasWidth = 200;
+    l.sketch.canvasHeight = l.scribbles.canvasHeight = 160;
+    for (int k = 0; k < 4; ++k) {
+        l.sketch.addStrokeWithNodes(makeStroke({Vec2(20 + 4 * k, 20), Vec2(22 + 4 * k, 140)}, 2));
+        l.sketch.addStrokeWithNodes(makeStroke({Vec2(160 + 4 * k, 20), Vec2(158 + 4 * k, 140)}, 2));
+    }
+    Stroke red = makeStroke({Vec2(27, 30), Vec2(29, 130)}, 3), blue = makeStroke({Vec2(166, 30), Vec2(164, 130)}, 3);
+    red.color = "#ff0000";
+    blue.color = "#0000ff";
+    l.scribbles.addStrokeWithNodes(red);
+    l.scribbles.addStrokeWithNodes(blue);
+    return l;
+}
+
+// A transparent BGRA frame with a black dash of length × thickness px, its top-left corner at (x, y).
+inline cv::Mat dashFrame(int width, int height, int x, int y, int length, int thickness)
+{
+    cv::Mat m(height, width, CV_8UC4, cv::Scalar(0, 0, 0, 0));
+    m(cv::Rect(x, y, length, thickness) & cv::Rect(0, 0, width, height)).setTo(cv::Scalar(0, 0, 0, 255));
+    return m;
+}
+
 // Exact equality of everything the JSON contract stores (ids, nodes, per-vertex data, strings).
 inline std::string graphDifference(const StrokeGraph& a, const StrokeGraph& b)
 {

@@ -19,18 +19,39 @@ struct SourceTag {
     unsigned type = 0;
 };
 
-// The tag at `pos`, which must lie within [pos, limit); throws naming the frame otherwise.
-SourceTag sourceTag(const std::string& src, size_t pos, size_t limit, int frame)
-{
-    auto need = [&](size_t at, size_t n) {
-        if (at + n > limit) throw Error("pli: frame " + std::to_string(frame) + ": a tag runs past the frame");
-    };
-    auto le = [&](size_t at, int n) {
+// Little-endian bytes of a source frame: n of them at `at`, all before `limit` (the frame's end).
+class FrameBytes {
+public:
+    FrameBytes(const std::string& src, size_t limit, int frame) : src_(src), limit_(limit), frame_(frame) {}
+    void need(size_t at, size_t n) const
+    {
+        if (at + n > limit_) throw Error("pli: frame " + std::to_string(frame_) + ": a tag runs past the frame");
+    }
+    unsigned long u(size_t at, int n) const
+    {
         need(at, static_cast<size_t>(n));
         unsigned long v = 0;
-        for (int k = 0; k < n; ++k) v |= static_cast<unsigned long>(static_cast<unsigned char>(src[at + k])) << (8 * k);
+        for (int k = 0; k < n; ++k) v |= static_cast<unsigned long>(static_cast<unsigned char>(src_[at + k])) << (8 * k);
         return v;
-    };
+    }
+    long s(size_t at, int n) const  // sign-magnitude (§1)
+    {
+        const unsigned long v = u(at, n), sign = 1ul << (8 * n - 1);
+        const long magnitude = static_cast<long>(v & (sign - 1));
+        return (v & sign) ? -magnitude : magnitude;
+    }
+    unsigned byte(size_t at) const { return static_cast<unsigned>(u(at, 1)); }
+
+private:
+    const std::string& src_;
+    size_t limit_;
+    int frame_;
+};
+
+// The tag at `pos` (§2).
+SourceTag sourceTag(const FrameBytes& bytes, size_t pos)
+{
+    auto le = [&](size_t at, int n) { return bytes.u(at, n); };
     SourceTag t;
     t.start = pos;
     const unsigned first = static_cast<unsigned>(le(pos++, 1));
@@ -48,7 +69,7 @@ SourceTag sourceTag(const std::string& src, size_t pos, size_t limit, int frame)
     if (code == 1) len = le(pos++, 1);
     else if (code == 2) { len = le(pos, 2); pos += 2; }
     else if (code == 3) { len = le(pos, 4); pos += 4; }
-    need(pos, len);
+    bytes.need(pos, len);
     t.payload = pos;
     t.end = pos + len;
     return t;
@@ -199,6 +220,14 @@ private:
         putU16To(p, static_cast<unsigned>(s.size()));
         p += s;
     }
+    // IMAGE_BEGIN's and IMAGE's frame header in 71.0/120.0: the number and one letter (0: none).
+    static std::string frameHeader(const PliFrame& f)
+    {
+        std::string p;
+        putU16To(p, static_cast<unsigned>(f.number));
+        p += f.suffix.empty() ? '\0' : f.suffix[0];
+        return p;
+    }
 
     size_t group(unsigned type, const std::vector<size_t>& children)
     {
@@ -235,36 +264,38 @@ private:
             q.emplace_back(std::lround(u.x()), std::lround(u.y()));
             thick.push_back(0.5 * w[i] / k_);
         }
-        double maxT = 0;
-        for (double t : thick) maxT = std::max(maxT, t);
-        const int M = std::clamp(static_cast<int>(std::ceil(maxT)), 1, 255);
         long maxAbs = std::max(std::labs(q[0].first), std::labs(q[0].second));
         for (size_t i = 1; i < q.size(); ++i)
             maxAbs = std::max({maxAbs, std::labs(q[i].first - q[i - 1].first), std::labs(q[i].second - q[i - 1].second)});
         setWidth(widthFor(maxAbs));
+        return tag(s.closed ? 23 : 10, chainPayload(q, thick, width_));
+    }
+
+    // THICK_QUADRATIC_CHAIN/LOOP payload in 71.0 (§4): M = the ceiling of the largest thickness, the
+    // first control point absolute, then deltas from the previous quantised point (no drift), each
+    // point with its thickness in 1/255 of M.
+    static std::string chainPayload(const std::vector<std::pair<long, long>>& q, const std::vector<double>& thick, int w)
+    {
+        double maxT = 0;
+        for (double t : thick) maxT = std::max(maxT, t);
+        const int M = std::clamp(static_cast<int>(std::ceil(maxT)), 1, 255);
+        auto tb = [&](double t) { return static_cast<char>(std::clamp(std::lround(t / M * 255.0), 0l, 255l)); };
         std::string p;
         p += static_cast<char>(M);
-        auto tb = [&](double t) { return static_cast<char>(std::clamp(std::lround(t / M * 255.0), 0l, 255l)); };
-        sdyn(p, q[0].first, width_);
-        sdyn(p, q[0].second, width_);
+        sdyn(p, q[0].first, w);
+        sdyn(p, q[0].second, w);
         p += tb(thick[0]);
-        for (size_t i = 1; i + 1 < q.size(); i += 2) {
-            sdyn(p, q[i].first - q[i - 1].first, width_);
-            sdyn(p, q[i].second - q[i - 1].second, width_);
+        for (size_t i = 1; i < q.size(); ++i) {
+            sdyn(p, q[i].first - q[i - 1].first, w);
+            sdyn(p, q[i].second - q[i - 1].second, w);
             p += tb(thick[i]);
-            sdyn(p, q[i + 1].first - q[i].first, width_);
-            sdyn(p, q[i + 1].second - q[i].second, width_);
-            p += tb(thick[i + 1]);
         }
-        return tag(s.closed ? 23 : 10, p);
+        return p;
     }
 
     void frame(const PliFrame& f)
     {
-        std::string head;
-        putU16To(head, static_cast<unsigned>(f.number));
-        head += f.suffix.empty() ? '\0' : f.suffix[0];
-        tag(22, head);               // IMAGE_BEGIN
+        tag(22, frameHeader(f));     // IMAGE_BEGIN
         out_ += static_cast<char>(2);  // the SET_DATA byte readers of 6.6–150 skip (§4)
         width_ = 2;
         std::vector<size_t> objects;
@@ -317,9 +348,7 @@ private:
         unsigned long maxOffset = 0;
         for (size_t o : objects) maxOffset = std::max<unsigned long>(maxOffset, o);
         setWidth(std::max(width_, widthForUnsigned(maxOffset)));
-        std::string image;
-        putU16To(image, static_cast<unsigned>(f.number));
-        image += f.suffix.empty() ? '\0' : f.suffix[0];
+        std::string image = frameHeader(f);
         for (size_t o : objects) udyn(image, o, width_);
         tag(16, image);  // IMAGE
     }
@@ -332,13 +361,9 @@ private:
         std::map<size_t, size_t> moved;  // old tag offset → new
         size_t pos = f.rawBegin;
         int w = 2;  // readers start every frame at W = 2
-        auto udynAt = [&](size_t at, int width) {
-            unsigned long v = 0;
-            for (int k = 0; k < width; ++k) v |= static_cast<unsigned long>(static_cast<unsigned char>(src[at + k])) << (8 * k);
-            return v;
-        };
+        const FrameBytes bytes(src, f.rawEnd, f.number);
         while (pos < f.rawEnd) {
-            const SourceTag t = sourceTag(src, pos, f.rawEnd, f.number);
+            const SourceTag t = sourceTag(bytes, pos);
             const size_t start = t.start, payload = t.payload, len = t.end - t.payload;
             const unsigned type = t.type;
             pos = t.end;
@@ -356,7 +381,7 @@ private:
             const size_t head = type == 14 ? 1 : 3;
             std::vector<size_t> offsets;
             for (size_t at = payload + head; at + w <= payload + len; at += w) {
-                auto it = moved.find(udynAt(at, w));
+                auto it = moved.find(bytes.u(at, w));
                 if (it == moved.end()) throw Error("pli: frame " + std::to_string(f.number) + " refers to a tag outside it");
                 offsets.push_back(it->second);
             }
@@ -388,36 +413,19 @@ private:
         size_t pos = f.rawBegin;
         int w = 2;
         double precision = f.sourcePrecision > 0 ? f.sourcePrecision : 128;
-        auto byteAt = [&](size_t at) {
-            if (at >= f.rawEnd) throw Error("pli: frame " + std::to_string(f.number) + ": a tag runs past the frame");
-            return static_cast<unsigned char>(src[at]);
-        };
-        auto uAt = [&](size_t at, int width) {
-            unsigned long v = 0;
-            for (int k = 0; k < width; ++k) v |= static_cast<unsigned long>(byteAt(at + k)) << (8 * k);
-            return v;
-        };
-        auto sAt = [&](size_t at, int width) {
-            const unsigned long v = uAt(at, width), sign = 1ul << (8 * width - 1);
-            const long magnitude = static_cast<long>(v & (sign - 1));
-            return (v & sign) ? -magnitude : magnitude;
-        };
+        const FrameBytes bytes(src, f.rawEnd, f.number);
         constexpr int W = 4;
         size_t precisionTag = 0;
         while (pos < f.rawEnd) {
-            const SourceTag t = sourceTag(src, pos, f.rawEnd, f.number);
+            const SourceTag t = sourceTag(bytes, pos);
             const size_t start = t.start, at0 = t.payload, end = t.end, len = t.end - t.payload;
             const unsigned type = t.type;
             pos = end;
             if (type >= 1 && type <= 3) { w = type == 1 ? 1 : type == 2 ? 2 : 4; continue; }
-            auto head = [&](std::string& p) {
-                putU16To(p, static_cast<unsigned>(f.number));
-                p += f.suffix.empty() ? '\0' : f.suffix[0];
-            };
             std::string p;
             switch (type) {
             case 22: {  // IMAGE_BEGIN, the SET_DATA byte readers skip, W = 4 for the rest, our precision
-                head(p);
+                p = frameHeader(f);
                 moved[start] = tag(22, p);
                 out_ += static_cast<char>(2);
                 out_ += static_cast<char>(3);
@@ -428,7 +436,7 @@ private:
                 continue;
             }
             case 25:  // PRECISION_SCALE: ours, the chains below are converted to it
-                precision = static_cast<double>(sAt(at0, w));
+                precision = static_cast<double>(bytes.s(at0, w));
                 sdyn(p, 16384, W);
                 break;
             case 10:
@@ -436,58 +444,46 @@ private:
                 const size_t n = modern ? (len >= size_t(2 * w + 2) ? (len - 2 * w - 2) / (4 * w + 2) : 0)
                                         : (len >= size_t(2 * w + 1) ? (len - 2 * w - 1) / (4 * w + 3) : 0);
                 size_t at = at0;
-                const double ratio = (modern ? byteAt(at++) : level.headerMaxThickness) / 255.0;
+                const double ratio = (modern ? bytes.byte(at++) : level.headerMaxThickness) / 255.0;
                 std::vector<std::pair<long, long>> pts;
                 std::vector<double> thick;
                 const double k = 16384.0 / (precision > 0 ? precision : 128);
-                long x = sAt(at, w), y = sAt(at + w, w);
+                long x = bytes.s(at, w), y = bytes.s(at + w, w);
                 at += 2 * w;
                 pts.emplace_back(std::lround(x * k), std::lround(y * k));
-                thick.push_back(byteAt(at++) * ratio);
+                thick.push_back(bytes.byte(at++) * ratio);
                 for (size_t q = 0; q < n; ++q) {
-                    x += sAt(at, w);
-                    y += sAt(at + w, w);
+                    x += bytes.s(at, w);
+                    y += bytes.s(at + w, w);
                     at += 2 * w;
                     pts.emplace_back(std::lround(x * k), std::lround(y * k));
-                    if (modern) thick.push_back(byteAt(at++) * ratio);
-                    else { thick.push_back(uAt(at, 2) / 256.0 * ratio); at += 2; }
-                    x += sAt(at, w);
-                    y += sAt(at + w, w);
+                    if (modern) thick.push_back(bytes.byte(at++) * ratio);
+                    else { thick.push_back(bytes.u(at, 2) / 256.0 * ratio); at += 2; }
+                    x += bytes.s(at, w);
+                    y += bytes.s(at + w, w);
                     at += 2 * w;
                     pts.emplace_back(std::lround(x * k), std::lround(y * k));
-                    thick.push_back(byteAt(at++) * ratio);
+                    thick.push_back(bytes.byte(at++) * ratio);
                 }
-                double maxT = 0;
-                for (double t : thick) maxT = std::max(maxT, t);
-                const int M = std::clamp(static_cast<int>(std::ceil(maxT)), 1, 255);
-                p += static_cast<char>(M);
-                auto tb = [&](double t) { return static_cast<char>(std::clamp(std::lround(t / M * 255.0), 0l, 255l)); };
-                sdyn(p, pts[0].first, W);
-                sdyn(p, pts[0].second, W);
-                p += tb(thick[0]);
-                for (size_t i = 1; i < pts.size(); ++i) {
-                    sdyn(p, pts[i].first - pts[i - 1].first, W);
-                    sdyn(p, pts[i].second - pts[i - 1].second, W);
-                    p += tb(thick[i]);
-                }
+                p = chainPayload(pts, thick, W);
                 break;
             }
             case 17:  // COLOR: style, attribute, style ids
-                p += static_cast<char>(byteAt(at0));
-                p += static_cast<char>(byteAt(at0 + 1));
-                for (size_t at = at0 + 2; at + w <= end; at += w) udyn(p, uAt(at, w), W);
+                p += static_cast<char>(bytes.byte(at0));
+                p += static_cast<char>(bytes.byte(at0 + 1));
+                for (size_t at = at0 + 2; at + w <= end; at += w) udyn(p, bytes.u(at, w), W);
                 break;
             case 14:    // GROUP: type, offsets
             case 16: {  // IMAGE: frame header, offsets
                 size_t at = at0;
-                if (type == 14) p += static_cast<char>(byteAt(at++));
+                if (type == 14) p += static_cast<char>(bytes.byte(at++));
                 else {
-                    head(p);
+                    p = frameHeader(f);
                     at += 2;  // before 6.6 the frame header is the number alone
                     udyn(p, precisionTag, W);
                 }
                 for (; at + w <= end; at += w) {
-                    auto it = moved.find(uAt(at, w));
+                    auto it = moved.find(bytes.u(at, w));
                     if (it == moved.end()) throw Error("pli: frame " + std::to_string(f.number) + " refers to a tag outside it");
                     udyn(p, it->second, W);
                 }
@@ -511,13 +507,13 @@ private:
                 break;
             }
             case 24:  // OUTLINE_OPTIONS: cap, join, miters
-                p += static_cast<char>(byteAt(at0));
-                p += static_cast<char>(byteAt(at0 + 1));
-                sdyn(p, sAt(at0 + 2, w), W);
-                sdyn(p, sAt(at0 + 2 + w, w), W);
+                p += static_cast<char>(bytes.byte(at0));
+                p += static_cast<char>(bytes.byte(at0 + 1));
+                sdyn(p, bytes.s(at0 + 2, w), W);
+                sdyn(p, bytes.s(at0 + 2 + w, w), W);
                 break;
             case 26:  // AUTOCLOSE_TOLERANCE
-                sdyn(p, sAt(at0, w), W);
+                sdyn(p, bytes.s(at0, w), W);
                 break;
             default:  // TEXT, BITMAP, …: as they are
                 moved[start] = out_.size();

@@ -110,49 +110,41 @@ class ToonAlgoDocker(DockWidget):
             self.status.setText("Open a document first.")
         return doc
 
-    def smart_scribbles(self):
+    def _run(self, title, settings, work, message, refresh=True):
+        """One tool on the active document: remember its settings, run it with progress, report."""
         doc = self._doc()
         if doc is None:
             return None
-        for key, value in (("sketch", self.sketch.currentText()), ("scribbles", self.scribbles.currentText()),
-                           ("local", str(self.local.isChecked()).lower()), ("masks", str(self.masks.isChecked()).lower())):
+        for key, value in settings:
             _save(key, value)
-        result = run_with_progress(self, "Smart Scribbles", lambda p: host.run_smart_scribbles(
-            doc, self.sketch.currentText(), self.scribbles.currentText(), self.local.isChecked(), self.masks.isChecked(), p))
+        result = run_with_progress(self, title, lambda p: work(doc, p))
         if result is not None:
-            self.status.setText("Smart Scribbles: %d labels, %d strokes left unlabelled." % (len(result.layers), result.unlabelled))
-            self.refresh()
+            self.status.setText(message(result))
+            if refresh:
+                self.refresh()
         return result
 
+    def smart_scribbles(self):
+        sketch, scribbles, local, masks = self.sketch.currentText(), self.scribbles.currentText(), self.local.isChecked(), self.masks.isChecked()
+        return self._run("Smart Scribbles",
+                         (("sketch", sketch), ("scribbles", scribbles), ("local", str(local).lower()), ("masks", str(masks).lower())),
+                         lambda doc, p: host.run_smart_scribbles(doc, sketch, scribbles, local, masks, p),
+                         lambda r: "Smart Scribbles: %d labels, %d strokes left unlabelled." % (len(r.layers), r.unlabelled))
+
     def vectorize(self):
-        doc = self._doc()
-        if doc is None:
-            return None
-        _save("ink", self.ink.currentText())
-        _save("base", str(self.base.isChecked()).lower())
-        count = run_with_progress(self, "Vectorize", lambda p: host.run_vectorize(doc, self.ink.currentText(), self.base.isChecked(), p))
-        if count is not None:
-            self.status.setText("Vectorize: %d strokes in a new vector layer." % count)
-            self.refresh()
-        return count
+        ink, base = self.ink.currentText(), self.base.isChecked()
+        return self._run("Vectorize", (("ink", ink), ("base", str(base).lower())),
+                         lambda doc, p: host.run_vectorize(doc, ink, base, p),
+                         lambda n: "Vectorize: %d strokes in a new vector layer." % n)
 
     def inbetween(self):
-        doc = self._doc()
-        if doc is None:
-            return None
-        _save("animated", self.animated.currentText())
-        n = run_with_progress(self, "Inbetween", lambda p: host.run_inbetween(doc, self.animated.currentText(), p))
-        if n is not None:
-            self.status.setText("Inbetween: %d new frames." % n)
-        return n
+        animated = self.animated.currentText()
+        return self._run("Inbetween", (("animated", animated),),
+                         lambda doc, p: host.run_inbetween(doc, animated, p),
+                         lambda n: "Inbetween: %d new frames." % n, refresh=False)
 
     def denoise(self):
-        doc = self._doc()
-        if doc is None:
-            return None
-        _save("animated", self.animated.currentText())
-        _save("level", self.level.value())
-        n = run_with_progress(self, "Denoise", lambda p: host.run_denoise(doc, self.animated.currentText(), self.level.value(), p))
-        if n is not None:
-            self.status.setText("Denoise: %d frames." % n)
-        return n
+        animated, level = self.animated.currentText(), self.level.value()
+        return self._run("Denoise", (("animated", animated), ("level", level)),
+                         lambda doc, p: host.run_denoise(doc, animated, level, p),
+                         lambda n: "Denoise: %d frames." % n, refresh=False)
