@@ -6,6 +6,7 @@ add_executable(toonalgo_cli
     stats.cpp
     demo_report.cpp
     drawing_input.cpp
+    level_preview.cpp
     gif_writer.cpp
     demo_denoise.cpp
     demo_inbetween.cpp

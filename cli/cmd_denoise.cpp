@@ -174,8 +174,7 @@ int runDenoise(const Argv& argv)
         for (int k = 0; k < n; ++k) {
             outStrokes += out[k].strokeCount();
             if (levels[k] <= 0 && !a.has("--baseline")) continue;  // level 0: the frame as it was, every byte
-            level.frames[k].drawing = out[k];
-            level.frames[k].modified = true;
+            level.frames[k].replaceDrawing(out[k]);
         }
         writeFileAtomically(outDir.string(), writePli(level));
     } else {

@@ -2,14 +2,18 @@
 #include "args.h"
 #include "commands.h"
 #include "drawing_input.h"
+#include "level_preview.h"
 #include "progress_bar.h"
 #include "stats.h"
 
+#include "toonalgo/core/bounds.h"
 #include "toonalgo/core/error.h"
+#include "toonalgo/core/transform.h"
 #include "toonalgo/io/graph_file.h"
 #include "toonalgo/render/render.h"
 
 #include <filesystem>
+#include <memory>
 
 namespace toonalgo::cli {
 
@@ -18,7 +22,9 @@ int runRender(const Argv& argv)
     Args a("render", "IN... -o OUT.png [options]",
            "Renders drawings with per-vertex widths and round joins/caps, anti-aliased.\n"
            "One input: the drawing. Several inputs: a contact sheet, or an onion skin with --onion.");
-    a.positionals("IN...", 1, -1, "drawings (.json, .svg, .scap, or an OpenToonz .pli level's first frame)");
+    a.positionals("IN...", 1, -1, "drawings (.json, .svg, .scap), or OpenToonz .pli levels (every frame, with its fill regions)");
+    a.option("--frame", "N", "a .pli level: only its frame N");
+    a.flag("--crop", "crop to the drawings (all inputs' bounds and a 20 px margin), e.g. a level small in its camera");
     a.option("-o,--output", "OUT.png", "the PNG to write");
     a.option("--scale", "S", "output pixels per canvas pixel", "1");
     a.option("--color", "MODE", "stroke (own colours), label (colour by label) or fixed", "stroke");
@@ -46,20 +52,59 @@ int runRender(const Argv& argv)
     ProgressBar bar;
     stats.stage("load");
     std::vector<StrokeGraph> frames;
+    std::vector<std::string> names;
+    // A level's frames keep their fill regions: (level, frame) per entry of `frames`, or none.
+    std::vector<std::unique_ptr<PliLevel>> levels;
+    std::vector<std::pair<const PliLevel*, const PliFrame*>> levelFrames;
     for (size_t i = 0; i < a.inputs().size(); ++i) {
-        frames.push_back(loadDrawing(a.inputs()[i]));
+        const std::string& in = a.inputs()[i];
+        const std::string name = std::filesystem::path(in).filename().string();
+        if (isPli(in)) {
+            levels.push_back(std::make_unique<PliLevel>(loadLevel(in)));
+            const int only = a.has("--frame") ? a.integer("--frame") : 0;
+            if (only) levelFrame(*levels.back(), only, in);  // an error naming the file when it lacks the frame
+            for (const PliFrame& f : levels.back()->frames) {
+                if (only && (f.number != only || !f.suffix.empty())) continue;
+                frames.push_back(f.drawing);
+                names.push_back(name + " frame " + std::to_string(f.number) + f.suffix);
+                levelFrames.emplace_back(levels.back().get(), &f);
+            }
+        } else {
+            frames.push_back(loadDrawing(in));
+            names.push_back(name);
+            levelFrames.emplace_back(nullptr, nullptr);
+        }
         stats.graphCounts("input" + std::to_string(i), frames.back());
         bar.update(static_cast<double>(i + 1) / a.inputs().size(), "loading");
     }
+    Box2 crop;
+    for (const StrokeGraph& g : frames) crop.add(graphBounds(g));
+    crop.inflate(20);
+    const bool cropping = a.has("--crop") && !crop.empty();
+    auto draw = [&](size_t i, const StrokeGraph& g) {
+        if (levelFrames[i].first) return renderLevelFrame(*levelFrames[i].first, *levelFrames[i].second, opt, cropping ? &crop : nullptr);
+        if (!cropping) return renderGraph(g, opt);
+        StrokeGraph c = g;
+        transformGraph(c, Eigen::Affine2d(Eigen::Translation2d(-crop.min)), false);
+        c.canvasWidth = crop.size().x();
+        c.canvasHeight = crop.size().y();
+        return renderGraph(c, opt);
+    };
     stats.stage("render");
     bar.update(0, "rendering");
     Raster image(1, 1, opt.background);
     if (a.has("--onion")) {
         const int k = a.integer("--onion");
         if (k < 0 || k >= static_cast<int>(frames.size())) throw UsageError{"--onion frame out of range"};
+        if (cropping)
+            for (StrokeGraph& g : frames) {
+                transformGraph(g, Eigen::Affine2d(Eigen::Translation2d(-crop.min)), false);
+                g.canvasWidth = crop.size().x();
+                g.canvasHeight = crop.size().y();
+            }
         image = renderOnionSkin(frames, k, opt);
     } else if (frames.size() == 1) {
-        image = renderGraph(frames[0], opt);
+        image = draw(0, frames[0]);
     } else {
         std::vector<Raster> tiles;
         std::vector<std::string> captions;
@@ -68,8 +113,8 @@ int runRender(const Argv& argv)
             StrokeGraph f = frames[i];
             f.canvasWidth = frames[0].canvasWidth;
             f.canvasHeight = frames[0].canvasHeight;
-            tiles.push_back(renderGraph(f, opt));
-            captions.push_back(std::filesystem::path(a.inputs()[i]).filename().string());
+            tiles.push_back(draw(i, f));
+            captions.push_back(names[i]);
             bar.update(static_cast<double>(i + 1) / frames.size(), "rendering");
         }
         image = contactSheet(tiles, captions, a.integer("--columns"));

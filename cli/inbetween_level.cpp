@@ -9,9 +9,11 @@
 #include "toonalgo/core/error.h"
 #include "toonalgo/inbetween/session.h"
 #include "toonalgo/opentoonz/pli.h"
+#include "toonalgo/opentoonz/pli_fills.h"
 
 #include <algorithm>
 #include <filesystem>
+#include <iostream>
 #include <map>
 #include <sstream>
 
@@ -21,6 +23,27 @@ Ease easeOption(const Args& a)
 {
     const std::string e = a.choice("--ease", {"linear", "in", "out", "inout"});
     return e == "in" ? Ease::In : e == "out" ? Ease::Out : e == "inout" ? Ease::InOut : Ease::Linear;
+}
+
+void FillCarrier::carry(const PliFrame& keyA, const PliFrame& keyB, double t, const std::vector<StrokeOrigin>& origins, PliFrame& inbetween)
+{
+    std::string problems;
+    for (const bool fromA : {t < 0.5, t >= 0.5}) {
+        const PliFrame& key = fromA ? keyA : keyB;
+        if (key.fills.empty()) continue;
+        std::vector<StrokeDescent> descent;
+        for (const StrokeOrigin& o : origins) descent.push_back({fromA ? o.strokeA : o.strokeB, fromA ? o.fractionA : o.fractionB});
+        FillTransfer transfer = transferFills(key, inbetween.drawing, descent);
+        if (transfer.problem.empty()) {
+            inbetween.fills = std::move(transfer.fills);
+            ++carried;
+            return;
+        }
+        problems += (problems.empty() ? "" : "; ") + transfer.problem;
+    }
+    if (problems.empty()) return;  // neither key has fills
+    ++notCarried;
+    std::cerr << "note: frame " << inbetween.number << inbetween.suffix << " gets no fill regions: " << problems << "\n";
 }
 
 int inbetweenLevel(const Args& a)
@@ -62,6 +85,7 @@ int inbetweenLevel(const Args& a)
     // Each gap between keys is filled frame by frame (t = i / gap), or with --frames N / --timing.
     stats.stage("interpolate");
     int added = 0;
+    FillCarrier fillCarrier;
     for (size_t k = 0; k < sessions.size(); ++k) {
         const int gap = keys[k + 1] - keys[k];
         std::vector<double> times;
@@ -84,8 +108,11 @@ int inbetweenLevel(const Args& a)
             PliFrame f;
             f.number = letters ? keys[k] : keys[k] + static_cast<int>(i) + 1;
             if (letters) f.suffix = std::string(1, static_cast<char>('a' + i));
-            f.drawing = sessions[k]->frame(applyEase(times[i], ease));
+            const double t = applyEase(times[i], ease);
+            std::vector<StrokeOrigin> origins;
+            f.drawing = sessions[k]->frame(t, &origins);
             for (int s = 0; s < f.drawing.strokeCount(); ++s) f.drawing.stroke(s).properties.erase("pli_style");
+            fillCarrier.carry(level.frames[byNumber[keys[k]]], level.frames[byNumber[keys[k + 1]]], t, origins, f);
             auto existing = letters ? byNumber.end() : byNumber.find(f.number);
             if (existing != byNumber.end()) level.frames[existing->second] = std::move(f);  // an inbetween slot: replaced
             else {
@@ -102,6 +129,8 @@ int inbetweenLevel(const Args& a)
     else writeFileAtomically(out, writePli(level));
     stats.count("inbetweens", added);
     stats.count("frames", static_cast<double>(level.frames.size()));
+    stats.count("inbetweens_filled", fillCarrier.carried);
+    stats.count("inbetweens_unfilled", fillCarrier.notCarried);
     stats.write(a.get("--stats"));
     return 0;
 }

@@ -5,6 +5,7 @@
 #include "args.h"
 
 #include "toonalgo/inbetween/composite_interpolation.h"
+#include "toonalgo/opentoonz/pli.h"
 
 namespace toonalgo::cli {
 
@@ -12,5 +13,13 @@ int inbetweenLevel(const Args& args);
 
 // --ease as the library's Ease (linear, in, out, inout).
 Ease easeOption(const Args& args);
+
+// Fill regions for inbetweens: each new frame takes those of the nearer key, else of the other one
+// (transferFills along the strokes' origins); a frame neither can be carried onto is named on stderr
+// with the reasons, and OpenToonz shows it unfilled.
+struct FillCarrier {
+    int carried = 0, notCarried = 0;
+    void carry(const PliFrame& keyA, const PliFrame& keyB, double t, const std::vector<StrokeOrigin>& origins, PliFrame& inbetween);
+};
 
 }  // namespace toonalgo::cli

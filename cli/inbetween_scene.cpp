@@ -90,24 +90,29 @@ int inbetweenScene(const Args& a)
         keys.push_back({rows[r].frame, r, n});
         r += n;
     }
-    auto frameOf = [&](int number) -> const StrokeGraph& {
-        for (const PliFrame& f : pli.frames)
-            if (f.number == number) return f.drawing;
+    auto frameOf = [&](int number) -> size_t {
+        for (size_t i = 0; i < pli.frames.size(); ++i)
+            if (pli.frames[i].number == number) return i;
         throw Error(levelPath.string() + ": the scene exposes frame " + std::to_string(number) + ", which the level lacks");
     };
     int nextFrame = 1;
     for (const PliFrame& f : pli.frames) nextFrame = std::max(nextFrame, f.number + 1);
     stats.stage("interpolate");
     int added = 0;
+    FillCarrier fillCarrier;
     const Ease ease = easeOption(a);
     for (size_t k = 0; k + 1 < keys.size(); ++k) {
         if (keys[k].length < 2 || keys[k + 1].row != keys[k].row + keys[k].length) continue;  // nothing held, or a gap
-        InbetweenSession session(frameOf(keys[k].drawing), frameOf(keys[k + 1].drawing));
+        const size_t keyFrame = frameOf(keys[k].drawing), nextKeyFrame = frameOf(keys[k + 1].drawing);
+        InbetweenSession session(pli.frames[keyFrame].drawing, pli.frames[nextKeyFrame].drawing);
         for (int j = 1; j < keys[k].length; ++j) {
             PliFrame f;
             f.number = nextFrame++;
-            f.drawing = session.frame(applyEase(static_cast<double>(j) / keys[k].length, ease));
+            const double t = applyEase(static_cast<double>(j) / keys[k].length, ease);
+            std::vector<StrokeOrigin> origins;
+            f.drawing = session.frame(t, &origins);
             for (int s = 0; s < f.drawing.strokeCount(); ++s) f.drawing.stroke(s).properties.erase("pli_style");
+            fillCarrier.carry(pli.frames[keyFrame], pli.frames[nextKeyFrame], t, origins, f);
             pli.frames.push_back(std::move(f));
             rows[keys[k].row + j] = {levelId, pli.frames.back().number};
             ++added;
@@ -124,6 +129,8 @@ int inbetweenScene(const Args& a)
     else writeFileAtomically(out.string(), newScene);
     stats.count("inbetweens", added);
     stats.count("keys", static_cast<double>(keys.size()));
+    stats.count("inbetweens_filled", fillCarrier.carried);
+    stats.count("inbetweens_unfilled", fillCarrier.notCarried);
     stats.write(a.get("--stats"));
     return 0;
 }

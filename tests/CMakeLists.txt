@@ -32,6 +32,7 @@ ecm_add_tests(
     test_inbetween_tools.cpp
     test_denoise.cpp
     test_pli.cpp
+    test_pli_fills.cpp
     test_vectorize.cpp
     test_reverse_drawing.cpp
     test_kra.cpp

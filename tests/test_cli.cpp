@@ -9,6 +9,7 @@
 #include "toonalgo/io/graph_file.h"
 #include "toonalgo/krita/kra.h"
 #include "toonalgo/opentoonz/pli.h"
+#include "toonalgo/opentoonz/pli_fills.h"
 #include "toonalgo/opentoonz/tnz.h"
 
 #include <QDir>
@@ -337,17 +338,34 @@ private Q_SLOTS:
         QVERIFY(toonalgo::test::graphDifference(ib.frames[1].drawing, in.frames[1].drawing) != "");
         QVERIFY(ib.frames[1].drawing.strokeCount() >= 10);
         // The keys and the frames after them keep their fill regions (this 5.5 level is transcoded);
-        // the new inbetweens have none. `info` reports both.
+        // the new inbetweens take the nearer key's: frame 2 key 1's, frame 3 key 4's, branch for branch
+        // with w moved onto their strokes. `info` reports them.
         QVERIFY(!in.frames[0].fills.empty());
         QVERIFY(ib.frames[0].fills == in.frames[0].fills && ib.frames[3].fills == in.frames[3].fills && ib.frames[6].fills == in.frames[6].fills);
-        QVERIFY(ib.frames[1].fills.empty());
+        QCOMPARE(ib.frames[1].fills.size(), in.frames[0].fills.size());
+        QCOMPARE(ib.frames[2].fills.size(), in.frames[3].fills.size());
+        for (size_t i = 0; i < in.frames[0].fills.size(); ++i) {
+            QCOMPARE(ib.frames[1].fills[i].style, in.frames[0].fills[i].style);
+            QCOMPARE(std::labs(ib.frames[1].fills[i].intersection), std::labs(in.frames[0].fills[i].intersection));
+        }
+        // Its filled areas are the key's (the ant hardly changes size), a tiny unfilled sliver aside.
+        auto filled = [](const toonalgo::PliFrame& f) {
+            std::vector<double> a;
+            for (const auto& r : toonalgo::fillRegions(f))
+                if (r.style != 0) a.push_back(r.area);
+            return a;
+        };
+        const std::vector<double> keyAreas = filled(in.frames[0]), ibAreas = filled(ib.frames[1]);
+        QCOMPARE(ibAreas.size(), keyAreas.size());
+        for (size_t i = 0; i < keyAreas.size(); ++i)
+            QVERIFY2(std::abs(ibAreas[i] - keyAreas[i]) <= 0.05 * keyAreas[i] + 3, qPrintable(QString("%1 vs %2").arg(ibAreas[i]).arg(keyAreas[i])));
         const auto info = run(cli, {"info", out, "--json"});
         QCOMPARE(info.exitCode, 0);
         const QJsonObject lv = QJsonDocument::fromJson(info.out.toUtf8()).object()["level"].toObject();
         QCOMPARE(lv["version"].toString(), QString("71.0"));
         QCOMPARE(lv["frames"].toArray().size(), 7);
         QCOMPARE(lv["frames"].toArray()[0].toObject()["fill_branches"].toInt(), static_cast<int>(in.frames[0].fills.size()));
-        QCOMPARE(lv["frames"].toArray()[1].toObject()["fill_branches"].toInt(), 0);
+        QCOMPARE(lv["frames"].toArray()[1].toObject()["fill_branches"].toInt(), static_cast<int>(in.frames[0].fills.size()));
         const auto infoIn = run(cli, {"info", level, "--json"});
         QCOMPARE(QJsonDocument::fromJson(infoIn.out.toUtf8()).object()["level"].toObject()["unchanged_frames_on_write"].toString(), QString("transcoded, fills kept"));
         QCOMPARE(run(cli, {"inbetween", level, "--keys", "1,40", "-o", out}).exitCode, 1);       // no frame 40
@@ -425,6 +443,9 @@ private Q_SLOTS:
         const toonalgo::PliLevel level = toonalgo::readPli(toonalgo::readFile((dir.path() + "/out/ant_inbetweened.pli").toStdString()));
         QCOMPARE(level.frames.size(), size_t(9));
         QCOMPARE(level.frames.back().number, 9);
+        // The inbetweens carry the fill regions of their nearer key (frames 1 and 4 of the level).
+        QCOMPARE(level.frames[7].fills.size(), level.frames[0].fills.size());
+        QCOMPARE(level.frames[8].fills.size(), level.frames[3].fills.size());
         QCOMPARE(run(cli, {"inbetween", dir.path() + "/scene.tnz", "--column", "3", "-o", out}).exitCode, 1);  // no such column
         // --in-place: the scene is replaced, the previous one kept as a backup.
         QFile original(dir.path() + "/scene.tnz");

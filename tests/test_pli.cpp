@@ -15,6 +15,7 @@
 #include <QJsonObject>
 #include <QTest>
 
+#include <cstring>
 #include <filesystem>
 
 using namespace toonalgo;
@@ -142,7 +143,28 @@ private Q_SLOTS:
             p16(ch, 100); p16(ch, 0); ch += static_cast<char>(255);
             p16(ch, 100); p16(ch, 0); ch += static_cast<char>(255);
             const size_t o3 = tag(10, ch);
+            // Fill data (§4): one intersection with two branches on stroke 0, at w = 0.25 (8 bytes: the
+            // high word big-endian, the low word in the file's order) and w = 1 (one byte).
+            std::string fd;
+            auto p32 = [&](std::string& p, unsigned long v) { for (int k = 0; k < 4; ++k) p += static_cast<char>((v >> (8 * (be ? 3 - k : k))) & 0xff); };
+            p32(fd, 2);
+            uint64_t bits;
+            const double quarter = 0.25;
+            std::memcpy(&bits, &quarter, sizeof bits);
+            for (int branch = 0; branch < 2; ++branch) {
+                p16(fd, 0);                          // stroke 0
+                p16(fd, branch == 0 ? 1 : 0x8001);   // +1 (getting out) / −1 (sign bit, magnitude 1)
+                p16(fd, 1 - branch);                 // next branch
+                p16(fd, 1);                          // fill style 1
+                if (branch == 1) fd += static_cast<char>(0x81);
+                else {
+                    for (int k = 3; k >= 0; --k) fd += static_cast<char>((bits >> (32 + 8 * k)) & 0xff);
+                    p32(fd, static_cast<unsigned long>(bits & 0xffffffffu));
+                }
+            }
+            const size_t o4 = tag(21, fd);
             std::string img; p16(img, 1); img += '\0'; p16(img, static_cast<unsigned>(o1)); p16(img, static_cast<unsigned>(o2)); p16(img, static_cast<unsigned>(o3));
+            p16(img, static_cast<unsigned>(o4));
             tag(16, img);
             u8(0);
             return b;
@@ -159,6 +181,16 @@ private Q_SLOTS:
         QVERIFY((s.points.back() - Vec2(960 + 1.5625 * k, 540)).norm() < 1e-9);
         QVERIFY(std::abs(s.width[0] - 2 * 2 * k) < 1e-9);
         QCOMPARE(s.color, std::string("#000000"));
+        // The fill data reads alike in both byte orders, and a big-endian level (re-encoded from its
+        // graph, as its frames cannot be copied) keeps it.
+        QCOMPARE(be.frames[0].fills.size(), size_t(2));
+        QVERIFY(be.frames[0].fills == le.frames[0].fills);
+        QCOMPARE(be.frames[0].fills[0].w, 0.25);
+        QCOMPARE(be.frames[0].fills[1].w, 1.0);
+        QCOMPARE(be.frames[0].fills[1].intersection, -1L);
+        const PliLevel again = readPli(writePli(be));
+        QCOMPARE(again.frames[0].fills.size(), size_t(2));
+        QCOMPARE(again.frames[0].fills[0].w, 0.25);  // one straight quadratic: w is the same on its polyline
     }
 
     void arrowStyleAndPlacement()
@@ -263,9 +295,13 @@ private Q_SLOTS:
                 QVERIFY(b.frames[f].fills == a.frames[f].fills);
             }
         }
-        // A modified frame is encoded from its graph instead (and loses what the graph cannot hold).
-        PliLevel m = level("arrow.pli");
+        // A modified frame is encoded from its graph instead; its fill data comes along, re-expressed on
+        // the written polylines (test_pli_fills), and a new drawing (replaceDrawing) drops it.
+        PliLevel m = level("otlogo.pli");
+        QVERIFY(!m.frames[0].fills.empty());
         m.frames[0].modified = true;
+        QCOMPARE(readPli(writePli(m)).frames[0].fills.size(), m.frames[0].fills.size());
+        m.frames[0].replaceDrawing(m.frames[0].drawing);
         QCOMPARE(readPli(writePli(m)).tagCounts.count(21), size_t(0));
         // Old levels (5.5) cannot be copied: their frame layout differs from 71.0 (see the next test).
         QVERIFY(!level("ant.pli").framesCopyable());

@@ -321,10 +321,26 @@ std::vector<int> InbetweenModel::movingNodes() const
     return out;
 }
 
-StrokeGraph InbetweenModel::frame(double t) const
+StrokeGraph InbetweenModel::frame(double t) const { return frame(t, nullptr); }
+
+namespace {
+
+// Arc-length fractions of a stroke's own vertices (a stroke held from a key).
+std::vector<double> ownFractions(const Stroke& s)
+{
+    const std::vector<double> cum = cumulativeArcLength(s.points, s.closed);
+    std::vector<double> f(s.points.size(), 0.0);
+    for (size_t k = 0; k < f.size(); ++k) f[k] = cum.back() > 0 ? cum[k] / cum.back() : 0.0;
+    return f;
+}
+
+}  // namespace
+
+StrokeGraph InbetweenModel::frame(double t, std::vector<StrokeOrigin>* origins) const
 {
     const Impl& m = *d_;
     std::vector<Stroke> strokes;
+    std::vector<StrokeOrigin> from;
     int maxId = 0;
     for (const Stroke& s : m.A.strokes()) maxId = std::max(maxId, s.id);
     for (size_t pi = 0; pi < m.pairs.size(); ++pi) {
@@ -341,12 +357,30 @@ StrokeGraph InbetweenModel::frame(double t) const
             s.points.push_back(vec(pts[k]));
             s.width.push_back((1 - t) * sp.wa[k] + t * sp.wb[k]);
         }
+        // Vertex k sits at fraction k / divisions of both resampled keys (6.3.3); B's were reversed
+        // (closed: and rotated by one) and shifted as in the constructor.
+        StrokeOrigin origin;
+        origin.strokeA = src.id;
+        origin.strokeB = m.B.stroke(sp.b).id;
+        {
+            const StrokeMatch& match = m.matching.pairs[pi];
+            const int n = static_cast<int>(pts.size());
+            const int divisions = s.closed ? n : n - 1;
+            const int shift = s.closed && match.shift != 0 ? static_cast<int>(std::lround(static_cast<double>(match.shift) * n / 32.0)) % n : 0;
+            for (int k = 0; k < n; ++k) {
+                origin.fractionA.push_back(static_cast<double>(k) / divisions);
+                int kb = s.closed ? (k + shift) % n : k;  // index into B's reversed, rotated samples
+                if (match.reversed) kb = s.closed ? (n - kb) % n : n - 1 - kb;
+                origin.fractionB.push_back(static_cast<double>(kb) / divisions);
+            }
+        }
         // Occluded parts come from the nearer key (B's flipped into A's direction when reversed).
         const bool fromB = t >= 0.5;
         const Stroke& occ = fromB ? m.B.stroke(sp.b) : src;
         auto hidden = occ.properties.find("hidden");
         if (hidden == occ.properties.end()) {
             strokes.push_back(std::move(s));
+            from.push_back(std::move(origin));
             continue;
         }
         // Keep the visible runs of vertices (uniform resampling: index ∝ arc length).
@@ -367,16 +401,20 @@ StrokeGraph InbetweenModel::frame(double t) const
         run.points.clear();
         run.width.clear();
         run.closed = false;
+        StrokeOrigin runOrigin{origin.strokeA, origin.strokeB, {}, {}};
         auto flush = [&] {
             if (run.size() >= 2) {
                 Stroke out = run;
                 out.id = piece == 0 ? src.id : maxId + 1 + 4096 * (1 + piece) + src.id;
                 out.properties.erase("hidden");
                 strokes.push_back(std::move(out));
+                from.push_back(runOrigin);
                 ++piece;
             }
             run.points.clear();
             run.width.clear();
+            runOrigin.fractionA.clear();
+            runOrigin.fractionB.clear();
         };
         for (int k = 0; k < n; ++k) {
             const double f = n > 1 ? static_cast<double>(k) / (n - 1) : 0.0;
@@ -384,6 +422,8 @@ StrokeGraph InbetweenModel::frame(double t) const
             if (isHidden) { flush(); continue; }
             run.points.push_back(s.points[k]);
             run.width.push_back(s.width[k]);
+            runOrigin.fractionA.push_back(origin.fractionA[static_cast<size_t>(k)]);
+            runOrigin.fractionB.push_back(origin.fractionB[static_cast<size_t>(k)]);
         }
         flush();
     }
@@ -393,11 +433,16 @@ StrokeGraph InbetweenModel::frame(double t) const
         const StrokeGraph& key = fromA ? m.A : m.B;
         for (int i : fromA ? m.matching.unmatchedA : m.matching.unmatchedB) {
             Stroke s = key.stroke(i);
+            StrokeOrigin origin;
+            (fromA ? origin.strokeA : origin.strokeB) = s.id;
+            (fromA ? origin.fractionA : origin.fractionB) = ownFractions(s);
             if (!fromA) s.id = maxId + 1 + s.id;  // keep ids unique
             s.time.clear();
             strokes.push_back(std::move(s));
+            from.push_back(std::move(origin));
         }
     }
+    if (origins) *origins = std::move(from);
     const double w = std::max(m.A.canvasWidth, m.B.canvasWidth), h = std::max(m.A.canvasHeight, m.B.canvasHeight);
     return graphFromStrokes(std::move(strokes), w, h, 1e-9 * std::max(1.0, std::hypot(w, h)), true);
 }

@@ -498,9 +498,11 @@ void blendTrajectoriesAcrossKeys(std::vector<InbetweenSession*>& chain)
         }
 }
 
-StrokeGraph InbetweenSession::frame(double t) const
+StrokeGraph InbetweenSession::frame(double t) const { return frame(t, nullptr); }
+
+StrokeGraph InbetweenSession::frame(double t, std::vector<StrokeOrigin>* origins) const
 {
-    StrokeGraph f = d_->model->frame(t);
+    StrokeGraph f = d_->model->frame(t, origins);
     if (!d_->haveBreakdown) return f;
     // Strokes the breakdown covers: A → breakdown before it, breakdown → B after it.
     const double tb = d_->breakdownT;
@@ -513,6 +515,7 @@ StrokeGraph InbetweenSession::frame(double t) const
             s.id = it->second;
         }
         strokes.push_back(std::move(s));
+        if (origins) origins->emplace_back();  // drawn by the breakdown, not by a key
     }
     return graphFromStrokes(std::move(strokes), f.canvasWidth, f.canvasHeight, 1e-9 * std::max(1.0, f.canvasDiagonal()), true);
 }

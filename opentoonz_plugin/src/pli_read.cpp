@@ -285,7 +285,8 @@ private:
     }
 
     // §4 INTERSECTION_DATA: raw u32 count; per branch sdyn stroke, sdyn ±(intersection + 1), udyn next,
-    // u16 style, w as one byte (0x80: 0, 0x81: 1) or 8 (high u32 big-endian, then low u32 little-endian).
+    // u16 style, w as one byte (top bit set; 0x81: 1, 0x80: 0) or 8: the high u32 big-endian, then the
+    // low u32 in the file's byte order (pli_io.cpp readIntersectionDataTag).
     void fills()
     {
         const unsigned long count = u32();
@@ -297,17 +298,16 @@ private:
             b.style = u16();
             need(1);
             const unsigned char first = static_cast<unsigned char>(b_[pos_]);
-            if (first == 0x80 || first == 0x81) {
-                b.w = first == 0x81 ? 1.0 : 0.0;
+            if (first & 0x80) {  // a double in [0, 1] never has its sign bit set
+                b.w = (first & 1) ? 1.0 : 0.0;
                 ++pos_;
             } else {
                 need(8);
-                uint64_t hi = 0, lo = 0;
+                uint64_t hi = 0;
                 for (int i = 0; i < 4; ++i) hi = hi << 8 | static_cast<unsigned char>(b_[pos_ + i]);
-                for (int i = 3; i >= 0; --i) lo = lo << 8 | static_cast<unsigned char>(b_[pos_ + 4 + i]);
-                const uint64_t bits = hi << 32 | lo;
+                pos_ += 4;
+                const uint64_t bits = hi << 32 | u32();
                 std::memcpy(&b.w, &bits, sizeof b.w);
-                pos_ += 8;
             }
             current_.fills.push_back(b);
         }
@@ -371,7 +371,7 @@ private:
         while (pos_ < end_) objects.push_back(udyn(width_));
         f.suffix = current_.suffix.empty() ? f.suffix : current_.suffix;
         std::vector<Stroke> strokes;
-        int style = 1, groupCounter = 0;
+        int style = 1, groupCounter = 0, loadIndex = 0;
         std::function<void(size_t, const std::string&)> walk = [&](size_t offset, const std::string& label) {
             if (auto c = colors_.find(offset); c != colors_.end()) { style = c->second; return; }
             if (auto g = groups_.find(offset); g != groups_.end()) {
@@ -381,9 +381,14 @@ private:
                 return;
             }
             auto ch = chains_.find(offset);
-            if (ch == chains_.end() || ch->second.quads.empty()) return;
-            Stroke s = flatten(ch->second);
+            if (ch == chains_.end()) return;
+            const int index = loadIndex++;  // OpenToonz adds a stroke for every chain, in this order
+            if (ch->second.quads.empty()) return;
+            std::vector<double> vertexW;
+            Stroke s = flatten(ch->second, vertexW);
             if (s.points.size() < 2) return;
+            f.loadIndex.push_back(index);
+            f.vertexW.push_back(std::move(vertexW));
             s.label = label;
             auto st = styles_.find(style);
             if (st != styles_.end() && st->second.hasColor) s.color = formatColor(st->second.color);
@@ -410,44 +415,56 @@ private:
 
     // Thick quadratics → polyline with widths, adaptively (a quad's flatness is half the distance of
     // its middle control point from the chord midpoint).
-    Stroke flatten(const ChainTag& c) const
+    // `vertexW` receives each vertex's stroke parameter w, as OpenToonz's TStroke has it: control
+    // point i of a chain of m quads sits at w = i / 2m, linear in t within a quad (tstroke.cpp).
+    Stroke flatten(const ChainTag& c, std::vector<double>& vertexW) const
     {
         const double k = opt_.cameraWidth / (opt_.cameraInches * opt_.unitsPerInch);
         Stroke s;
-        auto push = [&](const Vec2& u, double thick) {
+        std::vector<double> w;
+        auto push = [&](const Vec2& u, double thick, double param) {
             s.points.push_back(toPixels(u));
             s.width.push_back(2 * thick * k);  // width = 2 × thickness
+            w.push_back(param);
         };
-        push(c.quads.front().p[0], c.quads.front().t[0]);
-        for (const Quadratic& q : c.quads) {
+        const double m = static_cast<double>(c.quads.size());
+        push(c.quads.front().p[0], c.quads.front().t[0], 0.0);
+        for (size_t qi = 0; qi < c.quads.size(); ++qi) {
+            const Quadratic& q = c.quads[qi];
             const double dev = 0.5 * ((q.p[1] - 0.5 * (q.p[0] + q.p[2])).norm()) * k;
             const int n = std::clamp(static_cast<int>(std::ceil(std::sqrt(dev / std::max(opt_.tolerance, 1e-6)))), 1, 64);
             for (int i = 1; i <= n; ++i) {
                 const double t = static_cast<double>(i) / n, a = (1 - t) * (1 - t), b = 2 * t * (1 - t), cc = t * t;
-                push(a * q.p[0] + b * q.p[1] + cc * q.p[2], a * q.t[0] + b * q.t[1] + cc * q.t[2]);
+                push(a * q.p[0] + b * q.p[1] + cc * q.p[2], a * q.t[0] + b * q.t[1] + cc * q.t[2],
+                     qi + 1 == c.quads.size() && i == n ? 1.0 : (static_cast<double>(qi) + t) / m);
             }
         }
         // Drop repeated points (degenerate quads), keeping the last.
         Stroke out = s;
         out.points.clear();
         out.width.clear();
+        vertexW.clear();
         for (size_t i = 0; i < s.points.size(); ++i) {
             if (!out.points.empty() && (s.points[i] - out.points.back()).norm() < 1e-9) {
                 out.width.back() = s.width[i];
+                vertexW.back() = w[i];
                 continue;
             }
             out.points.push_back(s.points[i]);
             out.width.push_back(s.width[i]);
+            vertexW.push_back(w[i]);
         }
         if (out.points.size() == 1) {
             // A dot (every control point in one place): OpenToonz nudges such quads; we keep a
             // 0.01 px segment, which renders as a disc of the stroke's width.
             out.points.push_back(out.points.front() + Vec2(0.01, 0));
             out.width.push_back(out.width.front());
+            vertexW = {0.0, 1.0};
         }
         if (c.loop && out.points.size() > 3 && (out.points.back() - out.points.front()).norm() < 1e-6) {
             out.points.pop_back();
             out.width.pop_back();
+            vertexW.pop_back();  // the closing segment ends at w = 1
             out.closed = true;
         }
         return out;

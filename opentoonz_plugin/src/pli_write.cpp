@@ -1,5 +1,6 @@
 // .pli writer, version 71.0 (see pli.h and ../shared/docs/opentoonz-pli.md).
 #include "toonalgo/opentoonz/pli.h"
+#include "toonalgo/opentoonz/pli_fills.h"
 
 #include "toonalgo/core/error.h"
 
@@ -293,6 +294,48 @@ private:
         return p;
     }
 
+    // INTERSECTION_DATA payload (§4): u32 branch count, then per branch the stroke index, ±(intersection
+    // + 1), the next branch, the fill style and w (one byte for 0 and 1, else the double's halves).
+    static std::string fillPayload(const std::vector<PliFillBranch>& fills, int w)
+    {
+        std::string p;
+        putU32To(p, fills.size());
+        for (const PliFillBranch& b : fills) {
+            sdyn(p, b.stroke, w);
+            sdyn(p, b.intersection, w);
+            udyn(p, b.next, w);
+            putU16To(p, b.style);
+            if (b.w == 0.0 || b.w == 1.0) p += static_cast<char>(b.w == 1.0 ? 0x81 : 0x80);
+            else {
+                uint64_t bits;
+                std::memcpy(&bits, &b.w, sizeof bits);
+                for (int i = 3; i >= 0; --i) p += static_cast<char>((bits >> (32 + 8 * i)) & 0xff);
+                for (int i = 0; i < 4; ++i) p += static_cast<char>((bits >> (8 * i)) & 0xff);
+            }
+        }
+        return p;
+    }
+
+    // A frame's fill regions after its strokes, at a width that holds every index (autoclose strokes
+    // have indices of −10⁶ and more). They must name the frame's strokes in its load order.
+    size_t fillTag(const PliFrame& f, const std::vector<PliFillBranch>& fills)
+    {
+        long maxAbs = 0;
+        unsigned long maxNext = 0;
+        for (const PliFillBranch& b : fills) {
+            if (b.stroke >= f.drawing.strokeCount())
+                throw Error("pli: frame " + std::to_string(f.number) + ": a fill region names stroke " + std::to_string(b.stroke) + " of " +
+                            std::to_string(f.drawing.strokeCount()));
+            if (b.next >= fills.size() && b.next != 0xffffffffUL)
+                throw Error("pli: frame " + std::to_string(f.number) + ": a fill branch links to branch " + std::to_string(b.next) + " of " +
+                            std::to_string(fills.size()));
+            maxAbs = std::max({maxAbs, std::labs(b.stroke), std::labs(b.intersection)});
+            maxNext = std::max(maxNext, b.next);
+        }
+        setWidth(std::max({width_, widthFor(maxAbs), widthForUnsigned(maxNext)}));
+        return tag(21, fillPayload(fills, width_));
+    }
+
     void frame(const PliFrame& f)
     {
         tag(22, frameHeader(f));     // IMAGE_BEGIN
@@ -345,6 +388,10 @@ private:
             objects.push_back(group(1, members));
             i = j;
         }
+        // Fills of a frame read from a level name its source chains' w: re-expressed on the polylines
+        // written here (transferFills onto the frame's own drawing: exact, vertex for vertex).
+        const std::vector<PliFillBranch> fills = f.vertexW.empty() ? f.fills : transferFills(f, f.drawing).fills;
+        if (!fills.empty()) objects.push_back(fillTag(f, fills));
         unsigned long maxOffset = 0;
         for (size_t o : objects) maxOffset = std::max<unsigned long>(maxOffset, o);
         setWidth(std::max(width_, widthForUnsigned(maxOffset)));
@@ -489,23 +536,9 @@ private:
                 }
                 break;
             }
-            case 21: {  // INTERSECTION_DATA: the fill regions, as read
-                putU32To(p, f.fills.size());
-                for (const PliFillBranch& b : f.fills) {
-                    sdyn(p, b.stroke, W);
-                    sdyn(p, b.intersection, W);
-                    udyn(p, b.next, W);
-                    putU16To(p, b.style);
-                    if (b.w == 0.0 || b.w == 1.0) p += static_cast<char>(b.w == 1.0 ? 0x81 : 0x80);
-                    else {
-                        uint64_t bits;
-                        std::memcpy(&bits, &b.w, sizeof bits);
-                        for (int i = 3; i >= 0; --i) p += static_cast<char>((bits >> (32 + 8 * i)) & 0xff);
-                        for (int i = 0; i < 4; ++i) p += static_cast<char>((bits >> (8 * i)) & 0xff);
-                    }
-                }
+            case 21:  // INTERSECTION_DATA: the fill regions, as read
+                p = fillPayload(f.fills, W);
                 break;
-            }
             case 24:  // OUTLINE_OPTIONS: cap, join, miters
                 p += static_cast<char>(bytes.byte(at0));
                 p += static_cast<char>(bytes.byte(at0 + 1));

@@ -32,6 +32,15 @@ struct InterpolationParams {
     bool holdUnmatched = true;  // unmatched strokes are held from the nearer key
 };
 
+// Where a stroke of an inbetween comes from, so that data tied to the keys' strokes (an OpenToonz
+// level's fill regions, say) can follow it: per key, the id of the key stroke (−1: none) and, per
+// vertex of the inbetween stroke, its arc-length fraction along that key stroke, in [0, 1] (closed
+// strokes: measured from the key stroke's first vertex, wrapping).
+struct StrokeOrigin {
+    int strokeA = -1, strokeB = -1;
+    std::vector<double> fractionA, fractionB;
+};
+
 class InbetweenModel {
 public:
     InbetweenModel(const StrokeGraph& keyA, const StrokeGraph& keyB, Matching matching, InterpolationParams params = {});
@@ -40,6 +49,8 @@ public:
 
     // The drawing at t ∈ [0, 1] (0: key A's matched strokes, 1: key B's, resampled).
     StrokeGraph frame(double t) const;
+    // The same, with the origin of each of its strokes (origins->at(i) for stroke i).
+    StrokeGraph frame(double t, std::vector<StrokeOrigin>* origins) const;
     // Position of key A's node `node` at t (its spiral); throws for nodes no matched stroke touches.
     Vec2 nodeAt(int node, double t) const;
     // The nodes that move (touched by matched strokes), as indices into key A.

@@ -55,6 +55,9 @@ public:
     const std::vector<double>& timing() const;
 
     StrokeGraph frame(double t) const;
+    // The same, with where each stroke comes from (InbetweenModel::frame); strokes a breakdown drew
+    // have no origin in the keys (−1).
+    StrokeGraph frame(double t, std::vector<StrokeOrigin>* origins) const;
     std::vector<StrokeGraph> frames() const;  // at timing()
     const StrokeGraph& key(Key k) const;
     Matching matching() const;                // indices into the current keys

@@ -52,7 +52,25 @@ struct PliFrame {
     // written back from these bytes (fill regions, outline options and all), only its offsets moved.
     size_t rawBegin = 0, rawEnd = 0;
     bool modified = false;  // set after changing `drawing` of a frame that was read
-    std::vector<PliFillBranch> fills;  // as read (written back with unmodified frames)
+    // The frame's fill regions, naming its strokes by load order. Read from the file; written with the
+    // frame whether it is copied or encoded from `drawing`, so whoever replaces `drawing` replaces
+    // these too (transferFills) or clears them.
+    std::vector<PliFillBranch> fills;
+    // Per stroke of `drawing`: its index in the frame's load order (what fill branches name) and the
+    // OpenToonz stroke parameter w of each of its vertices. Empty for frames not read from a file.
+    std::vector<int> loadIndex;
+    std::vector<std::vector<double>> vertexW;
+
+    // A new drawing for a frame that was read: encoded from the graph on write, without the fill
+    // regions of the strokes it replaces (set `fills` afterwards, e.g. from transferFills).
+    void replaceDrawing(StrokeGraph g)
+    {
+        drawing = std::move(g);
+        modified = true;
+        fills.clear();
+        loadIndex.clear();
+        vertexW.clear();
+    }
     double sourcePrecision = 128;      // the precision scale in force when the frame began (it persists)
 };
 

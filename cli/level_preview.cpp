@@ -1,0 +1,48 @@
+#include "level_preview.h"
+
+#include "toonalgo/core/transform.h"
+#include "toonalgo/opentoonz/pli_fills.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+
+namespace toonalgo::cli {
+
+Raster renderLevelFrame(const PliLevel& level, const PliFrame& frame, const RenderOptions& opt, const Box2* crop)
+{
+    StrokeGraph g = frame.drawing;
+    Vec2 origin(0, 0);
+    if (crop) {
+        origin = crop->min;
+        transformGraph(g, Eigen::Affine2d(Eigen::Translation2d(-origin)), false);
+        g.canvasWidth = crop->size().x();
+        g.canvasHeight = crop->size().y();
+    }
+    // Level frames have the camera's size (or the crop's).
+    Raster raster(std::max(1, static_cast<int>(std::ceil(g.canvasWidth * opt.scale - 1e-9))),
+                  std::max(1, static_cast<int>(std::ceil(g.canvasHeight * opt.scale - 1e-9))), opt.background);
+    const cv::Size size(raster.width(), raster.height());
+    for (const PliRegion& r : fillRegions(frame)) {
+        if (r.style == 0) continue;
+        Rgba color{0.8, 0.8, 0.8, 1};
+        for (const PliStyle& s : level.styles)
+            if (s.id == static_cast<int>(r.style) && s.hasColor) color = s.color;
+        if (color.a <= 0) continue;
+        constexpr int shift = 4;  // sub-pixel vertex positions for cv::fillPoly
+        std::vector<cv::Point> pts;
+        for (const Vec2& p : r.polygon) {
+            const Vec2 q = (p - origin) * opt.scale * (1 << shift);
+            pts.emplace_back(static_cast<int>(std::lround(q.x())), static_cast<int>(std::lround(q.y())));
+        }
+        cv::Mat mask = cv::Mat::zeros(size, CV_8U);
+        cv::fillPoly(mask, std::vector<std::vector<cv::Point>>{pts}, cv::Scalar(255), cv::LINE_AA, shift);
+        cv::Mat coverage;
+        mask.convertTo(coverage, CV_32F, 1.0 / 255);
+        raster.fillCoverage(coverage, color);
+    }
+    drawGraph(raster, g, opt);
+    return raster;
+}
+
+}  // namespace toonalgo::cli

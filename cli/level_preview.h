@@ -1,0 +1,15 @@
+// cli/level_preview.h — an OpenToonz level frame drawn as OpenToonz shows it: fill regions, then lines.
+#pragma once
+
+#include "toonalgo/core/bounds.h"
+#include "toonalgo/opentoonz/pli.h"
+#include "toonalgo/render/render.h"
+
+namespace toonalgo::cli {
+
+// The frame's fill regions (fillRegions: traced from its fill data as OpenToonz traces them), painted
+// in their palette styles' colours largest first, anti-aliased, under its strokes. `crop` (px of the
+// camera) limits the picture to a box of the frame, at opt.scale.
+Raster renderLevelFrame(const PliLevel& level, const PliFrame& frame, const RenderOptions& opt, const Box2* crop = nullptr);
+
+}  // namespace toonalgo::cli

@@ -1,0 +1,70 @@
+// toonalgo/opentoonz/pli_fills.h — carrying a frame's fill regions onto a drawing made from it.
+//
+// OpenToonz stores a vector frame's colours of areas as its region graph (INTERSECTION_DATA, notes §4):
+// per intersection, its branches in counter-clockwise order, each naming a stroke by load order, the
+// stroke parameter w where it leaves or enters, and the fill style of the area beside it. On load,
+// OpenToonz relinks the branches along each stroke by w (tcomputeregions.cpp findNearestIntersection)
+// and traces the regions from that graph, so a frame whose strokes moved without changing how they
+// meet keeps its fills when its graph is carried over: the same intersections and branches, each w
+// moved to where the stroke now crosses.
+//
+// In:  `key`, a frame read from a level (its fills, and per stroke its load index and vertex w);
+//      `target`, a drawing whose strokes descend from the key's, and per target stroke that descent
+//      (an inbetween's StrokeOrigin for this key; or the key's own strokes, by id).
+// Out: the fills for `target` as the .pli writer encodes it (stroke i of `target` is load index i, one
+//      quadratic per polyline segment, so vertex k of an n-segment stroke has w = k / n), or the reason
+//      they cannot be carried (a stroke gone, split or reversed; an intersection that came apart).
+#pragma once
+
+#include "toonalgo/opentoonz/pli.h"
+
+#include <string>
+#include <vector>
+
+namespace toonalgo {
+
+struct FillTransferParams {
+    // An intersection is kept when every stroke through it passes within this much of the crossing
+    // point: max(minTolerance px, widthFraction × the stroke's width there).
+    double minTolerance = 1.0;
+    double widthFraction = 0.5;
+    // Choosing among a stroke's crossings: px of distance traded per px the crossing slid along the
+    // stroke from its arc-length position in the key.
+    double slideWeight = 0.1;
+};
+
+struct FillTransfer {
+    std::vector<PliFillBranch> fills;  // empty when the key has none or they could not be carried
+    std::string problem;               // why not, when the key had fills; empty on success
+    double largestGap = 0;             // px: the farthest a stroke passes from its crossing point
+};
+
+// What a stroke of the target descends from: the id of a stroke of the key's drawing (−1: none) and,
+// per vertex, its arc-length fraction along that key stroke (closed strokes wrap at 1).
+struct StrokeDescent {
+    int keyStroke = -1;
+    std::vector<double> keyFraction;
+};
+
+FillTransfer transferFills(const PliFrame& key, const StrokeGraph& target, const std::vector<StrokeDescent>& descent,
+                           const FillTransferParams& params = {});
+// Target strokes that are the key's own, by id, vertex for vertex where they are unchanged.
+FillTransfer transferFills(const PliFrame& key, const StrokeGraph& target, const FillTransferParams& params = {});
+std::vector<StrokeDescent> sameStrokes(const StrokeGraph& target);
+
+// The filled areas of a frame read from a level, traced from its fill data as OpenToonz traces them
+// on load (tcomputeregions.cpp): branches linked along each stroke to the nearest branch of opposite
+// direction; from every linked branch, the walk that leaves each intersection by the next linked
+// branch in its counter-clockwise list; a walk that returns to its first branch is a region, kept
+// when it turns clockwise in stage coordinates (y up); its style, the last non-zero branch style met.
+// Autoclose strokes are the straight segments between their two end intersections.
+// Out: the regions, largest first (so that painting them in order leaves inner ones on top), each a
+//      closed polygon in px (the frame's strokes, flattened) with its fill style id (0: unfilled).
+struct PliRegion {
+    unsigned style = 0;
+    std::vector<Vec2> polygon;
+    double area = 0;  // px²
+};
+std::vector<PliRegion> fillRegions(const PliFrame& frame);
+
+}  // namespace toonalgo

@@ -1,0 +1,518 @@
+// Carrying fill regions (INTERSECTION_DATA) from a key frame onto a drawing made from it.
+#include "toonalgo/opentoonz/pli_fills.h"
+
+#include "toonalgo/core/arc_length.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <limits>
+
+namespace toonalgo {
+namespace {
+
+// Segments of a polyline as the .pli writer encodes it: n − 1 quadratics open, n closed (it repeats
+// the first vertex), so "vertex parameter" v ∈ [0, segments] and OpenToonz's w = v / segments.
+int segments(const Stroke& s) { return s.closed ? s.size() : s.size() - 1; }
+
+Vec2 vertex(const Stroke& s, int k) { return s.points[static_cast<size_t>(k % s.size())]; }
+
+Vec2 pointAt(const Stroke& s, double v)
+{
+    const int n = segments(s);
+    v = std::clamp(v, 0.0, static_cast<double>(n));
+    const int j = std::min(static_cast<int>(v), n - 1);
+    const double t = v - j;
+    return (1 - t) * vertex(s, j) + t * vertex(s, j + 1);
+}
+
+double widthAt(const Stroke& s, double v)
+{
+    const int n = segments(s);
+    const int j = std::clamp(static_cast<int>(v), 0, n - 1);
+    const double t = std::clamp(v - j, 0.0, 1.0);
+    return (1 - t) * s.width[static_cast<size_t>(j % s.size())] + t * s.width[static_cast<size_t>((j + 1) % s.size())];
+}
+
+// The vertex parameter of the point of `s` nearest to p, among v ∈ [lo, hi].
+double project(const Stroke& s, const Vec2& p, double lo, double hi)
+{
+    const int n = segments(s);
+    lo = std::clamp(lo, 0.0, static_cast<double>(n));
+    hi = std::clamp(hi, 0.0, static_cast<double>(n));
+    double best = lo, bestD = (pointAt(s, lo) - p).squaredNorm();
+    for (int j = static_cast<int>(lo); j < n && j <= static_cast<int>(hi); ++j) {
+        const Vec2 a = vertex(s, j), d = vertex(s, j + 1) - a;
+        const double len2 = d.squaredNorm();
+        double t = len2 > 0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
+        const double v = std::clamp(j + t, lo, hi);
+        const double dist = (pointAt(s, v) - p).squaredNorm();
+        if (dist < bestD) { bestD = dist; best = v; }
+    }
+    return best;
+}
+
+// Where a branch (load-order stroke, w) of the key lies on the target.
+struct Place {
+    int target = -1;      // stroke index in the target
+    double v = 0;         // predicted vertex parameter there
+    bool end = false;     // w = 0 or 1: a stroke end, kept exactly
+    bool held = false;    // the target stroke is the key's, unchanged: v is exact
+    bool reversed = false;  // the target stroke runs the other way: w → 1 − w, in ↔ out
+};
+
+// The key stroke's vertex parameter and arc-length fraction at OpenToonz's parameter w (its vertices'
+// w are known; w is linear in t inside a quadratic, and so nearly linear between flattened vertices).
+void keyPosition(const Stroke& s, std::vector<double> ws, double w, double& vertexParam, double& fraction)
+{
+    if (s.closed) ws.push_back(1.0);  // the closing segment ends where w = 1
+    const std::vector<double> cum = cumulativeArcLength(s.points, s.closed);
+    size_t j = static_cast<size_t>(std::upper_bound(ws.begin(), ws.end(), w) - ws.begin());
+    j = std::clamp<size_t>(j, 1, ws.size() - 1) - 1;
+    const double span = ws[j + 1] - ws[j];
+    const double t = span > 0 ? std::clamp((w - ws[j]) / span, 0.0, 1.0) : 0.0;
+    vertexParam = static_cast<double>(j) + t;
+    fraction = cum.back() > 0 ? (cum[j] + t * (cum[j + 1] - cum[j])) / cum.back() : 0.0;
+}
+
+bool sameVertices(const Stroke& a, const Stroke& b)
+{
+    if (a.size() != b.size() || a.closed != b.closed) return false;
+    for (int k = 0; k < a.size(); ++k)
+        if ((a.points[k] - b.points[k]).norm() > 1e-6) return false;
+    return true;
+}
+
+
+// Unwrapped descent fractions per target segment end: F[0..segments], increasing; closed strokes wrap
+// once (F spans one unit). Empty when they run backwards (the stroke was reversed).
+std::vector<double> unwrappedFractions(const Stroke& ts, const std::vector<double>& fr)
+{
+    std::vector<double> F;
+    double lift = 0;
+    const int n = segments(ts);
+    for (int k = 0; k <= n; ++k) {
+        double f = fr[static_cast<size_t>(k % ts.size())] + lift;
+        if (!F.empty() && f < F.back() - 0.5) { lift += 1; f += 1; }  // past the start of a loop
+        if (!F.empty() && f < F.back() - 1e-9) return {};
+        F.push_back(f);
+    }
+    return F;
+}
+
+}  // namespace
+
+std::vector<StrokeDescent> sameStrokes(const StrokeGraph& target)
+{
+    std::vector<StrokeDescent> d(static_cast<size_t>(target.strokeCount()));
+    for (int i = 0; i < target.strokeCount(); ++i) {
+        const Stroke& s = target.stroke(i);
+        d[i].keyStroke = s.id;
+        const std::vector<double> cum = cumulativeArcLength(s.points, s.closed);
+        for (int k = 0; k < s.size(); ++k) d[i].keyFraction.push_back(cum.back() > 0 ? cum[k] / cum.back() : 0.0);
+    }
+    return d;
+}
+
+FillTransfer transferFills(const PliFrame& key, const StrokeGraph& target, const FillTransferParams& params)
+{
+    return transferFills(key, target, sameStrokes(target), params);
+}
+
+FillTransfer transferFills(const PliFrame& key, const StrokeGraph& target, const std::vector<StrokeDescent>& descent,
+                           const FillTransferParams& params)
+{
+    FillTransfer out;
+    if (key.fills.empty()) return out;
+    const std::string frameName = "frame " + std::to_string(key.number) + key.suffix;
+    if (static_cast<int>(key.loadIndex.size()) != key.drawing.strokeCount() || key.vertexW.size() != key.loadIndex.size()) {
+        out.problem = frameName + " was not read from a level";
+        return out;
+    }
+    if (static_cast<int>(descent.size()) != target.strokeCount()) {
+        out.problem = "the drawing's strokes have no descent from " + frameName;
+        return out;
+    }
+    std::map<long, int> byLoadIndex;
+    for (size_t i = 0; i < key.loadIndex.size(); ++i) byLoadIndex[key.loadIndex[i]] = static_cast<int>(i);
+
+    // 1. Predict where every (stroke, w) of the key lies on the target: its arc-length fraction on the
+    //    key stroke, found among the fractions the target stroke's vertices descend from.
+    std::map<std::pair<long, double>, Place> places;
+    for (const PliFillBranch& b : key.fills) {
+        if (b.stroke < 0 || places.count({b.stroke, b.w})) continue;  // autoclose strokes: OpenToonz rebuilds them
+        const std::string name = "stroke " + std::to_string(b.stroke) + " of " + frameName;
+        auto k = byLoadIndex.find(b.stroke);
+        if (k == byLoadIndex.end()) {
+            out.problem = frameName + ": a fill region names stroke " + std::to_string(b.stroke) + ", which was not read";
+            return out;
+        }
+        const Stroke& ks = key.drawing.stroke(k->second);
+        Place p;
+        for (int i = 0; i < target.strokeCount(); ++i)
+            if (descent[i].keyStroke == ks.id) {
+                if (p.target >= 0) {
+                    out.problem = name + " is split into pieces";
+                    return out;
+                }
+                p.target = i;
+            }
+        if (p.target < 0) {
+            out.problem = name + " has no counterpart";
+            return out;
+        }
+        const Stroke& ts = target.stroke(p.target);
+        const std::vector<double>& fr = descent[p.target].keyFraction;
+        if (ts.closed != ks.closed || ts.size() < 2 || fr.size() != ts.points.size()) {
+            out.problem = name + " changed from open to closed or back";
+            return out;
+        }
+        // A target stroke running the other way (B matched reversed) is read through 1 − fraction.
+        std::vector<double> F = unwrappedFractions(ts, fr);
+        if (F.empty()) {
+            std::vector<double> back(fr.size());
+            for (size_t q = 0; q < fr.size(); ++q) back[q] = 1 - fr[q];
+            F = unwrappedFractions(ts, back);
+            p.reversed = true;
+            if (F.empty()) {
+                out.problem = name + " runs back and forth";
+                return out;
+            }
+        }
+        double vertexParam = 0, u = 0;
+        keyPosition(ks, key.vertexW[static_cast<size_t>(k->second)], b.w, vertexParam, u);
+        if (p.reversed) u = 1 - u;
+        p.held = !p.reversed && sameVertices(ks, ts);
+        p.end = b.w == 0.0 || b.w == 1.0;
+        const int n = segments(ts);
+        if (p.end) {
+            // Its ends stay its ends (a loop keeps its start).
+            if (std::abs(F.front()) > 1e-9 || std::abs(F.back() - 1) > 1e-9) {
+                out.problem = name + " lost an end";
+                return out;
+            }
+            p.v = (b.w == 1.0) != p.reversed ? n : 0.0;
+        } else if (p.held) {
+            p.v = vertexParam;
+        } else {
+            if (u < F.front()) u += 1;  // a loop whose samples start past the key's start
+            size_t j = static_cast<size_t>(std::upper_bound(F.begin(), F.end(), u) - F.begin());
+            if (j == 0 || (j == F.size() && u > F.back() + 1e-9)) {
+                out.problem = name + " is hidden where its fill region meets it";
+                return out;
+            }
+            j = std::min(j, F.size() - 1);
+            const double span = F[j] - F[j - 1];
+            p.v = static_cast<double>(j - 1) + (span > 0 ? std::clamp((u - F[j - 1]) / span, 0.0, 1.0) : 0.0);
+        }
+        places[{b.stroke, b.w}] = p;
+    }
+
+    // 2. Per intersection (a run of branches with one |index|), find the crossing on the target and move
+    //    every interior w there. The crossing: the stroke end through it when there is one; else where
+    //    the first two strokes cross (or come closest), among all their crossings the one that has
+    //    slid least along them from where the key had it. Strokes moved by the inbetweening slide
+    //    along each other (a leg attached further down a body), so the search spans whole strokes.
+    std::map<int, std::vector<double>> arcs;  // target stroke → cumulative arc length per vertex
+    auto arcAt = [&](int t, double v) {
+        auto it = arcs.find(t);
+        if (it == arcs.end()) it = arcs.emplace(t, cumulativeArcLength(target.stroke(t).points, target.stroke(t).closed)).first;
+        const std::vector<double>& c = it->second;
+        const int j = std::clamp(static_cast<int>(v), 0, static_cast<int>(c.size()) - 2);
+        return c[j] + (v - j) * (c[j + 1] - c[j]);
+    };
+    const double slide = params.slideWeight;
+    // The point of stroke t nearest to p, penalised by how far it slid from the prediction.
+    auto nearest = [&](const Place& pl, const Vec2& p) {
+        const Stroke& ts = target.stroke(pl.target);
+        const double a0 = arcAt(pl.target, pl.v);
+        double best = pl.v, bestCost = (pointAt(ts, pl.v) - p).norm();
+        for (int j = 0; j < segments(ts); ++j) {
+            const double v = project(ts, p, j, j + 1);
+            const double cost = (pointAt(ts, v) - p).norm() + slide * std::abs(arcAt(pl.target, v) - a0);
+            if (cost < bestCost) { bestCost = cost; best = v; }
+        }
+        return best;
+    };
+    // Where strokes p and q cross or come closest (segment pairs; a stroke against itself skips
+    // neighbouring segments), penalised by the slide from both predictions.
+    auto meet = [&](const Place& p, const Place& q, double& vp, double& vq) {
+        const Stroke &sp = target.stroke(p.target), &sq = target.stroke(q.target);
+        const double ap = arcAt(p.target, p.v), aq = arcAt(q.target, q.v);
+        double bestCost = std::numeric_limits<double>::infinity();
+        vp = p.v;
+        vq = q.v;
+        for (int i = 0; i < segments(sp); ++i)
+            for (int j = 0; j < segments(sq); ++j) {
+                if (p.target == q.target && std::abs(i - j) < 2) continue;
+                const Vec2 a = vertex(sp, i), b = vertex(sp, i + 1), c = vertex(sq, j), d = vertex(sq, j + 1);
+                double ti = 0, tj = 0;
+                const Vec2 r = b - a, e = d - c;
+                const double den = r.x() * e.y() - r.y() * e.x();
+                bool crossed = false;
+                if (std::abs(den) > 1e-12) {
+                    const Vec2 ac = c - a;
+                    ti = (ac.x() * e.y() - ac.y() * e.x()) / den;
+                    tj = (ac.x() * r.y() - ac.y() * r.x()) / den;
+                    crossed = ti >= 0 && ti <= 1 && tj >= 0 && tj <= 1;
+                }
+                double dist = 0;
+                if (!crossed) {  // closest approach: an end of one segment against the other
+                    dist = std::numeric_limits<double>::infinity();
+                    auto tryPair = [&](double si, double sj) {
+                        const double dd = (((1 - si) * a + si * b) - ((1 - sj) * c + sj * d)).norm();
+                        if (dd < dist) { dist = dd; ti = si; tj = sj; }
+                    };
+                    for (double si : {0.0, 1.0}) tryPair(si, std::clamp((((1 - si) * a + si * b) - c).dot(e) / std::max(e.squaredNorm(), 1e-300), 0.0, 1.0));
+                    for (double sj : {0.0, 1.0}) tryPair(std::clamp((((1 - sj) * c + sj * d) - a).dot(r) / std::max(r.squaredNorm(), 1e-300), 0.0, 1.0), sj);
+                }
+                const double cost = dist + slide * (std::abs(arcAt(p.target, i + ti) - ap) + std::abs(arcAt(q.target, j + tj) - aq));
+                if (cost < bestCost) { bestCost = cost; vp = i + ti; vq = j + tj; }
+            }
+    };
+    std::map<std::pair<long, double>, double> moved;  // (stroke, key w) → target vertex parameter
+    for (size_t i = 0; i < key.fills.size();) {
+        size_t j = i;
+        while (j < key.fills.size() && std::labs(key.fills[j].intersection) == std::labs(key.fills[i].intersection)) ++j;
+        std::vector<std::pair<long, double>> ids;
+        for (size_t b = i; b < j; ++b)
+            if (key.fills[b].stroke >= 0 && std::find(ids.begin(), ids.end(), std::make_pair(key.fills[b].stroke, key.fills[b].w)) == ids.end())
+                ids.emplace_back(key.fills[b].stroke, key.fills[b].w);
+        i = j;
+        if (ids.empty()) continue;
+        bool allHeld = true;
+        Vec2 crossing(0, 0);
+        int ends = 0;
+        for (const auto& id : ids) {
+            const Place& p = places.at(id);
+            allHeld = allHeld && p.held;
+            if (p.end) { crossing += pointAt(target.stroke(p.target), p.v); ++ends; }
+        }
+        if (allHeld || ids.size() == 1) {
+            for (const auto& id : ids) moved[id] = places.at(id).v;
+            crossing = pointAt(target.stroke(places.at(ids[0]).target), moved[ids[0]]);
+        } else {
+            if (ends > 0) crossing /= ends;
+            else {
+                double v0, v1;
+                meet(places.at(ids[0]), places.at(ids[1]), v0, v1);
+                moved[ids[0]] = v0;
+                moved[ids[1]] = v1;
+                crossing = 0.5 * (pointAt(target.stroke(places.at(ids[0]).target), v0) + pointAt(target.stroke(places.at(ids[1]).target), v1));
+            }
+            for (const auto& id : ids) {
+                const Place& p = places.at(id);
+                if (p.end) moved[id] = p.v;
+                else if (!moved.count(id)) moved[id] = nearest(p, crossing);
+            }
+        }
+        if (allHeld) continue;  // as in the key
+        // Every stroke through the intersection must still pass through it (as closely as in the key:
+        // OpenToonz's own crossings can lie a few px apart on the flattened strokes).
+        double keyGap = 0;
+        {
+            Vec2 mean(0, 0);
+            std::vector<Vec2> pts;
+            for (const auto& id : ids) {
+                const int k = byLoadIndex.at(id.first);
+                double vertexParam = 0, fraction = 0;
+                keyPosition(key.drawing.stroke(k), key.vertexW[static_cast<size_t>(k)], id.second, vertexParam, fraction);
+                pts.push_back(pointAt(key.drawing.stroke(k), vertexParam));
+                mean += pts.back();
+            }
+            mean /= static_cast<double>(pts.size());
+            for (const Vec2& q : pts) keyGap = std::max(keyGap, 2 * (q - mean).norm());
+        }
+        for (const auto& id : ids) {
+            const Place& p = places.at(id);
+            const Stroke& ts = target.stroke(p.target);
+            const double gap = (pointAt(ts, moved[id]) - crossing).norm();
+            out.largestGap = std::max(out.largestGap, gap);
+            if (gap > keyGap + std::max(params.minTolerance, params.widthFraction * widthAt(ts, moved[id]))) {
+                out.problem = "an intersection of " + frameName + " came apart (stroke " + std::to_string(id.first) + " passes " +
+                              std::to_string(gap).substr(0, 5) + " px from it)";
+                return out;
+            }
+        }
+    }
+
+    // 3. The branches with their strokes renumbered and w moved; w keeps its order along every stroke
+    //    (OpenToonz links branches by it) and interior w stays inside (0, 1) (0 and 1 mean ends).
+    std::map<int, std::vector<std::pair<double, double>>> along;  // target stroke → (key w, new w)
+    for (PliFillBranch b : key.fills) {
+        if (b.stroke >= 0) {
+            const Place& p = places.at({b.stroke, b.w});
+            const double n = segments(target.stroke(p.target));
+            const double w = p.end ? p.v / n : std::clamp(moved.at({b.stroke, b.w}) / n, 1e-9, 1 - 1e-9);
+            along[p.target].emplace_back(p.reversed ? 1 - b.w : b.w, w);
+            b.stroke = p.target;
+            b.w = w;
+            if (p.reversed) b.intersection = -b.intersection;  // getting out along the stroke's new direction
+        }
+        out.fills.push_back(b);
+    }
+    for (auto& [stroke, ws] : along) {
+        std::sort(ws.begin(), ws.end());
+        for (size_t k = 1; k < ws.size(); ++k)
+            if ((ws[k].first > ws[k - 1].first && !(ws[k].second > ws[k - 1].second)) ||
+                (ws[k].first == ws[k - 1].first && ws[k].second != ws[k - 1].second)) {
+                out.problem = "the intersections along stroke " + std::to_string(stroke) + " of " + frameName + " changed order";
+                out.fills.clear();
+                return out;
+            }
+    }
+    return out;
+}
+
+}  // namespace toonalgo
+
+namespace toonalgo {
+namespace {
+
+// A branch of the region graph, linked as OpenToonz links it after loading.
+struct Branch {
+    long stroke = 0;
+    double w = 0;
+    bool out = false;  // getting out of the intersection along increasing w
+    unsigned style = 0;
+    int intersection = 0;
+    int next = -1;  // the branch this one's edge leads to (−1: none)
+    bool visited = false;
+};
+
+// Positions on a frame's strokes by OpenToonz's parameter w (read frames: the vertices' w).
+class FrameGeometry {
+public:
+    explicit FrameGeometry(const PliFrame& f) : f_(f)
+    {
+        for (size_t i = 0; i < f.loadIndex.size(); ++i) byLoad_[f.loadIndex[i]] = static_cast<int>(i);
+    }
+    bool has(long stroke) const { return byLoad_.count(stroke) != 0; }
+    Vec2 point(long stroke, double w) const
+    {
+        std::vector<Vec2> run = points(stroke, w, w);
+        return run.front();
+    }
+    // The stroke's polyline from w0 to w1 (either way), both ends included.
+    std::vector<Vec2> points(long stroke, double w0, double w1) const
+    {
+        const int g = byLoad_.at(stroke);
+        const Stroke& s = f_.drawing.stroke(g);
+        std::vector<double> ws = f_.vertexW[static_cast<size_t>(g)];
+        std::vector<Vec2> pts(s.points.begin(), s.points.end());
+        if (s.closed) {
+            ws.push_back(1.0);
+            pts.push_back(pts.front());
+        }
+        auto at = [&](double w) {
+            size_t j = static_cast<size_t>(std::upper_bound(ws.begin(), ws.end(), w) - ws.begin());
+            j = std::clamp<size_t>(j, 1, ws.size() - 1) - 1;
+            const double span = ws[j + 1] - ws[j];
+            const double t = span > 0 ? std::clamp((w - ws[j]) / span, 0.0, 1.0) : 0.0;
+            return (1 - t) * pts[j] + t * pts[j + 1];
+        };
+        std::vector<Vec2> run{at(w0)};
+        if (w0 <= w1) {
+            for (size_t j = 0; j < ws.size(); ++j)
+                if (ws[j] > w0 && ws[j] < w1) run.push_back(pts[j]);
+        } else {
+            for (size_t j = ws.size(); j-- > 0;)
+                if (ws[j] < w0 && ws[j] > w1) run.push_back(pts[j]);
+        }
+        run.push_back(at(w1));
+        return run;
+    }
+
+private:
+    const PliFrame& f_;
+    std::map<long, int> byLoad_;
+};
+
+}  // namespace
+
+std::vector<PliRegion> fillRegions(const PliFrame& frame)
+{
+    std::vector<PliRegion> regions;
+    if (frame.fills.empty() || frame.vertexW.size() != static_cast<size_t>(frame.drawing.strokeCount())) return regions;
+    const FrameGeometry geometry(frame);
+    // Branches by intersection (runs of one |index|), as setFillData rebuilds them.
+    std::vector<Branch> b;
+    std::vector<std::pair<size_t, size_t>> inters;  // [first, last) branch of each intersection
+    for (size_t i = 0; i < frame.fills.size(); ++i) {
+        const PliFillBranch& f = frame.fills[i];
+        if (i == 0 || std::labs(f.intersection) != std::labs(frame.fills[i - 1].intersection)) inters.emplace_back(i, i);
+        inters.back().second = i + 1;
+        b.push_back({f.stroke, f.w, f.intersection > 0, f.style, static_cast<int>(inters.size()) - 1});
+    }
+    // Where each intersection lies: its last branch on a real stroke (setFillData).
+    std::vector<Vec2> where(inters.size(), Vec2(0, 0));
+    for (size_t k = 0; k < inters.size(); ++k)
+        for (size_t j = inters[k].second; j-- > inters[k].first;)
+            if (b[j].stroke >= 0 && geometry.has(b[j].stroke)) { where[k] = geometry.point(b[j].stroke, b[j].w); break; }
+    // An autoclose stroke runs straight from its w = 0 intersection to its w = 1 one.
+    std::map<long, std::pair<Vec2, Vec2>> autoclose;
+    for (const Branch& x : b)
+        if (x.stroke < 0 && (x.w == 0.0 || x.w == 1.0)) (x.w == 0.0 ? autoclose[x.stroke].first : autoclose[x.stroke].second) = where[x.intersection];
+    auto edgePoints = [&](const Branch& from, const Branch& to) -> std::vector<Vec2> {
+        if (from.stroke >= 0) return geometry.points(from.stroke, from.w, to.w);
+        const auto& ends = autoclose[from.stroke];
+        return {(1 - from.w) * ends.first + from.w * ends.second, (1 - to.w) * ends.first + to.w * ends.second};
+    };
+    // Links (findNearestIntersection): along the same stroke, the nearest branch of opposite direction
+    // in this branch's direction, searched from this branch on.
+    for (size_t i = 0; i < b.size(); ++i) {
+        if (b[i].next >= 0) continue;
+        const double versus = b[i].out ? 1 : -1;
+        double best = std::numeric_limits<double>::max();
+        int found = -1;
+        for (size_t j = i + 1; j < b.size(); ++j) {
+            if (b[j].stroke != b[i].stroke || b[j].out == b[i].out || b[j].next >= 0) continue;
+            const double delta = versus * (b[j].w - b[i].w);
+            if (delta > 0 && delta < best) { best = delta; found = static_cast<int>(j); }
+        }
+        if (found >= 0) {
+            b[i].next = found;
+            b[found].next = static_cast<int>(i);
+        }
+    }
+    // Walks (findRegion).
+    for (size_t k = 0; k < inters.size(); ++k)
+        for (size_t start = inters[k].first; start < inters[k].second; ++start) {
+            if (b[start].next < 0 || b[start].visited) continue;
+            PliRegion r;
+            unsigned style = 0;
+            size_t p = start, at = k;
+            bool closed = false;
+            while (!b[p].visited) {
+                b[p].visited = true;
+                // The next linked branch of this intersection, cyclically.
+                size_t q = p;
+                do { q = q + 1 < inters[at].second ? q + 1 : inters[at].first; } while (b[q].next < 0 && q != p);
+                if (b[q].next < 0) break;
+                if (b[q].style != 0) style = b[q].style;
+                const Branch& to = b[static_cast<size_t>(b[q].next)];
+                if (b[q].stroke >= 0 && !geometry.has(b[q].stroke)) break;
+                const std::vector<Vec2> run = edgePoints(b[q], to);
+                r.polygon.insert(r.polygon.end(), run.begin(), run.end());
+                p = static_cast<size_t>(b[q].next);
+                at = static_cast<size_t>(b[p].intersection);
+                if (p == start) { closed = true; break; }
+            }
+            if (!closed || r.polygon.size() < 3) continue;
+            // isValidArea: OpenToonz's "quasi area" Σ (y₁ + y₀)(x₀ − x₁) is twice the signed area, positive
+            // counter-clockwise with y up; on screen (y down) that is clockwise, a negative shoelace sum.
+            double twice = 0;
+            for (size_t i = 0; i < r.polygon.size(); ++i) {
+                const Vec2 &u = r.polygon[i], &v = r.polygon[(i + 1) % r.polygon.size()];
+                twice += u.x() * v.y() - v.x() * u.y();
+            }
+            r.area = -0.5 * twice;
+            if (r.area <= 0.25) continue;  // OpenToonz's 0.1 (stage units², doubled) is ≈ 0.25 px²
+            r.style = style;
+            regions.push_back(std::move(r));
+        }
+    std::sort(regions.begin(), regions.end(), [](const PliRegion& x, const PliRegion& y) { return x.area > y.area; });
+    return regions;
+}
+
+}  // namespace toonalgo
