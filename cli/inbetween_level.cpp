@@ -25,6 +25,19 @@ Ease easeOption(const Args& a)
     return e == "in" ? Ease::In : e == "out" ? Ease::Out : e == "inout" ? Ease::InOut : Ease::Linear;
 }
 
+void keepKeyStyles(const StrokeGraph& keyA, const StrokeGraph& keyB, const std::vector<StrokeOrigin>& origins, StrokeGraph& inbetween)
+{
+    for (int i = 0; i < inbetween.strokeCount() && i < static_cast<int>(origins.size()); ++i) {
+        Stroke& s = inbetween.stroke(i);
+        s.properties.erase("pli_style");
+        const int a = origins[i].strokeA >= 0 ? keyA.findStroke(origins[i].strokeA) : -1;
+        const int b = origins[i].strokeB >= 0 ? keyB.findStroke(origins[i].strokeB) : -1;
+        const Stroke* from = a >= 0 ? &keyA.stroke(a) : b >= 0 ? &keyB.stroke(b) : nullptr;
+        if (!from) continue;
+        if (auto st = from->properties.find("pli_style"); st != from->properties.end()) s.properties["pli_style"] = st->second;
+    }
+}
+
 void FillCarrier::carry(const PliFrame& keyA, const PliFrame& keyB, double t, const std::vector<StrokeOrigin>& origins, PliFrame& inbetween)
 {
     std::string problems;
@@ -111,7 +124,7 @@ int inbetweenLevel(const Args& a)
             const double t = applyEase(times[i], ease);
             std::vector<StrokeOrigin> origins;
             f.drawing = sessions[k]->frame(t, &origins);
-            for (int s = 0; s < f.drawing.strokeCount(); ++s) f.drawing.stroke(s).properties.erase("pli_style");
+            keepKeyStyles(level.frames[byNumber[keys[k]]].drawing, level.frames[byNumber[keys[k + 1]]].drawing, origins, f.drawing);
             fillCarrier.carry(level.frames[byNumber[keys[k]]], level.frames[byNumber[keys[k + 1]]], t, origins, f);
             auto existing = letters ? byNumber.end() : byNumber.find(f.number);
             if (existing != byNumber.end()) level.frames[existing->second] = std::move(f);  // an inbetween slot: replaced

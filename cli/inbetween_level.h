@@ -14,6 +14,10 @@ int inbetweenLevel(const Args& args);
 // --ease as the library's Ease (linear, in, out, inout).
 Ease easeOption(const Args& args);
 
+// Inbetween strokes keep the palette style of the key stroke they come from (pli_style), so that
+// textured and brush styles — which have no plain colour — survive.
+void keepKeyStyles(const StrokeGraph& keyA, const StrokeGraph& keyB, const std::vector<StrokeOrigin>& origins, StrokeGraph& inbetween);
+
 // Fill regions for inbetweens: each new frame takes those of the nearer key, else of the other one
 // (transferFills along the strokes' origins); a frame neither can be carried onto is named on stderr
 // with the reasons, and OpenToonz shows it unfilled.

@@ -111,7 +111,7 @@ int inbetweenScene(const Args& a)
             const double t = applyEase(static_cast<double>(j) / keys[k].length, ease);
             std::vector<StrokeOrigin> origins;
             f.drawing = session.frame(t, &origins);
-            for (int s = 0; s < f.drawing.strokeCount(); ++s) f.drawing.stroke(s).properties.erase("pli_style");
+            keepKeyStyles(pli.frames[keyFrame].drawing, pli.frames[nextKeyFrame].drawing, origins, f.drawing);
             fillCarrier.carry(pli.frames[keyFrame], pli.frames[nextKeyFrame], t, origins, f);
             pli.frames.push_back(std::move(f));
             rows[keys[k].row + j] = {levelId, pli.frames.back().number};

@@ -174,6 +174,7 @@ private Q_SLOTS:
         QCOMPARE(be.frames.size(), size_t(1));
         QCOMPARE(be.styles.size(), size_t(1));
         QCOMPARE(be.styles[0].name, std::string("color_1"));
+        QCOMPARE(be.styles[0].params, le.styles[0].params);  // re-encoded little-endian
         QCOMPARE(test::graphDifference(be.frames[0].drawing, le.frames[0].drawing), std::string());
         const Stroke& s = be.frames[0].drawing.stroke(0);
         // 200/128 = 1.5625 units to the right of the centre, 2.25 px per unit; thickness 2 → width 9 px.
@@ -305,6 +306,31 @@ private Q_SLOTS:
         QCOMPARE(readPli(writePli(m)).tagCounts.count(21), size_t(0));
         // Old levels (5.5) cannot be copied: their frame layout differs from 71.0 (see the next test).
         QVERIFY(!level("ant.pli").framesCopyable());
+    }
+
+    void everyStyleComesBackAsItWas()
+    {
+        // Styles of every version and kind — solid colours, centreline strokes (tag 2), textures and
+        // vector brushes (120, 1135, 1138) — are written back with their parameters as read, on their
+        // pages, so OpenToonz rebuilds the same palette (before: old levels' styles became plain colours).
+        int styles = 0, notSolid = 0;
+        for (const auto& e : std::filesystem::recursive_directory_iterator(std::string(TOONALGO_TEST_DATA) + "/opentoonz/library")) {
+            if (e.path().extension() != ".pli") continue;
+            const PliLevel a = readPli(readFile(e.path().string()));
+            const PliLevel b = readPli(writePli(a));
+            QCOMPARE(b.styles.size(), a.styles.size());
+            if (!a.pageNames.empty()) QVERIFY(b.pageNames == a.pageNames);
+            for (size_t i = 0; i < a.styles.size(); ++i) {
+                const PliStyle &x = a.styles[i], &y = b.styles[i];
+                QVERIFY2(y.id == x.id && y.params == x.params && y.tagId == x.tagId && y.name == x.name,
+                         qPrintable(QString("%1 style %2").arg(e.path().filename().c_str()).arg(x.id)));
+                QCOMPARE(y.page, x.page);
+                ++styles;
+                notSolid += x.tagId != 3;
+            }
+        }
+        QVERIFY(styles >= 400);
+        QVERIFY(notSolid >= 70);
     }
 
     void oldLevelsKeepTheirFillsWhenTranscoded()

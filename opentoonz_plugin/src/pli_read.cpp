@@ -317,23 +317,52 @@ private:
     void style(size_t)
     {
         PliStyle s;
-        s.raw = std::string(b_.substr(pos_, end_ - pos_));
         s.id = static_cast<int>(u16());
         if (atLeast(5, 6)) s.page = static_cast<int>(u16());
         struct Param { int type; double number; std::string text; };
         std::vector<Param> params;
+        // The parameters again, little-endian as 71.0 has them: a style of any version or byte order is
+        // written back as it was (pli_io.cpp readStyleTag: the same encoding since 5.5).
+        std::string le;
+        auto le16 = [&](unsigned v) { le += static_cast<char>(v & 0xff); le += static_cast<char>((v >> 8) & 0xff); };
         while (pos_ < end_) {
             const int type = static_cast<int>(u8());
             Param prm{type, 0, {}};
+            le += static_cast<char>(type);
             switch (type) {
-            case 1: prm.number = u8(); break;
-            case 2: case 3: prm.number = fixedFloat(); break;
-            case 4: prm.number = u16(); break;
-            case 5: { const unsigned lx = u16(), ly = u16(); need(static_cast<size_t>(lx) * ly * 4); pos_ += static_cast<size_t>(lx) * ly * 4; break; }
-            case 6: prm.text = string(); break;
-            default: pos_ = end_; break;  // unknown parameter type: the rest is opaque
+            case 1: prm.number = u8(); le += static_cast<char>(prm.number); break;
+            case 2: case 3: {  // sign-magnitude integer part and 1/65536 fraction, two bytes each
+                const size_t at = pos_;
+                prm.number = fixedFloat();
+                pos_ = at;
+                le16(u16());
+                le16(u16());
+                break;
+            }
+            case 4: prm.number = u16(); le16(static_cast<unsigned>(prm.number)); break;
+            case 5: {
+                const unsigned lx = u16(), ly = u16();
+                need(static_cast<size_t>(lx) * ly * 4);
+                le16(lx);
+                le16(ly);
+                le += std::string(b_.substr(pos_, static_cast<size_t>(lx) * ly * 4));
+                pos_ += static_cast<size_t>(lx) * ly * 4;
+                break;
+            }
+            case 6: prm.text = string(); le16(static_cast<unsigned>(prm.text.size())); le += prm.text; break;
+            default:  // unknown parameter type: the rest is opaque, kept as it is only in little-endian files
+                if (swap_) le.clear();
+                else le += std::string(b_.substr(pos_, end_ - pos_));
+                pos_ = end_;
+                break;
             }
             params.push_back(prm);
+            if (le.empty()) break;
+        }
+        s.params = le;
+        if (s.id == 0) {  // the page names (§7): every parameter a string
+            for (const Param& prm : params)
+                if (prm.type == 6) pageNames_.push_back(prm.text);
         }
         size_t k = 0;
         while (k < params.size() && params[k].type == 6 && !params[k].text.empty() &&
@@ -358,6 +387,7 @@ private:
     {
         if (paletteRead_) return;  // only the first palette group counts (§4)
         paletteRead_ = true;
+        level_.pageNames = pageNames_;
         for (const PliStyle& s : pendingStyles_)
             if (s.id > 0) level_.styles.push_back(s);
     }
@@ -485,6 +515,7 @@ private:
     std::map<size_t, GroupTag> groups_;
     std::map<int, PliStyle> styles_;
     std::vector<PliStyle> pendingStyles_;
+    std::vector<std::string> pageNames_;
     bool paletteRead_ = false;
 };
 

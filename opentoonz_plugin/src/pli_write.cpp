@@ -159,16 +159,30 @@ private:
         udyn(p, static_cast<unsigned long>(std::lround(std::abs(v - whole) * 65536.0)) & 0xffff, 2);
     }
 
+    // The stroke's own palette style when it came from a level and kept its colour (a style without a
+    // colour — a texture, a brush — is read as the default ink), else −1.
+    int ownStyle(const Stroke& s) const
+    {
+        auto ps = s.properties.find("pli_style");
+        if (ps == s.properties.end()) return -1;
+        const int id = std::atoi(ps->second.c_str());
+        auto st = styleById_.find(id);
+        if (id == 0 || (st != styleById_.end() && (s.color.empty() || (st->second.hasColor && formatColor(st->second.color) == s.color))))
+            return id;
+        return -1;
+    }
+
     void palette(const PliLevel& level)
     {
         // Styles: the level's own, then one per stroke colour not among them.
         std::vector<PliStyle> styles = level.styles;
         int nextId = 1;
         for (const PliStyle& s : styles) nextId = std::max(nextId, s.id + 1);
+        for (const PliStyle& s : styles) styleById_[s.id] = s;
         for (const PliFrame& f : level.frames)
             for (const Stroke& st : f.drawing.strokes()) {
                 const std::string c = st.color.empty() ? "#000000" : st.color;
-                if (styleOf_.count(c)) continue;
+                if (styleOf_.count(c) || ownStyle(st) >= 0) continue;
                 auto known = std::find_if(styles.begin(), styles.end(), [&](const PliStyle& s) { return s.hasColor && formatColor(s.color) == c; });
                 if (known != styles.end()) { styleOf_[c] = known->id; continue; }
                 PliStyle s;
@@ -188,17 +202,23 @@ private:
         std::string pages;
         putU16To(pages, 0);
         putU16To(pages, 0);
-        pages += static_cast<char>(6);
-        putStringTo(pages, "colors");
+        const std::vector<std::string> pageNames = level.pageNames.empty() ? std::vector<std::string>{"colors"} : level.pageNames;
+        for (const std::string& name : pageNames) {
+            pages += static_cast<char>(6);
+            putStringTo(pages, name);
+        }
         children.push_back(tag(20, pages));  // STYLE id 0: the page names
         for (const PliStyle& s : styles) {
-            if (!s.raw.empty() && level.framesCopyable()) {  // as read: textures, flags and all
-                children.push_back(tag(20, s.raw));
-                continue;
-            }
+            // A style on a page the palette lacks (levels before 5.6 have none) goes to the first;
+            // 65535 (on no page) stays.
+            const unsigned page = s.page == 65535 || (s.page >= 0 && s.page < static_cast<int>(pageNames.size())) ? static_cast<unsigned>(s.page) : 0u;
             std::string p;
             putU16To(p, static_cast<unsigned>(s.id));
-            putU16To(p, static_cast<unsigned>(s.page));
+            putU16To(p, page);
+            if (!s.params.empty()) {  // as read: textures, flags and all
+                children.push_back(tag(20, p + s.params));
+                continue;
+            }
             p += static_cast<char>(6);
             putStringTo(p, s.name.empty() ? "color_" + std::to_string(s.id) : s.name);
             p += static_cast<char>(2);
@@ -349,14 +369,8 @@ private:
         const StrokeGraph& g = f.drawing;
         // The stroke's own palette style when it came from a level and kept its colour, else by colour.
         auto styleOf = [&](const Stroke& s) {
-            int style = styleOf_.at(s.color.empty() ? "#000000" : s.color);
-            if (auto ps = s.properties.find("pli_style"); ps != s.properties.end()) {
-                const int id = std::atoi(ps->second.c_str());
-                auto st = styleById_.find(id);
-                if (id == 0 || (st != styleById_.end() && (s.color.empty() || (st->second.hasColor && formatColor(st->second.color) == s.color))))
-                    style = id;
-            }
-            return style;
+            const int own = ownStyle(s);
+            return own >= 0 ? own : styleOf_.at(s.color.empty() ? "#000000" : s.color);
         };
         // COLOR before each change of style — inside groups too, as OpenToonz writes them.
         auto colorTag = [&](const Stroke& s, std::vector<size_t>& into) {

@@ -27,7 +27,9 @@ struct PliStyle {
     int tagId = 0;          // 3: solid colour
     Rgba color{0, 0, 0, 1};
     bool hasColor = false;
-    std::string raw;  // the STYLE tag's payload as read (written back as is: textures, flags, …)
+    // The STYLE tag's parameters as read, little-endian (written back as they were: textures, flags,
+    // stroke styles, …); empty for styles made here (written as solid colours).
+    std::string params;
 };
 
 // One branch of a frame's fill regions as OpenToonz stores them (INTERSECTION_DATA, notes §4): the
@@ -80,6 +82,7 @@ struct PliLevel {
     double autocloseTolerance = 0;
     bool bigEndian = false;
     std::vector<PliStyle> styles;
+    std::vector<std::string> pageNames;  // the palette's pages (styles' `page` index them); none before 5.6
     std::vector<PliFrame> frames;  // sorted by frame id
     std::string source;            // the bytes read (for the frames written back unchanged)
     std::map<int, int> tagCounts;  // tags by type, as read (diagnostics, tests)
@@ -110,7 +113,7 @@ PliLevel readPli(std::string_view bytes, const PliReadOptions& options = {});
 // stroke's largest. Frames read from a compatible file and not modified are copied tag by tag (their
 // fill regions, outline options and everything else kept), with their internal offsets relocated;
 // unmodified frames of older little-endian levels are transcoded tag by tag (framesTranscodable);
-// styles read from a compatible file are written back from their raw bytes.
+// styles read from a level are written back with their parameters as read, in their pages.
 std::string writePli(const PliLevel& level, const PliReadOptions& options = {});
 
 }  // namespace toonalgo
