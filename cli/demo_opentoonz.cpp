@@ -1,11 +1,11 @@
 // The OpenToonz part of `toonalgo demo`: a stock vector level, its frames 2 and 3 replaced by BetweenIT
-// inbetweens of frames 1 and 4 through the `inbetween` command itself.
+// inbetweens of frames 1 and 4 through the `inbetween` command itself, drawn with their fill regions.
 #include "commands.h"
 #include "demo_sections.h"
+#include "level_preview.h"
 
 #include "toonalgo/core/atomic_file.h"
 #include "toonalgo/core/bounds.h"
-#include "toonalgo/core/transform.h"
 #include "toonalgo/opentoonz/pli.h"
 #include "toonalgo/render/render.h"
 
@@ -27,21 +27,21 @@ void demoOpenToonz(const std::filesystem::path& samples, const std::filesystem::
     std::vector<std::string> captions;
     RenderOptions opt;
     opt.scale = 240.0 / std::max({box.size().x(), box.size().y(), 1.0});
+    // As OpenToonz shows them: fill regions (the inbetweens carry their nearer key's), lines on top.
     for (const auto* l : {&before, &after})
         for (size_t f = 0; f < 4 && f < l->frames.size(); ++f) {
-            StrokeGraph g = l->frames[f].drawing;
-            transformGraph(g, Eigen::Affine2d(Eigen::Translation2d(-box.min)), false);
-            g.canvasWidth = box.size().x();
-            g.canvasHeight = box.size().y();
-            tiles.push_back(renderGraph(g, opt));
-            captions.push_back(std::string(l == &before ? "level " : "inbetweened ") + "frame " + std::to_string(l->frames[f].number));
+            tiles.push_back(renderLevelFrame(*l, l->frames[f], opt, &box));
+            captions.push_back(std::string(l == &before ? "level " : "inbetweened ") + "frame " + std::to_string(l->frames[f].number) +
+                               (l->frames[f].fills.empty() ? ", unfilled" : ""));
         }
     writePng((out / "opentoonz-ant.png").string(), contactSheet(tiles, captions, 4));
     report.section("OpenToonz level",
                    "A stock OpenToonz vector level (ant.pli, version 5.5) read as stroke graphs; frames 2 and 3 replaced by "
                    "inbetweens of keys 1 and 4 with `toonalgo inbetween ant.pli --keys 1,4 -o ant_inbetweened.pli`, written back as "
-                   "a level OpenToonz loads.");
-    report.figure("opentoonz-ant.png", "top: the level's frames 1–4; bottom: frames 2 and 3 inbetweened", {"ant_inbetweened.pli"});
+                   "a level OpenToonz loads. The inbetweens carry the fill regions of their nearer key: the same region graph, "
+                   "its crossings found again on the moved strokes.");
+    report.figure("opentoonz-ant.png", "top: the level's frames 1–4; bottom: frames 2 and 3 inbetweened, filled as their keys",
+                  {"ant_inbetweened.pli"});
 }
 
 }  // namespace toonalgo::cli

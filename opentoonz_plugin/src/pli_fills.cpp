@@ -100,31 +100,21 @@ std::vector<double> unwrappedFractions(const Stroke& ts, const std::vector<doubl
     return F;
 }
 
-}  // namespace
+// Step 1 of a transfer: where every (stroke, w) of the key's fill data lies on the target — its
+// arc-length fraction on the key stroke, found among the fractions the target stroke's vertices
+// descend from — or why it cannot be placed.
+struct Prediction {
+    std::map<std::pair<long, double>, Place> places;
+    std::map<long, int> byLoadIndex;  // load index → stroke of key.drawing
+    std::string problem;
+};
 
-std::vector<StrokeDescent> sameStrokes(const StrokeGraph& target)
-{
-    std::vector<StrokeDescent> d(static_cast<size_t>(target.strokeCount()));
-    for (int i = 0; i < target.strokeCount(); ++i) {
-        const Stroke& s = target.stroke(i);
-        d[i].keyStroke = s.id;
-        const std::vector<double> cum = cumulativeArcLength(s.points, s.closed);
-        for (int k = 0; k < s.size(); ++k) d[i].keyFraction.push_back(cum.back() > 0 ? cum[k] / cum.back() : 0.0);
-    }
-    return d;
-}
+std::string frameName(const PliFrame& f) { return "frame " + std::to_string(f.number) + f.suffix; }
 
-FillTransfer transferFills(const PliFrame& key, const StrokeGraph& target, const FillTransferParams& params)
+Prediction predict(const PliFrame& key, const StrokeGraph& target, const std::vector<StrokeDescent>& descent)
 {
-    return transferFills(key, target, sameStrokes(target), params);
-}
-
-FillTransfer transferFills(const PliFrame& key, const StrokeGraph& target, const std::vector<StrokeDescent>& descent,
-                           const FillTransferParams& params)
-{
-    FillTransfer out;
-    if (key.fills.empty()) return out;
-    const std::string frameName = "frame " + std::to_string(key.number) + key.suffix;
+    const std::string frameName = toonalgo::frameName(key);
+    Prediction out;
     if (static_cast<int>(key.loadIndex.size()) != key.drawing.strokeCount() || key.vertexW.size() != key.loadIndex.size()) {
         out.problem = frameName + " was not read from a level";
         return out;
@@ -133,17 +123,13 @@ FillTransfer transferFills(const PliFrame& key, const StrokeGraph& target, const
         out.problem = "the drawing's strokes have no descent from " + frameName;
         return out;
     }
-    std::map<long, int> byLoadIndex;
-    for (size_t i = 0; i < key.loadIndex.size(); ++i) byLoadIndex[key.loadIndex[i]] = static_cast<int>(i);
+    for (size_t i = 0; i < key.loadIndex.size(); ++i) out.byLoadIndex[key.loadIndex[i]] = static_cast<int>(i);
 
-    // 1. Predict where every (stroke, w) of the key lies on the target: its arc-length fraction on the
-    //    key stroke, found among the fractions the target stroke's vertices descend from.
-    std::map<std::pair<long, double>, Place> places;
     for (const PliFillBranch& b : key.fills) {
-        if (b.stroke < 0 || places.count({b.stroke, b.w})) continue;  // autoclose strokes: OpenToonz rebuilds them
+        if (b.stroke < 0 || out.places.count({b.stroke, b.w})) continue;  // autoclose strokes: OpenToonz rebuilds them
         const std::string name = "stroke " + std::to_string(b.stroke) + " of " + frameName;
-        auto k = byLoadIndex.find(b.stroke);
-        if (k == byLoadIndex.end()) {
+        auto k = out.byLoadIndex.find(b.stroke);
+        if (k == out.byLoadIndex.end()) {
             out.problem = frameName + ": a fill region names stroke " + std::to_string(b.stroke) + ", which was not read";
             return out;
         }
@@ -205,39 +191,47 @@ FillTransfer transferFills(const PliFrame& key, const StrokeGraph& target, const
             const double span = F[j] - F[j - 1];
             p.v = static_cast<double>(j - 1) + (span > 0 ? std::clamp((u - F[j - 1]) / span, 0.0, 1.0) : 0.0);
         }
-        places[{b.stroke, b.w}] = p;
+        out.places[{b.stroke, b.w}] = p;
     }
+    return out;
+}
 
-    // 2. Per intersection (a run of branches with one |index|), find the crossing on the target and move
-    //    every interior w there. The crossing: the stroke end through it when there is one; else where
-    //    the first two strokes cross (or come closest), among all their crossings the one that has
-    //    slid least along them from where the key had it. Strokes moved by the inbetweening slide
-    //    along each other (a leg attached further down a body), so the search spans whole strokes.
-    std::map<int, std::vector<double>> arcs;  // target stroke → cumulative arc length per vertex
-    auto arcAt = [&](int t, double v) {
-        auto it = arcs.find(t);
-        if (it == arcs.end()) it = arcs.emplace(t, cumulativeArcLength(target.stroke(t).points, target.stroke(t).closed)).first;
+// Crossings searched on the target: strokes moved by the inbetweening slide along each other (a leg
+// attached further down a body), so searches span whole strokes, each candidate penalised by how far
+// it slid (in px along the strokes) from where the key had it.
+class Crossings {
+public:
+    Crossings(const StrokeGraph& target, double slide) : target_(target), slide_(slide) {}
+
+    double arcAt(int t, double v)
+    {
+        auto it = arcs_.find(t);
+        if (it == arcs_.end()) it = arcs_.emplace(t, cumulativeArcLength(target_.stroke(t).points, target_.stroke(t).closed)).first;
         const std::vector<double>& c = it->second;
         const int j = std::clamp(static_cast<int>(v), 0, static_cast<int>(c.size()) - 2);
         return c[j] + (v - j) * (c[j + 1] - c[j]);
-    };
-    const double slide = params.slideWeight;
-    // The point of stroke t nearest to p, penalised by how far it slid from the prediction.
-    auto nearest = [&](const Place& pl, const Vec2& p) {
-        const Stroke& ts = target.stroke(pl.target);
+    }
+    void strokeMoved(int t) { arcs_.erase(t); }
+
+    // The point of a stroke nearest to p.
+    double nearest(const Place& pl, const Vec2& p)
+    {
+        const Stroke& ts = target_.stroke(pl.target);
         const double a0 = arcAt(pl.target, pl.v);
         double best = pl.v, bestCost = (pointAt(ts, pl.v) - p).norm();
         for (int j = 0; j < segments(ts); ++j) {
             const double v = project(ts, p, j, j + 1);
-            const double cost = (pointAt(ts, v) - p).norm() + slide * std::abs(arcAt(pl.target, v) - a0);
+            const double cost = (pointAt(ts, v) - p).norm() + slide_ * std::abs(arcAt(pl.target, v) - a0);
             if (cost < bestCost) { bestCost = cost; best = v; }
         }
         return best;
-    };
-    // Where strokes p and q cross or come closest (segment pairs; a stroke against itself skips
-    // neighbouring segments), penalised by the slide from both predictions.
-    auto meet = [&](const Place& p, const Place& q, double& vp, double& vq) {
-        const Stroke &sp = target.stroke(p.target), &sq = target.stroke(q.target);
+    }
+
+    // Where two strokes cross or come closest (segment pairs; a stroke against itself skips
+    // neighbouring segments).
+    void meet(const Place& p, const Place& q, double& vp, double& vq)
+    {
+        const Stroke &sp = target_.stroke(p.target), &sq = target_.stroke(q.target);
         const double ap = arcAt(p.target, p.v), aq = arcAt(q.target, q.v);
         double bestCost = std::numeric_limits<double>::infinity();
         vp = p.v;
@@ -266,11 +260,22 @@ FillTransfer transferFills(const PliFrame& key, const StrokeGraph& target, const
                     for (double si : {0.0, 1.0}) tryPair(si, std::clamp((((1 - si) * a + si * b) - c).dot(e) / std::max(e.squaredNorm(), 1e-300), 0.0, 1.0));
                     for (double sj : {0.0, 1.0}) tryPair(std::clamp((((1 - sj) * c + sj * d) - a).dot(r) / std::max(r.squaredNorm(), 1e-300), 0.0, 1.0), sj);
                 }
-                const double cost = dist + slide * (std::abs(arcAt(p.target, i + ti) - ap) + std::abs(arcAt(q.target, j + tj) - aq));
+                const double cost = dist + slide_ * (std::abs(arcAt(p.target, i + ti) - ap) + std::abs(arcAt(q.target, j + tj) - aq));
                 if (cost < bestCost) { bestCost = cost; vp = i + ti; vq = j + tj; }
             }
-    };
-    std::map<std::pair<long, double>, double> moved;  // (stroke, key w) → target vertex parameter
+    }
+
+private:
+    const StrokeGraph& target_;
+    double slide_;
+    std::map<int, std::vector<double>> arcs_;  // target stroke → cumulative arc length per vertex
+};
+
+// The intersections of a key's fill data: per run of branches with one |index|, its distinct
+// (stroke, w) on real strokes.
+std::vector<std::vector<std::pair<long, double>>> intersections(const PliFrame& key)
+{
+    std::vector<std::vector<std::pair<long, double>>> out;
     for (size_t i = 0; i < key.fills.size();) {
         size_t j = i;
         while (j < key.fills.size() && std::labs(key.fills[j].intersection) == std::labs(key.fills[i].intersection)) ++j;
@@ -278,7 +283,68 @@ FillTransfer transferFills(const PliFrame& key, const StrokeGraph& target, const
         for (size_t b = i; b < j; ++b)
             if (key.fills[b].stroke >= 0 && std::find(ids.begin(), ids.end(), std::make_pair(key.fills[b].stroke, key.fills[b].w)) == ids.end())
                 ids.emplace_back(key.fills[b].stroke, key.fills[b].w);
+        out.push_back(std::move(ids));
         i = j;
+    }
+    return out;
+}
+
+// How far apart the key's own flattened strokes pass at an intersection (OpenToonz computed its
+// crossings on the quadratics; a few px can separate them on the polylines).
+double keyGap(const PliFrame& key, const Prediction& pr, const std::vector<std::pair<long, double>>& ids)
+{
+    Vec2 mean(0, 0);
+    std::vector<Vec2> pts;
+    for (const auto& id : ids) {
+        const int k = pr.byLoadIndex.at(id.first);
+        double vertexParam = 0, fraction = 0;
+        keyPosition(key.drawing.stroke(k), key.vertexW[static_cast<size_t>(k)], id.second, vertexParam, fraction);
+        pts.push_back(pointAt(key.drawing.stroke(k), vertexParam));
+        mean += pts.back();
+    }
+    mean /= static_cast<double>(pts.size());
+    double gap = 0;
+    for (const Vec2& q : pts) gap = std::max(gap, 2 * (q - mean).norm());
+    return gap;
+}
+
+}  // namespace
+
+std::vector<StrokeDescent> sameStrokes(const StrokeGraph& target)
+{
+    std::vector<StrokeDescent> d(static_cast<size_t>(target.strokeCount()));
+    for (int i = 0; i < target.strokeCount(); ++i) {
+        const Stroke& s = target.stroke(i);
+        d[i].keyStroke = s.id;
+        const std::vector<double> cum = cumulativeArcLength(s.points, s.closed);
+        for (int k = 0; k < s.size(); ++k) d[i].keyFraction.push_back(cum.back() > 0 ? cum[k] / cum.back() : 0.0);
+    }
+    return d;
+}
+
+FillTransfer transferFills(const PliFrame& key, const StrokeGraph& target, const FillTransferParams& params)
+{
+    return transferFills(key, target, sameStrokes(target), params);
+}
+
+FillTransfer transferFills(const PliFrame& key, const StrokeGraph& target, const std::vector<StrokeDescent>& descent,
+                           const FillTransferParams& params)
+{
+    FillTransfer out;
+    if (key.fills.empty()) return out;
+    const Prediction pr = predict(key, target, descent);
+    if (!pr.problem.empty()) {
+        out.problem = pr.problem;
+        return out;
+    }
+    const auto& places = pr.places;
+
+    // 2. Per intersection, find the crossing on the target and move every interior w there: the
+    //    stroke end through it when there is one; else where the first two strokes cross (or come
+    //    closest), among all their crossings the one that slid least from where the key had it.
+    Crossings search(target, params.slideWeight);
+    std::map<std::pair<long, double>, double> moved;  // (stroke, key w) → target vertex parameter
+    for (const auto& ids : intersections(key)) {
         if (ids.empty()) continue;
         bool allHeld = true;
         Vec2 crossing(0, 0);
@@ -295,7 +361,7 @@ FillTransfer transferFills(const PliFrame& key, const StrokeGraph& target, const
             if (ends > 0) crossing /= ends;
             else {
                 double v0, v1;
-                meet(places.at(ids[0]), places.at(ids[1]), v0, v1);
+                search.meet(places.at(ids[0]), places.at(ids[1]), v0, v1);
                 moved[ids[0]] = v0;
                 moved[ids[1]] = v1;
                 crossing = 0.5 * (pointAt(target.stroke(places.at(ids[0]).target), v0) + pointAt(target.stroke(places.at(ids[1]).target), v1));
@@ -303,33 +369,19 @@ FillTransfer transferFills(const PliFrame& key, const StrokeGraph& target, const
             for (const auto& id : ids) {
                 const Place& p = places.at(id);
                 if (p.end) moved[id] = p.v;
-                else if (!moved.count(id)) moved[id] = nearest(p, crossing);
+                else if (!moved.count(id)) moved[id] = search.nearest(p, crossing);
             }
         }
         if (allHeld) continue;  // as in the key
-        // Every stroke through the intersection must still pass through it (as closely as in the key:
-        // OpenToonz's own crossings can lie a few px apart on the flattened strokes).
-        double keyGap = 0;
-        {
-            Vec2 mean(0, 0);
-            std::vector<Vec2> pts;
-            for (const auto& id : ids) {
-                const int k = byLoadIndex.at(id.first);
-                double vertexParam = 0, fraction = 0;
-                keyPosition(key.drawing.stroke(k), key.vertexW[static_cast<size_t>(k)], id.second, vertexParam, fraction);
-                pts.push_back(pointAt(key.drawing.stroke(k), vertexParam));
-                mean += pts.back();
-            }
-            mean /= static_cast<double>(pts.size());
-            for (const Vec2& q : pts) keyGap = std::max(keyGap, 2 * (q - mean).norm());
-        }
+        // Every stroke through the intersection must still pass through it (as closely as in the key).
+        const double allowed = keyGap(key, pr, ids);
         for (const auto& id : ids) {
             const Place& p = places.at(id);
             const Stroke& ts = target.stroke(p.target);
             const double gap = (pointAt(ts, moved[id]) - crossing).norm();
             out.largestGap = std::max(out.largestGap, gap);
-            if (gap > keyGap + std::max(params.minTolerance, params.widthFraction * widthAt(ts, moved[id]))) {
-                out.problem = "an intersection of " + frameName + " came apart (stroke " + std::to_string(id.first) + " passes " +
+            if (gap > allowed + std::max(params.minTolerance, params.widthFraction * widthAt(ts, moved[id]))) {
+                out.problem = "an intersection of " + frameName(key) + " came apart (stroke " + std::to_string(id.first) + " passes " +
                               std::to_string(gap).substr(0, 5) + " px from it)";
                 return out;
             }
@@ -356,7 +408,7 @@ FillTransfer transferFills(const PliFrame& key, const StrokeGraph& target, const
         for (size_t k = 1; k < ws.size(); ++k)
             if ((ws[k].first > ws[k - 1].first && !(ws[k].second > ws[k - 1].second)) ||
                 (ws[k].first == ws[k - 1].first && ws[k].second != ws[k - 1].second)) {
-                out.problem = "the intersections along stroke " + std::to_string(stroke) + " of " + frameName + " changed order";
+                out.problem = "the intersections along stroke " + std::to_string(stroke) + " of " + frameName(key) + " changed order";
                 out.fills.clear();
                 return out;
             }
