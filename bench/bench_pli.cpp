@@ -5,6 +5,7 @@
 //       t = 1/4, 1/2, 3/4, and how often their fill regions can be carried (from the nearer key, or
 //       the other), why not otherwise; separately for "animation" pairs (every stroke matched), where
 //       a key's strokes all have a counterpart. Time per transfer and per region tracing.
+//       --no-contacts: without keepContacts first (the near misses left as the inbetweening made them).
 //   bench_pli io LEVEL_DIR
 //       read and write time of every level (median of five), bytes per second.
 // LEVEL_DIR: tests/data/opentoonz/library (the 84 stock levels).
@@ -53,8 +54,9 @@ std::string kind(const std::string& problem)
     return problem;
 }
 
-int fills(const std::string& dir)
+int fills(const std::string& dir, bool withContacts)
 {
+    int contactsKept = 0;
     struct Tally {
         int inbetweens = 0, nearer = 0, either = 0;
         std::map<std::string, int> why;
@@ -86,8 +88,11 @@ int fills(const std::string& dir)
                     std::vector<StrokeDescent> descent;
                     for (const StrokeOrigin& o : origins) descent.push_back({fromA ? o.strokeA : o.strokeB, fromA ? o.fractionA : o.fractionB});
                     const auto t0 = std::chrono::steady_clock::now();
-                    const FillTransfer tr = transferFills(key, g, descent);
+                    StrokeGraph drawing = g;
+                    const ContactRepair repair = withContacts ? keepContacts(key, drawing, descent) : ContactRepair{};
+                    const FillTransfer tr = transferFills(key, drawing, descent);
                     transferTimes.push_back(seconds(t0));
+                    if (tr.problem.empty()) contactsKept += repair.moved;
                     if (tr.problem.empty()) {
                         carried = true;
                         fromNearer = fromA == (t < 0.5);
@@ -111,6 +116,7 @@ int fills(const std::string& dir)
                     100.0 * tally.either / std::max(1, tally.inbetweens), tally.nearer);
         for (const auto& [why, n] : tally.why) std::printf("    %4d not: %s\n", n, why.c_str());
     }
+    std::printf("contacts kept (stroke ends moved onto the stroke they close a region with): %d\n", contactsKept);
     std::printf("largest gap between a crossing and its strokes, median over carried inbetweens: %.3f px (max %.3f)\n", median(gaps),
                 gaps.empty() ? 0.0 : *std::max_element(gaps.begin(), gaps.end()));
     std::printf("transferFills: median %.2f ms, max %.2f ms over %zu calls\n", 1e3 * median(transferTimes),
@@ -146,12 +152,13 @@ int io(const std::string& dir)
 
 int main(int argc, char** argv)
 {
-    if (argc != 3 || (std::string(argv[1]) != "fills" && std::string(argv[1]) != "io")) {
-        std::fprintf(stderr, "usage: bench_pli fills|io LEVEL_DIR\n");
+    const bool noContacts = argc == 4 && std::string(argv[3]) == "--no-contacts";
+    if ((argc != 3 && !noContacts) || (std::string(argv[1]) != "fills" && std::string(argv[1]) != "io")) {
+        std::fprintf(stderr, "usage: bench_pli fills|io LEVEL_DIR [--no-contacts]\n");
         return 2;
     }
     try {
-        return std::string(argv[1]) == "fills" ? fills(argv[2]) : io(argv[2]);
+        return std::string(argv[1]) == "fills" ? fills(argv[2], !noContacts) : io(argv[2]);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return 1;

@@ -46,10 +46,15 @@ void FillCarrier::carry(const PliFrame& keyA, const PliFrame& keyB, double t, co
         if (key.fills.empty()) continue;
         std::vector<StrokeDescent> descent;
         for (const StrokeOrigin& o : origins) descent.push_back({fromA ? o.strokeA : o.strokeB, fromA ? o.fractionA : o.fractionB});
-        FillTransfer transfer = transferFills(key, inbetween.drawing, descent);
+        // The key's contacts first (stroke ends that close its regions), then its fill data.
+        StrokeGraph drawing = inbetween.drawing;
+        const ContactRepair repair = keepContacts(key, drawing, descent);
+        FillTransfer transfer = transferFills(key, drawing, descent);
         if (transfer.problem.empty()) {
+            inbetween.drawing = std::move(drawing);
             inbetween.fills = std::move(transfer.fills);
             ++carried;
+            contactsKept += repair.moved;
             return;
         }
         problems += (problems.empty() ? "" : "; ") + transfer.problem;
@@ -129,7 +134,7 @@ int inbetweenLevel(const Args& a)
             auto existing = letters ? byNumber.end() : byNumber.find(f.number);
             if (existing != byNumber.end()) level.frames[existing->second] = std::move(f);  // an inbetween slot: replaced
             else {
-                byNumber[f.number] = level.frames.size();
+                if (!letters) byNumber[f.number] = level.frames.size();  // lettered frames never name a key
                 level.frames.push_back(std::move(f));
             }
             ++added;
@@ -144,6 +149,7 @@ int inbetweenLevel(const Args& a)
     stats.count("frames", static_cast<double>(level.frames.size()));
     stats.count("inbetweens_filled", fillCarrier.carried);
     stats.count("inbetweens_unfilled", fillCarrier.notCarried);
+    stats.count("contacts_kept", fillCarrier.contactsKept);
     stats.write(a.get("--stats"));
     return 0;
 }

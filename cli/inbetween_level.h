@@ -19,10 +19,10 @@ Ease easeOption(const Args& args);
 void keepKeyStyles(const StrokeGraph& keyA, const StrokeGraph& keyB, const std::vector<StrokeOrigin>& origins, StrokeGraph& inbetween);
 
 // Fill regions for inbetweens: each new frame takes those of the nearer key, else of the other one
-// (transferFills along the strokes' origins); a frame neither can be carried onto is named on stderr
-// with the reasons, and OpenToonz shows it unfilled.
+// (keepContacts, then transferFills along the strokes' origins); a frame neither can be carried onto
+// is named on stderr with the reasons, and OpenToonz shows it unfilled.
 struct FillCarrier {
-    int carried = 0, notCarried = 0;
+    int carried = 0, notCarried = 0, contactsKept = 0;
     void carry(const PliFrame& keyA, const PliFrame& keyB, double t, const std::vector<StrokeOrigin>& origins, PliFrame& inbetween);
 };
 

@@ -131,6 +131,7 @@ int inbetweenScene(const Args& a)
     stats.count("keys", static_cast<double>(keys.size()));
     stats.count("inbetweens_filled", fillCarrier.carried);
     stats.count("inbetweens_unfilled", fillCarrier.notCarried);
+    stats.count("contacts_kept", fillCarrier.contactsKept);
     stats.write(a.get("--stats"));
     return 0;
 }

@@ -380,6 +380,19 @@ private Q_SLOTS:
         QCOMPARE(p.frames[3].suffix, std::string("c"));
         QCOMPARE(p.frames[4].number, 2);
         QVERIFY(p.frames[2].drawing.strokeCount() >= 1);
+        // Lettered inbetweens of a filled level (leaf.pli 1 → 2) take the fills of their nearer key —
+        // 1a and 1b frame 1's, 1c frame 2's — with the contacts their regions need kept.
+        const QString leaf = data + "/opentoonz/library/custom_styles/leaf.pli", leafOut = dir.path() + "/leaf_ib.pli";
+        const auto lr = run(cli, {"inbetween", leaf, "--keys", "1,2", "--frames", "3", "-o", leafOut, "--stats", dir.path() + "/leaf.json"});
+        QVERIFY2(lr.exitCode == 0, qPrintable(lr.err));
+        const toonalgo::PliLevel lf = toonalgo::readPli(toonalgo::readFile(leafOut.toStdString()));
+        QCOMPARE(lf.frames.size(), size_t(8));
+        QCOMPARE(lf.frames[1].fills.size(), lf.frames[0].fills.size());
+        QCOMPARE(lf.frames[2].fills.size(), lf.frames[0].fills.size());
+        QCOMPARE(lf.frames[3].fills.size(), lf.frames[4].fills.size());
+        const QJsonObject leafStats = QJsonDocument::fromJson(toonalgo::readFile((dir.path() + "/leaf.json").toStdString()).c_str()).object()["counts"].toObject();
+        QCOMPARE(leafStats["inbetweens_filled"].toDouble(), 3.0);
+        QVERIFY(leafStats["contacts_kept"].toDouble() >= 1);
         QCOMPARE(run(cli, {"inbetween", level, "-o", out}).exitCode, 2);                        // --keys needed
         QCOMPARE(run(cli, {"inbetween", level, "--keys", "1,4", "-o", level}).exitCode, 1);     // never over the input
     }

@@ -18,6 +18,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <complex>
+#include <functional>
 #include <filesystem>
 
 using namespace toonalgo;
@@ -282,6 +283,59 @@ private Q_SLOTS:
             const Vec2 got = (1 - (v - k)) * s.points[k] + (v - k) * s.points[k + 1];
             QVERIFY2((got - expected).norm() < 1e-9, qPrintable(QString("branch %1").arg(i)));
         }
+    }
+
+    void nearMissesAreClosedAgain()
+    {
+        // leaf.pli: its veins cross the outline just past their ends. The inbetween of frames 1 and 2
+        // pulls some ends back off the outline (to the stroke graph they are free ends), so neither
+        // key's fill data fits. keepContacts moves those ends (a few px, fading along the stroke) until
+        // the key's crossings lie on the outline again; then the fills carry, and trace the key's areas.
+        const PliLevel l = level("leaf.pli");
+        const PliFrame &A = l.frames[0], &B = l.frames[1];
+        const InbetweenSession session(A.drawing, B.drawing);
+        std::vector<StrokeOrigin> origins;
+        const StrokeGraph mid = session.frame(0.5, &origins);
+        std::vector<StrokeDescent> descent;
+        for (const StrokeOrigin& o : origins) descent.push_back({o.strokeA, o.fractionA});
+        const FillTransfer before = transferFills(A, mid, descent);
+        QVERIFY2(before.problem.find("came apart") != std::string::npos, before.problem.c_str());
+        StrokeGraph repaired = mid;
+        const ContactRepair repair = keepContacts(A, repaired, descent);
+        QVERIFY(repair.moved >= 1);
+        QVERIFY2(repair.largestMove > 1 && repair.largestMove <= 8, qPrintable(QString::number(repair.largestMove)));
+        // Only those strokes changed, each by at most the largest move; all else is the inbetween's.
+        int changed = 0;
+        for (int i = 0; i < mid.strokeCount(); ++i) {
+            double most = 0;
+            for (int k = 0; k < mid.stroke(i).size(); ++k) most = std::max(most, (repaired.stroke(i).points[k] - mid.stroke(i).points[k]).norm());
+            changed += most > 0;
+            QVERIFY(most <= repair.largestMove + 1e-9);
+        }
+        QVERIFY(changed >= 1 && changed <= repair.moved);
+        const FillTransfer after = transferFills(A, repaired, descent);
+        QVERIFY2(after.problem.empty(), after.problem.c_str());
+        PliLevel out = l;
+        out.frames.resize(1);
+        PliFrame f;
+        f.number = 2;
+        f.drawing = repaired;
+        f.fills = after.fills;
+        out.frames.push_back(f);
+        const std::vector<PliRegion> ra = fillRegions(A), rm = fillRegions(readPli(writePli(out)).frames[1]);
+        double keyFilled = 0, midFilled = 0;
+        for (const PliRegion& r : ra) keyFilled += r.style ? r.area : 0;
+        for (const PliRegion& r : rm) midFilled += r.style ? r.area : 0;
+        // Frame 2 is smaller: the inbetween's filled area lies between the keys'.
+        double bFilled = 0;
+        for (const PliRegion& r : fillRegions(B)) bFilled += r.style ? r.area : 0;
+        QVERIFY2(midFilled < std::max(keyFilled, bFilled) * 1.02 && midFilled > std::min(keyFilled, bFilled) * 0.98,
+                 qPrintable(QString("%1 between %2 and %3").arg(midFilled).arg(keyFilled).arg(bFilled)));
+        // A real separation (a stroke 40 px away) is not "repaired".
+        StrokeGraph apart = A.drawing;
+        for (Vec2& p : apart.stroke(0).points) p += Vec2(40, 0);
+        for (Node& n : {std::ref(apart.node(apart.stroke(0).from)), std::ref(apart.node(apart.stroke(0).to))}) n.pos += Vec2(40, 0);
+        QCOMPARE(keepContacts(A, apart, sameStrokes(A.drawing)).moved, 0);
     }
 
     void refusesWhereStrokesNoLongerMeet()

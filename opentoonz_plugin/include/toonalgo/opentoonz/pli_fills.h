@@ -48,6 +48,25 @@ struct StrokeDescent {
 
 FillTransfer transferFills(const PliFrame& key, const StrokeGraph& target, const std::vector<StrokeDescent>& descent,
                            const FillTransferParams& params = {});
+// Contacts that close the key's fill regions — a stroke end on, or just across, another stroke — kept
+// in the target where they came apart by a near miss (inbetweening moves the ends of such strokes on
+// their own: to the stroke graph they are free ends, not junctions). The end part of the stroke is
+// moved by the miss, fading out along `fade` of its length, so that the key's crossing point lies on
+// the other stroke again; only free ends (no other stroke at their node) within endShare of the
+// stroke's end, and misses up to max(maxMove, maxMoveWidths × width) px.
+struct ContactParams {
+    double endShare = 0.2;
+    double maxMove = 8.0;
+    double maxMoveWidths = 4.0;
+    double fade = 0.15;
+};
+struct ContactRepair {
+    int moved = 0;           // stroke ends moved
+    double largestMove = 0;  // px
+};
+ContactRepair keepContacts(const PliFrame& key, StrokeGraph& target, const std::vector<StrokeDescent>& descent,
+                           const ContactParams& contacts = {}, const FillTransferParams& params = {});
+
 // Target strokes that are the key's own, by id, vertex for vertex where they are unchanged.
 FillTransfer transferFills(const PliFrame& key, const StrokeGraph& target, const FillTransferParams& params = {});
 std::vector<StrokeDescent> sameStrokes(const StrokeGraph& target);
