@@ -446,30 +446,42 @@ FillTransfer transferFills(const PliFrame& key, const StrokeGraph& target, const
         }
     }
 
-    // 3. The branches with their strokes renumbered and w moved; w keeps its order along every stroke
-    //    (OpenToonz links branches by it) and interior w stays inside (0, 1) (0 and 1 mean ends).
-    std::map<int, std::vector<std::pair<double, double>>> along;  // target stroke → (key w, new w)
+    // 3. w keeps its order along every stroke (OpenToonz links branches by it): crossings the search
+    //    put out of order by less than a pixel (near-coincident ones, an autoclose point beside a
+    //    crossing) are put back in the key's order; farther, the drawing changed and nothing is carried.
+    //    Interior w stays inside (0, 1) (0 and 1 mean ends).
+    std::map<int, std::vector<std::pair<double, std::pair<long, double>>>> along;  // target stroke → (key order, id)
+    for (const auto& [id, p] : places) along[p.target].push_back({p.reversed ? 1 - id.second : id.second, id});
+    for (auto& [stroke, list] : along) {
+        std::sort(list.begin(), list.end());
+        const double n = segments(target.stroke(stroke));
+        auto param = [&](const std::pair<long, double>& id) -> double& {
+            const Place& p = places.at(id);
+            if (p.end) moved[id] = p.v;
+            return moved[id];
+        };
+        for (size_t k = 1; k < list.size(); ++k) {
+            double &prev = param(list[k - 1].second), &cur = param(list[k].second);
+            if (list[k].first == list[k - 1].first || cur > prev) continue;
+            if (search.arcAt(stroke, prev) - search.arcAt(stroke, cur) < 1.0 && !places.at(list[k].second).end) {
+                cur = std::min(prev + 1e-7, n);
+                continue;
+            }
+            out.problem = "the intersections along stroke " + std::to_string(list[k].second.first) + " of " + frameName(key) + " changed order";
+            return out;
+        }
+    }
+    // 4. The branches with their strokes renumbered and w moved.
     for (PliFillBranch b : key.fills) {
         if (b.stroke >= 0) {
             const Place& p = places.at({b.stroke, b.w});
             const double n = segments(target.stroke(p.target));
             const double w = p.end ? p.v / n : std::clamp(moved.at({b.stroke, b.w}) / n, 1e-9, 1 - 1e-9);
-            along[p.target].emplace_back(p.reversed ? 1 - b.w : b.w, w);
             b.stroke = p.target;
             b.w = w;
             if (p.reversed) b.intersection = -b.intersection;  // getting out along the stroke's new direction
         }
         out.fills.push_back(b);
-    }
-    for (auto& [stroke, ws] : along) {
-        std::sort(ws.begin(), ws.end());
-        for (size_t k = 1; k < ws.size(); ++k)
-            if ((ws[k].first > ws[k - 1].first && !(ws[k].second > ws[k - 1].second)) ||
-                (ws[k].first == ws[k - 1].first && ws[k].second != ws[k - 1].second)) {
-                out.problem = "the intersections along stroke " + std::to_string(stroke) + " of " + frameName(key) + " changed order";
-                out.fills.clear();
-                return out;
-            }
     }
     return out;
 }
