@@ -67,7 +67,7 @@ int runInfo(const Argv& argv)
         nlohmann::ordered_json frames = nlohmann::ordered_json::array();
         for (const PliFrame& f : level->frames)
             frames.push_back({{"id", std::to_string(f.number) + f.suffix}, {"strokes", f.drawing.strokeCount()}, {"fill_branches", f.fills.size()}});
-        const char* unchanged = level->framesCopyable() ? "copied" : level->framesTranscodable() ? "transcoded, fills kept" : "re-encoded, fills lost";
+        const char* unchanged = level->framesCopyable() ? "copied" : level->framesTranscodable() ? "transcoded, fills kept" : "re-encoded from their strokes, fills kept";
         j["level"] = {{"version", std::to_string(level->versionMajor) + "." + std::to_string(level->versionMinor)},
                       {"big_endian", level->bigEndian},
                       {"creator", level->creator},
