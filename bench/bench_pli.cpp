@@ -85,8 +85,7 @@ int fills(const std::string& dir, bool withContacts)
                 for (const bool fromA : {t < 0.5, t >= 0.5}) {
                     const PliFrame& key = fromA ? A : B;
                     if (key.fills.empty()) continue;
-                    std::vector<StrokeDescent> descent;
-                    for (const StrokeOrigin& o : origins) descent.push_back({fromA ? o.strokeA : o.strokeB, fromA ? o.fractionA : o.fractionB});
+                    const std::vector<StrokeDescent> descent = descentFrom(origins, fromA);
                     const auto t0 = std::chrono::steady_clock::now();
                     StrokeGraph drawing = g;
                     const ContactRepair repair = withContacts ? keepContacts(key, drawing, descent) : ContactRepair{};

@@ -44,8 +44,7 @@ void FillCarrier::carry(const PliFrame& keyA, const PliFrame& keyB, double t, co
     for (const bool fromA : {t < 0.5, t >= 0.5}) {
         const PliFrame& key = fromA ? keyA : keyB;
         if (key.fills.empty()) continue;
-        std::vector<StrokeDescent> descent;
-        for (const StrokeOrigin& o : origins) descent.push_back({fromA ? o.strokeA : o.strokeB, fromA ? o.fractionA : o.fractionB});
+        const std::vector<StrokeDescent> descent = descentFrom(origins, fromA);
         // The key's contacts first (stroke ends that close its regions), then its fill data.
         StrokeGraph drawing = inbetween.drawing;
         const ContactRepair repair = keepContacts(key, drawing, descent);

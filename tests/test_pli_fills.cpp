@@ -68,6 +68,20 @@ const PliRegion& counterpart(const PliRegion& r, const std::vector<PliRegion>& i
     return *best;
 }
 
+// The regions of `drawing` with `fills` as OpenToonz reads them: written as frame 2 after `level`'s
+// first frame, read back, traced.
+std::vector<PliRegion> regionsWritten(const PliLevel& level, const StrokeGraph& drawing, const std::vector<PliFillBranch>& fills)
+{
+    PliLevel out = level;
+    out.frames.resize(1);
+    PliFrame f;
+    f.number = 2;
+    f.drawing = drawing;
+    f.fills = fills;
+    out.frames.push_back(f);
+    return fillRegions(readPli(writePli(out)).frames[1]);
+}
+
 // A point inside a polygon (a grid search over its box for the point deepest inside).
 cv::Point2f insidePoint(const std::vector<cv::Point2f>& poly)
 {
@@ -224,22 +238,13 @@ private Q_SLOTS:
                      qPrintable(QString("stroke %1: %2 px").arg(s.id).arg((s.points.front() - S(a.points.front(), 0.5)).norm())));
         }
         for (const bool fromA : {true, false}) {
-            std::vector<StrokeDescent> descent;
-            for (const StrokeOrigin& o : origins) descent.push_back({fromA ? o.strokeA : o.strokeB, fromA ? o.fractionA : o.fractionB});
+            const std::vector<StrokeDescent> descent = descentFrom(origins, fromA);
             const FillTransfer t = transferFills(fromA ? A : B, mid, descent);
             QVERIFY2(t.problem.empty(), t.problem.c_str());
             QCOMPARE(t.fills.size(), A.fills.size());
             QVERIFY2(t.largestGap < 0.5, qPrintable(QString::number(t.largestGap)));
             // Written and read back, the inbetween's regions are A's, moved.
-            PliLevel out = l;
-            out.frames.resize(1);
-            PliFrame f;
-            f.number = 2;
-            f.drawing = mid;
-            f.fills = t.fills;
-            out.frames.push_back(f);
-            const PliLevel back = readPli(writePli(out));
-            const std::vector<PliRegion> ra = fillRegions(A), rm = fillRegions(back.frames[1]);
+            const std::vector<PliRegion> ra = fillRegions(A), rm = regionsWritten(l, mid, t.fills);
             QCOMPARE(rm.size(), ra.size());
             int compared = 0;
             for (const PliRegion& r : ra) {
@@ -296,8 +301,7 @@ private Q_SLOTS:
         const InbetweenSession session(A.drawing, B.drawing);
         std::vector<StrokeOrigin> origins;
         const StrokeGraph mid = session.frame(0.5, &origins);
-        std::vector<StrokeDescent> descent;
-        for (const StrokeOrigin& o : origins) descent.push_back({o.strokeA, o.fractionA});
+        const std::vector<StrokeDescent> descent = descentFrom(origins, true);
         const FillTransfer before = transferFills(A, mid, descent);
         QVERIFY2(before.problem.find("came apart") != std::string::npos, before.problem.c_str());
         StrokeGraph repaired = mid;
@@ -315,14 +319,7 @@ private Q_SLOTS:
         QVERIFY(changed >= 1 && changed <= repair.moved);
         const FillTransfer after = transferFills(A, repaired, descent);
         QVERIFY2(after.problem.empty(), after.problem.c_str());
-        PliLevel out = l;
-        out.frames.resize(1);
-        PliFrame f;
-        f.number = 2;
-        f.drawing = repaired;
-        f.fills = after.fills;
-        out.frames.push_back(f);
-        const std::vector<PliRegion> ra = fillRegions(A), rm = fillRegions(readPli(writePli(out)).frames[1]);
+        const std::vector<PliRegion> ra = fillRegions(A), rm = regionsWritten(l, repaired, after.fills);
         double keyFilled = 0, midFilled = 0;
         for (const PliRegion& r : ra) keyFilled += r.style ? r.area : 0;
         for (const PliRegion& r : rm) midFilled += r.style ? r.area : 0;

@@ -368,6 +368,13 @@ ContactRepair keepContacts(const PliFrame& key, StrokeGraph& target, const std::
     return out;
 }
 
+std::vector<StrokeDescent> descentFrom(const std::vector<StrokeOrigin>& origins, bool fromA)
+{
+    std::vector<StrokeDescent> descent;
+    for (const StrokeOrigin& o : origins) descent.push_back({fromA ? o.strokeA : o.strokeB, fromA ? o.fractionA : o.fractionB});
+    return descent;
+}
+
 std::vector<StrokeDescent> sameStrokes(const StrokeGraph& target)
 {
     std::vector<StrokeDescent> d(static_cast<size_t>(target.strokeCount()));

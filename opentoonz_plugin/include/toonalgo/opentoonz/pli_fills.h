@@ -16,6 +16,7 @@
 //      they cannot be carried (a stroke gone, split or reversed; an intersection that came apart).
 #pragma once
 
+#include "toonalgo/inbetween/composite_interpolation.h"
 #include "toonalgo/opentoonz/pli.h"
 
 #include <string>
@@ -48,6 +49,8 @@ struct StrokeDescent {
 
 FillTransfer transferFills(const PliFrame& key, const StrokeGraph& target, const std::vector<StrokeDescent>& descent,
                            const FillTransferParams& params = {});
+// An inbetween's descent from key A (fromA) or key B, from the origins InbetweenSession::frame gives.
+std::vector<StrokeDescent> descentFrom(const std::vector<StrokeOrigin>& origins, bool fromA);
 // Contacts that close the key's fill regions — a stroke end on, or just across, another stroke — kept
 // in the target where they came apart by a near miss (inbetweening moves the ends of such strokes on
 // their own: to the stroke graph they are free ends, not junctions). The end part of the stroke is
