@@ -5,9 +5,11 @@
 #include "toonalgo/core/arc_length.h"
 #include "toonalgo/core/atomic_file.h"
 #include "toonalgo/core/bounds.h"
+#include "toonalgo/core/resample.h"
 #include "toonalgo/core/error.h"
 #include "toonalgo/core/validate.h"
 #include "toonalgo/opentoonz/pli.h"
+#include "toonalgo/opentoonz/quadratic_fit.h"
 #include "toonalgo/opentoonz/tnz.h"
 #include "toonalgo/opentoonz/tpl.h"
 
@@ -306,6 +308,99 @@ private Q_SLOTS:
         QCOMPARE(readPli(writePli(m)).tagCounts.count(21), size_t(0));
         // Old levels (5.5) cannot be copied: their frame layout differs from 71.0 (see the next test).
         QVERIFY(!level("ant.pli").framesCopyable());
+    }
+
+    void newStrokesAreFittedWithinTolerance()
+    {
+        // Strokes that were never quadratics (the vertices of a resampled, moved drawing) are fitted
+        // with thick quadratics within 0.25 px both ways: every vertex near the chain, every point of
+        // the chain near the polyline, thickness too, ends exact — with far fewer control points.
+        const PliLevel l = level("ant.pli");
+        StrokeGraph moved = l.frames[0].drawing;
+        for (int i = 0; i < moved.strokeCount(); ++i) {
+            Stroke& s = moved.stroke(i);
+            s = resampleCount(s, 4 * s.size());  // vertices off the original curves' samples
+            for (Vec2& p : s.points) p += Vec2(3 * std::sin(p.y() / 40), 2 * std::cos(p.x() / 50));
+        }
+        int segmentsIn = 0, quadraticsOut = 0;
+        double worst = 0, worstThick = 0;
+        for (const Stroke& s : moved.strokes()) {
+            std::vector<double> half;
+            for (double w : s.width) half.push_back(0.5 * w);
+            const ThickQuadraticChain c = fitThickQuadratics(s.points, half, s.closed, 0.25);
+            QVERIFY((c.points.front() - s.points.front()).norm() < 1e-12);
+            if (!s.closed) QVERIFY((c.points.back() - s.points.back()).norm() < 1e-12);
+            segmentsIn += s.closed ? s.size() : s.size() - 1;
+            quadraticsOut += c.quadratics();
+            // The chain, finely sampled, against the polyline; the vertices against the chain.
+            Polyline curve;
+            std::vector<double> thick;
+            for (int q = 0; q < c.quadratics(); ++q)
+                for (int k = 0; k <= 16; ++k) {
+                    const double t = k / 16.0, a = (1 - t) * (1 - t), b = 2 * t * (1 - t), e = t * t;
+                    curve.push_back(a * c.points[2 * q] + b * c.points[2 * q + 1] + e * c.points[2 * q + 2]);
+                    thick.push_back(a * c.thickness[2 * q] + b * c.thickness[2 * q + 1] + e * c.thickness[2 * q + 2]);
+                }
+            Stroke poly = s, fine;
+            fine.points = curve;
+            fine.closed = false;
+            if (s.closed) poly.points.push_back(poly.points.front());
+            poly.closed = false;
+            for (const Vec2& p : curve) worst = std::max(worst, test::distanceToPolyline(p, poly.points));
+            for (const Vec2& p : s.points) worst = std::max(worst, test::distanceToPolyline(p, curve));
+            for (int k = 0; k < s.size(); ++k) {
+                const double g = c.vertexParameter[k];
+                const int q = std::min(static_cast<int>(g), c.quadratics() - 1);
+                const double t = g - q, a = (1 - t) * (1 - t), b = 2 * t * (1 - t), e = t * t;
+                worstThick = std::max(worstThick, std::abs(a * c.thickness[2 * q] + b * c.thickness[2 * q + 1] + e * c.thickness[2 * q + 2] - half[k]));
+            }
+        }
+        QVERIFY2(worst <= 0.25 + 1e-6, qPrintable(QString::number(worst)));
+        QVERIFY2(worstThick <= 0.25 + 1e-6, qPrintable(QString::number(worstThick)));
+        QVERIFY2(quadraticsOut * 4 < segmentsIn, qPrintable(QString("%1 quadratics for %2 segments").arg(quadraticsOut).arg(segmentsIn)));
+        // Tolerance 0: one quadratic per segment, the polyline exactly.
+        const Stroke& s0 = moved.stroke(0);
+        const ThickQuadraticChain exact = fitThickQuadratics(s0.points, s0.width, s0.closed, 0);
+        QCOMPARE(exact.quadratics(), s0.closed ? s0.size() : s0.size() - 1);
+        for (int k = 0; k < s0.size(); ++k) QCOMPARE(exact.points[2 * k], s0.points[k]);
+        // Written and read back, the frame keeps its shape within the tolerance and the flattening.
+        PliLevel out = l;
+        out.frames.resize(1);
+        out.frames[0].replaceDrawing(moved);
+        const PliLevel back = readPli(writePli(out));
+        for (int i = 0; i < moved.strokeCount(); ++i) {
+            Polyline poly = moved.stroke(i).points;
+            if (moved.stroke(i).closed) poly.push_back(poly.front());
+            for (const Vec2& p : back.frames[0].drawing.stroke(i).points) QVERIFY(test::distanceToPolyline(p, poly) < 0.25 + 0.1 + 2e-4);
+        }
+    }
+
+    void readStrokesGetTheirChainsBack()
+    {
+        // A frame read from a level and written from its graph (big-endian levels; frames marked
+        // modified) gets back the very chains it was flattened from: every stock frame reads back to
+        // the same polylines within the format's quantisation, its fill data unchanged.
+        double worst = 0;
+        int frames = 0;
+        for (const auto& e : std::filesystem::recursive_directory_iterator(std::string(TOONALGO_TEST_DATA) + "/opentoonz/library")) {
+            if (e.path().extension() != ".pli") continue;
+            PliLevel a = readPli(readFile(e.path().string()));
+            for (PliFrame& f : a.frames) f.modified = true;
+            const PliLevel b = readPli(writePli(a));
+            for (size_t k = 0; k < a.frames.size(); ++k) {
+                const StrokeGraph &ga = a.frames[k].drawing, &gb = b.frames[k].drawing;
+                QCOMPARE(gb.strokeCount(), ga.strokeCount());
+                QVERIFY(b.frames[k].fills == a.frames[k].fills);
+                QVERIFY(b.frames[k].quadratics == a.frames[k].quadratics);
+                for (int i = 0; i < ga.strokeCount(); ++i) {
+                    QCOMPARE(gb.stroke(i).size(), ga.stroke(i).size());
+                    for (int v = 0; v < ga.stroke(i).size(); ++v) worst = std::max(worst, (gb.stroke(i).points[v] - ga.stroke(i).points[v]).norm());
+                }
+                ++frames;
+            }
+        }
+        QVERIFY(frames >= 200);
+        QVERIFY2(worst < 2e-4, qPrintable(QString::number(worst)));
     }
 
     void everyStyleComesBackAsItWas()

@@ -3,6 +3,7 @@
 
 #include "toonalgo/core/stroke_graph.h"
 
+#include <algorithm>
 #include <opencv2/core.hpp>
 
 #include <QProcess>
@@ -31,6 +32,18 @@ inline InkCentroid inkCentroid(const cv::Mat& bgra)
             }
     c.x = c.pixels ? sx / c.pixels : 0;
     return c;
+}
+
+// Distance from p to an open polyline (px).
+inline double distanceToPolyline(const Vec2& p, const std::vector<Vec2>& poly)
+{
+    double best = poly.empty() ? 0 : (p - poly.front()).norm();
+    for (size_t i = 0; i + 1 < poly.size(); ++i) {
+        const Vec2 d = poly[i + 1] - poly[i];
+        const double t = d.squaredNorm() > 0 ? std::clamp((p - poly[i]).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+        best = std::min(best, (p - (poly[i] + t * d)).norm());
+    }
+    return best;
 }
 
 inline Stroke makeStroke(std::vector<Vec2> pts, double width = 2.0)

@@ -419,6 +419,7 @@ private:
             if (s.points.size() < 2) return;
             f.loadIndex.push_back(index);
             f.vertexW.push_back(std::move(vertexW));
+            f.quadratics.push_back(static_cast<int>(ch->second.quads.size()));
             s.label = label;
             auto st = styles_.find(style);
             if (st != styles_.end() && st->second.hasColor) s.color = formatColor(st->second.color);

@@ -1,6 +1,7 @@
 // .pli writer, version 71.0 (see pli.h and ../shared/docs/opentoonz-pli.md).
 #include "toonalgo/opentoonz/pli.h"
 #include "toonalgo/opentoonz/pli_fills.h"
+#include "toonalgo/opentoonz/quadratic_fit.h"
 
 #include "toonalgo/core/error.h"
 
@@ -263,33 +264,53 @@ private:
 
     Vec2 toUnits(const Vec2& px) const { return Vec2((px.x() - opt_.cameraWidth / 2) / k_, (opt_.cameraHeight / 2 - px.y()) / k_); }
 
-    size_t chain(const Stroke& s)
+    // A stroke as a THICK_QUADRATIC_CHAIN (or LOOP). A stroke read from a level comes back as the chain
+    // it was flattened from (its vertices' w known: chainFromParameters), any other is fitted within
+    // the fit tolerance. Returns the tag's offset; `chain` receives the chain (its vertex parameters
+    // carry fill data onto it).
+    size_t chain(const Stroke& s, const std::vector<double>* sourceW, int sourceQuadratics, ThickQuadraticChain& c)
     {
-        const double scale = 16384;
-        // Quantise absolute points once; deltas come from the quantised points (no drift).
-        std::vector<Vec2> pts(s.points.begin(), s.points.end());
-        std::vector<double> w(s.width.begin(), s.width.end());
-        if (s.closed) {
-            pts.push_back(pts.front());
-            w.push_back(w.front());
+        std::vector<double> half(s.width.size());
+        for (size_t i = 0; i < half.size(); ++i) half[i] = 0.5 * s.width[i];
+        if (sourceW) {
+            std::vector<double> g;
+            for (double w : *sourceW) g.push_back(w * sourceQuadratics);
+            if (s.closed) g.push_back(sourceQuadratics);
+            c = chainFromParameters(s.points, half, s.closed, g);
+        } else {
+            c = fitThickQuadratics(s.points, half, s.closed, opt_.fitTolerance);
         }
-        std::vector<std::pair<long, long>> q;  // control points: vertex, segment middle, vertex, …
+        // Quantise absolute points once; deltas come from the quantised points (no drift).
+        const double scale = 16384;
+        std::vector<std::pair<long, long>> q;  // control points: vertex, middle, vertex, …
         std::vector<double> thick;
-        for (size_t i = 0; i < pts.size(); ++i) {
-            const Vec2 u = toUnits(pts[i]) * scale;
-            if (i > 0) {
-                const Vec2 m = 0.5 * (toUnits(pts[i - 1]) + toUnits(pts[i])) * scale;
-                q.emplace_back(std::lround(m.x()), std::lround(m.y()));
-                thick.push_back(0.25 * (w[i - 1] + w[i]) / k_);
-            }
+        for (size_t i = 0; i < c.points.size(); ++i) {
+            const Vec2 u = toUnits(c.points[i]) * scale;
             q.emplace_back(std::lround(u.x()), std::lround(u.y()));
-            thick.push_back(0.5 * w[i] / k_);
+            thick.push_back(c.thickness[i] / k_);
         }
         long maxAbs = std::max(std::labs(q[0].first), std::labs(q[0].second));
         for (size_t i = 1; i < q.size(); ++i)
             maxAbs = std::max({maxAbs, std::labs(q[i].first - q[i - 1].first), std::labs(q[i].second - q[i - 1].second)});
         setWidth(widthFor(maxAbs));
         return tag(s.closed ? 23 : 10, chainPayload(q, thick, width_));
+    }
+
+    // Fill data in polyline parameters (w = vertex parameter / segments, as transferFills gives it) on
+    // the chains written: w = g / m at the same place.
+    static std::vector<PliFillBranch> onChains(std::vector<PliFillBranch> fills, const StrokeGraph& g, const std::vector<ThickQuadraticChain>& chains)
+    {
+        for (PliFillBranch& b : fills) {
+            if (b.stroke < 0 || b.stroke >= static_cast<long>(chains.size()) || b.w == 0.0 || b.w == 1.0) continue;
+            const Stroke& s = g.stroke(static_cast<int>(b.stroke));
+            const std::vector<double>& vp = chains[static_cast<size_t>(b.stroke)].vertexParameter;
+            const int segments = s.closed ? s.size() : s.size() - 1;
+            const double v = std::clamp(b.w * segments, 0.0, static_cast<double>(segments));
+            const int k = std::min(static_cast<int>(v), segments - 1);
+            const double gAt = vp[k] + (v - k) * (vp[k + 1] - vp[k]);
+            b.w = std::clamp(gAt / chains[static_cast<size_t>(b.stroke)].quadratics(), 1e-9, 1 - 1e-9);
+        }
+        return fills;
     }
 
     // THICK_QUADRATIC_CHAIN/LOOP payload in 71.0 (§4): M = the ceiling of the largest thickness, the
@@ -384,12 +405,18 @@ private:
             into.push_back(tag(17, c));
             current = style;
         };
+        // A frame read from a level gets its chains back (its fill data names their w as it is); the
+        // strokes of any other are fitted (its fill data is in polyline parameters, moved onto them).
+        bool asRead = f.vertexW.size() == static_cast<size_t>(g.strokeCount()) && f.quadratics.size() == f.vertexW.size();
+        for (int i = 0; asRead && i < g.strokeCount(); ++i) asRead = f.vertexW[i].size() == g.stroke(i).points.size() && f.quadratics[i] > 0;
+        std::vector<ThickQuadraticChain> chains(static_cast<size_t>(g.strokeCount()));
+        auto strokeTag = [&](int i) { return chain(g.stroke(i), asRead ? &f.vertexW[i] : nullptr, asRead ? f.quadratics[i] : 0, chains[i]); };
         // Labels become stroke groups: consecutive strokes of one label form a group.
         for (int i = 0; i < g.strokeCount();) {
             const Stroke& s = g.stroke(i);
             if (s.label.empty()) {
                 colorTag(s, objects);
-                objects.push_back(chain(s));
+                objects.push_back(strokeTag(i));
                 ++i;
                 continue;
             }
@@ -397,14 +424,15 @@ private:
             int j = i;
             while (j < g.strokeCount() && g.stroke(j).label == s.label) {
                 colorTag(g.stroke(j), members);
-                members.push_back(chain(g.stroke(j++)));
+                members.push_back(strokeTag(j++));
             }
             objects.push_back(group(1, members));
             i = j;
         }
-        // Fills of a frame read from a level name its source chains' w: re-expressed on the polylines
-        // written here (transferFills onto the frame's own drawing: exact, vertex for vertex).
-        const std::vector<PliFillBranch> fills = f.vertexW.empty() ? f.fills : transferFills(f, f.drawing).fills;
+        std::vector<PliFillBranch> fills;
+        if (asRead) fills = f.fills;
+        else if (!f.vertexW.empty()) fills = onChains(transferFills(f, g).fills, g, chains);  // read, then changed in place
+        else fills = onChains(f.fills, g, chains);
         if (!fills.empty()) objects.push_back(fillTag(f, fills));
         unsigned long maxOffset = 0;
         for (size_t o : objects) maxOffset = std::max<unsigned long>(maxOffset, o);

@@ -62,6 +62,7 @@ struct PliFrame {
     // OpenToonz stroke parameter w of each of its vertices. Empty for frames not read from a file.
     std::vector<int> loadIndex;
     std::vector<std::vector<double>> vertexW;
+    std::vector<int> quadratics;  // per stroke: its chain's quadratics (w = (quadratic + t) / quadratics)
 
     // A new drawing for a frame that was read: encoded from the graph on write, without the fill
     // regions of the strokes it replaces (set `fills` afterwards, e.g. from transferFills).
@@ -72,6 +73,7 @@ struct PliFrame {
         fills.clear();
         loadIndex.clear();
         vertexW.clear();
+        quadratics.clear();
     }
     double sourcePrecision = 128;      // the precision scale in force when the frame began (it persists)
 };
@@ -99,21 +101,26 @@ struct PliReadOptions {
     double cameraInches = 16;                        // camera width in inches
     double unitsPerInch = 53.33333;                  // stage units per inch
     double tolerance = 0.1;                          // px, flattening of the quadratics
+    double fitTolerance = 0.25;                      // px, writing: quadratics fitted to new strokes (0: one per segment)
 };
 
 // Throws Error "pli: …" naming the byte offset for malformed files.
 PliLevel readPli(std::string_view bytes, const PliReadOptions& options = {});
 
-// Writes version 71.0 (120.0 when the source level was 120) as OpenToonz does (notes §3, §4, §7): palette group of solid styles (the
-// level's styles, plus one per stroke colour they lack), then every frame — IMAGE_BEGIN, the SET_DATA
-// byte OpenToonz readers skip, PRECISION_SCALE 16384, COLOR before each change of style, one
-// THICK_QUADRATIC_CHAIN (or LOOP) per stroke, a stroke GROUP per label, the IMAGE tag — and END.
-// Polylines are written exactly (one quadratic per segment, its middle control point at the segment's
-// middle), quantised once on absolute points so deltas do not drift; widths to 1/255 of the
-// stroke's largest. Frames read from a compatible file and not modified are copied tag by tag (their
-// fill regions, outline options and everything else kept), with their internal offsets relocated;
-// unmodified frames of older little-endian levels are transcoded tag by tag (framesTranscodable);
-// styles read from a level are written back with their parameters as read, in their pages.
+// Writes version 71.0 (120.0 when the source level was 120) as OpenToonz does (notes §3, §4, §7): the
+// palette group (the level's styles with their parameters as read, on their pages, plus one solid style
+// per stroke colour they lack), then every frame — IMAGE_BEGIN, the SET_DATA byte OpenToonz readers
+// skip, PRECISION_SCALE 16384, COLOR before each change of style, one THICK_QUADRATIC_CHAIN (or LOOP)
+// per stroke, a stroke GROUP per label, the fill data, the IMAGE tag — and END.
+// - Frames read from a compatible file and not modified are copied tag by tag (fill regions, outline
+//   options and everything else kept), their internal offsets relocated; unmodified frames of older
+//   little-endian levels are transcoded tag by tag (framesTranscodable).
+// - Other frames read from a level (big-endian ones, frames marked modified) get their strokes' chains
+//   back from their vertices' w (chainFromParameters), and their fill data as it was.
+// - New strokes are fitted with thick quadratics within options.fitTolerance (fitThickQuadratics);
+//   their frame's fill data, in polyline parameters (transferFills), is moved onto the chains.
+// Control points are quantised once on absolute points, so deltas do not drift; thicknesses to 1/255 of
+// the stroke's largest.
 std::string writePli(const PliLevel& level, const PliReadOptions& options = {});
 
 }  // namespace toonalgo

@@ -11,9 +11,10 @@
 // In:  `key`, a frame read from a level (its fills, and per stroke its load index and vertex w);
 //      `target`, a drawing whose strokes descend from the key's, and per target stroke that descent
 //      (an inbetween's StrokeOrigin for this key; or the key's own strokes, by id).
-// Out: the fills for `target` as the .pli writer encodes it (stroke i of `target` is load index i, one
-//      quadratic per polyline segment, so vertex k of an n-segment stroke has w = k / n), or the reason
-//      they cannot be carried (a stroke gone, split or reversed; an intersection that came apart).
+// Out: the fills for `target` in polyline parameters — stroke i of `target` is load index i, and w is
+//      the vertex parameter over the segments (vertex k of an n-segment stroke: w = k / n); writePli
+//      moves them onto the quadratics it fits — or the reason they cannot be carried (a stroke gone,
+//      split or reversed; an intersection that came apart).
 #pragma once
 
 #include "toonalgo/inbetween/composite_interpolation.h"
