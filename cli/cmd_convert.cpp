@@ -42,7 +42,7 @@ int levelToFolder(const Args& a, const std::string& in, const std::string& dir)
 
 // DIR/ -o LEVEL.pli: the folder's drawings (sorted by name) as frames 1, 2, … of a new level; a trailing
 // number in a file name ("walk_0007.json") is kept as its frame number.
-int folderToLevel(const std::string& dir, const std::string& out)
+int folderToLevel(const std::string& dir, const std::string& out, const PliReadOptions& writing)
 {
     std::vector<std::filesystem::path> files;
     for (const auto& e : std::filesystem::directory_iterator(dir)) {
@@ -67,7 +67,7 @@ int folderToLevel(const std::string& dir, const std::string& out)
         frame.drawing = loadGraph(f.string());
         level.frames.push_back(std::move(frame));
     }
-    writeFileAtomically(out, writePli(level));
+    writeFileAtomically(out, writePli(level, writing));
     return 0;
 }
 
@@ -88,6 +88,7 @@ int runConvert(const Argv& argv)
     a.flag("--cleanup", "remove duplicate vertices and degenerate strokes before writing");
     a.option("--frame", "N", "OpenToonz .pli input: the frame number to convert (default: the first)", "0");
     a.option("--format", "json|svg", "LEVEL.pli -o DIR/: the format of the frame files", "json");
+    declareFitTolerance(a);
     a.option("--stats", "FILE", "write counts and stage timings as JSON");
     if (!a.parse(argv)) return 0;
     const std::string in = a.inputs()[0], out = a.required("--output");
@@ -95,7 +96,7 @@ int runConvert(const Argv& argv)
     if (isPli(in) && isDirectoryTarget(out)) return levelToFolder(a, in, out);
     if (std::filesystem::is_directory(in)) {
         if (!isPli(out)) throw UsageError{"a folder of drawings converts to a .pli level: -o LEVEL.pli"};
-        return folderToLevel(in, out);
+        return folderToLevel(in, out, levelWriteOptions(a));
     }
     formatFromPath(out);  // fail on a bad output type before any work
 

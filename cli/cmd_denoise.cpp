@@ -72,6 +72,7 @@ int runDenoise(const Argv& argv)
     a.flag("--baseline", "write the neighbourhood-averaging baseline (7.4.2) instead");
     a.option("--contact-sheet", "OUT.png", "input (top row) and output (bottom row) side by side");
     a.option("--animation", "OUT.gif", "the output frames as an animated GIF (12 frames per second)");
+    declareFitTolerance(a);
     a.option("--stats", "FILE", "write counts and stage timings as JSON");
     if (!a.parse(argv)) return 0;
     const bool inPlace = a.has("--in-place");
@@ -176,7 +177,7 @@ int runDenoise(const Argv& argv)
             if (levels[k] <= 0 && !a.has("--baseline")) continue;  // level 0: the frame as it was, every byte
             level.frames[k].replaceDrawing(out[k]);
         }
-        writeFileAtomically(outDir.string(), writePli(level));
+        writeFileAtomically(outDir.string(), writePli(level, levelWriteOptions(a)));
     } else {
         fs::create_directories(outDir);
         for (int k = 0; k < n; ++k) {

@@ -85,6 +85,7 @@ int runInbetween(const Argv& argv)
     a.option("--onion", "OUT.png", "onion skin of the first two keys and their inbetweens");
     a.option("--trajectories", "OUT.png", "the nodes' paths between the keys, over the keys");
     a.option("--threshold", "T_E", "stroke similarity threshold of the matching", "1");
+    declareFitTolerance(a);
     a.option("--stats", "FILE", "write counts and stage timings as JSON");
     if (!a.parse(argv)) return 0;
     if (isPli(a.inputs()[0])) return inbetweenLevel(a);

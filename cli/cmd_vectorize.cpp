@@ -42,6 +42,7 @@ int runVectorize(const Argv& argv)
     a.option("--junctions", "OUT.json", "list the ambiguous junctions, their entry points and each entry's options");
     a.option("--edits", "EDITS.json", "junction choices: {\"edits\": [{\"junction\", \"entry\", \"option\"}]} (see --junctions)");
     a.option("--preview", "OUT.png", "the result over the image: centerlines in red, nodes by valence");
+    declareFitTolerance(a);
     a.option("--stats", "FILE", "write counts and stage timings as JSON");
     if (!a.parse(argv)) return 0;
     const std::string in = a.inputs()[0];
@@ -118,7 +119,7 @@ int runVectorize(const Argv& argv)
         cam.cameraWidth = gray.cols;
         cam.cameraHeight = gray.rows;
         cam.cameraInches = 16.0 * gray.cols / 1920.0;  // the image's pixels at OpenToonz's default camera scale
-        writeFileAtomically(out, writePli(level, cam));
+        writeFileAtomically(out, writePli(level, levelWriteOptions(a, cam)));
     } else {
         saveGraph(out, g);
     }

@@ -1,5 +1,7 @@
 #include "drawing_input.h"
 
+#include "args.h"
+
 #include "toonalgo/core/atomic_file.h"
 #include "toonalgo/core/error.h"
 #include "toonalgo/io/graph_file.h"
@@ -41,6 +43,18 @@ StrokeGraph loadDrawing(const std::string& path, int frame)
     if (!isPli(path)) return loadGraph(path);
     const PliLevel level = loadLevel(path);
     return levelFrame(level, frame, path);
+}
+
+void declareFitTolerance(Args& a)
+{
+    a.option("--fit-tolerance", "PX", "writing a .pli: new strokes become thick quadratics within PX px (0: one per segment)", "0.25");
+}
+
+PliReadOptions levelWriteOptions(const Args& a, PliReadOptions options)
+{
+    options.fitTolerance = a.number("--fit-tolerance");
+    if (!(options.fitTolerance >= 0 && options.fitTolerance <= 100)) throw UsageError{"--fit-tolerance must be in [0, 100] px"};
+    return options;
 }
 
 }  // namespace toonalgo::cli

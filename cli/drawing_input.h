@@ -16,4 +16,10 @@ bool isPli(const std::string& path);
 PliLevel loadLevel(const std::string& path);
 const StrokeGraph& levelFrame(const PliLevel& level, int frame, const std::string& path);
 
+// --fit-tolerance PX, for commands that write .pli levels: how closely new strokes' quadratics follow
+// them (declare with declareFitTolerance, read into the options written with).
+class Args;
+void declareFitTolerance(Args& args);
+PliReadOptions levelWriteOptions(const Args& args, PliReadOptions options = {});
+
 }  // namespace toonalgo::cli

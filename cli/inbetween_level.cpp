@@ -142,8 +142,9 @@ int inbetweenLevel(const Args& a)
     std::sort(level.frames.begin(), level.frames.end(),
               [](const PliFrame& x, const PliFrame& y) { return x.number != y.number ? x.number < y.number : x.suffix < y.suffix; });
     stats.stage("write");
-    if (inPlace) replaceFileKeepingBackup(out, writePli(level));  // the previous level stays as OUT.pli.bak
-    else writeFileAtomically(out, writePli(level));
+    const PliReadOptions writing = levelWriteOptions(a);
+    if (inPlace) replaceFileKeepingBackup(out, writePli(level, writing));  // the previous level stays as OUT.pli.bak
+    else writeFileAtomically(out, writePli(level, writing));
     stats.count("inbetweens", added);
     stats.count("frames", static_cast<double>(level.frames.size()));
     stats.count("inbetweens_filled", fillCarrier.carried);

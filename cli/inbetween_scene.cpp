@@ -123,7 +123,7 @@ int inbetweenScene(const Args& a)
     const fs::path newLevel = out.parent_path() / (levelPath.stem().string() + "_inbetweened.pli");
     refuseOverwrite(newLevel.string(), {levelPath.string(), in});
     fs::create_directories(out.parent_path().empty() ? fs::path(".") : out.parent_path());
-    writeFileAtomically(newLevel.string(), writePli(pli));
+    writeFileAtomically(newLevel.string(), writePli(pli, levelWriteOptions(a)));
     const std::string newScene = rewriteTnz(xml, column, rows, {{levelId, "$scenefolder/" + newLevel.filename().string()}});
     if (inPlace) replaceFileKeepingBackup(out.string(), newScene);  // the previous scene stays as SCENE.tnz.bak
     else writeFileAtomically(out.string(), newScene);

@@ -393,6 +393,19 @@ private Q_SLOTS:
         const QJsonObject leafStats = QJsonDocument::fromJson(toonalgo::readFile((dir.path() + "/leaf.json").toStdString()).c_str()).object()["counts"].toObject();
         QCOMPARE(leafStats["inbetweens_filled"].toDouble(), 3.0);
         QVERIFY(leafStats["contacts_kept"].toDouble() >= 1);
+        // New strokes are fitted with quadratics (0.25 px): a fraction of the control points that one
+        // quadratic per segment (--fit-tolerance 0) takes.
+        const QString exact = dir.path() + "/ant_exact.pli";
+        QCOMPARE(run(cli, {"inbetween", level, "--keys", "1,4", "--fit-tolerance", "0", "-o", exact}).exitCode, 0);
+        const toonalgo::PliLevel ex = toonalgo::readPli(toonalgo::readFile(exact.toStdString()));
+        QCOMPARE(ex.frames[1].quadratics.size(), ib.frames[1].quadratics.size());
+        int fitted = 0, perSegment = 0;
+        for (size_t i = 0; i < ex.frames[1].quadratics.size(); ++i) {
+            fitted += ib.frames[1].quadratics[i];
+            perSegment += ex.frames[1].quadratics[i];
+        }
+        QVERIFY2(3 * fitted < perSegment, qPrintable(QString("%1 vs %2").arg(fitted).arg(perSegment)));
+        QCOMPARE(run(cli, {"inbetween", level, "--keys", "1,4", "--fit-tolerance", "-1", "-o", exact + "2"}).exitCode, 2);
         QCOMPARE(run(cli, {"inbetween", level, "-o", out}).exitCode, 2);                        // --keys needed
         QCOMPARE(run(cli, {"inbetween", level, "--keys", "1,4", "-o", level}).exitCode, 1);     // never over the input
     }
