@@ -6,6 +6,7 @@
 //       the other), why not otherwise; separately for "animation" pairs (every stroke matched), where
 //       a key's strokes all have a counterpart. Time per transfer and per region tracing.
 //       --no-contacts: without keepContacts first (the near misses left as the inbetweening made them).
+//       Also: how many quadratics the writer's fit (0.25 px) gives the inbetweens' strokes.
 //   bench_pli io LEVEL_DIR
 //       read and write time of every level (median of five), bytes per second.
 // LEVEL_DIR: tests/data/opentoonz/library (the 84 stock levels).
@@ -13,6 +14,7 @@
 #include "toonalgo/inbetween/session.h"
 #include "toonalgo/opentoonz/pli.h"
 #include "toonalgo/opentoonz/pli_fills.h"
+#include "toonalgo/opentoonz/quadratic_fit.h"
 
 #include <algorithm>
 #include <chrono>
@@ -57,6 +59,8 @@ std::string kind(const std::string& problem)
 int fills(const std::string& dir, bool withContacts)
 {
     int contactsKept = 0;
+    long fitSegments = 0, fitQuadratics = 0;
+    double fitSeconds = 0;
     struct Tally {
         int inbetweens = 0, nearer = 0, either = 0;
         std::map<std::string, int> why;
@@ -80,6 +84,16 @@ int fills(const std::string& dir, bool withContacts)
             for (const double t : {0.25, 0.5, 0.75}) {
                 std::vector<StrokeOrigin> origins;
                 const StrokeGraph g = session.frame(t, &origins);
+                // The writer's fit of the inbetween's strokes.
+                for (const Stroke& s : g.strokes()) {
+                    std::vector<double> half;
+                    for (double w : s.width) half.push_back(0.5 * w);
+                    const auto f0 = std::chrono::steady_clock::now();
+                    const ThickQuadraticChain c = fitThickQuadratics(s.points, half, s.closed, 0.25);
+                    fitSeconds += seconds(f0);
+                    fitSegments += s.closed ? s.size() : s.size() - 1;
+                    fitQuadratics += c.quadratics();
+                }
                 bool carried = false, fromNearer = false;
                 std::string problems;
                 for (const bool fromA : {t < 0.5, t >= 0.5}) {
@@ -120,6 +134,8 @@ int fills(const std::string& dir, bool withContacts)
                 gaps.empty() ? 0.0 : *std::max_element(gaps.begin(), gaps.end()));
     std::printf("transferFills: median %.2f ms, max %.2f ms over %zu calls\n", 1e3 * median(transferTimes),
                 transferTimes.empty() ? 0.0 : 1e3 * *std::max_element(transferTimes.begin(), transferTimes.end()), transferTimes.size());
+    std::printf("fitThickQuadratics at 0.25 px on the inbetweens: %ld quadratics for %ld polyline segments (%.1f %%), %.1f µs per quadratic\n",
+                fitQuadratics, fitSegments, 100.0 * fitQuadratics / std::max(1L, fitSegments), 1e6 * fitSeconds / std::max(1L, fitQuadratics));
     std::printf("fillRegions: %d regions in %zu frames, median %.3f ms a frame\n", traced, traceTimes.size(), 1e3 * median(traceTimes));
     return 0;
 }
