@@ -9,6 +9,7 @@
 #include "toonalgo/core/error.h"
 #include "toonalgo/core/validate.h"
 #include "toonalgo/opentoonz/pli.h"
+#include "toonalgo/opentoonz/pli_fills.h"
 #include "toonalgo/opentoonz/quadratic_fit.h"
 #include "toonalgo/opentoonz/tnz.h"
 #include "toonalgo/opentoonz/tpl.h"
@@ -19,6 +20,7 @@
 
 #include <cstring>
 #include <filesystem>
+#include <random>
 
 using namespace toonalgo;
 
@@ -558,6 +560,38 @@ private Q_SLOTS:
         QVERIFY(out.find("<generator>ToonAlgo test scene</generator>") != std::string::npos);  // the rest is kept
         QVERIFY(out.find("<cameraRes>1920 1080</cameraRes>") != std::string::npos);
         QVERIFY_THROWS_EXCEPTION(Error, readTnz("<tnz><xsheet><columns><levelColumn><cells><cell>zero</cell></cells></levelColumn></columns></xsheet></tnz>"));
+    }
+
+    void damagedLevelsNeverCrash()
+    {
+        // Truncated and byte-flipped levels (fixed seed): reading fails with an Error or gives a level
+        // that writes, traces its fill regions and carries them onto itself without crashing.
+        std::mt19937 rng(7);
+        int damaged = 0, read = 0;
+        for (const char* name : {"arrow.pli", "ant.pli", "otlogo.pli", "star.pli"}) {
+            const std::string whole = readFile(levelPath(name));
+            for (int trial = 0; trial < 120; ++trial) {
+                std::string bytes = whole;
+                if (trial % 3 == 0) bytes.resize(std::uniform_int_distribution<size_t>(0, whole.size() - 1)(rng));
+                else
+                    for (int k = 0; k < 1 + trial % 5; ++k)
+                        bytes[std::uniform_int_distribution<size_t>(0, whole.size() - 1)(rng)] = static_cast<char>(rng() & 0xff);
+                ++damaged;
+                try {
+                    const PliLevel l = readPli(bytes);
+                    ++read;
+                    for (const PliFrame& f : l.frames) {
+                        (void)fillRegions(f);
+                        (void)transferFills(f, f.drawing);
+                    }
+                    (void)readPli(writePli(l));
+                } catch (const Error&) {
+                    // a one-line error: fine
+                }
+            }
+        }
+        QCOMPARE(damaged, 480);
+        QVERIFY(read > 0 && read < damaged);
     }
 
     void malformedFilesFailWithOneLine()

@@ -358,16 +358,17 @@ private:
     }
 
     // A frame's fill regions after its strokes, at a width that holds every index (autoclose strokes
-    // have indices of −10⁶ and more). They must name the frame's strokes in its load order.
-    size_t fillTag(const PliFrame& f, const std::vector<PliFillBranch>& fills)
+    // have indices of −10⁶ and more). Computed ones must name the frame's strokes in its load order;
+    // read ones are written as they were (OpenToonz ignores branches on strokes it lacks).
+    size_t fillTag(const PliFrame& f, const std::vector<PliFillBranch>& fills, bool computed)
     {
         long maxAbs = 0;
         unsigned long maxNext = 0;
         for (const PliFillBranch& b : fills) {
-            if (b.stroke >= f.drawing.strokeCount())
+            if (computed && b.stroke >= f.drawing.strokeCount())
                 throw Error("pli: frame " + std::to_string(f.number) + ": a fill region names stroke " + std::to_string(b.stroke) + " of " +
                             std::to_string(f.drawing.strokeCount()));
-            if (b.next >= fills.size() && b.next != 0xffffffffUL)
+            if (computed && b.next >= fills.size() && b.next != 0xffffffffUL)
                 throw Error("pli: frame " + std::to_string(f.number) + ": a fill branch links to branch " + std::to_string(b.next) + " of " +
                             std::to_string(fills.size()));
             maxAbs = std::max({maxAbs, std::labs(b.stroke), std::labs(b.intersection)});
@@ -433,7 +434,7 @@ private:
         if (asRead) fills = f.fills;
         else if (!f.vertexW.empty()) fills = onChains(transferFills(f, g).fills, g, chains);  // read, then changed in place
         else fills = onChains(f.fills, g, chains);
-        if (!fills.empty()) objects.push_back(fillTag(f, fills));
+        if (!fills.empty()) objects.push_back(fillTag(f, fills, !asRead));
         unsigned long maxOffset = 0;
         for (size_t o : objects) maxOffset = std::max<unsigned long>(maxOffset, o);
         setWidth(std::max(width_, widthForUnsigned(maxOffset)));
