@@ -2,6 +2,7 @@
 #include "args.h"
 #include "commands.h"
 #include "drawing_input.h"
+#include "level_preview.h"
 #include "stats.h"
 
 #include "toonalgo/core/validate.h"
@@ -34,7 +35,9 @@ int levelToFolder(const Args& a, const std::string& in, const std::string& dir)
         char name[32];
         std::snprintf(name, sizeof name, "_%04d", f.number);
         const std::filesystem::path out = std::filesystem::path(dir) / (std::filesystem::path(in).stem().string() + name + f.suffix + ext);
-        saveGraph(out.string(), f.drawing);
+        SvgWriteOptions svg;
+        svg.areas = levelFrameAreas(level, f);  // SVG frames show the level's fill regions
+        saveGraph(out.string(), f.drawing, svg);
     }
     std::printf("%zu frames written to %s\n", level.frames.size(), dir.c_str());
     return 0;
@@ -112,7 +115,16 @@ int runConvert(const Argv& argv)
 
     Stats stats("convert");
     stats.stage("read");
-    StrokeGraph g = isPli(in) ? loadDrawing(in, a.integer("--frame")) : loadGraph(in, ro);
+    StrokeGraph g;
+    if (isPli(in)) {
+        const PliLevel level = loadLevel(in);
+        const int number = a.integer("--frame");
+        g = levelFrame(level, number, in);
+        for (const PliFrame& f : level.frames)
+            if (&f.drawing == &levelFrame(level, number, in)) wo.areas = levelFrameAreas(level, f);  // its fill regions
+    } else {
+        g = loadGraph(in, ro);
+    }
     stats.graphCounts("input", g);
     if (a.has("--cleanup")) {
         stats.stage("cleanup");

@@ -6,8 +6,32 @@
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
+#include <optional>
 
 namespace toonalgo::cli {
+
+namespace {
+
+// A fill style's colour: the palette's solid colour, else light grey; transparent styles: none.
+std::optional<Rgba> fillColor(const PliLevel& level, unsigned style)
+{
+    if (style == 0) return std::nullopt;
+    Rgba color{0.8, 0.8, 0.8, 1};
+    for (const PliStyle& s : level.styles)
+        if (s.id == static_cast<int>(style) && s.hasColor) color = s.color;
+    if (color.a <= 0) return std::nullopt;
+    return color;
+}
+
+}  // namespace
+
+std::vector<SvgArea> levelFrameAreas(const PliLevel& level, const PliFrame& frame)
+{
+    std::vector<SvgArea> areas;
+    for (const PliRegion& r : fillRegions(frame))
+        if (const auto c = fillColor(level, r.style)) areas.push_back({r.polygon, formatColor({c->r, c->g, c->b, 1}), c->a});
+    return areas;
+}
 
 Raster renderLevelFrame(const PliLevel& level, const PliFrame& frame, const RenderOptions& opt, const Box2* crop)
 {
@@ -24,11 +48,9 @@ Raster renderLevelFrame(const PliLevel& level, const PliFrame& frame, const Rend
                   std::max(1, static_cast<int>(std::ceil(g.canvasHeight * opt.scale - 1e-9))), opt.background);
     const cv::Size size(raster.width(), raster.height());
     for (const PliRegion& r : fillRegions(frame)) {
-        if (r.style == 0) continue;
-        Rgba color{0.8, 0.8, 0.8, 1};
-        for (const PliStyle& s : level.styles)
-            if (s.id == static_cast<int>(r.style) && s.hasColor) color = s.color;
-        if (color.a <= 0) continue;
+        const auto c = fillColor(level, r.style);
+        if (!c) continue;
+        const Rgba color = *c;
         constexpr int shift = 4;  // sub-pixel vertex positions for cv::fillPoly
         std::vector<cv::Point> pts;
         for (const Vec2& p : r.polygon) {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "toonalgo/core/bounds.h"
+#include "toonalgo/io/svg_write.h"
 #include "toonalgo/opentoonz/pli.h"
 #include "toonalgo/render/render.h"
 
@@ -11,5 +12,9 @@ namespace toonalgo::cli {
 // in their palette styles' colours largest first, anti-aliased, under its strokes. `crop` (px of the
 // camera) limits the picture to a box of the frame, at opt.scale.
 Raster renderLevelFrame(const PliLevel& level, const PliFrame& frame, const RenderOptions& opt, const Box2* crop = nullptr);
+
+// The frame's filled regions as SVG areas (largest first), in their styles' colours (textured and other
+// styles without one: light grey).
+std::vector<SvgArea> levelFrameAreas(const PliLevel& level, const PliFrame& frame);
 
 }  // namespace toonalgo::cli

@@ -12,6 +12,8 @@
 #include "toonalgo/opentoonz/pli_fills.h"
 #include "toonalgo/opentoonz/tnz.h"
 
+#include <opencv2/imgcodecs.hpp>
+
 #include <QDir>
 #include <QFile>
 #include <QMap>
@@ -408,6 +410,38 @@ private Q_SLOTS:
         QCOMPARE(run(cli, {"inbetween", level, "--keys", "1,4", "--fit-tolerance", "-1", "-o", exact + "2"}).exitCode, 2);
         QCOMPARE(run(cli, {"inbetween", level, "-o", out}).exitCode, 2);                        // --keys needed
         QCOMPARE(run(cli, {"inbetween", level, "--keys", "1,4", "-o", level}).exitCode, 1);     // never over the input
+    }
+
+    void levelFramesAsSvgShowTheirFills()
+    {
+        // An OpenToonz frame exported as SVG carries its fill regions under the strokes: rsvg-convert
+        // draws it as `render` draws the level (fills and lines), not just the outlines; reading the
+        // SVG back gives the frame's strokes alone, as the JSON export does.
+        QTemporaryDir dir;
+        const QString level = data + "/opentoonz/library/custom_styles/ant.pli";
+        const QString svg = dir.path() + "/f1.svg", json = dir.path() + "/f1.json", ours = dir.path() + "/ours.png", theirs = dir.path() + "/rsvg.png";
+        QCOMPARE(run(cli, {"convert", level, "--frame", "1", "-o", svg}).exitCode, 0);
+        QCOMPARE(run(cli, {"convert", level, "--frame", "1", "-o", json}).exitCode, 0);
+        QCOMPARE(toonalgo::test::graphDifference(toonalgo::loadGraph(svg.toStdString()), toonalgo::loadGraph(json.toStdString())), std::string());
+        QCOMPARE(run(cli, {"render", level, "--frame", "1", "--transparent", "-o", ours}).exitCode, 0);
+        QCOMPARE(run(QStringLiteral(RSVG_CONVERT), {"-w", "1920", "-h", "1080", svg, "-o", theirs}).exitCode, 0);
+        const QString lines = dir.path() + "/lines.png";
+        QCOMPARE(run(cli, {"render", json, "--transparent", "-o", lines}).exitCode, 0);
+        auto ink = [](const QString& path) {
+            const cv::Mat m = cv::imread(path.toStdString(), cv::IMREAD_UNCHANGED);
+            cv::Mat mask(m.rows, m.cols, CV_8U);
+            for (int y = 0; y < m.rows; ++y)
+                for (int x = 0; x < m.cols; ++x) mask.at<uchar>(y, x) = m.at<cv::Vec4b>(y, x)[3] > 128 ? 1 : 0;
+            return mask;
+        };
+        const cv::Mat a = ink(ours), b = ink(theirs), l = ink(lines);
+        QCOMPARE(a.size(), b.size());
+        const double both = cv::countNonZero(a & b), either = cv::countNonZero(a | b);
+        QVERIFY2(both / either > 0.95, qPrintable(QString::number(both / either)));
+        QVERIFY2(cv::countNonZero(b) > 3 * cv::countNonZero(l), qPrintable(QString("%1 vs %2").arg(cv::countNonZero(b)).arg(cv::countNonZero(l))));
+        // Every frame of a folder export too.
+        QCOMPARE(run(cli, {"convert", level, "--format", "svg", "-o", dir.path() + "/frames/"}).exitCode, 0);
+        QVERIFY(toonalgo::readFile((dir.path() + "/frames/ant_0004.svg").toStdString()).find("id=\"fills\"") != std::string::npos);
     }
 
     void levelsAsFoldersAndDenoised()

@@ -126,6 +126,22 @@ std::string writeSvg(const StrokeGraph& g, const SvgWriteOptions& opt)
         members[{s.layer, s.label}].push_back(i);
     }
     int groupCounter = 0;
+    if (!opt.areas.empty()) {
+        pugi::xml_node fills = svg.append_child("g");
+        fills.append_attribute("id") = "fills";
+        fills.append_attribute("inkscape:groupmode") = "layer";
+        fills.append_attribute("inkscape:label") = "fills";
+        for (const SvgArea& a : opt.areas) {
+            if (a.polygon.size() < 3) continue;
+            std::string d;
+            for (size_t i = 0; i < a.polygon.size(); ++i) d += (i ? " L" : "M") + pointText(a.polygon[i]);
+            pugi::xml_node path = fills.append_child("path");
+            path.append_attribute("d") = (d + " Z").c_str();
+            path.append_attribute("fill") = a.color.c_str();
+            if (a.opacity < 1) path.append_attribute("fill-opacity") = formatNumber(a.opacity).c_str();
+            path.append_attribute("stroke") = "none";
+        }
+    }
     for (const std::string& layer : layerOrder) {
         pugi::xml_node layerNode = svg;
         if (!layer.empty()) {

@@ -11,13 +11,24 @@
 #include "toonalgo/core/stroke_graph.h"
 
 #include <string>
+#include <vector>
 
 namespace toonalgo {
+
+// A filled area drawn under the strokes (an OpenToonz level's fill regions): a closed polygon, px.
+struct SvgArea {
+    std::vector<Vec2> polygon;
+    std::string color;  // "#rrggbb"
+    double opacity = 1;
+};
 
 struct SvgWriteOptions {
     bool outlines = false;
     bool metadata = true;  // the data-toonalgo-* attributes
     std::string defaultColor = "#1a1a1a";
+    // In a first group (an Inkscape layer "fills"), painted in order before the strokes. Readers of the
+    // graph skip them: they carry no data-toonalgo-* attributes and no stroke paint.
+    std::vector<SvgArea> areas;
 };
 
 std::string writeSvg(const StrokeGraph& graph, const SvgWriteOptions& options = {});
