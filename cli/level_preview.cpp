@@ -1,7 +1,7 @@
 #include "level_preview.h"
 
 #include "toonalgo/core/transform.h"
-#include "toonalgo/opentoonz/pli_fills.h"
+#include "toonalgo/opentoonz/pli_regions.h"
 
 #include <opencv2/imgproc.hpp>
 

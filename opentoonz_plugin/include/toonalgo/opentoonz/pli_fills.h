@@ -19,6 +19,7 @@
 
 #include "toonalgo/inbetween/composite_interpolation.h"
 #include "toonalgo/opentoonz/pli.h"
+#include "toonalgo/opentoonz/pli_regions.h"
 
 #include <string>
 #include <vector>
@@ -74,20 +75,5 @@ ContactRepair keepContacts(const PliFrame& key, StrokeGraph& target, const std::
 // Target strokes that are the key's own, by id, vertex for vertex where they are unchanged.
 FillTransfer transferFills(const PliFrame& key, const StrokeGraph& target, const FillTransferParams& params = {});
 std::vector<StrokeDescent> sameStrokes(const StrokeGraph& target);
-
-// The filled areas of a frame read from a level, traced from its fill data as OpenToonz traces them
-// on load (tcomputeregions.cpp): branches linked along each stroke to the nearest branch of opposite
-// direction; from every linked branch, the walk that leaves each intersection by the next linked
-// branch in its counter-clockwise list; a walk that returns to its first branch is a region, kept
-// when it turns clockwise in stage coordinates (y up); its style, the last non-zero branch style met.
-// Autoclose strokes are the straight segments between their two end intersections.
-// Out: the regions, largest first (so that painting them in order leaves inner ones on top), each a
-//      closed polygon in px (the frame's strokes, flattened) with its fill style id (0: unfilled).
-struct PliRegion {
-    unsigned style = 0;
-    std::vector<Vec2> polygon;
-    double area = 0;  // px²
-};
-std::vector<PliRegion> fillRegions(const PliFrame& frame);
 
 }  // namespace toonalgo

@@ -1,0 +1,25 @@
+// toonalgo/opentoonz/pli_regions.h — the filled areas of an OpenToonz frame, from its fill data.
+#pragma once
+
+#include "toonalgo/opentoonz/pli.h"
+
+#include <vector>
+
+namespace toonalgo {
+
+// The filled areas of a frame read from a level, traced from its fill data as OpenToonz traces them
+// on load (tcomputeregions.cpp): branches linked along each stroke to the nearest branch of opposite
+// direction; from every linked branch, the walk that leaves each intersection by the next linked
+// branch in its list; a walk that returns to its first branch is a region, kept when OpenToonz's
+// "quasi area" is positive (counter-clockwise with y up); its style, the last non-zero branch style met.
+// Autoclose strokes are the straight segments between their two end intersections.
+// Out: the regions, largest first (so that painting them in order leaves inner ones on top), each a
+//      closed polygon in px (the frame's strokes, flattened) with its fill style id (0: unfilled).
+struct PliRegion {
+    unsigned style = 0;
+    std::vector<Vec2> polygon;
+    double area = 0;  // px²
+};
+std::vector<PliRegion> fillRegions(const PliFrame& frame);
+
+}  // namespace toonalgo

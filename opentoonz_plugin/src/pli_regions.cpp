@@ -1,0 +1,157 @@
+// Fill regions traced from a frame's fill data as OpenToonz traces them on load.
+#include "toonalgo/opentoonz/pli_regions.h"
+
+#include <algorithm>
+#include <limits>
+#include <map>
+
+namespace toonalgo {
+namespace {
+
+// A branch of the region graph, linked as OpenToonz links it after loading.
+struct Branch {
+    long stroke = 0;
+    double w = 0;
+    bool out = false;  // getting out of the intersection along increasing w
+    unsigned style = 0;
+    int intersection = 0;
+    int next = -1;  // the branch this one's edge leads to (−1: none)
+    bool visited = false;
+};
+
+// Positions on a frame's strokes by OpenToonz's parameter w (read frames: the vertices' w).
+class FrameGeometry {
+public:
+    explicit FrameGeometry(const PliFrame& f) : f_(f)
+    {
+        for (size_t i = 0; i < f.loadIndex.size(); ++i) byLoad_[f.loadIndex[i]] = static_cast<int>(i);
+    }
+    bool has(long stroke) const { return byLoad_.count(stroke) != 0; }
+    Vec2 point(long stroke, double w) const
+    {
+        std::vector<Vec2> run = points(stroke, w, w);
+        return run.front();
+    }
+    // The stroke's polyline from w0 to w1 (either way), both ends included.
+    std::vector<Vec2> points(long stroke, double w0, double w1) const
+    {
+        const int g = byLoad_.at(stroke);
+        const Stroke& s = f_.drawing.stroke(g);
+        std::vector<double> ws = f_.vertexW[static_cast<size_t>(g)];
+        std::vector<Vec2> pts(s.points.begin(), s.points.end());
+        if (s.closed) {
+            ws.push_back(1.0);
+            pts.push_back(pts.front());
+        }
+        auto at = [&](double w) {
+            size_t j = static_cast<size_t>(std::upper_bound(ws.begin(), ws.end(), w) - ws.begin());
+            j = std::clamp<size_t>(j, 1, ws.size() - 1) - 1;
+            const double span = ws[j + 1] - ws[j];
+            const double t = span > 0 ? std::clamp((w - ws[j]) / span, 0.0, 1.0) : 0.0;
+            return (1 - t) * pts[j] + t * pts[j + 1];
+        };
+        std::vector<Vec2> run{at(w0)};
+        if (w0 <= w1) {
+            for (size_t j = 0; j < ws.size(); ++j)
+                if (ws[j] > w0 && ws[j] < w1) run.push_back(pts[j]);
+        } else {
+            for (size_t j = ws.size(); j-- > 0;)
+                if (ws[j] < w0 && ws[j] > w1) run.push_back(pts[j]);
+        }
+        run.push_back(at(w1));
+        return run;
+    }
+
+private:
+    const PliFrame& f_;
+    std::map<long, int> byLoad_;
+};
+
+}  // namespace
+
+std::vector<PliRegion> fillRegions(const PliFrame& frame)
+{
+    std::vector<PliRegion> regions;
+    if (frame.fills.empty() || frame.vertexW.size() != static_cast<size_t>(frame.drawing.strokeCount())) return regions;
+    const FrameGeometry geometry(frame);
+    // Branches by intersection (runs of one |index|), as setFillData rebuilds them.
+    std::vector<Branch> b;
+    std::vector<std::pair<size_t, size_t>> inters;  // [first, last) branch of each intersection
+    for (size_t i = 0; i < frame.fills.size(); ++i) {
+        const PliFillBranch& f = frame.fills[i];
+        if (i == 0 || std::labs(f.intersection) != std::labs(frame.fills[i - 1].intersection)) inters.emplace_back(i, i);
+        inters.back().second = i + 1;
+        b.push_back({f.stroke, f.w, f.intersection > 0, f.style, static_cast<int>(inters.size()) - 1});
+    }
+    // Where each intersection lies: its last branch on a real stroke (setFillData).
+    std::vector<Vec2> where(inters.size(), Vec2(0, 0));
+    for (size_t k = 0; k < inters.size(); ++k)
+        for (size_t j = inters[k].second; j-- > inters[k].first;)
+            if (b[j].stroke >= 0 && geometry.has(b[j].stroke)) { where[k] = geometry.point(b[j].stroke, b[j].w); break; }
+    // An autoclose stroke runs straight from its w = 0 intersection to its w = 1 one.
+    std::map<long, std::pair<Vec2, Vec2>> autoclose;
+    for (const Branch& x : b)
+        if (x.stroke < 0 && (x.w == 0.0 || x.w == 1.0)) (x.w == 0.0 ? autoclose[x.stroke].first : autoclose[x.stroke].second) = where[x.intersection];
+    auto edgePoints = [&](const Branch& from, const Branch& to) -> std::vector<Vec2> {
+        if (from.stroke >= 0) return geometry.points(from.stroke, from.w, to.w);
+        const auto& ends = autoclose[from.stroke];
+        return {(1 - from.w) * ends.first + from.w * ends.second, (1 - to.w) * ends.first + to.w * ends.second};
+    };
+    // Links (findNearestIntersection): along the same stroke, the nearest branch of opposite direction
+    // in this branch's direction, searched from this branch on.
+    for (size_t i = 0; i < b.size(); ++i) {
+        if (b[i].next >= 0) continue;
+        const double versus = b[i].out ? 1 : -1;
+        double best = std::numeric_limits<double>::max();
+        int found = -1;
+        for (size_t j = i + 1; j < b.size(); ++j) {
+            if (b[j].stroke != b[i].stroke || b[j].out == b[i].out || b[j].next >= 0) continue;
+            const double delta = versus * (b[j].w - b[i].w);
+            if (delta > 0 && delta < best) { best = delta; found = static_cast<int>(j); }
+        }
+        if (found >= 0) {
+            b[i].next = found;
+            b[found].next = static_cast<int>(i);
+        }
+    }
+    // Walks (findRegion).
+    for (size_t k = 0; k < inters.size(); ++k)
+        for (size_t start = inters[k].first; start < inters[k].second; ++start) {
+            if (b[start].next < 0 || b[start].visited) continue;
+            PliRegion r;
+            unsigned style = 0;
+            size_t p = start, at = k;
+            bool closed = false;
+            while (!b[p].visited) {
+                b[p].visited = true;
+                // The next linked branch of this intersection, cyclically.
+                size_t q = p;
+                do { q = q + 1 < inters[at].second ? q + 1 : inters[at].first; } while (b[q].next < 0 && q != p);
+                if (b[q].next < 0) break;
+                if (b[q].style != 0) style = b[q].style;
+                const Branch& to = b[static_cast<size_t>(b[q].next)];
+                if (b[q].stroke >= 0 && !geometry.has(b[q].stroke)) break;
+                const std::vector<Vec2> run = edgePoints(b[q], to);
+                r.polygon.insert(r.polygon.end(), run.begin(), run.end());
+                p = static_cast<size_t>(b[q].next);
+                at = static_cast<size_t>(b[p].intersection);
+                if (p == start) { closed = true; break; }
+            }
+            if (!closed || r.polygon.size() < 3) continue;
+            // isValidArea: OpenToonz's "quasi area" Σ (y₁ + y₀)(x₀ − x₁) is twice the signed area, positive
+            // counter-clockwise with y up; on screen (y down) that is clockwise, a negative shoelace sum.
+            double twice = 0;
+            for (size_t i = 0; i < r.polygon.size(); ++i) {
+                const Vec2 &u = r.polygon[i], &v = r.polygon[(i + 1) % r.polygon.size()];
+                twice += u.x() * v.y() - v.x() * u.y();
+            }
+            r.area = -0.5 * twice;
+            if (r.area <= 0.25) continue;  // OpenToonz's 0.1 (stage units², doubled) is ≈ 0.25 px²
+            r.style = style;
+            regions.push_back(std::move(r));
+        }
+    std::sort(regions.begin(), regions.end(), [](const PliRegion& x, const PliRegion& y) { return x.area > y.area; });
+    return regions;
+}
+
+}  // namespace toonalgo
