@@ -89,7 +89,7 @@ int runConvert(const Argv& argv)
     a.flag("--outlines", "SVG output: variable-width strokes as filled outlines");
     a.flag("--no-metadata", "SVG output: leave out the data-toonalgo-* attributes");
     a.flag("--cleanup", "remove duplicate vertices and degenerate strokes before writing");
-    a.option("--frame", "N", "OpenToonz .pli input: the frame number to convert (default: the first)", "0");
+    a.option("--frame", "N", "OpenToonz .pli input: the frame to convert, 12 or 1b (default: the first)", "0");
     a.option("--format", "json|svg", "LEVEL.pli -o DIR/: the format of the frame files", "json");
     declareFitTolerance(a);
     a.option("--stats", "FILE", "write counts and stage timings as JSON");
@@ -118,10 +118,9 @@ int runConvert(const Argv& argv)
     StrokeGraph g;
     if (isPli(in)) {
         const PliLevel level = loadLevel(in);
-        const int number = a.integer("--frame");
-        g = levelFrame(level, number, in);
-        for (const PliFrame& f : level.frames)
-            if (&f.drawing == &levelFrame(level, number, in)) wo.areas = levelFrameAreas(level, f);  // its fill regions
+        const PliFrame& f = levelFrameById(level, a.get("--frame"), in);
+        g = f.drawing;
+        wo.areas = levelFrameAreas(level, f);  // its fill regions
     } else {
         g = loadGraph(in, ro);
     }

@@ -23,11 +23,11 @@ int runInfo(const Argv& argv)
     Args a("info", "IN [--json]", "Prints counts: strokes, vertices, nodes by valence, components, canvas, labels, layers.");
     a.positionals("IN", 1, 1, "the drawing (.json, .svg, .scap, .pli: also the level's version, frames and fill regions)");
     a.flag("--json", "print a JSON object instead of text");
-    a.option("--frame", "N", "OpenToonz .pli input: the frame number (default: the first)", "0");
+    a.option("--frame", "N", "OpenToonz .pli input: the frame, 12 or 1b (default: the first)", "0");
     if (!a.parse(argv)) return 0;
     const std::string path = a.inputs()[0];
     const std::optional<PliLevel> level = isPli(path) ? std::optional<PliLevel>(loadLevel(path)) : std::nullopt;
-    const StrokeGraph g = level ? levelFrame(*level, a.integer("--frame"), path) : loadDrawing(path);
+    const StrokeGraph g = level ? levelFrameById(*level, a.get("--frame"), path).drawing : loadDrawing(path);
 
     std::map<int, int> valence;
     for (const Node& n : g.nodes()) ++valence[n.valence()];

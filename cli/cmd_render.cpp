@@ -23,7 +23,7 @@ int runRender(const Argv& argv)
            "Renders drawings with per-vertex widths and round joins/caps, anti-aliased.\n"
            "One input: the drawing. Several inputs: a contact sheet, or an onion skin with --onion.");
     a.positionals("IN...", 1, -1, "drawings (.json, .svg, .scap), or OpenToonz .pli levels (every frame, with its fill regions)");
-    a.option("--frame", "N", "a .pli level: only its frame N");
+    a.option("--frame", "N", "a .pli level: only its frame N (12, or 1b for a lettered frame)");
     a.flag("--crop", "crop to the drawings (all inputs' bounds and a 20 px margin), e.g. a level small in its camera");
     a.option("-o,--output", "OUT.png", "the PNG to write");
     a.option("--scale", "S", "output pixels per canvas pixel", "1");
@@ -61,10 +61,9 @@ int runRender(const Argv& argv)
         const std::string name = std::filesystem::path(in).filename().string();
         if (isPli(in)) {
             levels.push_back(std::make_unique<PliLevel>(loadLevel(in)));
-            const int only = a.has("--frame") ? a.integer("--frame") : 0;
-            if (only) levelFrame(*levels.back(), only, in);  // an error naming the file when it lacks the frame
+            const PliFrame* only = a.has("--frame") ? &levelFrameById(*levels.back(), a.get("--frame"), in) : nullptr;
             for (const PliFrame& f : levels.back()->frames) {
-                if (only && (f.number != only || !f.suffix.empty())) continue;
+                if (only && &f != only) continue;
                 frames.push_back(f.drawing);
                 names.push_back(name + " frame " + std::to_string(f.number) + f.suffix);
                 levelFrames.emplace_back(levels.back().get(), &f);

@@ -38,6 +38,22 @@ const StrokeGraph& levelFrame(const PliLevel& level, int frame, const std::strin
                 " to " + std::to_string(level.frames.back().number) + ")");
 }
 
+const PliFrame& levelFrameById(const PliLevel& level, const std::string& id, const std::string& path)
+{
+    if (level.frames.empty()) throw Error(path + ": the level has no frames");
+    if (id.empty() || id == "0") return level.frames.front();
+    size_t digits = 0;
+    while (digits < id.size() && std::isdigit(static_cast<unsigned char>(id[digits]))) ++digits;
+    const std::string suffix = id.substr(digits);
+    if (digits == 0 || digits > 5 || suffix.size() > 1 || (suffix.size() == 1 && !std::isalpha(static_cast<unsigned char>(suffix[0]))))
+        throw UsageError{"--frame must be a frame number, with its letter for a lettered frame (12, 1b)"};
+    const int number = std::stoi(id.substr(0, digits));
+    for (const PliFrame& f : level.frames)
+        if (f.number == number && f.suffix == suffix) return f;
+    throw Error(path + ": no frame " + id + " (the level has frames " + std::to_string(level.frames.front().number) + level.frames.front().suffix +
+                " to " + std::to_string(level.frames.back().number) + level.frames.back().suffix + ")");
+}
+
 StrokeGraph loadDrawing(const std::string& path, int frame)
 {
     if (!isPli(path)) return loadGraph(path);

@@ -15,6 +15,8 @@ bool isPli(const std::string& path);
 // A .pli level, and one of its frames' drawing (0: the first), with errors naming the file.
 PliLevel loadLevel(const std::string& path);
 const StrokeGraph& levelFrame(const PliLevel& level, int frame, const std::string& path);
+// A frame by its id as OpenToonz names it: "12", "1b" (a lettered frame), "" or "0" for the first.
+const PliFrame& levelFrameById(const PliLevel& level, const std::string& id, const std::string& path);
 
 // --fit-tolerance PX, for commands that write .pli levels: how closely new strokes' quadratics follow
 // them (declare with declareFitTolerance, read into the options written with).

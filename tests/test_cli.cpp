@@ -382,6 +382,13 @@ private Q_SLOTS:
         QCOMPARE(p.frames[3].suffix, std::string("c"));
         QCOMPARE(p.frames[4].number, 2);
         QVERIFY(p.frames[2].drawing.strokeCount() >= 1);
+        // A lettered frame by its id, for every command that takes one frame.
+        QCOMPARE(run(cli, {"convert", pareOut, "--frame", "1b", "-o", dir.path() + "/pare1b.json"}).exitCode, 0);
+        QCOMPARE(toonalgo::test::graphDifference(toonalgo::loadGraph((dir.path() + "/pare1b.json").toStdString()), p.frames[2].drawing), std::string());
+        QCOMPARE(run(cli, {"info", pareOut, "--frame", "1c"}).exitCode, 0);
+        QCOMPARE(run(cli, {"render", pareOut, "--frame", "1a", "-o", dir.path() + "/pare1a.png"}).exitCode, 0);
+        QCOMPARE(run(cli, {"convert", pareOut, "--frame", "1d", "-o", dir.path() + "/none.json"}).exitCode, 1);  // no such frame
+        QCOMPARE(run(cli, {"convert", pareOut, "--frame", "b1", "-o", dir.path() + "/none.json"}).exitCode, 2);  // not a frame id
         // Lettered inbetweens of a filled level (leaf.pli 1 → 2) take the fills of their nearer key —
         // 1a and 1b frame 1's, 1c frame 2's — with the contacts their regions need kept.
         const QString leaf = data + "/opentoonz/library/custom_styles/leaf.pli", leafOut = dir.path() + "/leaf_ib.pli";
