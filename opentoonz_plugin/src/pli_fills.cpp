@@ -220,6 +220,10 @@ public:
         const double a0 = arcAt(pl.target, pl.v);
         double best = pl.v, bestCost = (pointAt(ts, pl.v) - p).norm();
         for (int j = 0; j < segments(ts); ++j) {
+            const Vec2 a = vertex(ts, j), b = vertex(ts, j + 1);
+            const double gapX = std::max({0.0, std::min(a.x(), b.x()) - p.x(), p.x() - std::max(a.x(), b.x())});
+            const double gapY = std::max({0.0, std::min(a.y(), b.y()) - p.y(), p.y() - std::max(a.y(), b.y())});
+            if (std::hypot(gapX, gapY) >= bestCost) continue;  // farther than the best so far, slide aside
             const double v = project(ts, p, j, j + 1);
             const double cost = (pointAt(ts, v) - p).norm() + slide_ * std::abs(arcAt(pl.target, v) - a0);
             if (cost < bestCost) { bestCost = cost; best = v; }
@@ -233,13 +237,18 @@ public:
     {
         const Stroke &sp = target_.stroke(p.target), &sq = target_.stroke(q.target);
         const double ap = arcAt(p.target, p.v), aq = arcAt(q.target, q.v);
-        double bestCost = std::numeric_limits<double>::infinity();
+        // The predicted points are a candidate: its cost bounds the search, and segment pairs whose
+        // boxes lie farther apart than the best cost so far cannot do better.
+        double bestCost = (pointAt(sp, p.v) - pointAt(sq, q.v)).norm();
         vp = p.v;
         vq = q.v;
         for (int i = 0; i < segments(sp); ++i)
             for (int j = 0; j < segments(sq); ++j) {
                 if (p.target == q.target && std::abs(i - j) < 2) continue;
                 const Vec2 a = vertex(sp, i), b = vertex(sp, i + 1), c = vertex(sq, j), d = vertex(sq, j + 1);
+                const double gapX = std::max({0.0, std::min(a.x(), b.x()) - std::max(c.x(), d.x()), std::min(c.x(), d.x()) - std::max(a.x(), b.x())});
+                const double gapY = std::max({0.0, std::min(a.y(), b.y()) - std::max(c.y(), d.y()), std::min(c.y(), d.y()) - std::max(a.y(), b.y())});
+                if (std::hypot(gapX, gapY) >= bestCost) continue;
                 double ti = 0, tj = 0;
                 const Vec2 r = b - a, e = d - c;
                 const double den = r.x() * e.y() - r.y() * e.x();
