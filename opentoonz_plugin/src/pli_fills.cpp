@@ -5,14 +5,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <limits>
+#include <map>
 
 namespace toonalgo {
 namespace {
 
-// Segments of a polyline as the .pli writer encodes it: n − 1 quadratics open, n closed (it repeats
-// the first vertex), so "vertex parameter" v ∈ [0, segments] and OpenToonz's w = v / segments.
+// Segments of a polyline: n − 1 open, n closed (the closing one); its "vertex parameter" v runs over
+// [0, segments], and fill data in polyline parameters has w = v / segments (writePli moves it onto
+// the quadratics it fits).
 int segments(const Stroke& s) { return s.closed ? s.size() : s.size() - 1; }
 
 Vec2 vertex(const Stroke& s, int k) { return s.points[static_cast<size_t>(k % s.size())]; }
@@ -82,7 +83,6 @@ bool sameVertices(const Stroke& a, const Stroke& b)
         if ((a.points[k] - b.points[k]).norm() > 1e-6) return false;
     return true;
 }
-
 
 // Unwrapped descent fractions per target segment end: F[0..segments], increasing; closed strokes wrap
 // once (F spans one unit). Empty when they run backwards (the stroke was reversed).
