@@ -7,6 +7,7 @@
 #include "toonalgo/core/components.h"
 #include "toonalgo/core/validate.h"
 #include "toonalgo/io/graph_file.h"
+#include "toonalgo/opentoonz/pli_regions.h"
 
 #include <nlohmann/json.hpp>
 
@@ -60,13 +61,21 @@ int runInfo(const Argv& argv)
     j["labels"] = labels;
     j["layers"] = layers;
     j["problems"] = problems;
-    // An OpenToonz level: its version, and per frame the strokes and fill-region branches, with what a
-    // write does to the frames it leaves unchanged.
+    // An OpenToonz level: its version, and per frame the strokes, fill-region branches and filled
+    // regions, with what a write does to the frames it leaves unchanged.
     std::string levelText;
     if (level) {
         nlohmann::ordered_json frames = nlohmann::ordered_json::array();
-        for (const PliFrame& f : level->frames)
-            frames.push_back({{"id", std::to_string(f.number) + f.suffix}, {"strokes", f.drawing.strokeCount()}, {"fill_branches", f.fills.size()}});
+        std::vector<int> filled;  // per frame: its regions with a fill style, as OpenToonz traces them
+        for (const PliFrame& f : level->frames) {
+            int n = 0;
+            for (const PliRegion& r : fillRegions(f)) n += r.style != 0;
+            filled.push_back(n);
+            frames.push_back({{"id", std::to_string(f.number) + f.suffix},
+                              {"strokes", f.drawing.strokeCount()},
+                              {"fill_branches", f.fills.size()},
+                              {"filled_regions", n}});
+        }
         const char* unchanged = level->framesCopyable() ? "copied" : level->framesTranscodable() ? "transcoded, fills kept" : "re-encoded from their strokes, fills kept";
         j["level"] = {{"version", std::to_string(level->versionMajor) + "." + std::to_string(level->versionMinor)},
                       {"big_endian", level->bigEndian},
@@ -77,9 +86,11 @@ int runInfo(const Argv& argv)
         levelText = "level       version " + j["level"]["version"].get<std::string>() + (level->bigEndian ? " (big-endian)" : "") + ", " +
                     std::to_string(level->frames.size()) + " frames, " + std::to_string(level->styles.size()) + " styles; unchanged frames are " +
                     unchanged + " on write\n";
-        for (const PliFrame& f : level->frames)
+        for (size_t k = 0; k < level->frames.size(); ++k) {
+            const PliFrame& f = level->frames[k];
             levelText += "  frame " + std::to_string(f.number) + f.suffix + ": " + std::to_string(f.drawing.strokeCount()) + " strokes, " +
-                         std::to_string(f.fills.size()) + " fill branches\n";
+                         std::to_string(f.fills.size()) + " fill branches, " + std::to_string(filled[k]) + " filled regions\n";
+        }
     }
     if (a.has("--json")) {
         std::cout << j.dump(2) << "\n";

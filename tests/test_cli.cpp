@@ -368,6 +368,7 @@ private Q_SLOTS:
         QCOMPARE(lv["frames"].toArray().size(), 7);
         QCOMPARE(lv["frames"].toArray()[0].toObject()["fill_branches"].toInt(), static_cast<int>(in.frames[0].fills.size()));
         QCOMPARE(lv["frames"].toArray()[1].toObject()["fill_branches"].toInt(), static_cast<int>(in.frames[0].fills.size()));
+        QCOMPARE(lv["frames"].toArray()[1].toObject()["filled_regions"].toInt(), static_cast<int>(ibAreas.size()));
         const auto infoIn = run(cli, {"info", level, "--json"});
         QCOMPARE(QJsonDocument::fromJson(infoIn.out.toUtf8()).object()["level"].toObject()["unchanged_frames_on_write"].toString(), QString("transcoded, fills kept"));
         QCOMPARE(run(cli, {"inbetween", level, "--keys", "1,40", "-o", out}).exitCode, 1);       // no frame 40
