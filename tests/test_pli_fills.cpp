@@ -9,6 +9,7 @@
 #include "toonalgo/core/build_nodes.h"
 #include "toonalgo/core/error.h"
 #include "toonalgo/core/transform.h"
+#include "toonalgo/core/validate.h"
 #include "toonalgo/inbetween/session.h"
 #include "toonalgo/opentoonz/pli.h"
 #include "toonalgo/opentoonz/pli_fills.h"
@@ -317,6 +318,7 @@ private Q_SLOTS:
             QVERIFY(most <= repair.largestMove + 1e-9);
         }
         QVERIFY(changed >= 1 && changed <= repair.moved);
+        QVERIFY(findProblems(repaired).empty());  // ends still on their nodes
         const FillTransfer after = transferFills(A, repaired, descent);
         QVERIFY2(after.problem.empty(), after.problem.c_str());
         const std::vector<PliRegion> ra = fillRegions(A), rm = regionsWritten(l, repaired, after.fills);
