@@ -3,9 +3,12 @@
 //   bench_pli fills LEVEL_DIR
 //       every pair of consecutive frames of every level with fill data: BetweenIT inbetweens at
 //       t = 1/4, 1/2, 3/4, and how often their fill regions can be carried (from the nearer key, or
-//       the other), why not otherwise; separately for "animation" pairs (every stroke matched), where
-//       a key's strokes all have a counterpart. Time per transfer and per region tracing.
-//       --no-contacts: without keepContacts first (the near misses left as the inbetweening made them).
+//       the other), why not otherwise; separately for keys with as many strokes (animation drawn by
+//       editing copies). Time per transfer and per region tracing.
+//       As the CLI matches .pli keys: stroke i with stroke i when the keys have as many strokes
+//       (matchInOrder), else automatically; --auto-match: automatically always. --no-contacts: without
+//       keepContacts first (the near misses left as the inbetweening made them). --step K: keys K
+//       frames apart (2: keys 1, 3, 5 … with a frame between them, as when inbetweening a level).
 //       Also: how many quadratics the writer's fit (0.25 px) gives the inbetweens' strokes.
 //   bench_pli io LEVEL_DIR
 //       read and write time of every level (median of five), bytes per second.
@@ -19,6 +22,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -56,7 +60,7 @@ std::string kind(const std::string& problem)
     return problem;
 }
 
-int fills(const std::string& dir, bool withContacts)
+int fills(const std::string& dir, bool withContacts, bool inOrder, size_t step)
 {
     int contactsKept = 0;
     long fitSegments = 0, fitQuadratics = 0;
@@ -75,12 +79,12 @@ int fills(const std::string& dir, bool withContacts)
             traced += static_cast<int>(fillRegions(f).size());
             traceTimes.push_back(seconds(t0));
         }
-        for (size_t k = 0; k + 1 < l.frames.size(); ++k) {
-            const PliFrame &A = l.frames[k], &B = l.frames[k + 1];
+        for (size_t k = 0; k + step < l.frames.size(); ++k) {
+            const PliFrame &A = l.frames[k], &B = l.frames[k + step];
             if (A.fills.empty() && B.fills.empty()) continue;
-            const InbetweenSession session(A.drawing, B.drawing);
-            const Matching m = session.matching();
-            const bool complete = m.unmatchedA.empty() && m.unmatchedB.empty();
+            InbetweenSession session(A.drawing, B.drawing);
+            if (inOrder && A.drawing.strokeCount() == B.drawing.strokeCount()) session.matchInOrder();  // as the CLI does
+            const bool complete = A.drawing.strokeCount() == B.drawing.strokeCount();  // the same subset whatever the matching
             for (const double t : {0.25, 0.5, 0.75}) {
                 std::vector<StrokeOrigin> origins;
                 const StrokeGraph g = session.frame(t, &origins);
@@ -124,7 +128,7 @@ int fills(const std::string& dir, bool withContacts)
             }
         }
     }
-    for (const auto& [name, tally] : {std::pair<const char*, const Tally&>{"all pairs", all}, {"every stroke matched", animation}}) {
+    for (const auto& [name, tally] : {std::pair<const char*, const Tally&>{"all pairs", all}, {"keys of equal stroke count", animation}}) {
         std::printf("%-22s %4d inbetweens: fills carried %4d (%.1f %%), %d of them from the nearer key\n", name, tally.inbetweens, tally.either,
                     100.0 * tally.either / std::max(1, tally.inbetweens), tally.nearer);
         for (const auto& [why, n] : tally.why) std::printf("    %4d not: %s\n", n, why.c_str());
@@ -167,13 +171,19 @@ int io(const std::string& dir)
 
 int main(int argc, char** argv)
 {
-    const bool noContacts = argc == 4 && std::string(argv[3]) == "--no-contacts";
-    if ((argc != 3 && !noContacts) || (std::string(argv[1]) != "fills" && std::string(argv[1]) != "io")) {
-        std::fprintf(stderr, "usage: bench_pli fills|io LEVEL_DIR [--no-contacts]\n");
+    bool noContacts = false, inOrder = true;
+    size_t step = 1;
+    for (int i = 3; i < argc; ++i) {
+        noContacts = noContacts || std::string(argv[i]) == "--no-contacts";
+        inOrder = inOrder && std::string(argv[i]) != "--auto-match";
+        if (std::string(argv[i]) == "--step" && i + 1 < argc) step = std::max(1, std::atoi(argv[++i]));
+    }
+    if (argc < 3 || (std::string(argv[1]) != "fills" && std::string(argv[1]) != "io")) {
+        std::fprintf(stderr, "usage: bench_pli fills|io LEVEL_DIR [--no-contacts] [--auto-match] [--step K]\n");
         return 2;
     }
     try {
-        return std::string(argv[1]) == "fills" ? fills(argv[2], !noContacts) : io(argv[2]);
+        return std::string(argv[1]) == "fills" ? fills(argv[2], !noContacts, inOrder, step) : io(argv[2]);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return 1;

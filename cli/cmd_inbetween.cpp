@@ -82,6 +82,7 @@ int runInbetween(const Argv& argv)
     a.option("--ease", "MODE", "linear, in, out or inout, applied to the t values", "linear");
     a.option("--edits", "EDITS.json", "the artist's tools as a list of operations (manuals/inbetweening.md)");
     a.flag("--smooth-keys", "keep trajectories C1-continuous through the inner keys");
+    a.option("--match", "order|auto", "with a .pli or .tnz: stroke i with stroke i where similar, then automatic (order; the default when the keys have as many strokes), or automatic only");
     a.option("--onion", "OUT.png", "onion skin of the first two keys and their inbetweens");
     a.option("--trajectories", "OUT.png", "the nodes' paths between the keys, over the keys");
     a.option("--threshold", "T_E", "stroke similarity threshold of the matching", "1");

@@ -25,6 +25,13 @@ Ease easeOption(const Args& a)
     return e == "in" ? Ease::In : e == "out" ? Ease::Out : e == "inout" ? Ease::InOut : Ease::Linear;
 }
 
+void matchLevelKeys(const Args& a, InbetweenSession& session)
+{
+    const std::string mode = a.has("--match") ? a.choice("--match", {"order", "auto"}) : "";
+    const bool sameCount = session.key(Key::A).strokeCount() == session.key(Key::B).strokeCount();
+    if (mode == "order" || (mode.empty() && sameCount)) session.matchInOrder();
+}
+
 void keepKeyStyles(const StrokeGraph& keyA, const StrokeGraph& keyB, const std::vector<StrokeOrigin>& origins, StrokeGraph& inbetween)
 {
     for (int i = 0; i < inbetween.strokeCount() && i < static_cast<int>(origins.size()); ++i) {
@@ -92,6 +99,7 @@ int inbetweenLevel(const Args& a)
     for (size_t k = 0; k + 1 < keys.size(); ++k) {
         stats.stage("match");
         sessions.push_back(std::make_unique<InbetweenSession>(level.frames[byNumber[keys[k]]].drawing, level.frames[byNumber[keys[k + 1]]].drawing));
+        matchLevelKeys(a, *sessions.back());
         applyEdits(*sessions.back(), edits, editsBase, static_cast<int>(k));
     }
     if (a.has("--smooth-keys") && sessions.size() > 1) {

@@ -5,6 +5,7 @@
 #include "args.h"
 
 #include "toonalgo/inbetween/composite_interpolation.h"
+#include "toonalgo/inbetween/session.h"
 #include "toonalgo/opentoonz/pli.h"
 
 namespace toonalgo::cli {
@@ -13,6 +14,12 @@ int inbetweenLevel(const Args& args);
 
 // --ease as the library's Ease (linear, in, out, inout).
 Ease easeOption(const Args& args);
+
+// --match for OpenToonz keys: "order" pairs stroke i with stroke i wherever they are similar (keys drawn
+// by editing a copy of the previous one, as OpenToonz's own inbetweener assumes), then matches the rest
+// automatically; "auto" is BetweenIT's automatic matching alone. Default: order when the keys have as
+// many strokes, else auto.
+void matchLevelKeys(const Args& args, InbetweenSession& session);
 
 // Inbetween strokes keep the palette style of the key stroke they come from (pli_style), so that
 // textured and brush styles — which have no plain colour — survive.

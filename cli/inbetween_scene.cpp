@@ -105,6 +105,7 @@ int inbetweenScene(const Args& a)
         if (keys[k].length < 2 || keys[k + 1].row != keys[k].row + keys[k].length) continue;  // nothing held, or a gap
         const size_t keyFrame = frameOf(keys[k].drawing), nextKeyFrame = frameOf(keys[k + 1].drawing);
         InbetweenSession session(pli.frames[keyFrame].drawing, pli.frames[nextKeyFrame].drawing);
+        matchLevelKeys(a, session);
         for (int j = 1; j < keys[k].length; ++j) {
             PliFrame f;
             f.number = nextFrame++;

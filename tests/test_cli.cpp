@@ -391,18 +391,26 @@ private Q_SLOTS:
         QCOMPARE(run(cli, {"convert", pareOut, "--frame", "1d", "-o", dir.path() + "/none.json"}).exitCode, 1);  // no such frame
         QCOMPARE(run(cli, {"convert", pareOut, "--frame", "b1", "-o", dir.path() + "/none.json"}).exitCode, 2);  // not a frame id
         // Lettered inbetweens of a filled level (leaf.pli 1 → 2) take the fills of their nearer key —
-        // 1a and 1b frame 1's, 1c frame 2's — with the contacts their regions need kept.
+        // 1a (t = ¼) frame 1's, 1b (½, a tie: the later key) and 1c frame 2's.
         const QString leaf = data + "/opentoonz/library/custom_styles/leaf.pli", leafOut = dir.path() + "/leaf_ib.pli";
         const auto lr = run(cli, {"inbetween", leaf, "--keys", "1,2", "--frames", "3", "-o", leafOut, "--stats", dir.path() + "/leaf.json"});
         QVERIFY2(lr.exitCode == 0, qPrintable(lr.err));
         const toonalgo::PliLevel lf = toonalgo::readPli(toonalgo::readFile(leafOut.toStdString()));
         QCOMPARE(lf.frames.size(), size_t(8));
         QCOMPARE(lf.frames[1].fills.size(), lf.frames[0].fills.size());
-        QCOMPARE(lf.frames[2].fills.size(), lf.frames[0].fills.size());
+        QCOMPARE(lf.frames[2].fills.size(), lf.frames[4].fills.size());
         QCOMPARE(lf.frames[3].fills.size(), lf.frames[4].fills.size());
         const QJsonObject leafStats = QJsonDocument::fromJson(toonalgo::readFile((dir.path() + "/leaf.json").toStdString()).c_str()).object()["counts"].toObject();
         QCOMPARE(leafStats["inbetweens_filled"].toDouble(), 3.0);
-        QVERIFY(leafStats["contacts_kept"].toDouble() >= 1);
+        // Matched automatically instead of stroke for stroke, the veins' ends stop short of the outline
+        // and are moved back onto it.
+        const auto la = run(cli, {"inbetween", leaf, "--keys", "1,2", "--frames", "3", "--match", "auto", "-o", dir.path() + "/leaf_auto.pli",
+                                  "--stats", dir.path() + "/leaf_auto.json"});
+        QVERIFY2(la.exitCode == 0, qPrintable(la.err));
+        const QJsonObject autoStats = QJsonDocument::fromJson(toonalgo::readFile((dir.path() + "/leaf_auto.json").toStdString()).c_str()).object()["counts"].toObject();
+        QCOMPARE(autoStats["inbetweens_filled"].toDouble(), 3.0);
+        QVERIFY(autoStats["contacts_kept"].toDouble() >= 1);
+        QCOMPARE(run(cli, {"inbetween", leaf, "--keys", "1,2", "--match", "nearest", "-o", dir.path() + "/x.pli"}).exitCode, 2);
         // New strokes are fitted with quadratics (0.25 px): a fraction of the control points that one
         // quadratic per segment (--fit-tolerance 0) takes.
         const QString exact = dir.path() + "/ant_exact.pli";

@@ -259,6 +259,35 @@ private Q_SLOTS:
         }
     }
 
+    void keysDrawnFromCopiesMatchStrokeForStroke()
+    {
+        // ant.pli frames 1 and 3 were drawn from one another: stroke i is stroke i. matchInOrder takes
+        // every such pair; the inbetween then carries the fills from either key.
+        const PliLevel l = level("ant.pli");
+        const PliFrame &A = l.frames[0], &B = l.frames[2];
+        InbetweenSession session(A.drawing, B.drawing);
+        QCOMPARE(session.matchInOrder(), A.drawing.strokeCount());
+        for (const StrokeMatch& m : session.matching().pairs) QCOMPARE(m.a, m.b);
+        std::vector<StrokeOrigin> origins;
+        const StrokeGraph mid = session.frame(0.5, &origins);
+        for (const bool fromA : {true, false}) {
+            StrokeGraph drawing = mid;
+            keepContacts(fromA ? A : B, drawing, descentFrom(origins, fromA));
+            const FillTransfer t = transferFills(fromA ? A : B, drawing, descentFrom(origins, fromA));
+            QVERIFY2(t.problem.empty(), t.problem.c_str());
+        }
+        // Stroke order that says nothing (key B's strokes in reverse order) is ignored: the automatic
+        // matching stays, and finds each stroke's partner.
+        std::vector<Stroke> reversed(B.drawing.strokes().rbegin(), B.drawing.strokes().rend());
+        const StrokeGraph shuffled = graphFromStrokes(reversed, B.drawing.canvasWidth, B.drawing.canvasHeight, 1e-6, true);
+        InbetweenSession other(A.drawing, shuffled);
+        const int n = A.drawing.strokeCount();
+        QCOMPARE(other.matchInOrder(), 0);  // 11 index pairs are "similar" by E, but far apart: ignored
+        int right = 0;
+        for (const StrokeMatch& m : other.matching().pairs) right += A.drawing.stroke(m.a).id == shuffled.stroke(m.b).id;
+        QVERIFY2(right >= n - 3, qPrintable(QString("%1 of %2").arg(right).arg(n)));
+    }
+
     void theKeysOwnStrokesMapExactly()
     {
         // Onto the key's own strokes every branch keeps its point (vertex for vertex, no search).

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <limits>
 #include <sstream>
 #include <unordered_map>
 
@@ -217,6 +218,48 @@ void InbetweenSession::autoMatch()
     extendMatching(d_->A, d_->B, d_->mp, m);
     d_->fromMatching(m);
     d_->rebuild();
+}
+
+namespace {
+
+// How far a matching moves the strokes: the mean over its pairs of the rms distance between 32
+// corresponding samples (B oriented and shifted like A). px.
+double meanDisplacement(const StrokeGraph& A, const StrokeGraph& B, const Matching& m)
+{
+    if (m.pairs.empty()) return std::numeric_limits<double>::infinity();
+    constexpr int n = 32;
+    double total = 0;
+    for (const StrokeMatch& p : m.pairs) {
+        const Stroke a = resampleCount(A.stroke(p.a), n), b = resampleCount(B.stroke(p.b), n);
+        double sum = 0;
+        for (int k = 0; k < n; ++k) {
+            int kb = p.reversed ? n - 1 - k : k;
+            if (b.closed) kb = ((p.reversed ? (n - k) % n : k) + p.shift) % n;
+            sum += (a.points[k] - b.points[kb]).squaredNorm();
+        }
+        total += std::sqrt(sum / n);
+    }
+    return total / static_cast<double>(m.pairs.size());
+}
+
+}  // namespace
+
+int InbetweenSession::matchInOrder()
+{
+    Matching m;
+    for (int i = 0; i < std::min(d_->A.strokeCount(), d_->B.strokeCount()); ++i) {
+        const StrokeMatch s = bestAlignment(d_->A, i, d_->B, i, d_->mp.samples);
+        if (s.error < d_->mp.threshold) m.pairs.push_back(s);
+    }
+    const int inOrder = static_cast<int>(m.pairs.size());
+    listUnmatched(d_->A, d_->B, m);
+    extendMatching(d_->A, d_->B, d_->mp, m);
+    // Stroke order is evidence only when it explains the keys with less motion than the automatic
+    // matching: order that says nothing (E is blind to position) pairs strokes far apart.
+    if (meanDisplacement(d_->A, d_->B, m) > meanDisplacement(d_->A, d_->B, d_->toMatching()) + 0.5) return 0;
+    d_->fromMatching(m);
+    d_->rebuild();
+    return inOrder;
 }
 
 bool InbetweenSession::addSeed(int idA, int idB)

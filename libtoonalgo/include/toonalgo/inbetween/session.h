@@ -26,6 +26,13 @@ public:
     void autoMatch();                               // CTA rounds from the best remaining seeds; keeps matches
     bool addSeed(int strokeIdA, int strokeIdB);     // one more CTA round from this pair; false when not similar
     bool addLassoSeed(const Polyline& lasso);       // the most similar unmatched pair with both strokes inside
+    // Stroke i of key A with stroke i of key B wherever the two are similar (E < T_E) — the
+    // correspondence of keys drawn by editing a copy of the previous one, which OpenToonz's own
+    // inbetweener assumes — then the automatic rounds for the rest. It replaces the matching only when
+    // it moves the strokes less than the current one does (mean rms distance of corresponding points,
+    // within 0.5 px): stroke order that says nothing is ignored. Returns the pairs taken in order (0:
+    // kept the current matching).
+    int matchInOrder();
     int unmatchAlong(Key key, const Polyline& guide, double radius = 4.0);  // strokes the guide runs along
 
     // Salient-point editing.
