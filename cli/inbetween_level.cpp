@@ -25,11 +25,11 @@ Ease easeOption(const Args& a)
     return e == "in" ? Ease::In : e == "out" ? Ease::Out : e == "inout" ? Ease::InOut : Ease::Linear;
 }
 
-void matchLevelKeys(const Args& a, InbetweenSession& session)
+bool matchLevelKeys(const Args& a, InbetweenSession& session)
 {
     const std::string mode = a.has("--match") ? a.choice("--match", {"order", "auto"}) : "";
     const bool sameCount = session.key(Key::A).strokeCount() == session.key(Key::B).strokeCount();
-    if (mode == "order" || (mode.empty() && sameCount)) session.matchInOrder();
+    return (mode == "order" || (mode.empty() && sameCount)) && session.matchInOrder() > 0;
 }
 
 void keepKeyStyles(const StrokeGraph& keyA, const StrokeGraph& keyB, const std::vector<StrokeOrigin>& origins, StrokeGraph& inbetween)
@@ -96,10 +96,11 @@ int inbetweenLevel(const Args& a)
     const std::filesystem::path editsBase = a.has("--edits") ? std::filesystem::path(a.get("--edits")).parent_path() : std::filesystem::path();
 
     std::vector<std::unique_ptr<InbetweenSession>> sessions;
+    int inOrder = 0;  // key pairs matched stroke for stroke
     for (size_t k = 0; k + 1 < keys.size(); ++k) {
         stats.stage("match");
         sessions.push_back(std::make_unique<InbetweenSession>(level.frames[byNumber[keys[k]]].drawing, level.frames[byNumber[keys[k + 1]]].drawing));
-        matchLevelKeys(a, *sessions.back());
+        inOrder += matchLevelKeys(a, *sessions.back());
         applyEdits(*sessions.back(), edits, editsBase, static_cast<int>(k));
     }
     if (a.has("--smooth-keys") && sessions.size() > 1) {
@@ -158,6 +159,7 @@ int inbetweenLevel(const Args& a)
     stats.count("inbetweens_filled", fillCarrier.carried);
     stats.count("inbetweens_unfilled", fillCarrier.notCarried);
     stats.count("contacts_kept", fillCarrier.contactsKept);
+    stats.count("key_pairs_matched_in_order", inOrder);
     stats.write(a.get("--stats"));
     return 0;
 }

@@ -19,7 +19,8 @@ Ease easeOption(const Args& args);
 // by editing a copy of the previous one, as OpenToonz's own inbetweener assumes), then matches the rest
 // automatically; "auto" is BetweenIT's automatic matching alone. Default: order when the keys have as
 // many strokes, else auto.
-void matchLevelKeys(const Args& args, InbetweenSession& session);
+// Returns whether the keys were matched in order.
+bool matchLevelKeys(const Args& args, InbetweenSession& session);
 
 // Inbetween strokes keep the palette style of the key stroke they come from (pli_style), so that
 // textured and brush styles — which have no plain colour — survive.

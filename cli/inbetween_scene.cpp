@@ -98,14 +98,14 @@ int inbetweenScene(const Args& a)
     int nextFrame = 1;
     for (const PliFrame& f : pli.frames) nextFrame = std::max(nextFrame, f.number + 1);
     stats.stage("interpolate");
-    int added = 0;
+    int added = 0, inOrder = 0;
     FillCarrier fillCarrier;
     const Ease ease = easeOption(a);
     for (size_t k = 0; k + 1 < keys.size(); ++k) {
         if (keys[k].length < 2 || keys[k + 1].row != keys[k].row + keys[k].length) continue;  // nothing held, or a gap
         const size_t keyFrame = frameOf(keys[k].drawing), nextKeyFrame = frameOf(keys[k + 1].drawing);
         InbetweenSession session(pli.frames[keyFrame].drawing, pli.frames[nextKeyFrame].drawing);
-        matchLevelKeys(a, session);
+        inOrder += matchLevelKeys(a, session);
         for (int j = 1; j < keys[k].length; ++j) {
             PliFrame f;
             f.number = nextFrame++;
@@ -133,6 +133,7 @@ int inbetweenScene(const Args& a)
     stats.count("inbetweens_filled", fillCarrier.carried);
     stats.count("inbetweens_unfilled", fillCarrier.notCarried);
     stats.count("contacts_kept", fillCarrier.contactsKept);
+    stats.count("key_pairs_matched_in_order", inOrder);
     stats.write(a.get("--stats"));
     return 0;
 }
