@@ -28,16 +28,6 @@ PliLevel loadLevel(const std::string& path)
     }
 }
 
-const StrokeGraph& levelFrame(const PliLevel& level, int frame, const std::string& path)
-{
-    if (level.frames.empty()) throw Error(path + ": the level has no frames");
-    if (frame == 0) return level.frames.front().drawing;
-    for (const PliFrame& f : level.frames)
-        if (f.number == frame) return f.drawing;
-    throw Error(path + ": no frame " + std::to_string(frame) + " (the level has frames " + std::to_string(level.frames.front().number) +
-                " to " + std::to_string(level.frames.back().number) + ")");
-}
-
 const PliFrame& levelFrameById(const PliLevel& level, const std::string& id, const std::string& path)
 {
     if (level.frames.empty()) throw Error(path + ": the level has no frames");
@@ -58,7 +48,7 @@ StrokeGraph loadDrawing(const std::string& path, int frame)
 {
     if (!isPli(path)) return loadGraph(path);
     const PliLevel level = loadLevel(path);
-    return levelFrame(level, frame, path);
+    return levelFrameById(level, std::to_string(frame), path).drawing;
 }
 
 void declareFitTolerance(Args& a)

@@ -12,10 +12,9 @@ namespace toonalgo::cli {
 // `frame`: for .pli, the frame number to read (0: the level's first frame). Errors name the file.
 StrokeGraph loadDrawing(const std::string& path, int frame = 0);
 bool isPli(const std::string& path);
-// A .pli level, and one of its frames' drawing (0: the first), with errors naming the file.
+// A .pli level, and one of its frames by its id as OpenToonz names it — "12", "1b" (a lettered
+// frame), "" or "0" for the first — with errors naming the file.
 PliLevel loadLevel(const std::string& path);
-const StrokeGraph& levelFrame(const PliLevel& level, int frame, const std::string& path);
-// A frame by its id as OpenToonz names it: "12", "1b" (a lettered frame), "" or "0" for the first.
 const PliFrame& levelFrameById(const PliLevel& level, const std::string& id, const std::string& path);
 
 // --fit-tolerance PX, for commands that write .pli levels: how closely new strokes' quadratics follow

@@ -32,6 +32,8 @@ bool matchLevelKeys(const Args& a, InbetweenSession& session)
     return (mode == "order" || (mode.empty() && sameCount)) && session.matchInOrder() > 0;
 }
 
+namespace {
+
 void keepKeyStyles(const StrokeGraph& keyA, const StrokeGraph& keyB, const std::vector<StrokeOrigin>& origins, StrokeGraph& inbetween)
 {
     for (int i = 0; i < inbetween.strokeCount() && i < static_cast<int>(origins.size()); ++i) {
@@ -45,8 +47,13 @@ void keepKeyStyles(const StrokeGraph& keyA, const StrokeGraph& keyB, const std::
     }
 }
 
-void FillCarrier::carry(const PliFrame& keyA, const PliFrame& keyB, double t, const std::vector<StrokeOrigin>& origins, PliFrame& inbetween)
+}  // namespace
+
+void LevelInbetweens::make(const InbetweenSession& session, const PliFrame& keyA, const PliFrame& keyB, double t, PliFrame& inbetween)
 {
+    std::vector<StrokeOrigin> origins;
+    inbetween.drawing = session.frame(t, &origins);
+    keepKeyStyles(keyA.drawing, keyB.drawing, origins, inbetween.drawing);
     std::string problems;
     for (const bool fromA : {t < 0.5, t >= 0.5}) {
         const PliFrame& key = fromA ? keyA : keyB;
@@ -111,7 +118,7 @@ int inbetweenLevel(const Args& a)
     // Each gap between keys is filled frame by frame (t = i / gap), or with --frames N / --timing.
     stats.stage("interpolate");
     int added = 0;
-    FillCarrier fillCarrier;
+    LevelInbetweens made;
     for (size_t k = 0; k < sessions.size(); ++k) {
         const int gap = keys[k + 1] - keys[k];
         std::vector<double> times;
@@ -135,10 +142,7 @@ int inbetweenLevel(const Args& a)
             f.number = letters ? keys[k] : keys[k] + static_cast<int>(i) + 1;
             if (letters) f.suffix = std::string(1, static_cast<char>('a' + i));
             const double t = applyEase(times[i], ease);
-            std::vector<StrokeOrigin> origins;
-            f.drawing = sessions[k]->frame(t, &origins);
-            keepKeyStyles(level.frames[byNumber[keys[k]]].drawing, level.frames[byNumber[keys[k + 1]]].drawing, origins, f.drawing);
-            fillCarrier.carry(level.frames[byNumber[keys[k]]], level.frames[byNumber[keys[k + 1]]], t, origins, f);
+            made.make(*sessions[k], level.frames[byNumber[keys[k]]], level.frames[byNumber[keys[k + 1]]], t, f);
             auto existing = letters ? byNumber.end() : byNumber.find(f.number);
             if (existing != byNumber.end()) level.frames[existing->second] = std::move(f);  // an inbetween slot: replaced
             else {
@@ -156,9 +160,9 @@ int inbetweenLevel(const Args& a)
     else writeFileAtomically(out, writePli(level, writing));
     stats.count("inbetweens", added);
     stats.count("frames", static_cast<double>(level.frames.size()));
-    stats.count("inbetweens_filled", fillCarrier.carried);
-    stats.count("inbetweens_unfilled", fillCarrier.notCarried);
-    stats.count("contacts_kept", fillCarrier.contactsKept);
+    stats.count("inbetweens_filled", made.carried);
+    stats.count("inbetweens_unfilled", made.notCarried);
+    stats.count("contacts_kept", made.contactsKept);
     stats.count("key_pairs_matched_in_order", inOrder);
     stats.write(a.get("--stats"));
     return 0;

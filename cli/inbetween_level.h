@@ -22,16 +22,14 @@ Ease easeOption(const Args& args);
 // Returns whether the keys were matched in order.
 bool matchLevelKeys(const Args& args, InbetweenSession& session);
 
-// Inbetween strokes keep the palette style of the key stroke they come from (pli_style), so that
-// textured and brush styles — which have no plain colour — survive.
-void keepKeyStyles(const StrokeGraph& keyA, const StrokeGraph& keyB, const std::vector<StrokeOrigin>& origins, StrokeGraph& inbetween);
-
-// Fill regions for inbetweens: each new frame takes those of the nearer key, else of the other one
-// (keepContacts, then transferFills along the strokes' origins); a frame neither can be carried onto
-// is named on stderr with the reasons, and OpenToonz shows it unfilled.
-struct FillCarrier {
+// Makes the inbetween frames of OpenToonz keys: the drawing at t, its strokes keeping the palette style
+// of the key stroke they come from (textured and brush styles have no plain colour), and the fill
+// regions of the nearer key, else of the other one (keepContacts, then transferFills along the
+// strokes' origins). A frame neither key's fills can be carried onto is named on stderr with the
+// reasons, and OpenToonz shows it unfilled.
+struct LevelInbetweens {
     int carried = 0, notCarried = 0, contactsKept = 0;
-    void carry(const PliFrame& keyA, const PliFrame& keyB, double t, const std::vector<StrokeOrigin>& origins, PliFrame& inbetween);
+    void make(const InbetweenSession& session, const PliFrame& keyA, const PliFrame& keyB, double t, PliFrame& inbetween);
 };
 
 }  // namespace toonalgo::cli

@@ -99,7 +99,7 @@ int inbetweenScene(const Args& a)
     for (const PliFrame& f : pli.frames) nextFrame = std::max(nextFrame, f.number + 1);
     stats.stage("interpolate");
     int added = 0, inOrder = 0;
-    FillCarrier fillCarrier;
+    LevelInbetweens made;
     const Ease ease = easeOption(a);
     for (size_t k = 0; k + 1 < keys.size(); ++k) {
         if (keys[k].length < 2 || keys[k + 1].row != keys[k].row + keys[k].length) continue;  // nothing held, or a gap
@@ -110,10 +110,7 @@ int inbetweenScene(const Args& a)
             PliFrame f;
             f.number = nextFrame++;
             const double t = applyEase(static_cast<double>(j) / keys[k].length, ease);
-            std::vector<StrokeOrigin> origins;
-            f.drawing = session.frame(t, &origins);
-            keepKeyStyles(pli.frames[keyFrame].drawing, pli.frames[nextKeyFrame].drawing, origins, f.drawing);
-            fillCarrier.carry(pli.frames[keyFrame], pli.frames[nextKeyFrame], t, origins, f);
+            made.make(session, pli.frames[keyFrame], pli.frames[nextKeyFrame], t, f);
             pli.frames.push_back(std::move(f));
             rows[keys[k].row + j] = {levelId, pli.frames.back().number};
             ++added;
@@ -130,9 +127,9 @@ int inbetweenScene(const Args& a)
     else writeFileAtomically(out.string(), newScene);
     stats.count("inbetweens", added);
     stats.count("keys", static_cast<double>(keys.size()));
-    stats.count("inbetweens_filled", fillCarrier.carried);
-    stats.count("inbetweens_unfilled", fillCarrier.notCarried);
-    stats.count("contacts_kept", fillCarrier.contactsKept);
+    stats.count("inbetweens_filled", made.carried);
+    stats.count("inbetweens_unfilled", made.notCarried);
+    stats.count("contacts_kept", made.contactsKept);
     stats.count("key_pairs_matched_in_order", inOrder);
     stats.write(a.get("--stats"));
     return 0;

@@ -1,5 +1,6 @@
 // Carrying fill regions (INTERSECTION_DATA) from a key frame onto a drawing made from it.
 #include "toonalgo/opentoonz/pli_fills.h"
+#include "stroke_w.h"
 
 #include "toonalgo/core/arc_length.h"
 
@@ -62,16 +63,14 @@ struct Place {
     bool reversed = false;  // the target stroke runs the other way: w → 1 − w, in ↔ out
 };
 
-// The key stroke's vertex parameter and arc-length fraction at OpenToonz's parameter w (its vertices'
-// w are known; w is linear in t inside a quadratic, and so nearly linear between flattened vertices).
+// The key stroke's vertex parameter and arc-length fraction at OpenToonz's parameter w.
 void keyPosition(const Stroke& s, std::vector<double> ws, double w, double& vertexParam, double& fraction)
 {
     if (s.closed) ws.push_back(1.0);  // the closing segment ends where w = 1
     const std::vector<double> cum = cumulativeArcLength(s.points, s.closed);
-    size_t j = static_cast<size_t>(std::upper_bound(ws.begin(), ws.end(), w) - ws.begin());
-    j = std::clamp<size_t>(j, 1, ws.size() - 1) - 1;
-    const double span = ws[j + 1] - ws[j];
-    const double t = span > 0 ? std::clamp((w - ws[j]) / span, 0.0, 1.0) : 0.0;
+    size_t j;
+    double t;
+    segmentAtW(ws, w, j, t);
     vertexParam = static_cast<double>(j) + t;
     fraction = cum.back() > 0 ? (cum[j] + t * (cum[j + 1] - cum[j])) / cum.back() : 0.0;
 }
@@ -115,8 +114,8 @@ Prediction predict(const PliFrame& key, const StrokeGraph& target, const std::ve
 {
     const std::string frameName = toonalgo::frameName(key);
     Prediction out;
-    if (static_cast<int>(key.loadIndex.size()) != key.drawing.strokeCount() || key.vertexW.size() != key.loadIndex.size()) {
-        out.problem = frameName + " was not read from a level";
+    if (!key.hasSourceChains()) {
+        out.problem = frameName + " was not read from a level (or its strokes changed since)";
         return out;
     }
     if (static_cast<int>(descent.size()) != target.strokeCount()) {

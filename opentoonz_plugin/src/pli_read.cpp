@@ -524,6 +524,15 @@ private:
 
 PliLevel readPli(std::string_view bytes, const PliReadOptions& options) { return Reader(bytes, options).read(); }
 
+bool PliFrame::hasSourceChains() const
+{
+    const size_t n = static_cast<size_t>(drawing.strokeCount());
+    if (loadIndex.size() != n || vertexW.size() != n || quadratics.size() != n) return false;
+    for (size_t i = 0; i < n; ++i)
+        if (vertexW[i].size() != drawing.stroke(static_cast<int>(i)).points.size() || quadratics[i] <= 0) return false;
+    return true;
+}
+
 bool PliLevel::framesCopyable() const
 {
     const bool from66 = versionMajor > 6 || (versionMajor == 6 && versionMinor >= 6);

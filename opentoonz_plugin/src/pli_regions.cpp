@@ -1,5 +1,6 @@
 // Fill regions traced from a frame's fill data as OpenToonz traces them on load.
 #include "toonalgo/opentoonz/pli_regions.h"
+#include "stroke_w.h"
 
 #include <algorithm>
 #include <limits>
@@ -44,10 +45,9 @@ public:
             pts.push_back(pts.front());
         }
         auto at = [&](double w) {
-            size_t j = static_cast<size_t>(std::upper_bound(ws.begin(), ws.end(), w) - ws.begin());
-            j = std::clamp<size_t>(j, 1, ws.size() - 1) - 1;
-            const double span = ws[j + 1] - ws[j];
-            const double t = span > 0 ? std::clamp((w - ws[j]) / span, 0.0, 1.0) : 0.0;
+            size_t j;
+            double t;
+            segmentAtW(ws, w, j, t);
             return (1 - t) * pts[j] + t * pts[j + 1];
         };
         std::vector<Vec2> run{at(w0)};
@@ -72,7 +72,7 @@ private:
 std::vector<PliRegion> fillRegions(const PliFrame& frame)
 {
     std::vector<PliRegion> regions;
-    if (frame.fills.empty() || frame.vertexW.size() != static_cast<size_t>(frame.drawing.strokeCount())) return regions;
+    if (frame.fills.empty() || !frame.hasSourceChains()) return regions;
     const FrameGeometry geometry(frame);
     // Branches by intersection (runs of one |index|), as setFillData rebuilds them.
     std::vector<Branch> b;

@@ -1,6 +1,5 @@
 // .pli writer, version 71.0 (see pli.h and ../shared/docs/opentoonz-pli.md).
 #include "toonalgo/opentoonz/pli.h"
-#include "toonalgo/opentoonz/pli_fills.h"
 #include "toonalgo/opentoonz/quadratic_fit.h"
 
 #include "toonalgo/core/error.h"
@@ -408,8 +407,7 @@ private:
         };
         // A frame read from a level gets its chains back (its fill data names their w as it is); the
         // strokes of any other are fitted (its fill data is in polyline parameters, moved onto them).
-        bool asRead = f.vertexW.size() == static_cast<size_t>(g.strokeCount()) && f.quadratics.size() == f.vertexW.size();
-        for (int i = 0; asRead && i < g.strokeCount(); ++i) asRead = f.vertexW[i].size() == g.stroke(i).points.size() && f.quadratics[i] > 0;
+        const bool asRead = f.hasSourceChains();
         std::vector<ThickQuadraticChain> chains(static_cast<size_t>(g.strokeCount()));
         auto strokeTag = [&](int i) { return chain(g.stroke(i), asRead ? &f.vertexW[i] : nullptr, asRead ? f.quadratics[i] : 0, chains[i]); };
         // Labels become stroke groups: consecutive strokes of one label form a group.
@@ -430,10 +428,11 @@ private:
             objects.push_back(group(1, members));
             i = j;
         }
+        // A read frame whose strokes changed in place (not through replaceDrawing) has fill data for
+        // strokes it no longer has: none is written.
         std::vector<PliFillBranch> fills;
         if (asRead) fills = f.fills;
-        else if (!f.vertexW.empty()) fills = onChains(transferFills(f, g).fills, g, chains);  // read, then changed in place
-        else fills = onChains(f.fills, g, chains);
+        else if (f.vertexW.empty()) fills = onChains(f.fills, g, chains);
         if (!fills.empty()) objects.push_back(fillTag(f, fills, !asRead));
         unsigned long maxOffset = 0;
         for (size_t o : objects) maxOffset = std::max<unsigned long>(maxOffset, o);

@@ -63,6 +63,11 @@ struct PliFrame {
     std::vector<int> loadIndex;
     std::vector<std::vector<double>> vertexW;
     std::vector<int> quadratics;  // per stroke: its chain's quadratics (w = (quadratic + t) / quadratics)
+    double sourcePrecision = 128;  // the precision scale in force when the frame began (it persists)
+
+    // Whether loadIndex, vertexW and quadratics still describe `drawing` stroke for stroke (a frame
+    // read from a level whose strokes kept their vertices): its fill data's w then apply to it.
+    bool hasSourceChains() const;
 
     // A new drawing for a frame that was read: encoded from the graph on write, without the fill
     // regions of the strokes it replaces (set `fills` afterwards, e.g. from transferFills).
@@ -75,7 +80,6 @@ struct PliFrame {
         vertexW.clear();
         quadratics.clear();
     }
-    double sourcePrecision = 128;      // the precision scale in force when the frame began (it persists)
 };
 
 struct PliLevel {
