@@ -202,21 +202,28 @@ class Crossings {
 public:
     Crossings(const StrokeGraph& target, double slide) : target_(target), slide_(slide) {}
 
-    double arcAt(int t, double v)
+    // Cumulative arc length per vertex of target stroke t, cached until the stroke moves.
+    const std::vector<double>& arcs(int t)
     {
         auto it = arcs_.find(t);
         if (it == arcs_.end()) it = arcs_.emplace(t, cumulativeArcLength(target_.stroke(t).points, target_.stroke(t).closed)).first;
-        const std::vector<double>& c = it->second;
+        return it->second;
+    }
+    // Arc length at vertex parameter v.
+    static double arcAt(const std::vector<double>& c, double v)
+    {
         const int j = std::clamp(static_cast<int>(v), 0, static_cast<int>(c.size()) - 2);
         return c[j] + (v - j) * (c[j + 1] - c[j]);
     }
+    double arcAt(int t, double v) { return arcAt(arcs(t), v); }
     void strokeMoved(int t) { arcs_.erase(t); }
 
     // The point of a stroke nearest to p.
     double nearest(const Place& pl, const Vec2& p)
     {
         const Stroke& ts = target_.stroke(pl.target);
-        const double a0 = arcAt(pl.target, pl.v);
+        const std::vector<double>& arc = arcs(pl.target);
+        const double a0 = arcAt(arc, pl.v);
         double best = pl.v, bestCost = (pointAt(ts, pl.v) - p).norm();
         for (int j = 0; j < segments(ts); ++j) {
             const Vec2 a = vertex(ts, j), b = vertex(ts, j + 1);
@@ -224,7 +231,7 @@ public:
             const double gapY = std::max({0.0, std::min(a.y(), b.y()) - p.y(), p.y() - std::max(a.y(), b.y())});
             if (std::hypot(gapX, gapY) >= bestCost) continue;  // farther than the best so far, slide aside
             const double v = project(ts, p, j, j + 1);
-            const double cost = (pointAt(ts, v) - p).norm() + slide_ * std::abs(arcAt(pl.target, v) - a0);
+            const double cost = (pointAt(ts, v) - p).norm() + slide_ * std::abs(arcAt(arc, v) - a0);
             if (cost < bestCost) { bestCost = cost; best = v; }
         }
         return best;
@@ -235,7 +242,8 @@ public:
     void meet(const Place& p, const Place& q, double& vp, double& vq)
     {
         const Stroke &sp = target_.stroke(p.target), &sq = target_.stroke(q.target);
-        const double ap = arcAt(p.target, p.v), aq = arcAt(q.target, q.v);
+        const std::vector<double>& arcP = arcs(p.target), &arcQ = arcs(q.target);  // map nodes: stable
+        const double ap = arcAt(arcP, p.v), aq = arcAt(arcQ, q.v);
         // The predicted points are a candidate: its cost bounds the search, and segment pairs whose
         // boxes lie farther apart than the best cost so far cannot do better.
         double bestCost = (pointAt(sp, p.v) - pointAt(sq, q.v)).norm();
@@ -268,7 +276,7 @@ public:
                     for (double si : {0.0, 1.0}) tryPair(si, std::clamp((((1 - si) * a + si * b) - c).dot(e) / std::max(e.squaredNorm(), 1e-300), 0.0, 1.0));
                     for (double sj : {0.0, 1.0}) tryPair(std::clamp((((1 - sj) * c + sj * d) - a).dot(r) / std::max(r.squaredNorm(), 1e-300), 0.0, 1.0), sj);
                 }
-                const double cost = dist + slide_ * (std::abs(arcAt(p.target, i + ti) - ap) + std::abs(arcAt(q.target, j + tj) - aq));
+                const double cost = dist + slide_ * (std::abs(arcAt(arcP, i + ti) - ap) + std::abs(arcAt(arcQ, j + tj) - aq));
                 if (cost < bestCost) { bestCost = cost; vp = i + ti; vq = j + tj; }
             }
     }
