@@ -222,23 +222,12 @@ void InbetweenSession::autoMatch()
 
 namespace {
 
-// How far a matching moves the strokes: the mean over its pairs of the rms distance between 32
-// corresponding samples (B oriented and shifted like A). px.
+// How far a matching moves the strokes: the mean over its pairs of their displacement. px.
 double meanDisplacement(const StrokeGraph& A, const StrokeGraph& B, const Matching& m)
 {
     if (m.pairs.empty()) return std::numeric_limits<double>::infinity();
-    constexpr int n = 32;
     double total = 0;
-    for (const StrokeMatch& p : m.pairs) {
-        const Stroke a = resampleCount(A.stroke(p.a), n), b = resampleCount(B.stroke(p.b), n);
-        double sum = 0;
-        for (int k = 0; k < n; ++k) {
-            int kb = p.reversed ? n - 1 - k : k;
-            if (b.closed) kb = ((p.reversed ? (n - k) % n : k) + p.shift) % n;
-            sum += (a.points[k] - b.points[kb]).squaredNorm();
-        }
-        total += std::sqrt(sum / n);
-    }
+    for (const StrokeMatch& p : m.pairs) total += strokeDisplacement(A.stroke(p.a), B.stroke(p.b), p.reversed, p.shift);
     return total / static_cast<double>(m.pairs.size());
 }
 

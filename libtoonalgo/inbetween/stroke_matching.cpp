@@ -136,6 +136,11 @@ double strokeError(const Stroke& a, const Stroke& b, bool reversed, int shift, i
     return errorOf(sample(a, samples), sample(b, samples), reversed, shift);
 }
 
+double strokeDisplacement(const Stroke& a, const Stroke& b, bool reversed, int shift, int samples)
+{
+    return std::sqrt(displacement(sample(a, samples), sample(b, samples), reversed, shift, 1.0));
+}
+
 StrokeMatch bestAlignment(const StrokeGraph& A, int a, const StrokeGraph& B, int b, int samples)
 {
     const double diag = std::max(1.0, std::hypot(A.canvasWidth, A.canvasHeight));

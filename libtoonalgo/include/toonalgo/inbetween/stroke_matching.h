@@ -40,6 +40,8 @@ struct Matching {
 
 // E between A's stroke and B's stroke taken in the given direction (and loop shift, for closed strokes).
 double strokeError(const Stroke& a, const Stroke& b, bool reversed, int shift = 0, int samples = 32);
+// How far B's stroke lies from A's, so taken: the rms distance of corresponding samples, px.
+double strokeDisplacement(const Stroke& a, const Stroke& b, bool reversed, int shift = 0, int samples = 32);
 // The best orientation (and shift) of B against A.
 StrokeMatch bestAlignment(const StrokeGraph& A, int a, const StrokeGraph& B, int b, int samples = 32);
 
