@@ -8,7 +8,6 @@
 
 #include "toonalgo/core/bounds.h"
 #include "toonalgo/core/error.h"
-#include "toonalgo/core/transform.h"
 #include "toonalgo/io/graph_file.h"
 #include "toonalgo/render/render.h"
 
@@ -84,9 +83,7 @@ int runRender(const Argv& argv)
         if (levelFrames[i].first) return renderLevelFrame(*levelFrames[i].first, *levelFrames[i].second, opt, cropping ? &crop : nullptr);
         if (!cropping) return renderGraph(g, opt);
         StrokeGraph c = g;
-        transformGraph(c, Eigen::Affine2d(Eigen::Translation2d(-crop.min)), false);
-        c.canvasWidth = crop.size().x();
-        c.canvasHeight = crop.size().y();
+        cropToBox(c, crop);
         return renderGraph(c, opt);
     };
     stats.stage("render");
@@ -96,11 +93,7 @@ int runRender(const Argv& argv)
         const int k = a.integer("--onion");
         if (k < 0 || k >= static_cast<int>(frames.size())) throw UsageError{"--onion frame out of range"};
         if (cropping)
-            for (StrokeGraph& g : frames) {
-                transformGraph(g, Eigen::Affine2d(Eigen::Translation2d(-crop.min)), false);
-                g.canvasWidth = crop.size().x();
-                g.canvasHeight = crop.size().y();
-            }
+            for (StrokeGraph& g : frames) cropToBox(g, crop);
         image = renderOnionSkin(frames, k, opt);
     } else if (frames.size() == 1) {
         image = draw(0, frames[0]);

@@ -33,20 +33,20 @@ std::vector<SvgArea> levelFrameAreas(const PliLevel& level, const PliFrame& fram
     return areas;
 }
 
+void cropToBox(StrokeGraph& g, const Box2& box)
+{
+    transformGraph(g, Eigen::Affine2d(Eigen::Translation2d(-box.min)), false);
+    g.canvasWidth = box.size().x();
+    g.canvasHeight = box.size().y();
+}
+
 Raster renderLevelFrame(const PliLevel& level, const PliFrame& frame, const RenderOptions& opt, const Box2* crop)
 {
     StrokeGraph g = frame.drawing;
-    Vec2 origin(0, 0);
-    if (crop) {
-        origin = crop->min;
-        transformGraph(g, Eigen::Affine2d(Eigen::Translation2d(-origin)), false);
-        g.canvasWidth = crop->size().x();
-        g.canvasHeight = crop->size().y();
-    }
-    // Level frames have the camera's size (or the crop's).
-    Raster raster(std::max(1, static_cast<int>(std::ceil(g.canvasWidth * opt.scale - 1e-9))),
-                  std::max(1, static_cast<int>(std::ceil(g.canvasHeight * opt.scale - 1e-9))), opt.background);
-    const cv::Size size(raster.width(), raster.height());
+    const Vec2 origin = crop ? crop->min : Vec2(0, 0);
+    if (crop) cropToBox(g, *crop);
+    const cv::Size size = outputSize(g, opt.scale);  // the camera's (or the crop's)
+    Raster raster(size.width, size.height, opt.background);
     for (const PliRegion& r : fillRegions(frame)) {
         const auto c = fillColor(level, r.style);
         if (!c) continue;

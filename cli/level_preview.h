@@ -8,6 +8,9 @@
 
 namespace toonalgo::cli {
 
+// A drawing moved into a box of its canvas (px): the box's corner becomes the origin, its size the canvas.
+void cropToBox(StrokeGraph& graph, const Box2& box);
+
 // The frame's fill regions (fillRegions: traced from its fill data as OpenToonz traces them), painted
 // in their palette styles' colours largest first, anti-aliased, under its strokes. `crop` (px of the
 // camera) limits the picture to a box of the frame, at opt.scale.
