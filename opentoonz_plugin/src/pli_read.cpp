@@ -140,11 +140,11 @@ private:
         const long magnitude = static_cast<long>(v & (signBit - 1));
         return (v & signBit) ? -magnitude : magnitude;
     }
-    // §1 "float": signed integer part + unsigned fraction / 65536, both 2 bytes.
-    double fixedFloat()
+    // §1 "float": signed integer part + unsigned fraction / 65536, both 2 bytes (as read: u16 values).
+    static double fixedFloat(unsigned wholeBits, unsigned fractionBits)
     {
-        const long whole = sdyn(2);
-        const double frac = static_cast<double>(udyn(2)) / 65536.0;
+        const long whole = (wholeBits & 0x8000) ? -static_cast<long>(wholeBits & 0x7fff) : static_cast<long>(wholeBits);
+        const double frac = static_cast<double>(fractionBits) / 65536.0;
         return whole < 0 ? whole - frac : whole + frac;
     }
 
@@ -332,11 +332,10 @@ private:
             switch (type) {
             case 1: prm.number = u8(); le += static_cast<char>(prm.number); break;
             case 2: case 3: {  // sign-magnitude integer part and 1/65536 fraction, two bytes each
-                const size_t at = pos_;
-                prm.number = fixedFloat();
-                pos_ = at;
-                le16(u16());
-                le16(u16());
+                const unsigned whole = u16(), fraction = u16();
+                prm.number = fixedFloat(whole, fraction);
+                le16(whole);
+                le16(fraction);
                 break;
             }
             case 4: prm.number = u16(); le16(static_cast<unsigned>(prm.number)); break;
