@@ -31,6 +31,7 @@ ecm_setup_version(${PROJECT_VERSION}
 option(TOONALGO_WERROR "Treat warnings as errors" OFF)
 option(TOONALGO_BUILD_TESTS "Build the QtTest suite" ON)
 option(TOONALGO_BUILD_BENCH "Build benchmarks" ON)
+option(TOONALGO_FUZZ "Build the libFuzzer targets (clang; the fuzz preset)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
@@ -52,6 +53,9 @@ add_subdirectory(cli)
 
 if(TOONALGO_BUILD_BENCH)
     add_subdirectory(bench)
+endif()
+if(TOONALGO_FUZZ)
+    add_subdirectory(fuzz)
 endif()
 
 if(TOONALGO_BUILD_TESTS AND BUILD_TESTING)

@@ -22,6 +22,7 @@ add_executable(toonalgo_cli
     inbetween_scene.cpp
     json_file.cpp
     cmd_info.cpp
+    info_documents.cpp
     cmd_register.cpp
     cmd_render.cpp
     cmd_vectorize.cpp

@@ -2,6 +2,7 @@
 #include "args.h"
 #include "commands.h"
 #include "drawing_input.h"
+#include "info_documents.h"
 
 #include "toonalgo/core/arc_length.h"
 #include "toonalgo/core/components.h"
@@ -22,11 +23,17 @@ namespace toonalgo::cli {
 int runInfo(const Argv& argv)
 {
     Args a("info", "IN [--json]", "Prints counts: strokes, vertices, nodes by valence, components, canvas, labels, layers.");
-    a.positionals("IN", 1, 1, "the drawing (.json, .svg, .scap, .pli: also the level's version, frames and fill regions)");
+    a.positionals("IN", 1, 1, "the drawing (.json, .svg, .scap, .pli: also the level's version, frames and fill regions), or a document: "
+                              ".kra (layers, canvas, keyframes), .tnz (levels, columns, cell runs), .tpl (pages, styles)");
     a.flag("--json", "print a JSON object instead of text");
     a.option("--frame", "N", "OpenToonz .pli input: the frame, 12 or 1b (default: the first)", "0");
     if (!a.parse(argv)) return 0;
     const std::string path = a.inputs()[0];
+    if (isDocumentForInfo(path)) {
+        const DocumentInfo info = describeDocument(path);
+        std::fputs(a.has("--json") ? (info.json.dump(2) + "\n").c_str() : info.text.c_str(), stdout);
+        return 0;
+    }
     const std::optional<PliLevel> level = isPli(path) ? std::optional<PliLevel>(loadLevel(path)) : std::nullopt;
     const StrokeGraph g = level ? levelFrameById(*level, a.get("--frame"), path).drawing : loadDrawing(path);
 

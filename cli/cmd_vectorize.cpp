@@ -9,6 +9,7 @@
 
 #include "toonalgo/core/atomic_file.h"
 #include "toonalgo/core/error.h"
+#include "toonalgo/core/image_file.h"
 #include "toonalgo/io/graph_file.h"
 #include "toonalgo/opentoonz/pli.h"
 #include "toonalgo/render/render.h"
@@ -62,9 +63,7 @@ int runVectorize(const Argv& argv)
     if (kra) {
         gray = lineArtOnWhite(doc->paintLayer(a.get("--layer")));
     } else {
-        const cv::Mat image = cv::imread(in, cv::IMREAD_UNCHANGED);
-        if (image.empty()) throw Error(in + ": not an image OpenCV can read");
-        gray = lineArtOnWhite(image);
+        gray = lineArtOnWhite(readImageFile(in));
     }
     stats.count("pixels", static_cast<double>(gray.total()));
     VectorizeParams params;

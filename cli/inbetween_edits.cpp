@@ -45,10 +45,15 @@ nlohmann::json readEdits(const std::string& path)
     return j["edits"];
 }
 
-nlohmann::ordered_json applyEdits(InbetweenSession& s, const nlohmann::json& edits, const std::filesystem::path& base, int interval)
+namespace {
+
+// The edits in order; a value of the wrong JSON type anywhere (nlohmann's type_error, out_of_range)
+// is reported as the edit's own one-line error, like every other malformed entry.
+nlohmann::ordered_json applyEditsUnchecked(InbetweenSession& s, const nlohmann::json& edits, const std::filesystem::path& base, int interval,
+                                           size_t& i)
 {
     nlohmann::ordered_json results = nlohmann::ordered_json::array();
-    for (size_t i = 0; i < edits.size(); ++i) {
+    for (i = 0; i < edits.size(); ++i) {
         const nlohmann::json& e = edits[i];
         if (!e.is_object() || !e.contains("op") || !e["op"].is_string()) fail(i, "expected an object with an \"op\"");
         if (e.value("interval", 0) != interval) continue;
@@ -88,6 +93,19 @@ nlohmann::ordered_json applyEdits(InbetweenSession& s, const nlohmann::json& edi
         results.push_back(r);
     }
     return results;
+}
+
+}  // namespace
+
+nlohmann::ordered_json applyEdits(InbetweenSession& s, const nlohmann::json& edits, const std::filesystem::path& base, int interval)
+{
+    if (!edits.is_array()) throw Error("edits: expected an array");
+    size_t i = 0;
+    try {
+        return applyEditsUnchecked(s, edits, base, interval, i);
+    } catch (const nlohmann::json::exception& e) {
+        fail(i, jsonErrorText(e));
+    }
 }
 
 }  // namespace toonalgo::cli

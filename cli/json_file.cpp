@@ -2,18 +2,26 @@
 
 #include "toonalgo/core/atomic_file.h"
 #include "toonalgo/core/error.h"
+#include "toonalgo/core/limits.h"
 
 namespace toonalgo::cli {
 
 nlohmann::json readJsonDocument(const std::string& path)
 {
+    const std::string text = readFile(path);
+    checkLimit("json_depth", jsonNestingDepth(text, limits().jsonDepth), path, "JSON nesting depth");
     try {
-        return nlohmann::json::parse(readFile(path));
+        return nlohmann::json::parse(text);
     } catch (const nlohmann::json::exception& e) {
-        std::string what = e.what();
-        const size_t cut = what.find("] ");
-        throw Error(path + ": malformed JSON: " + (cut == std::string::npos ? what : what.substr(cut + 2)));
+        throw Error(path + ": malformed JSON: " + jsonErrorText(e));
     }
+}
+
+std::string jsonErrorText(const nlohmann::json::exception& e)
+{
+    const std::string what = e.what();
+    const size_t cut = what.find("] ");
+    return cut == std::string::npos ? what : what.substr(cut + 2);
 }
 
 nlohmann::json readJsonMember(const std::string& path, const char* key)

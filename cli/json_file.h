@@ -9,6 +9,8 @@ namespace toonalgo::cli {
 
 // The parsed document; Error "PATH: malformed JSON: …" (one line) when it is not JSON.
 nlohmann::json readJsonDocument(const std::string& path);
+// nlohmann's message without its "[json.exception.type_error.302] " prefix.
+std::string jsonErrorText(const nlohmann::json::exception& e);
 // The member `key` of a JSON object file; Error naming the file otherwise.
 nlohmann::json readJsonMember(const std::string& path, const char* key);
 

@@ -3,6 +3,7 @@
 #include "commands.h"
 
 #include "toonalgo/core/error.h"
+#include "toonalgo/core/limits.h"
 #include "toonalgo/version.h"
 
 #include <cstdio>
@@ -21,11 +22,31 @@ void refuseOverwrite(const std::string& output, const std::vector<std::string>& 
             throw Error("refusing to overwrite the input " + in + " (choose another output)");
 }
 
+// Every command takes `--limit name=value` (repeatable) and TOONALGO_LIMITS: applied here, before any
+// reading, and removed from the arguments the command sees.
+static Argv takeLimits(const Argv& in)
+{
+    setLimitsFromEnvironment();
+    Argv out;
+    for (size_t i = 0; i < in.size(); ++i) {
+        if (in[i] == "--limit") {
+            if (i + 1 >= in.size()) throw Error("--limit needs name=value (see 'toonalgo --limits')");
+            setLimits(in[++i]);
+        } else if (in[i].rfind("--limit=", 0) == 0) {
+            setLimits(in[i].substr(8));
+        } else {
+            out.push_back(in[i]);
+        }
+    }
+    return out;
+}
+
 }  // namespace toonalgo::cli
 
 static void usage()
 {
-    std::cout << "usage: toonalgo <command> [options]   (toonalgo <command> --help for details)\n\ncommands:\n";
+    std::cout << "usage: toonalgo <command> [options] [--limit name=value …]   (toonalgo <command> --help for details;\n"
+                 "       toonalgo --limits lists the limits on input sizes)\n\ncommands:\n";
     for (const auto& c : toonalgo::cli::commands()) std::printf("  %-10s %s\n", c.name, c.summary);
 }
 
@@ -41,11 +62,21 @@ int main(int argc, char** argv)
         usage();
         return 0;
     }
+    if (name == "--limits") {  // manuals/reliability.md
+        for (const auto& l : toonalgo::limitList()) std::printf("  %-14s %14lld  %s\n", l.name.c_str(), static_cast<long long>(l.value), l.what.c_str());
+        return 0;
+    }
     if (name == "--version") {
         std::cout << "toonalgo " << TOONALGO_VERSION_STRING << "\n";
         return 0;
     }
-    const Argv args(argv + 2, argv + argc);
+    Argv args;
+    try {
+        args = takeLimits(Argv(argv + 2, argv + argc));
+    } catch (const toonalgo::Error& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        return 2;
+    }
     for (const auto& c : commands()) {
         if (name != c.name) continue;
         try {

@@ -24,15 +24,12 @@ Vec2 pointOf(const nlohmann::json& e, const char* field, const std::string& path
     return {p[0].get<double>(), p[1].get<double>()};
 }
 
-}  // namespace
-
-nlohmann::ordered_json applyJunctionEdits(ReverseDrawing& d, const std::string& path)
+nlohmann::ordered_json applyJunctionEditsUnchecked(ReverseDrawing& d, const nlohmann::json& doc, const std::string& path, size_t& i)
 {
-    const nlohmann::json doc = readJsonDocument(path);
     if (!doc.is_object() || !doc.contains("edits") || !doc["edits"].is_array()) throw Error(path + ": expected {\"edits\": [ … ]}");
     nlohmann::ordered_json results = nlohmann::ordered_json::array();
     const nlohmann::json& edits = doc["edits"];
-    for (size_t i = 0; i < edits.size(); ++i) {
+    for (i = 0; i < edits.size(); ++i) {
         const nlohmann::json& e = edits[i];
         if (!e.is_object()) fail(path, i, "expected an object");
         int j = -1;
@@ -55,6 +52,19 @@ nlohmann::ordered_json applyJunctionEdits(ReverseDrawing& d, const std::string& 
         results.push_back({{"edit", i}, {"junction", j}, {"entry", k}, {"option", o}, {"label", options[o].describe(r, k)}, {"changed", changed}});
     }
     return results;
+}
+
+}  // namespace
+
+nlohmann::ordered_json applyJunctionEdits(ReverseDrawing& d, const std::string& path)
+{
+    const nlohmann::json doc = readJsonDocument(path);
+    size_t i = 0;
+    try {
+        return applyJunctionEditsUnchecked(d, doc, path, i);
+    } catch (const nlohmann::json::exception& e) {  // a value of the wrong type: the edit's own error
+        fail(path, i, jsonErrorText(e));
+    }
 }
 
 nlohmann::ordered_json listJunctions(const ReverseDrawing& d)

@@ -8,6 +8,8 @@ add_library(toonalgo STATIC
     core/color.cpp
     core/components.cpp
     core/graph_edit.cpp
+    core/image_file.cpp
+    core/limits.cpp
     core/point_kdtree.cpp
     core/resample.cpp
     core/smooth.cpp

@@ -3,6 +3,8 @@
 
 #include "toonalgo/core/atomic_file.h"
 #include "toonalgo/core/error.h"
+#include "toonalgo/core/limits.h"
+#include "toonalgo/io/xml_depth.h"
 #include "toonalgo/io/svg_read.h"
 
 #include <pugixml.hpp>
@@ -70,9 +72,23 @@ KraDocument KraDocument::fromBytes(const std::string& bytes, const std::string& 
         throw Error(name + ": not a Krita document (" + why + ")");
     }
     const zip_int64_t n = zip_get_num_entries(z, 0);
+    std::int64_t inflated = 0;
+    // Sizes come from the ZIP's directory, before anything is inflated: a bomb is refused at once.
+    auto refuse = [&](const std::string& name, std::int64_t size, const char* limit, const std::string& what) {
+        try {
+            checkLimit(limit, size, name, what);
+        } catch (const Error&) {
+            zip_close(z);
+            throw;
+        }
+    };
     for (zip_int64_t i = 0; i < n; ++i) {
         zip_stat_t st;
         if (zip_stat_index(z, i, 0, &st) != 0) continue;
+        const std::string entry = name + ": entry " + st.name;
+        const auto size = static_cast<std::int64_t>(st.size);
+        refuse(entry, size, "entry_bytes", "inflated size");
+        refuse(name, inflated += size, "archive_bytes", "inflated size of all entries");
         zip_file_t* f = zip_fopen_index(z, i, 0);
         if (!f) {
             zip_close(z);
@@ -95,6 +111,7 @@ KraDocument KraDocument::fromBytes(const std::string& bytes, const std::string& 
     if (md == doc.d->entries.end()) throw Error(name + ": no maindoc.xml");
     const pugi::xml_parse_result r = doc.d->maindoc.load_buffer(md->second.data(), md->second.size(), pugi::parse_default | pugi::parse_doctype | pugi::parse_declaration);
     if (!r) throw Error(name + ": maindoc.xml: " + r.description() + " at offset " + std::to_string(r.offset));
+    checkXmlDepth(doc.d->maindoc, name + ": maindoc.xml");  // the layer tree is walked recursively
     if (!doc.d->image()) throw Error(name + ": maindoc.xml has no <IMAGE>");
     return doc;
 }
@@ -254,6 +271,37 @@ cv::Mat KraDocument::paintLayer(const std::string& name) const
     }
 }
 
+namespace {
+
+// One content keyframe of keyframes.xml: <keyframe time="5" frame="layerN.f1"><offset x y/></keyframe>.
+struct KeyframeEntry {
+    int time = 0;
+    std::string frame;  // the layer entry's file name
+    int dx = 0, dy = 0;
+};
+
+// The keyframes of an animated paint layer (`l.keyframes` not empty), in file order.
+std::vector<KeyframeEntry> keyframeEntries(const KraLayer& l, const std::string& entry, const std::map<std::string, std::string>& entries,
+                                                  const std::string& source)
+{
+    const auto it = entries.find(entry);
+    if (it == entries.end()) throw Error(source + ": the keyframes of layer '" + l.name + "' (" + entry + ") are missing");
+    pugi::xml_document kx;
+    if (!kx.load_buffer(it->second.data(), it->second.size())) throw Error(source + ": " + entry + " is not XML");
+    std::vector<KeyframeEntry> out;
+    for (pugi::xml_node ch : kx.document_element().children("channel")) {
+        if (std::string(ch.attribute("name").as_string()) != "content") continue;
+        for (pugi::xml_node k : ch.children("keyframe")) {
+            const pugi::xml_node off = k.child("offset");
+            out.push_back({k.attribute("time").as_int(), k.attribute("frame").as_string(), off.attribute("x").as_int(), off.attribute("y").as_int()});
+        }
+    }
+    if (out.empty()) throw Error(source + ": layer '" + l.name + "' has a keyframes file without content keyframes");
+    return out;
+}
+
+}  // namespace
+
 std::map<int, cv::Mat> KraDocument::paintLayerFrames(const std::string& name) const
 {
     const KraLayer l = layer(name);
@@ -263,31 +311,40 @@ std::map<int, cv::Mat> KraDocument::paintLayerFrames(const std::string& name) co
         out[0] = paintLayer(name);
         return out;
     }
-    const std::string entry = d->layerEntry(l.keyframes);
-    const auto it = d->entries.find(entry);
-    if (it == d->entries.end()) throw Error(d->source + ": the keyframes of layer '" + name + "' (" + entry + ") are missing");
-    pugi::xml_document kx;
-    if (!kx.load_buffer(it->second.data(), it->second.size())) throw Error(d->source + ": " + entry + " is not XML");
-    // <keyframes><channel name="content"><keyframe time="5" frame="layerN.f1"><offset x y/></keyframe>…
-    for (pugi::xml_node ch : kx.document_element().children("channel")) {
-        if (std::string(ch.attribute("name").as_string()) != "content") continue;
-        for (pugi::xml_node k : ch.children("keyframe")) {
-            const std::string frame = d->layerEntry(k.attribute("frame").as_string());
-            const auto f = d->entries.find(frame);
-            if (f == d->entries.end()) throw Error(d->source + ": keyframe " + k.attribute("time").as_string() + " of layer '" + name + "': " + frame + " is missing");
-            const pugi::xml_node off = k.child("offset");
-            const auto def = d->entries.find(frame + ".defaultpixel");
-            try {
-                const int bytes = readablePixelSize(l, d->source);
-                out[k.attribute("time").as_int()] = decodeKraTiles(f->second, bytes, width(), height(), l.x + off.attribute("x").as_int(), l.y + off.attribute("y").as_int(),
-                                                                   def != d->entries.end() ? def->second : std::string(bytes, '\0'));
-            } catch (const Error& e) {
-                throw Error(d->source + ": layer '" + name + "', keyframe " + k.attribute("time").as_string() + ": " + e.what());
-            }
+    for (const KeyframeEntry& k : keyframeEntries(l, d->layerEntry(l.keyframes), d->entries, d->source)) {
+        const std::string frame = d->layerEntry(k.frame);
+        const auto f = d->entries.find(frame);
+        if (f == d->entries.end()) throw Error(d->source + ": keyframe " + std::to_string(k.time) + " of layer '" + name + "': " + frame + " is missing");
+        const auto def = d->entries.find(frame + ".defaultpixel");
+        try {
+            const int bytes = readablePixelSize(l, d->source);
+            out[k.time] = decodeKraTiles(f->second, bytes, width(), height(), l.x + k.dx, l.y + k.dy, def != d->entries.end() ? def->second : std::string(bytes, '\0'));
+        } catch (const Error& e) {
+            throw Error(d->source + ": layer '" + name + "', keyframe " + std::to_string(k.time) + ": " + e.what());
         }
     }
-    if (out.empty()) throw Error(d->source + ": layer '" + name + "' has a keyframes file without content keyframes");
     return out;
+}
+
+std::vector<int> KraDocument::keyframeTimes(const std::string& name) const
+{
+    const KraLayer l = layer(name);
+    if (l.keyframes.empty()) return {0};
+    std::vector<int> times;
+    for (const KeyframeEntry& k : keyframeEntries(l, d->layerEntry(l.keyframes), d->entries, d->source)) times.push_back(k.time);
+    std::sort(times.begin(), times.end());
+    times.erase(std::unique(times.begin(), times.end()), times.end());
+    return times;
+}
+
+KraDocument::Animation KraDocument::animation() const
+{
+    const pugi::xml_node anim = d->image().child("animation");
+    Animation a;
+    a.fps = anim.child("framerate").attribute("value").as_double(0);
+    a.from = anim.child("range").attribute("from").as_int(0);
+    a.to = anim.child("range").attribute("to").as_int(0);
+    return a;
 }
 
 namespace {

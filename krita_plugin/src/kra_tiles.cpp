@@ -3,6 +3,7 @@
 #include "toonalgo/krita/kra.h"
 
 #include "toonalgo/core/error.h"
+#include "toonalgo/core/limits.h"
 
 #include <cstring>
 #include <sstream>
@@ -45,6 +46,7 @@ std::string lzfDecompress(const std::string& in, size_t expected)
 cv::Mat decodeKraTiles(const std::string& data, int pixelSize, int width, int height, int ox, int oy, const std::string& def)
 {
     if (pixelSize != 4 && pixelSize != 8) throw Error("only 8- and 16-bit RGBA paint layers are read (pixel size " + std::to_string(pixelSize) + ")");
+    checkImageSize(width, height, "paint layer");
     const int expectedSize = pixelSize;
     // One pixel of `pixelSize` interleaved bytes → 8-bit BGRA: 16-bit channels are little-endian and
     // rounded (v / 257).

@@ -3,42 +3,101 @@
 #include "toonalgo/core/error.h"
 
 #include <cerrno>
+#include <climits>
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <sys/stat.h>
 #include <unistd.h>
 
 namespace toonalgo {
+namespace {
 
-void writeFileAtomically(const std::string& path, std::string_view bytes)
+std::string directoryOf(const std::string& path)
 {
-    std::string tmpl = path + ".tmp-XXXXXX";
-    const int fd = ::mkstemp(tmpl.data());
-    if (fd < 0) throw Error("cannot write " + path + ": " + std::strerror(errno));
+    const size_t slash = path.find_last_of('/');
+    if (slash == std::string::npos) return ".";
+    return slash == 0 ? "/" : path.substr(0, slash);
+}
+
+bool writeAll(int fd, std::string_view bytes)
+{
     const char* p = bytes.data();
     size_t left = bytes.size();
-    bool ok = true;
     while (left > 0) {
         const ssize_t n = ::write(fd, p, left);
         if (n < 0) {
             if (errno == EINTR) continue;
-            ok = false;
-            break;
+            return false;
         }
         p += n;
         left -= static_cast<size_t>(n);
     }
-    const int savedErrno = errno;
-    ok = ok && ::fsync(fd) == 0;
-    ::fchmod(fd, 0644);
-    ok = (::close(fd) == 0) && ok;
-    if (!ok || std::rename(tmpl.c_str(), path.c_str()) != 0) {
-        const int err = ok ? errno : savedErrno;
-        std::remove(tmpl.c_str());
+    return true;
+}
+
+// A name next to `path` that nothing uses: the brief name the finished file has before its rename.
+std::string siblingName(const std::string& path)
+{
+    static std::mt19937_64 rng(std::random_device{}());
+    char suffix[24];
+    std::snprintf(suffix, sizeof suffix, ".tmp-%012llx", static_cast<unsigned long long>(rng() & 0xffffffffffffULL));
+    return path + suffix;
+}
+
+// The mode the new file gets: the old file's, or what the umask allows for a new one.
+mode_t modeFor(const std::string& path)
+{
+    struct stat st {};
+    if (::stat(path.c_str(), &st) == 0) return st.st_mode & 07777;
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    return 0666 & ~mask;
+}
+
+}  // namespace
+
+// The bytes go to an unnamed file in the target's directory (O_TMPFILE): a process killed while
+// writing leaves nothing behind, since the file has no name until it is complete and flushed. Then it
+// is linked under a temporary name and renamed over `path` in one step, and the directory is flushed
+// so the rename survives a power cut. Filesystems without O_TMPFILE get a named temporary file instead.
+void writeFileAtomically(const std::string& path, std::string_view bytes)
+{
+    const mode_t mode = modeFor(path);
+    const std::string dir = directoryOf(path);
+    std::string tmp;
+    bool named = false;
+    int fd = ::open(dir.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, mode);
+    if (fd < 0) {  // no O_TMPFILE here (or no such directory: the named file reports that)
+        tmp = siblingName(path);
+        fd = ::open(tmp.c_str(), O_CREAT | O_EXCL | O_WRONLY | O_CLOEXEC, mode);
+        if (fd < 0) throw Error("cannot write " + path + ": " + std::strerror(errno));
+        named = true;
+    }
+    bool ok = writeAll(fd, bytes);
+    int err = ok ? 0 : errno;
+    if (ok && ::fchmod(fd, mode) != 0) ok = false, err = errno;  // O_TMPFILE applied the umask
+    if (ok && ::fsync(fd) != 0) ok = false, err = errno;
+    if (ok && !named) {
+        tmp = siblingName(path);
+        char proc[64];
+        std::snprintf(proc, sizeof proc, "/proc/self/fd/%d", fd);
+        if (::linkat(AT_FDCWD, proc, AT_FDCWD, tmp.c_str(), AT_SYMLINK_FOLLOW) != 0) ok = false, err = errno;
+        else named = true;
+    }
+    if (::close(fd) != 0 && ok) ok = false, err = errno;
+    if (ok && std::rename(tmp.c_str(), path.c_str()) != 0) ok = false, err = errno;
+    if (!ok) {
+        if (named) std::remove(tmp.c_str());
         throw Error("cannot write " + path + ": " + std::strerror(err));
+    }
+    const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (dfd >= 0) {
+        ::fsync(dfd);
+        ::close(dfd);
     }
 }
 

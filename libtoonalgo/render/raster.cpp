@@ -1,6 +1,7 @@
 #include "toonalgo/render/raster.h"
 
 #include "toonalgo/core/error.h"
+#include "toonalgo/core/limits.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -56,8 +57,8 @@ cv::Rect clipRect(const Box2& box, int w, int h)
 
 Raster::Raster(int width, int height, const Rgba& bg)
 {
-    if (width <= 0 || height <= 0 || static_cast<double>(width) * height > 4e8)
-        throw Error("image size " + std::to_string(width) + "x" + std::to_string(height) + " is out of range");
+    if (width <= 0 || height <= 0) throw Error("image size " + std::to_string(width) + "x" + std::to_string(height) + " is out of range");
+    checkImageSize(width, height, "raster");
     pixels_.create(height, width, CV_32FC4);
     pixels_.setTo(cv::Scalar(bg.r * bg.a, bg.g * bg.a, bg.b * bg.a, bg.a));
 }

@@ -3,6 +3,7 @@
 
 #include "toonalgo/core/build_nodes.h"
 #include "toonalgo/core/error.h"
+#include "toonalgo/core/limits.h"
 
 #include <algorithm>
 #include <cmath>
@@ -290,6 +291,7 @@ private:
     void fills()
     {
         const unsigned long count = u32();
+        checkLimit("pli_count", static_cast<std::int64_t>(count), "pli: INTERSECTION_DATA at byte " + std::to_string(pos_ - 4), "branch count");
         for (unsigned long k = 0; k < count; ++k) {
             PliFillBranch b;
             b.stroke = sdyn(width_);

@@ -2,12 +2,14 @@
 #include "toonalgo/opentoonz/tnz.h"
 
 #include "toonalgo/core/error.h"
+#include "toonalgo/core/limits.h"
 
 #include <pugixml.hpp>
 
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
 
 namespace toonalgo {
@@ -51,7 +53,12 @@ TnzCellRun parseCell(const pugi::xml_node& cell)
     size_t digits = 0;
     while (digits < fid.size() && std::isdigit(static_cast<unsigned char>(fid[digits]))) ++digits;
     if (digits == 0) throw Error("tnz: cell frame id '" + fid + "' has no number");
+    if (digits > 6) throw Error("tnz: cell frame id '" + fid + "' is out of range");
     run.frame = std::stoi(fid.substr(0, digits));
+    // Rows are allocated per run (TnzScene::exposure): refuse what no xsheet holds before that.
+    if (run.row < 0 || run.count < 1) throw Error("tnz: <cell> at row " + std::to_string(run.row) + " with count " + std::to_string(run.count) + " is out of range");
+    checkLimit("scene_rows", static_cast<std::int64_t>(run.row) + run.count, "tnz", "xsheet rows");
+    if (std::abs(run.increment) > 1000) throw Error("tnz: <cell> increment " + std::to_string(run.increment) + " is out of range");
     run.suffix = fid.substr(digits);
     return run;
 }

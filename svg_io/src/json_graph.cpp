@@ -3,6 +3,7 @@
 
 #include "toonalgo/core/build_nodes.h"
 #include "toonalgo/core/error.h"
+#include "toonalgo/core/limits.h"
 
 #include <nlohmann/json.hpp>
 
@@ -97,6 +98,7 @@ Stroke readStroke(const json& js, const std::string& field)
 
 StrokeGraph readJsonGraph(std::string_view input)
 {
+    checkLimit("json_depth", jsonNestingDepth(input, limits().jsonDepth), "JSON", "nesting depth");
     json doc;
     try {
         doc = json::parse(input.begin(), input.end());
@@ -119,13 +121,17 @@ StrokeGraph readJsonGraph(std::string_view input)
     if (!doc.contains("strokes") || !doc["strokes"].is_array()) fail("strokes", "missing array");
 
     const json& jstrokes = doc["strokes"];
+    checkLimit("strokes", static_cast<std::int64_t>(jstrokes.size()), "JSON", "strokes");
     std::vector<Stroke> strokes;
     strokes.reserve(jstrokes.size());
     std::unordered_set<int> strokeIds;
     bool allHaveIds = true;
+    std::int64_t vertices = 0;
     for (size_t i = 0; i < jstrokes.size(); ++i) {
         const std::string field = "strokes[" + std::to_string(i) + "]";
         strokes.push_back(readStroke(jstrokes[i], field));
+        vertices += strokes.back().size();
+        checkLimit("vertices", vertices, "JSON", "vertices");
         if (jstrokes[i].contains("id")) {
             strokes.back().id = integer(jstrokes[i]["id"], field + ".id");
             if (!strokeIds.insert(strokes.back().id).second) fail(field + ".id", "duplicate stroke id " + std::to_string(strokes.back().id));

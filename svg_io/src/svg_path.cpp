@@ -1,6 +1,7 @@
 #include "svg_path.h"
 
 #include "toonalgo/core/error.h"
+#include "toonalgo/core/limits.h"
 
 #include <algorithm>
 #include <cctype>
@@ -62,6 +63,7 @@ public:
                 fail("unexpected number after Z");
             }
             execute(cmd);
+            checkLimit("vertices", flattened_ + static_cast<std::int64_t>(current_.points.size()), "path data", "vertices");
             // After a moveto, further coordinate pairs are implicit lineto commands.
             if (cmd == 'M') cmd = 'L';
             if (cmd == 'm') cmd = 'l';
@@ -121,6 +123,7 @@ private:
         if (!current_.points.empty() && (current_.points.size() > 1 || current_.closed)) {
             if (current_.closed && current_.points.size() > 1 && (current_.points.back() - current_.points.front()).norm() < 1e-12)
                 current_.points.pop_back();
+            flattened_ += static_cast<std::int64_t>(current_.points.size());
             subpaths_.push_back(std::move(current_));
         }
         current_ = FlatSubpath();
@@ -207,6 +210,7 @@ private:
     std::optional<Vec2> lastCubicCtrl_, lastQuadCtrl_;
     FlatSubpath current_;
     std::vector<FlatSubpath> subpaths_;
+    std::int64_t flattened_ = 0;  // vertices of the finished subpaths
 };
 
 }  // namespace

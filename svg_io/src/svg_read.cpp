@@ -1,11 +1,13 @@
 // SVG → stroke graph (see svg_read.h for what is supported).
 #include "toonalgo/io/svg_read.h"
+#include "toonalgo/io/xml_depth.h"
 
 #include "number_format.h"
 #include "svg_path.h"
 #include "toonalgo/core/build_nodes.h"
 #include "toonalgo/core/color.h"
 #include "toonalgo/core/error.h"
+#include "toonalgo/core/limits.h"
 
 #include <pugixml.hpp>
 
@@ -162,6 +164,7 @@ public:
         const pugi::xml_node root = doc.document_element();
         if (!root || localName(root.name()) != "svg")
             throw Error(std::string("not an SVG document (root element is <") + (root ? root.name() : "nothing") + ">)");
+        checkXmlDepth(root, "SVG");  // walk() recurses per group
         setupViewport(root);
         Style style;
         style.ctm = viewBoxTransform_;
@@ -349,6 +352,8 @@ private:
             Loose loose;
             Stroke& s = loose.stroke;
             s.closed = sp.closed;
+            vertices_ += static_cast<std::int64_t>(sp.points.size());
+            checkLimit("vertices", vertices_, "SVG", "vertices");
             for (const Vec2& p : sp.points) s.points.push_back(st.ctm * p);
             s.width.assign(s.points.size(), stroked ? st.strokeWidth * widthScale : opt_.defaultWidth);
             s.color = stroked ? formatColor(paint) : std::string();
@@ -508,6 +513,7 @@ private:
     Affine viewBoxTransform_ = Affine::Identity();
     std::vector<Loose> tagged_;
     std::vector<Loose> loose_;
+    std::int64_t vertices_ = 0;  // flattened so far, against the vertices limit
 };
 
 }  // namespace

@@ -57,6 +57,14 @@ public:
     // An animated paint layer's keyframes (keyframes.xml): time → BGRA pixels on the canvas. A layer
     // without keyframes gives {0: its pixels}.
     std::map<int, cv::Mat> paintLayerFrames(const std::string& name) const;
+    // The times of an animated paint layer's keyframes, without decoding them ({0} for a still layer).
+    std::vector<int> keyframeTimes(const std::string& name) const;
+    // The document's animation: frames per second and the range <animation> holds (0, 0, 0 when none).
+    struct Animation {
+        double fps = 0;
+        int from = 0, to = 0;
+    };
+    Animation animation() const;
 
     // New layers go on top of the stack, or inside the group named `parent` (created on top when
     // missing). Names are made unique. Returns the name used.

@@ -6,8 +6,10 @@
 
 namespace toonalgo {
 
-// Writes `bytes` to a temporary file next to `path`, flushes it to disk and renames it over `path`.
-// On any failure the temporary file is removed, `path` is untouched, and Error is thrown.
+// Writes `bytes` to an unnamed temporary file next to `path` (O_TMPFILE where the filesystem has it),
+// flushes it to disk and renames it over `path`, keeping an existing file's permissions. A process
+// killed meanwhile leaves `path` as it was and no partial file; on any failure `path` is untouched and
+// Error is thrown.
 void writeFileAtomically(const std::string& path, std::string_view bytes);
 
 // Replaces `path` in place, atomically, after copying its current content to `path` + ".bak" (an
