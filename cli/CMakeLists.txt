@@ -29,6 +29,12 @@ add_executable(toonalgo_cli
     kra_output.cpp
     inbetween_kra.cpp
     cmd_segment.cpp
+    cmd_batch.cpp
+    batch_plan.cpp
+    batch_unit.cpp
+    batch_local.cpp
+    batch_slurm.cpp
+    batch_summary.cpp
 )
 set_target_properties(toonalgo_cli PROPERTIES OUTPUT_NAME toonalgo)
 target_compile_definitions(toonalgo_cli PRIVATE TOONALGO_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")

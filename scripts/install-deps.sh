@@ -15,6 +15,10 @@ packages=(
 if [ "${1:-}" = "--with-krita" ]; then
     packages+=(krita python3-pyqt5 python3-sip xvfb xauth)
 fi
+# --with-slurm: also Slurm and munge (the batch back end's real-cluster test, scripts/test-slurm.sh).
+if [ "${1:-}" = "--with-slurm" ]; then
+    packages+=(slurm-wlm munge)
+fi
 missing=()
 for p in "${packages[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
