@@ -29,6 +29,7 @@ add_executable(toonalgo_cli
     kra_output.cpp
     inbetween_kra.cpp
     cmd_segment.cpp
+    cmd_hybrid.cpp
 )
 set_target_properties(toonalgo_cli PROPERTIES OUTPUT_NAME toonalgo)
 target_compile_definitions(toonalgo_cli PRIVATE TOONALGO_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")

@@ -20,6 +20,7 @@ int runInbetween(const Argv& args);
 int runDenoise(const Argv& args);
 int runRegister(const Argv& args);
 int runVectorize(const Argv& args);
+int runHybrid(const Argv& args);
 
 struct Command {
     const char* name;
@@ -39,6 +40,7 @@ inline const std::vector<Command>& commands()
         {"vectorize", "clean line art (an image) to centerlines with widths (base method of chapter 4)", runVectorize},
         {"denoise", "temporal noise control of a sketchy animation (0: input … 1: noise-free)", runDenoise},
         {"register", "ARAP motion field between two frames, with a picture of the lattice", runRegister},
+        {"hybrid", "vector–splats hybrid: pencil texture that follows the lines (build, render)", runHybrid},
         {"demo", "run every toolset on the bundled samples and write an HTML report", runDemo},
     };
     return table;

@@ -18,6 +18,15 @@ add_library(toonalgo STATIC
     denoise/arap_registration.cpp
     denoise/resketch.cpp
     denoise/temporal_noise.cpp
+    hybrid/centerline_frame.cpp
+    hybrid/ewa_render.cpp
+    hybrid/image_metrics.cpp
+    hybrid/parallel.cpp
+    hybrid/splat_build.cpp
+    hybrid/splat_deform.cpp
+    hybrid/splat_mapping.cpp
+    hybrid/stroke_boundary.cpp
+    hybrid/textured_drawings.cpp
     inbetween/composite_interpolation.cpp
     inbetween/session.cpp
     inbetween/stroke_matching.cpp

@@ -1,6 +1,7 @@
 # svg_io — exchange formats: toonalgo-graph JSON, SVG (read and write), .scap sketches.
 add_library(toonalgo_io STATIC
     src/graph_file.cpp
+    src/hybrid_file.cpp
     src/json_graph.cpp
     src/scap.cpp
     src/svg_path.cpp

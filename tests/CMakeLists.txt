@@ -37,9 +37,11 @@ ecm_add_tests(
     test_reverse_drawing.cpp
     test_kra.cpp
     test_krita_plugin.cpp
+    test_hybrid.cpp
     LINK_LIBRARIES toonalgo_testsupport
 )
 add_dependencies(test_cli toonalgo_cli)
+add_dependencies(test_hybrid toonalgo_cli)
 
 # The plugin test needs the Python module's path (empty when it is not built).
 set(_toonalgo_module "")

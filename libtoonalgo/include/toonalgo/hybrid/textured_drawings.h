@@ -1,0 +1,35 @@
+// toonalgo/hybrid/textured_drawings.h — procedural "scanned" drawings with a known seed: the stroke graph
+// drawn in pencil grain, charcoal or dry brush, for tests, benchmarks and the demo (no scans needed).
+//
+// In: a stroke graph (px, full widths), a medium and a seed. Out: an 8-bit BGR image on white paper of
+// the graph's canvas size, the texture a function of the pixel's place along its stroke (arc length s,
+// normal offset n) and of the paper (x, y), so it is the same for the same seed on every machine.
+#pragma once
+
+#include "toonalgo/core/stroke_graph.h"
+
+#include <opencv2/core.hpp>
+
+#include <cstdint>
+#include <string>
+
+namespace toonalgo {
+
+enum class Medium {
+    Pencil,    // graphite: fine paper grain, pressure that swells and fades along the stroke
+    Charcoal,  // coarse grain, ragged edges, near-black
+    DryBrush,  // ink with bristle streaks along the stroke that open up as the brush dries
+};
+Medium mediumFromName(const std::string& name);  // "pencil", "charcoal", "brush"; throws Error otherwise
+
+// Smooth value noise in [0, 1] (cubic Hermite between hashed lattice values), period-free.
+double valueNoise(double x, double y, std::uint32_t seed);
+
+cv::Mat drawTextured(const StrokeGraph& graph, Medium medium, std::uint32_t seed);
+
+// Test scenes, each with its canvas set:
+StrokeGraph straightStrokeScene(double width = 8.0);           // 160 × 64: one horizontal stroke
+StrokeGraph crossingScene();                                   // 128 × 128: a T junction of two strokes
+StrokeGraph clutterScene(int canvas, int strokes, std::uint32_t seed);  // random curves, loops, thin and thick
+
+}  // namespace toonalgo

@@ -1,0 +1,390 @@
+// The vector–splats hybrid (seed 3.4.1) and the lines–areas hybrid's thickness flow (seed 3.4.2), on
+// procedural pencil, charcoal and dry-brush drawings with known seeds.
+#include "test_support.h"
+
+#include "toonalgo/core/arc_length.h"
+#include "toonalgo/core/atomic_file.h"
+#include "toonalgo/core/error.h"
+#include "toonalgo/core/spatial_index.h"
+#include "toonalgo/core/transform.h"
+#include "toonalgo/hybrid/centerline_frame.h"
+#include "toonalgo/hybrid/ewa_render.h"
+#include "toonalgo/hybrid/image_metrics.h"
+#include "toonalgo/hybrid/stroke_boundary.h"
+#include "toonalgo/hybrid/textured_drawings.h"
+#include "toonalgo/io/hybrid_file.h"
+#include "toonalgo/io/json_graph.h"
+
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+#include <cstring>
+
+using namespace toonalgo;
+
+namespace {
+
+cv::Mat renderRest(const HybridDrawing& d, double scale = 1.0)
+{
+    return renderCanvas(placeSplats(d), d.splats.kernel, d.splats.width, d.splats.height, scale);
+}
+
+// Darkness (1 − gray) of a BGR image at p, bilinear.
+double darknessAt(const cv::Mat& bgr, const Vec2& p)
+{
+    cv::Mat patch;
+    cv::getRectSubPix(bgr, cv::Size(1, 1), cv::Point2f(static_cast<float>(p.x() - 0.5), static_cast<float>(p.y() - 0.5)), patch, CV_32F);
+    const cv::Vec3f v = patch.at<cv::Vec3f>(0, 0);
+    return 1.0 - (v[0] + v[1] + v[2]) / (3 * 255.0);
+}
+
+// The texture in the stroke's own coordinates: darkness at C(s) + n N(s) for s and n on a 0.5 px grid.
+std::vector<double> textureAlong(const cv::Mat& bgr, const Stroke& stroke, double margin, double halfWidth)
+{
+    const CenterlineFrame f(stroke);
+    std::vector<double> out;
+    for (int k = 0; k < 240; ++k)  // the same fractions of arc length on a bent stroke as on the straight one
+        for (double n = -halfWidth; n <= halfWidth; n += 0.5) {
+            const double s = margin + (f.length() - 2 * margin) * k / 239.0;
+            const CenterlineFrame::Sample c = f.at(s);
+            out.push_back(darknessAt(bgr, c.point + n * c.normal()));
+        }
+    return out;
+}
+
+// A straight stroke bent into a circular arc of the same length turning `degrees` in total.
+Stroke bent(const Stroke& straight, double degrees)
+{
+    Stroke s = straight;
+    const double L = (straight.points.back() - straight.points.front()).norm();
+    const double R = L / (degrees * M_PI / 180.0);
+    s.points.clear();
+    const int n = 49;
+    for (int k = 0; k < n; ++k) {
+        const double a = (L * k / (n - 1)) / R;
+        s.points.emplace_back(straight.points.front().x() + R * std::sin(a), straight.points.front().y() + R * (1 - std::cos(a)));
+    }
+    s.width.assign(n, straight.width.front());
+    return s;
+}
+
+StrokeGraph bendScene(double width)
+{
+    StrokeGraph g;
+    g.canvasWidth = 160, g.canvasHeight = 112;
+    Stroke s;
+    for (int k = 0; k <= 12; ++k) s.points.emplace_back(20 + 10.0 * k, 20);
+    s.width.assign(s.points.size(), width);
+    g.addStrokeWithNodes(s);
+    return g;
+}
+
+}  // namespace
+
+class TestHybrid : public QObject {
+    Q_OBJECT
+private Q_SLOTS:
+    // A splat's local coordinates place it back where it was, inside and past the ends.
+    void frameRoundTrip()
+    {
+        const Stroke s = bent(bendScene(8).stroke(0), 60);
+        const CenterlineFrame f(s);
+        const StrokeGraph g = [&] { StrokeGraph x; x.addStrokeWithNodes(s); return x; }();
+        const StrokeIndex index(g);
+        for (const Vec2& p : {Vec2(60, 30), Vec2(12, 18), Vec2(100, 50), Vec2(140, 80)}) {
+            const NearestHit h = index.nearest(p);
+            const std::vector<double> cum = cumulativeArcLength(s.points, false);
+            const CenterlineFrame::Local l = f.local(p, arcLengthAt(cum, h.segment, h.t));
+            QVERIFY((f.place(l) - p).norm() < 1e-9);
+        }
+        // Before the first vertex the offset is tangential (seed 3.4.1: τ ≠ 0 only past the ends).
+        const Vec2 before = s.points.front() - 8 * f.at(0).tangent + 1.5 * f.at(0).normal();
+        const CenterlineFrame::Local l = f.local(before, 0);
+        QCOMPARE(l.s, 0.0);
+        QVERIFY(std::abs(l.tau + 8) < 1e-9);
+        QVERIFY(std::abs(l.n - 1.5) < 1e-9);
+    }
+
+    // Undeformed, the render gives the input back over the ink's box: ≥ 40 dB (the literal EWA preset blurs).
+    void identity()
+    {
+        for (Medium m : {Medium::Pencil, Medium::Charcoal, Medium::DryBrush}) {
+            const StrokeGraph g = m == Medium::Charcoal ? crossingScene() : straightStrokeScene(9);
+            const cv::Mat scan = drawTextured(g, m, 7);
+            const HybridDrawing d = buildHybrid(scan, g);
+            QVERIFY(d.splats.size() > 500);
+            const cv::Rect box = inkBox(scan, 2);
+            const double db = psnr(renderRest(d), scan, box);
+            qInfo("identity, medium %d: %.1f dB over %dx%d", static_cast<int>(m), db, box.width, box.height);
+            QVERIFY(db >= 40.0);
+            HybridBuildParams literal;
+            literal.splats.kernel = SplatKernel::literalEwa();
+            const double literalDb = psnr(renderRest(buildHybrid(scan, g, literal)), scan, box);
+            QVERIFY(literalDb < db);
+        }
+    }
+
+    // A rigid motion of the graph: within 35 dB of the input warped by the same motion with Lanczos.
+    void rigidMotion()
+    {
+        const StrokeGraph g = crossingScene();
+        const cv::Mat scan = drawTextured(g, Medium::Pencil, 3);
+        const HybridDrawing d = buildHybrid(scan, g);
+        Eigen::Affine2d xf = Eigen::Translation2d(64 + 3.3, 64 - 2.1) * Eigen::Rotation2Dd(17 * M_PI / 180) * Eigen::Translation2d(-64, -64);
+        StrokeGraph moved = g;
+        transformGraph(moved, xf, false);
+        const cv::Mat ours = renderCanvas(placeSplats(d, moved), d.splats.kernel, d.splats.width, d.splats.height);
+        // cv::warpAffine works on pixel indices (centres at integers); ours has centres at +0.5.
+        const Eigen::Affine2d idx = Eigen::Translation2d(-0.5, -0.5) * xf * Eigen::Translation2d(0.5, 0.5);
+        cv::Mat M(2, 3, CV_64F);
+        for (int r = 0; r < 2; ++r)
+            for (int c = 0; c < 3; ++c) M.at<double>(r, c) = idx.matrix()(r, c);
+        cv::Mat reference;
+        cv::warpAffine(scan, reference, M, scan.size(), cv::INTER_LANCZOS4, cv::BORDER_CONSTANT, cv::Scalar(255, 255, 255));
+        const double db = psnr(ours, reference, inkBox(reference, 2));
+        qInfo("rigid motion: %.1f dB vs Lanczos", db);
+        QVERIFY(db >= 35.0);
+    }
+
+    // 4× zoom: no pixel blocks (nearest neighbour has them), and no holes (every pixel reached).
+    void zoom()
+    {
+        const StrokeGraph g = straightStrokeScene(9);
+        const cv::Mat scan = drawTextured(g, Medium::Charcoal, 5);
+        const HybridDrawing d = buildHybrid(scan, g);
+        const cv::Mat ours = renderRest(d, 4.0);
+        QCOMPARE(ours.cols, scan.cols * 4);
+        cv::Mat nearest, lanczos;
+        cv::resize(scan, nearest, {}, 4, 4, cv::INTER_NEAREST);
+        cv::resize(scan, lanczos, {}, 4, 4, cv::INTER_LANCZOS4);
+        const double bOurs = blockiness(ours, 4), bNearest = blockiness(nearest, 4), bLanczos = blockiness(lanczos, 4);
+        qInfo("blockiness (1 = none): ours %.2f, Lanczos %.2f, nearest %.2f", bOurs, bLanczos, bNearest);
+        QVERIFY(bNearest > 3.0);
+        QVERIFY(bOurs < 1.5);
+        QVERIFY(psnr(ours, lanczos) > psnr(nearest, lanczos));
+    }
+
+    // A 45° bend keeps the texture along the stroke (NCC ≥ 0.8) and leaves no hole inside the stroke.
+    void bend()
+    {
+        const StrokeGraph g = bendScene(10);
+        const cv::Mat scan = drawTextured(g, Medium::DryBrush, 11);
+        const HybridDrawing d = buildHybrid(scan, g);
+        StrokeGraph edited = g;
+        edited.stroke(0) = bent(g.stroke(0), 45);
+        edited.stroke(0).id = g.stroke(0).id;
+        const std::vector<PlacedSplat> placed = placeSplats(d, edited);
+        EwaRenderParams p;
+        p.size = scan.size();
+        const EwaImage img = renderSplats(placed, d.splats.kernel, p);
+        const cv::Mat after = overPaper(img);
+        const double corr = ncc(textureAlong(scan, g.stroke(0), 3, 4), textureAlong(after, edited.stroke(0), 3, 4));
+        qInfo("45° bend: NCC of the texture along the stroke %.3f", corr);
+        QVERIFY(corr >= 0.8);
+        // Holes: wherever the straight stroke was covered by splats (the dry brush's own gaps aside), the
+        // bent one is too — the kernel weight at each pixel inside the bent stroke stays above half its median.
+        EwaRenderParams restParams;
+        restParams.size = scan.size();
+        const EwaImage rest = renderSplats(placeSplats(d), d.splats.kernel, restParams);
+        const StrokeIndex index(edited);
+        const CenterlineFrame straight(g.stroke(0)), curved(edited.stroke(0));
+        const std::vector<double> cum = cumulativeArcLength(edited.stroke(0).points, false);
+        std::vector<float> inside;
+        for (int y = 0; y < after.rows; ++y)
+            for (int x = 0; x < after.cols; ++x) {
+                const Vec2 p(x + 0.5, y + 0.5);
+                const NearestHit h = index.nearest(p);
+                if (h.distance >= 5 - 1) continue;
+                const CenterlineFrame::Local l = curved.local(p, arcLengthAt(cum, h.segment, h.t));
+                const Vec2 q = straight.place({l.s * straight.length() / curved.length(), l.n, l.tau});
+                const cv::Point qi(static_cast<int>(q.x()), static_cast<int>(q.y()));
+                if (!cv::Rect(0, 0, scan.cols, scan.rows).contains(qi) || rest.weight.at<float>(qi) < 0.9f) continue;
+                inside.push_back(img.weight.at<float>(y, x));
+            }
+        QVERIFY(inside.size() > 500);
+        std::vector<float> sorted = inside;
+        std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+        const float median = sorted[sorted.size() / 2];
+        const float least = *std::min_element(inside.begin(), inside.end());
+        qInfo("weight inside the bent stroke where the straight one was covered: least %.3f, median %.3f (%zu px)", least, median, inside.size());
+        QVERIFY(least > 0.5f * median);
+    }
+
+    // At a junction each clone follows its own stroke: moving the stem leaves the bar's pixels as they were.
+    void junctionClones()
+    {
+        const StrokeGraph g = crossingScene();
+        const cv::Mat scan = drawTextured(g, Medium::Charcoal, 2);
+        const HybridDrawing d = buildHybrid(scan, g);
+        QVERIFY(d.cloneCount() > 20);  // the stem's top lies on the bar
+        StrokeGraph moved = g;
+        for (Vec2& p : moved.stroke(1).points) p += Vec2(20, 14);
+        const cv::Mat rest = renderRest(d);
+        const cv::Mat after = renderCanvas(placeSplats(d, moved), d.splats.kernel, d.splats.width, d.splats.height);
+        // The bar's ink away from the old stem: unchanged.
+        const Stroke& stem = g.stroke(1);
+        int checked = 0, changed = 0;
+        for (int y = 0; y < scan.rows; ++y)
+            for (int x = 0; x < scan.cols; ++x) {
+                const Vec2 p(x + 0.5, y + 0.5);
+                if (test::distanceToPolyline(p, g.stroke(0).points) > 6 || test::distanceToPolyline(p, stem.points) < 2.5 + 4) continue;
+                ++checked;
+                const cv::Vec3b a = rest.at<cv::Vec3b>(y, x), b = after.at<cv::Vec3b>(y, x);
+                if (std::abs(a[0] - b[0]) > 1) ++changed;
+            }
+        qInfo("junction: %d of %d bar pixels changed", changed, checked);
+        QVERIFY(checked > 500);
+        QCOMPARE(changed, 0);
+        // … and the stem went with its stroke: its texture is where the moved stem is.
+        cv::Mat shifted;
+        const cv::Mat M = (cv::Mat_<double>(2, 3) << 1, 0, 20, 0, 1, 14);
+        cv::warpAffine(scan, shifted, M, scan.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT, cv::Scalar(255, 255, 255));
+        const cv::Rect stemBox(64 + 20 - 5, 56 + 14, 11, 50);
+        const double db = psnr(after, shifted, stemBox);
+        qInfo("moved stem vs the shifted input: %.1f dB", db);
+        QVERIFY(db > 35);
+    }
+
+    // Seed 3.4.2, boundary edit keeping the centerline: moving the boundary out by 1.5× widens the stroke's
+    // thickness profile, and the splats follow (the rendered ink is 1.5× as thick, its texture stretched).
+    void thicknessThroughBoundary()
+    {
+        const StrokeGraph g = straightStrokeScene(8);
+        const cv::Mat scan = drawTextured(g, Medium::Charcoal, 4);
+        const HybridDrawing d = buildHybrid(scan, g);
+        auto boundary = mapBoundary(inkRgba(scan), g);
+        QVERIFY(!boundary.empty());
+        const StrokeGraph measured = thicknessFromBoundary(g, boundary);
+        for (auto& ring : boundary)
+            for (BoundaryPoint& b : ring) b.n *= 1.5;
+        const StrokeGraph edited = thicknessFromBoundary(g, boundary);
+        const double w0 = measured.stroke(0).width[6], w1 = edited.stroke(0).width[6];
+        qInfo("boundary width at the middle: %.2f → %.2f px (drawn 8)", w0, w1);
+        QVERIFY(std::abs(w0 - 8) < 2.0);
+        QVERIFY(std::abs(w1 / w0 - 1.5) < 0.15);
+        const cv::Mat after = renderCanvas(placeSplats(d, edited), d.splats.kernel, d.splats.width, d.splats.height);
+        // Ink thickness: rows of the middle columns darker than half the stroke's mean darkness.
+        auto thickness = [](const cv::Mat& bgr) {
+            double total = 0;
+            for (int x = 60; x < 100; ++x) {
+                int rows = 0;
+                for (int y = 0; y < bgr.rows; ++y) rows += darknessAt(bgr, Vec2(x + 0.5, y + 0.5)) > 0.2;
+                total += rows;
+            }
+            return total / 40.0;
+        };
+        const double t0 = thickness(scan), t1 = thickness(after);
+        qInfo("ink thickness %.2f → %.2f px", t0, t1);
+        QVERIFY(std::abs(t1 / t0 - 1.5) < 0.2);
+        // The boundary moves with a line edit too (flow 1): shifting the stroke shifts its contour.
+        StrokeGraph shifted = edited;
+        for (Vec2& p : shifted.stroke(0).points) p.y() += 5;
+        const auto placed = placeBoundary(boundary, edited, shifted);
+        QCOMPARE(placed.size(), boundary.size());
+        QVERIFY(std::abs(placed[0][0].y() - boundary[0][0].point.y() - 5) < 3.5);
+    }
+
+    // write → read gives the same drawing bit for bit, and the same render.
+    void fileRoundTrip()
+    {
+        const StrokeGraph g = crossingScene();
+        const HybridDrawing d = buildHybrid(drawTextured(g, Medium::Pencil, 9), g);
+        const std::string bytes = writeHybrid(d);
+        const HybridDrawing e = readHybrid(bytes);
+        QCOMPARE(e.splats.size(), d.splats.size());
+        QCOMPARE(e.anchors.size(), d.anchors.size());
+        QCOMPARE(writeJsonGraph(e.graph), writeJsonGraph(d.graph));
+        QVERIFY(e.splats.value == d.splats.value);
+        QVERIFY(e.splats.rgba == d.splats.rgba);
+        for (size_t i = 0; i < d.anchors.size(); ++i) {
+            QCOMPARE(e.anchors[i].splat, d.anchors[i].splat);
+            QCOMPARE(e.anchors[i].stroke, d.anchors[i].stroke);
+            QCOMPARE(e.anchors[i].n, d.anchors[i].n);
+            QCOMPARE(e.anchors[i].weight, d.anchors[i].weight);
+        }
+        QCOMPARE(writeHybrid(e), bytes);
+        QCOMPARE(cv::norm(renderRest(d), renderRest(e), cv::NORM_INF), 0.0);
+    }
+
+    // Bad files: one clear line, no crash.
+    void badFilesRefused()
+    {
+        const StrokeGraph g = straightStrokeScene(6);
+        const std::string good = writeHybrid(buildHybrid(drawTextured(g, Medium::Pencil, 1), g));
+        auto refused = [](const std::string& bytes, const char* expect) {
+            try {
+                readHybrid(bytes);
+            } catch (const Error& e) {
+                const std::string m = e.what();
+                if (m.find('\n') != std::string::npos || m.find(expect) == std::string::npos) {
+                    qWarning("message: %s", m.c_str());
+                    return false;
+                }
+                return true;
+            }
+            return false;
+        };
+        QVERIFY(refused("", "not a toonalgo-hybrid file"));
+        QVERIFY(refused("\x89PNG\r\n", "not a toonalgo-hybrid file"));
+        QVERIFY(refused("toonalgo-hybrid 2\n{}\n", "version"));
+        QVERIFY(refused(good.substr(0, good.size() - 7), "truncated"));
+        QVERIFY(refused(good + "x", "truncated"));
+        std::string header = good;
+        header.replace(header.find("\"splats\":"), 9, "\"splotz\":");
+        QVERIFY(refused(header, "missing \"splats\""));
+        // An anchor pointing at a stroke that does not exist (the last anchor's stroke field).
+        std::string badStroke = good;
+        const int nine = 9;
+        std::memcpy(&badStroke[badStroke.size() - 16], &nine, 4);
+        QVERIFY(refused(badStroke, "out of range"));
+        std::string badGraph = good;
+        badGraph.replace(badGraph.find("\"strokes\""), 9, "\"strokez\"");
+        QVERIFY(refused(badGraph, "graph:"));
+        // Through the command line: exit code 1, one line on stderr, the output not written.
+        QTemporaryDir dir;
+        const std::string bad = dir.filePath("bad.hybrid").toStdString(), out = dir.filePath("out.png").toStdString();
+        writeFileAtomically(bad, good.substr(0, good.size() / 2));
+        const test::ProcessResult r = test::run(TOONALGO_CLI, {"hybrid", "render", QString::fromStdString(bad), "-o", QString::fromStdString(out)});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY(r.err.startsWith("error: "));
+        QCOMPARE(r.err.count('\n'), 1);
+        QVERIFY(!QFile::exists(QString::fromStdString(out)));
+    }
+
+    // The command line end to end: texture → build (with the graph) → render at 2×, and a deformed render.
+    void commandLine()
+    {
+        QTemporaryDir dir;
+        auto path = [&](const char* name) { return dir.filePath(name); };
+        const StrokeGraph g = crossingScene();
+        writeFileAtomically(path("g.json").toStdString(), writeJsonGraph(g));
+        const QString cli = TOONALGO_CLI;
+        QCOMPARE(test::run(cli, {"hybrid", "texture", path("g.json"), "--medium", "charcoal", "--seed", "3", "-o", path("scan.png")}).exitCode, 0);
+        QCOMPARE(test::run(cli, {"hybrid", "build", path("scan.png"), "--graph", path("g.json"), "-o", path("d.hybrid")}).exitCode, 0);
+        QCOMPARE(test::run(cli, {"hybrid", "render", path("d.hybrid"), "-o", path("rest.png")}).exitCode, 0);
+        QCOMPARE(test::run(cli, {"hybrid", "render", path("d.hybrid"), "--scale", "2", "-o", path("zoom.png")}).exitCode, 0);
+        const cv::Mat scan = cv::imread(path("scan.png").toStdString()), rest = cv::imread(path("rest.png").toStdString());
+        QVERIFY(psnr(scan, rest, inkBox(scan, 2)) >= 40);
+        QCOMPARE(cv::imread(path("zoom.png").toStdString()).cols, 2 * scan.cols);
+        StrokeGraph moved = g;
+        for (Vec2& p : moved.stroke(1).points) p.x() += 10;
+        moved.node(moved.stroke(1).from).pos.x() += 10;
+        moved.node(moved.stroke(1).to).pos.x() += 10;
+        writeFileAtomically(path("moved.json").toStdString(), writeJsonGraph(moved));
+        const test::ProcessResult deformed = test::run(cli, {"hybrid", "render", path("d.hybrid"), "--deform", path("moved.json"), "-o", path("moved.png")});
+        QVERIFY2(deformed.exitCode == 0, qPrintable(deformed.err));
+        QVERIFY(psnr(scan, cv::imread(path("moved.png").toStdString())) < 30);  // it did move
+        // Refusals: an input that is not an image; overwriting the input.
+        const test::ProcessResult r = test::run(cli, {"hybrid", "build", path("g.json"), "-o", path("x.hybrid")});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY(r.err.contains("not an image"));
+        QVERIFY(test::run(cli, {"hybrid", "render", path("d.hybrid"), "-o", path("d.hybrid")}).exitCode != 0);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestHybrid)
+#include "test_hybrid.moc"
