@@ -36,6 +36,7 @@ add_executable(toonalgo_cli
     batch_local.cpp
     batch_slurm.cpp
     batch_summary.cpp
+    cmd_hybrid.cpp
 )
 set_target_properties(toonalgo_cli PROPERTIES OUTPUT_NAME toonalgo)
 target_compile_definitions(toonalgo_cli PRIVATE TOONALGO_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")

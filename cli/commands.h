@@ -21,6 +21,7 @@ int runDenoise(const Argv& args);
 int runRegister(const Argv& args);
 int runVectorize(const Argv& args);
 int runBatch(const Argv& args);
+int runHybrid(const Argv& args);
 
 struct Command {
     const char* name;
@@ -41,6 +42,7 @@ inline const std::vector<Command>& commands()
         {"denoise", "temporal noise control of a sketchy animation (0: input … 1: noise-free)", runDenoise},
         {"register", "ARAP motion field between two frames, with a picture of the lattice", runRegister},
         {"batch", "a whole production: a plan of units of these commands, run locally or on Slurm", runBatch},
+        {"hybrid", "vector–splats hybrid: pencil texture that follows the lines (build, render)", runHybrid},
         {"demo", "run every toolset on the bundled samples and write an HTML report", runDemo},
     };
     return table;

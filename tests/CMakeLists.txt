@@ -39,11 +39,13 @@ ecm_add_tests(
     test_krita_plugin.cpp
     test_reliability.cpp
     test_batch.cpp
+    test_hybrid.cpp
     LINK_LIBRARIES toonalgo_testsupport
 )
 add_dependencies(test_cli toonalgo_cli)
 add_dependencies(test_reliability toonalgo_cli)
 add_dependencies(test_batch toonalgo_cli)
+add_dependencies(test_hybrid toonalgo_cli)
 
 # The plugin test needs the Python module's path (empty when it is not built).
 set(_toonalgo_module "")
