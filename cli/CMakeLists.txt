@@ -14,6 +14,7 @@ add_executable(toonalgo_cli
     demo_segment.cpp
     demo_vectorize.cpp
     cmd_convert.cpp
+    convert_outputs.cpp
     cmd_demo.cpp
     cmd_denoise.cpp
     cmd_inbetween.cpp

@@ -172,10 +172,11 @@ int runDenoise(const Argv& argv)
         if (inPlace) replaceFileKeepingBackup(outDir.string(), doc->toBytes());  // the previous document stays as DOC.kra.bak
         else doc->write(outDir.string());
     } else if (levelMode) {
+        const PliLevel source = level;  // the frames as read: where the fills come from
         for (int k = 0; k < n; ++k) {
             outStrokes += out[k].strokeCount();
             if (levels[k] <= 0 && !a.has("--baseline")) continue;  // level 0: the frame as it was, every byte
-            level.frames[k].replaceDrawing(out[k]);
+            redrawLevelFrame(level.frames[k], out[k], source, static_cast<size_t>(k));  // fills carried from the source frames
         }
         writeFileAtomically(outDir.string(), writePli(level, levelWriteOptions(a)));
     } else {

@@ -17,6 +17,13 @@ bool isPli(const std::string& path);
 PliLevel loadLevel(const std::string& path);
 const PliFrame& levelFrameById(const PliLevel& level, const std::string& id, const std::string& path);
 
+// Frame k of a level, its drawing replaced by one redrawn from the level's frames (denoised: moved
+// towards its neighbours), with fill regions carried from the nearest source frame they can be carried
+// from — the frame itself, then its neighbours up to 3 frames away, strokes within 4 px, then 12 px —
+// or computed for its closed shapes (fillsForRedrawn); a note on stderr when the source frame had
+// fills that could not be carried. `source`: the level as read (before any frame was replaced).
+void redrawLevelFrame(PliFrame& frame, StrokeGraph drawing, const PliLevel& source, size_t k);
+
 // --fit-tolerance PX, for commands that write .pli levels: how closely new strokes' quadratics follow
 // them (declare with declareFitTolerance, read into the options written with).
 class Args;

@@ -3,6 +3,7 @@ add_library(toonalgo_io STATIC
     src/graph_file.cpp
     src/json_graph.cpp
     src/scap.cpp
+    src/svg_css.cpp
     src/svg_path.cpp
     src/svg_read.cpp
     src/svg_write.cpp

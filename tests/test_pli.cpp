@@ -8,8 +8,12 @@
 #include "toonalgo/core/resample.h"
 #include "toonalgo/core/error.h"
 #include "toonalgo/core/validate.h"
+#include "toonalgo/core/build_nodes.h"
+#include "toonalgo/core/color.h"
 #include "toonalgo/opentoonz/pli.h"
 #include "toonalgo/opentoonz/pli_fills.h"
+#include "toonalgo/opentoonz/pli_regions.h"
+#include "toonalgo/opentoonz/pli_shape_fills.h"
 #include "toonalgo/opentoonz/quadratic_fit.h"
 #include "toonalgo/opentoonz/tnz.h"
 #include "toonalgo/opentoonz/tpl.h"
@@ -35,6 +39,27 @@ std::string levelPath(const std::string& name)
 }
 
 PliLevel level(const char* name) { return readPli(readFile(levelPath(name))); }
+
+// A level written byte by byte, in either byte order (the hand-built test levels).
+struct HandLevel {
+    bool be = false;
+    std::string b;
+    void u8(unsigned v) { b += static_cast<char>(v); }
+    void p16(std::string& p, unsigned v) const
+    {
+        if (be) { p += static_cast<char>(v >> 8); p += static_cast<char>(v & 0xff); }
+        else { p += static_cast<char>(v & 0xff); p += static_cast<char>(v >> 8); }
+    }
+    // A tag with a one-byte length (§2); returns its offset.
+    size_t tag(unsigned type, const std::string& payload)
+    {
+        const size_t at = b.size();
+        u8((1u << 6) | type);
+        u8(static_cast<unsigned>(payload.size()));
+        b += payload;
+        return at;
+    }
+};
 
 }  // namespace
 
@@ -108,18 +133,13 @@ private Q_SLOTS:
         // The minimal level of the notes (§7) — one style, one frame, one straight stroke — written by
         // hand in both byte orders. Both must read to the same stroke.
         auto build = [](bool be) {
-            std::string b;
-            auto u8 = [&](unsigned v) { b += static_cast<char>(v); };
+            HandLevel h{be, {}};
+            std::string& b = h.b;
+            auto u8 = [&](unsigned v) { h.u8(v); };
             auto u16 = [&](unsigned v) { if (be) { u8(v >> 8); u8(v & 0xff); } else { u8(v & 0xff); u8(v >> 8); } };
             auto u32 = [&](unsigned long v) { for (int k = 0; k < 4; ++k) u8(static_cast<unsigned>((v >> (8 * (be ? 3 - k : k))) & 0xff)); };
-            auto tag = [&](unsigned type, const std::string& payload) {
-                const size_t at = b.size();
-                u8((1u << 6) | type);
-                u8(static_cast<unsigned>(payload.size()));
-                b += payload;
-                return at;
-            };
-            auto p16 = [&](std::string& p, unsigned v) { if (be) { p += static_cast<char>(v >> 8); p += static_cast<char>(v & 0xff); } else { p += static_cast<char>(v & 0xff); p += static_cast<char>(v >> 8); } };
+            auto tag = [&](unsigned type, const std::string& payload) { return h.tag(type, payload); };
+            auto p16 = [&](std::string& p, unsigned v) { h.p16(p, v); };
             b += be ? "MILP" : "PLIM";
             u8(71); u8(0);
             u16(0);             // empty creator
@@ -225,14 +245,236 @@ private Q_SLOTS:
 
     void oldThicknessEncoding()
     {
-        // Version 5.5 stores the middle thickness of each quad as 8.8 fixed point: ant.pli's lines are
-        // pen lines a few pixels wide, not blobs.
-        const PliLevel l = level("ant.pli");
-        double widest = 0;
+        // Before 5.7 a quadratic's middle thickness takes two bytes: a 16-bit sign-magnitude integer in
+        // the file's byte order, times the header's ratio (pli_io.cpp, complement2), like the one-byte
+        // ends. The raw bytes of pare.pli's first chain (frame 1, byte 66, header thickness 40) and of
+        // ink.pli's first dot, and what they must decode to.
+        const std::string pare = readFile(levelPath("pare.pli")), ink = readFile(levelPath("ink.pli"));
+        QCOMPARE(static_cast<unsigned char>(pare[12]), static_cast<unsigned char>(40));  // header max thickness
+        auto raw = [](const std::string& b, size_t at) { return static_cast<unsigned>(static_cast<unsigned char>(b[at])); };
+        // Chain payload at 68: x y (2 + 2) t0, then per quad dx1 dy1 t1(2 bytes) dx2 dy2 t2.
+        QCOMPARE(raw(pare, 72), 0x14u);                                // t0 = 20
+        QCOMPARE(raw(pare, 77) | raw(pare, 78) << 8, 0x001eu);         // t1 = 30 (little-endian)
+        QCOMPARE(raw(pare, 83), 0x28u);                                // t2 = 40
+        QCOMPARE(raw(pare, 88) | raw(pare, 89) << 8, 0x0032u);         // t3 = 50
+        QCOMPARE(raw(pare, 99) | raw(pare, 100) << 8, 0x0042u);        // t5 = 66
+        const double ratio = 40 / 255.0;
+        const PliLevel l = readPli(pare);
+        QCOMPARE(l.frames[0].number, 1);
+        const std::vector<PliControlPoint>& cp = l.frames[0].controlPoints[0];
+        QCOMPARE(cp.size(), size_t(2 * 8 + 1));  // (93 − 2·2 − 1) / (4·2 + 3) = 8 quadratics
+        const double expect[] = {20, 30, 40, 50};
+        for (int i = 0; i < 4; ++i) QVERIFY2(std::abs(cp[i].thickness - expect[i] * ratio) < 1e-12, qPrintable(QString("cp %1: %2").arg(i).arg(cp[i].thickness)));
+        QVERIFY(std::abs(cp[5].thickness - 66 * ratio) < 1e-12);
+        // No stroke of pare.pli is pinched: every middle thickness within ±25 % of its neighbours' mean
+        // (read as 8.8 fixed point they were 0.1 % of it: beads).
         for (const PliFrame& f : l.frames)
-            for (const Stroke& s : f.drawing.strokes())
-                for (double w : s.width) widest = std::max(widest, w);
-        QVERIFY2(widest > 2 && widest < 10, qPrintable(QString::number(widest)));
+            for (const std::vector<PliControlPoint>& c : f.controlPoints)
+                for (size_t i = 1; i + 1 < c.size(); i += 2) {
+                    const double mean = 0.5 * (c[i - 1].thickness + c[i + 1].thickness);
+                    QVERIFY2(std::abs(c[i].thickness - mean) <= 0.25 * mean, qPrintable(QString("cp %1: %2 for %3").arg(i).arg(c[i].thickness).arg(mean)));
+                }
+        // ink.pli: a dot whose three thicknesses are 0x82, 0x0082, 0x82.
+        QCOMPARE(raw(ink, 126), 0x82u);
+        QCOMPARE(raw(ink, 131) | raw(ink, 132) << 8, 0x0082u);
+        QCOMPARE(raw(ink, 137), 0x82u);
+        const PliLevel li = readPli(ink);
+        for (const PliControlPoint& c : li.frames[0].controlPoints[0]) QVERIFY(std::abs(c.thickness - 130 * ratio) < 1e-12);
+    }
+
+    void oldThicknessInBothByteOrders()
+    {
+        // A 5.5 level by hand in both byte orders: one frame, one chain of two quadratics whose middle
+        // thicknesses are 0x001e (30) and 0x8005 (sign bit: −5), in the file's byte order.
+        auto build = [](bool be) {
+            HandLevel h{be, {}};
+            std::string& b = h.b;
+            auto u8 = [&](unsigned v) { h.u8(v); };
+            auto p16 = [&](std::string& p, unsigned v) { h.p16(p, v); };
+            auto tag = [&](unsigned type, const std::string& payload) { return h.tag(type, payload); };
+            b += be ? "MILP" : "PLIM";
+            u8(5); u8(5);
+            for (int k = 0; k < 4; ++k) u8(0);  // file length
+            std::string count; p16(count, 1); b += count;  // one frame
+            u8(51);                              // header max thickness
+            u8(1); u8(15);                       // autoclose
+            std::string ib; p16(ib, 1);
+            tag(22, ib);
+            std::string ch;
+            p16(ch, 0); p16(ch, 0); ch += static_cast<char>(10);               // p0, t0 = 10
+            p16(ch, 64); p16(ch, 0); p16(ch, 0x001e); p16(ch, 64); p16(ch, 0); ch += static_cast<char>(40);
+            p16(ch, 64); p16(ch, 64); p16(ch, 0x8005); p16(ch, 64); p16(ch, 64); ch += static_cast<char>(20);
+            const size_t o = tag(10, ch);
+            std::string img; p16(img, 1); p16(img, static_cast<unsigned>(o));
+            tag(16, img);
+            u8(0);
+            return b;
+        };
+        const PliLevel le = readPli(build(false)), be = readPli(build(true));
+        QVERIFY(be.bigEndian && !le.bigEndian);
+        const double ratio = 51 / 255.0;
+        const double expect[] = {10, 30, 40, -5, 20};
+        for (const PliLevel* l : {&le, &be}) {
+            const std::vector<PliControlPoint>& cp = l->frames[0].controlPoints[0];
+            QCOMPARE(cp.size(), size_t(5));
+            for (int i = 0; i < 5; ++i) QVERIFY2(std::abs(cp[i].thickness - expect[i] * ratio) < 1e-12, qPrintable(QString("cp %1: %2").arg(i).arg(cp[i].thickness)));
+            QVERIFY(std::abs(cp[4].x - 256 / 128.0) < 1e-12 && std::abs(cp[4].y - 128 / 128.0) < 1e-12);
+        }
+        QCOMPARE(test::graphDifference(be.frames[0].drawing, le.frames[0].drawing), std::string());
+    }
+
+    void everyStockLevelRoundTripsControlPointForControlPoint()
+    {
+        // Done means: every stock level re-saved (convert X.pli -o Y.pli is writePli of readPli) keeps its
+        // frames, strokes, every control point within the format's quantisation (1/16384 stage unit;
+        // old levels' points are exact) and every thickness within 1/255 of its stroke's largest, and
+        // its fills. Both ways of writing a frame read from a level: as read (copied or transcoded tag
+        // by tag), which is what convert does, and re-encoded from its strokes (a modified frame: chains
+        // back from the vertices' w), measured.
+        int levels = 0;
+        size_t points = 0;
+        double worstPoint = 0, worstThick = 0, worstPointRedone = 0, worstThickRedone = 0;
+        QString worstName, worstNameRedone, worstPointName;
+        for (const auto& e : std::filesystem::recursive_directory_iterator(std::string(TOONALGO_TEST_DATA) + "/opentoonz/library")) {
+            if (e.path().extension() != ".pli") continue;
+            ++levels;
+            const QString name = QString::fromStdString(e.path().filename().string());
+            const PliLevel a = readPli(readFile(e.path().string()));
+            PliLevel modified = a;
+            for (PliFrame& f : modified.frames) f.modified = true;
+            for (int pass = 0; pass < 2; ++pass) {
+                const PliLevel b = readPli(writePli(pass == 0 ? a : modified));
+                QCOMPARE(b.frames.size(), a.frames.size());
+                for (size_t f = 0; f < a.frames.size(); ++f) {
+                    const PliFrame &fa = a.frames[f], &fb = b.frames[f];
+                    QCOMPARE(fb.number, fa.number);
+                    QCOMPARE(fb.suffix, fa.suffix);
+                    QCOMPARE(fb.controlPoints.size(), fa.controlPoints.size());
+                    QVERIFY2(fb.fills == fa.fills, qPrintable(name + " frame " + QString::number(fa.number) + ": fills"));
+                    for (size_t i = 0; i < fa.controlPoints.size(); ++i) {
+                        const auto &ca = fa.controlPoints[i], &cb = fb.controlPoints[i];
+                        QVERIFY2(cb.size() == ca.size(), qPrintable(name + QString(": stroke %1: %2 → %3 control points").arg(i).arg(ca.size()).arg(cb.size())));
+                        double maxT = 0;
+                        for (const PliControlPoint& c : ca) maxT = std::max(maxT, c.thickness);
+                        for (size_t k = 0; k < ca.size(); ++k) {
+                            const double dp = std::hypot(ca[k].x - cb[k].x, ca[k].y - cb[k].y);
+                            const double dt = std::abs(ca[k].thickness - cb[k].thickness) / std::max(maxT, 1e-12);
+                            double& wp = pass == 0 ? worstPoint : worstPointRedone;
+                            double& wt = pass == 0 ? worstThick : worstThickRedone;
+                            if (dt > wt) (pass == 0 ? worstName : worstNameRedone) = name + QString(" frame %1 stroke %2 cp %3 of %4: %5 → %6").arg(fa.number).arg(i).arg(k).arg(ca.size()).arg(ca[k].thickness).arg(cb[k].thickness);
+                            if (pass == 1 && dp > worstPointRedone) worstPointName = name + QString(" frame %1 stroke %2 cp %3 of %4").arg(fa.number).arg(i).arg(k).arg(ca.size());
+                            wp = std::max(wp, dp);
+                            wt = std::max(wt, dt);
+                        }
+                        points += ca.size();
+                    }
+                }
+            }
+        }
+        qInfo("%d levels, %zu control points: as read %.3g units, thickness %.3g of the largest (%s); re-encoded %.3g units (%s), %.3g (%s)",
+              levels, points / 2, worstPoint, worstThick, qPrintable(worstName), worstPointRedone, qPrintable(worstPointName), worstThickRedone,
+              qPrintable(worstNameRedone));
+        QCOMPARE(levels, 84);
+        QVERIFY2(worstPoint <= 0.5 / 16384 + 1e-12, qPrintable(QString::number(worstPoint)));
+        QVERIFY2(worstThick <= 1 / 255.0 + 1e-9, qPrintable(QString::number(worstThick)));
+        // Re-encoded from the strokes, a quadratic flattened to one segment (straight, within 0.1 px)
+        // has no vertex inside it: its middle control point cannot be recovered (the stroke's shape is;
+        // readStrokesGetTheirChainsBack). Measured: 0.089 units (0.2 px along a straight quadratic),
+        // thickness 0.5 of the largest on a 0.16-unit hairline. Reported, not asserted as exact.
+        QVERIFY2(worstPointRedone < 0.1 && worstThickRedone <= 0.5 + 1e-9, qPrintable(QString::number(worstPointRedone)));
+    }
+
+    void closedFilledShapesBecomeFillRegions()
+    {
+        // Two squares drawn either way round and a line crossing a third: the first two get a region
+        // each in their style, which OpenToonz's tracing (fillRegions) finds again after writing.
+        auto square = [](double x, double y, bool clockwise) {
+            Polyline p = {Vec2(x, y), Vec2(x + 100, y), Vec2(x + 100, y + 100), Vec2(x, y + 100)};
+            if (!clockwise) std::reverse(p.begin() + 1, p.end());
+            Stroke s = test::makeStroke(p, 3);
+            s.closed = true;
+            return s;
+        };
+        std::vector<Stroke> strokes = {square(100, 100, true), square(400, 100, false), square(700, 100, true),
+                                       test::makeStroke({Vec2(650, 150), Vec2(850, 150)}, 2)};
+        strokes[0].color = "#000000";
+        strokes[1].color = "#000000";
+        StrokeGraph g = graphFromStrokes(strokes, 1920, 1080, 1e-6);
+        const std::vector<unsigned> styles = {2, 3, 2, 0};
+        const ShapeFills made = closedShapeFills(g, styles);
+        QCOMPARE(made.notFilled, std::vector<int>{2});  // crossed by the line
+        QCOMPARE(made.fills.size(), size_t(4));
+        PliLevel level;
+        PliFrame f;
+        f.number = 1;
+        f.drawing = g;
+        f.fills = made.fills;
+        level.frames.push_back(f);
+        for (const char* c : {"#000000", "#ff0000", "#00ff00"}) {
+            PliStyle st;
+            st.id = static_cast<int>(level.styles.size()) + 1;
+            st.color = *parseColor(c);
+            st.hasColor = true;
+            level.styles.push_back(st);
+        }
+        const PliLevel back = readPli(writePli(level));
+        const std::vector<PliRegion> regions = fillRegions(back.frames[0]);
+        std::map<unsigned, double> areaByStyle;
+        for (const PliRegion& r : regions) areaByStyle[r.style] += r.area;
+        QVERIFY2(areaByStyle.size() == 2 && std::abs(areaByStyle[2] - 1e4) < 50 && std::abs(areaByStyle[3] - 1e4) < 50,
+                 qPrintable(QString("%1 regions").arg(regions.size())));
+    }
+
+    void redrawnFramesKeepTheirFills()
+    {
+        // Every frame with fills of the stock levels, its strokes moved by a small smooth warp and
+        // resampled (new vertices, as a denoised frame has): its fill regions are carried, and the areas
+        // OpenToonz traces on it have the source's styles and nearly its areas.
+        int frames = 0, carried = 0;
+        double worstArea = 0;
+        std::string firstProblem;
+        for (const char* name : {"bubb2.pli", "ant.pli", "ball.pli", "bubb.pli"}) {
+            const PliLevel l = level(name);
+            for (const PliFrame& f : l.frames) {
+                if (f.fills.empty()) continue;
+                ++frames;
+                StrokeGraph g = f.drawing;
+                for (int i = 0; i < g.strokeCount(); ++i) {
+                    Stroke& s = g.stroke(i);
+                    const int id = s.id, from = s.from, to = s.to;
+                    s = resampleSpacing(s, 2.0);
+                    s.id = id;
+                    s.from = from;
+                    s.to = to;
+                    for (Vec2& p : s.points) p += Vec2(0.8 * std::sin(p.y() / 90), 0.8 * std::cos(p.x() / 110));
+                }
+                PliFrame target = f;
+                const RedrawnFills r = fillsForRedrawn(f, g);
+                target.replaceDrawing(g);
+                target.fills = r.fills;
+                carried += r.carried;
+                if (!r.carried) {
+                    if (firstProblem.empty()) firstProblem = std::string(name) + " frame " + std::to_string(f.number) + ": " + r.problem;
+                    continue;
+                }
+                PliLevel out = l;
+                for (PliFrame& x : out.frames)
+                    if (x.number == f.number && x.suffix == f.suffix) x = target;
+                const PliLevel back = readPli(writePli(out));
+                for (const PliFrame& x : back.frames) {
+                    if (x.number != f.number || x.suffix != f.suffix) continue;
+                    std::map<unsigned, double> before, after;
+                    for (const PliRegion& reg : fillRegions(f)) before[reg.style] += reg.area;
+                    for (const PliRegion& reg : fillRegions(x)) after[reg.style] += reg.area;
+                    for (const auto& [style, area] : before)
+                        if (style && area > 100) worstArea = std::max(worstArea, std::abs(after[style] - area) / area);
+                }
+            }
+        }
+        qInfo("%d filled frames redrawn, %d carried, worst area change %.3f; %s", frames, carried, worstArea, firstProblem.c_str());
+        QVERIFY(frames >= 10);
+        QVERIFY2(carried >= frames * 8 / 10, qPrintable(QString("%1 of %2").arg(carried).arg(frames)));
+        QVERIFY2(worstArea < 0.1, qPrintable(QString::number(worstArea)));
     }
 
     void cameraMappingIsConfigurable()
@@ -338,8 +580,8 @@ private Q_SLOTS:
             Polyline curve;
             std::vector<double> thick;
             for (int q = 0; q < c.quadratics(); ++q)
-                for (int k = 0; k <= 16; ++k) {
-                    const double t = k / 16.0, a = (1 - t) * (1 - t), b = 2 * t * (1 - t), e = t * t;
+                for (int k = 0; k <= 64; ++k) {  // fine enough that the samples' chords do not sag by 1e-3 px
+                    const double t = k / 64.0, a = (1 - t) * (1 - t), b = 2 * t * (1 - t), e = t * t;
                     curve.push_back(a * c.points[2 * q] + b * c.points[2 * q + 1] + e * c.points[2 * q + 2]);
                     thick.push_back(a * c.thickness[2 * q] + b * c.thickness[2 * q + 1] + e * c.thickness[2 * q + 2]);
                 }
@@ -535,15 +777,28 @@ private Q_SLOTS:
 
     void sceneCellsAndRewrite()
     {
-        const std::string xml = readFile(std::string(TOONALGO_TEST_DATA) + "/opentoonz/ant_scene.tnz");
+        // Scenes OpenToonz 1.8 saved (tests/data/opentoonz/scenes/README.md).
+        const std::string dir = std::string(TOONALGO_TEST_DATA) + "/opentoonz/scenes/";
+        const std::string xml = readFile(dir + "ant_holds.tnz"), xml2 = readFile(dir + "two_columns.tnz");
         const TnzScene s = readTnz(xml);
         QCOMPARE(s.version, std::string("71.1"));
+        QCOMPARE(s.frameCount, 6);
         QCOMPARE(s.levels.size(), size_t(1));
         QCOMPARE(s.levels[0].name, std::string("ant"));
         QCOMPARE(s.levels[0].path, std::string("$scenefolder/ant.pli"));
         const std::vector<TnzExposure> rows = s.exposure(1);
-        QCOMPARE(rows.size(), size_t(6));
-        QVERIFY(rows[0] == (TnzExposure{1, 1}) && rows[2] == (TnzExposure{1, 1}) && rows[3] == (TnzExposure{1, 4}));
+        const std::vector<TnzExposure> expect = {{1, 1}, {1, 1}, {1, 1}, {1, 4}, {1, 4}, {1, 4}};
+        QCOMPARE(rows, expect);
+        const TnzScene s2 = readTnz(xml2);
+        QCOMPARE(s2.levels.size(), size_t(2));
+        QCOMPARE(s2.level(2)->name, std::string("hook"));
+        QCOMPARE(s2.exposure(1), (std::vector<TnzExposure>{{1, 1}, {1, 1}, {1, 1}, {1, 1}, {1, 7}, {1, 7}, {1, 7}, {1, 7}}));
+        QCOMPARE(s2.exposure(2), (std::vector<TnzExposure>{{2, 1}, {2, 1}, {2, 5}, {2, 5}, {2, 5}, {2, 10}}));
+        // Writing the same cells back gives OpenToonz's own file, byte for byte: the layout is its own.
+        QVERIFY(rewriteTnz(xml, 1, rows, {}) == xml);
+        QVERIFY(rewriteTnz(xml2, 1, s2.exposure(1), {}) == xml2);
+        QVERIFY(rewriteTnz(xml2, 2, s2.exposure(2), {}) == xml2);
+        QVERIFY(rewriteTnz(xml, 1, rows, {{1, "$scenefolder/ant.pli"}}) == xml);
         // A new timing: 1, 8, 9, 4, 4, 4, 5, 6 → runs "0 1 1", "1 2 8 +1", "3 3 4 hold", "6 2 5 +1".
         std::vector<TnzExposure> next = rows;
         next[1] = {1, 8};
@@ -557,9 +812,15 @@ private Q_SLOTS:
         QCOMPARE(back.columns[0].runs[1].increment, 1);
         QCOMPARE(back.frameCount, 8);
         QCOMPARE(back.levels[0].path, std::string("$scenefolder/other.pli"));
-        QVERIFY(out.find("<generator>ToonAlgo test scene</generator>") != std::string::npos);  // the rest is kept
-        QVERIFY(out.find("<cameraRes>1920 1080</cameraRes>") != std::string::npos);
+        // Outside the cells, the path and the frame count, every byte is OpenToonz's.
+        const size_t cellsAt = xml.find("<cells>"), cellsEnd = xml.find("</cells>") + 8;
+        QCOMPARE(out.substr(out.find("</cells>") + 8), xml.substr(cellsEnd));
+        const std::string head = xml.substr(0, cellsAt), outHead = out.substr(0, out.find("<cells>"));
+        QCOMPARE(outHead.size(), head.size() + 2);  // "other" for "ant" in the path; framecount 6 → 8 keeps its length
+        QVERIFY(out.find("<tnz framecount=\"8\" version=\"71.1\">") == 0);
+        QVERIFY(out.find("            6 2 <level id='1'/>0005 1 \n") != std::string::npos);
         QVERIFY_THROWS_EXCEPTION(Error, readTnz("<tnz><xsheet><columns><levelColumn><cells><cell>zero</cell></cells></levelColumn></columns></xsheet></tnz>"));
+        QVERIFY_THROWS_EXCEPTION(Error, rewriteTnz(xml, 2, rows, {}));  // no column 2
     }
 
     void damagedLevelsNeverCrash()

@@ -11,6 +11,8 @@
 
 #include <QTest>
 
+#include <filesystem>
+
 #include <cmath>
 
 using namespace toonalgo;
@@ -179,6 +181,153 @@ private Q_SLOTS:
             QVERIFY(sagitta <= tol);
             QVERIFY(sagitta > tol / 4);  // not wastefully fine either
         }
+    }
+
+    void otherToolsConventions()
+    {
+        // Hand-written after each tool's documented export (the notes in the files say what each shows).
+        const std::string dir = data + "/svg/tools/";
+        const StrokeGraph ai = loadGraph(dir + "illustrator.svg");
+        QCOMPARE(ai.strokeCount(), 4);  // the <switch> draws its second child; the symbol instance counts
+        QCOMPARE(ai.stroke(0).color, std::string("#1d1d1b"));
+        QCOMPARE(ai.stroke(0).width[0], 2.0);
+        QVERIFY(ai.stroke(1).closed);  // the rect, class st1: red fill, black 0.5 stroke
+        QCOMPARE(ai.stroke(1).color, std::string("#000000"));
+        QCOMPARE(ai.stroke(1).width[0], 0.5);
+        QCOMPARE(ai.stroke(1).properties.at("fill"), std::string("#e30613"));
+        // The symbol's line (−5, 0)–(5, 0) in its viewBox, placed by matrix(2 0 0 2 50 80): 40–60 at y 80, width 8.
+        QVERIFY(near(ai.stroke(2).points.front(), Vec2(40, 80)) && near(ai.stroke(2).points.back(), Vec2(60, 80)));
+        QCOMPARE(ai.stroke(2).width[0], 8.0);
+        QCOMPARE(ai.stroke(2).color, std::string("#0069b4"));
+        QVERIFY(ai.stroke(0).properties.count("fill") == 0);  // fill:none
+
+        const StrokeGraph ink = loadGraph(dir + "inkscape.svg");
+        QCOMPARE(ink.strokeCount(), 3);  // the hidden layer's path is not drawn
+        const double mm = 96 / 25.4;
+        QVERIFY(near(ink.stroke(1).points.front(), Vec2(10, 30) * mm, 1e-9));  // the clone, 20 mm lower
+        QCOMPARE(ink.stroke(1).width[0], ink.stroke(0).width[0]);
+        QCOMPARE(ink.stroke(1).layer, std::string("Ink"));
+        QCOMPARE(ink.stroke(2).color, std::string("#ff0000"));  // the kept <style>'s class rule
+        QVERIFY(std::abs(ink.stroke(2).width[0] - 0.5 * mm) < 1e-9);
+
+        const StrokeGraph af = loadGraph(dir + "affinity.svg");
+        QCOMPARE(af.strokeCount(), 3);
+        QVERIFY(near(af.stroke(0).points.front(), Vec2(20, 10)));  // matrix(1,0,0,1,-20,-30)
+        QVERIFY(near(af.stroke(1).points[1], Vec2(40, 50)));       // the reused wave: (60, 60) − (20, 30) + (0, 20)
+        QCOMPARE(af.stroke(1).color, std::string("#eb0000"));
+        QCOMPARE(af.stroke(1).width[0], 3.0);
+
+        const StrokeGraph fig = loadGraph(dir + "figma.svg");
+        QCOMPARE(fig.strokeCount(), 2);
+        QCOMPARE(fig.stroke(0).color, std::string("#0d99ff"));
+        SvgReadOptions withFills;
+        withFills.includeUnstroked = true;
+        const StrokeGraph figFills = loadGraph(dir + "figma.svg", withFills);
+        QCOMPARE(figFills.strokeCount(), 3);  // the clipPath's rect is still not drawn
+        QCOMPARE(figFills.stroke(2).properties.at("fill"), std::string("#ff5c5c"));
+
+        const StrokeGraph kr = loadGraph(dir + "krita.svg");
+        QCOMPARE(kr.strokeCount(), 2);
+        QVERIFY(near(kr.stroke(0).points.front(), Vec2(10 * 96 / 72.0, 20 * 96 / 72.0), 1e-9));
+        QVERIFY(near(kr.stroke(1).points.back(), Vec2(50 * 96 / 72.0, 70 * 96 / 72.0), 1e-9));
+    }
+
+    void cssCascade()
+    {
+        const StrokeGraph g = loadGraph(data + "/svg/tools/cascade.svg");
+        struct Expect { const char* colour; double width; };
+        const Expect expect[] = {
+            {"#000001", 1},  // type rule
+            {"#0000aa", 2},  // class rules, both
+            {"#00bb00", 2},  // id over class
+            {"#cc0000", 3},  // two classes and a type over one class
+            {"#dd0000", 1},  // child combinator
+            {"#000001", 5},  // descendant combinator
+            {"#000001", 1},  // "g.ink > line" does not reach a grandchild
+            {"#ee0000", 1},  // attribute selector
+            {"#ee0000", 1},  // grouped selector
+            {"#00ff00", 1},  // !important over style=""
+            {"#777777", 2},  // style="" over rules over presentation attributes
+            {"#0a0a0a", 6},  // inherited from a group's class
+            {"#000001", 1},  // visible inside a hidden group
+            {"#000000", 1},  // the rect
+        };
+        QCOMPARE(g.strokeCount(), int(std::size(expect)));
+        for (int i = 0; i < g.strokeCount(); ++i) {
+            QVERIFY2(g.stroke(i).color == expect[i].colour, qPrintable(QString("stroke %1: %2").arg(i).arg(QString::fromStdString(g.stroke(i).color))));
+            QVERIFY2(g.stroke(i).width[0] == expect[i].width, qPrintable(QString("stroke %1: width %2").arg(i).arg(g.stroke(i).width[0])));
+        }
+        QVERIFY(near(g.stroke(12).points.front(), Vec2(0, 14)));
+        QCOMPARE(g.stroke(13).properties.at("fill"), std::string("#abcdef"));
+    }
+
+    void restyledIconsReadLikeTheirPlainVersions()
+    {
+        // Every Tabler icon of samples/, restyled as other tools write it: the root's paint moved into a
+        // <style> (type, class and descendant selectors), the drawing into a <symbol> drawn by <use>.
+        // It must read exactly like the plain file; moved by <use x y>, exactly moved.
+        int icons = 0;
+        for (const auto& e : std::filesystem::directory_iterator(std::string(TOONALGO_SAMPLES) + "/tabler")) {
+            if (e.path().extension() != ".svg") continue;
+            const std::string plain = readFile(e.path().string());
+            const size_t open = plain.find('>', plain.find("<svg")) + 1, close = plain.rfind("</svg>");
+            const std::string body = plain.substr(open, close - open);
+            auto restyled = [&](const std::string& useXY) {
+                return "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" width=\"24\" height=\"24\" viewBox=\"0 0 24 24\">\n"
+                       "<style type=\"text/css\">\n  svg { color: #000000 }\n  .glyph path { fill: none; stroke-width: 2 }\n"
+                       "  .ink, .unused { stroke: currentColor; stroke-linecap: round }\n  path:hover { stroke: #ff0000 }\n</style>\n"
+                       "<defs><symbol id=\"glyph\" viewBox=\"0 0 24 24\"><g class=\"glyph\">" + body + "</g></symbol></defs>\n"
+                       "<use xlink:href=\"#glyph\" class=\"ink\" " + useXY + " width=\"24\" height=\"24\"/>\n</svg>\n";
+            };
+            const StrokeGraph a = readSvg(plain), b = readSvg(restyled("x=\"0\" y=\"0\""));
+            QVERIFY(a.strokeCount() > 0);
+            QCOMPARE(test::graphDifference(b, a), std::string());
+            const StrokeGraph moved = readSvg(restyled("x=\"3\" y=\"-2\""));
+            QCOMPARE(moved.strokeCount(), a.strokeCount());
+            for (int i = 0; i < a.strokeCount(); ++i)
+                for (int k = 0; k < a.stroke(i).size(); ++k) QVERIFY(near(moved.stroke(i).points[k], a.stroke(i).points[k] + Vec2(3, -2), 1e-12));
+            ++icons;
+        }
+        QCOMPARE(icons, 6);
+    }
+
+    void nestedViewportsAndSwitch()
+    {
+        // A nested <svg> at (10, 20) of 50 × 50 showing its viewBox 0 0 10 10: ×5; a <switch> whose first
+        // child needs another language, second needs an extension, third holds.
+        const std::string svg =
+            "<svg xmlns='http://www.w3.org/2000/svg' width='100' height='100'>"
+            "<svg x='10' y='20' width='50' height='50' viewBox='0 0 10 10'><line x1='0' y1='0' x2='10' y2='0' stroke='black'/></svg>"
+            "<switch><line systemLanguage='fr' x1='0' y1='90' x2='1' y2='90' stroke='red'/>"
+            "<line requiredExtensions='http://example.org/x' x1='0' y1='91' x2='1' y2='91' stroke='red'/>"
+            "<line systemLanguage='en-GB, de' x1='0' y1='92' x2='1' y2='92' stroke='blue'/>"
+            "<line x1='0' y1='93' x2='1' y2='93' stroke='green'/></switch></svg>";
+        const StrokeGraph g = readSvg(svg);
+        QCOMPARE(g.strokeCount(), 2);
+        QVERIFY(near(g.stroke(0).points.back(), Vec2(60, 20)));
+        QCOMPARE(g.stroke(0).width[0], 5.0);
+        QCOMPARE(g.stroke(1).color, std::string("#0000ff"));
+        // A <use> that refers to itself is an error, not a hang.
+        QVERIFY_THROWS_EXCEPTION(Error, readSvg("<svg xmlns='http://www.w3.org/2000/svg' xmlns:xlink='http://www.w3.org/1999/xlink'>"
+                                                "<g id='a'><use xlink:href='#a'/></g></svg>"));
+    }
+
+    void emptyResultsSayWhatWasSkipped()
+    {
+        SvgReadReport report;
+        const StrokeGraph g = readSvg(readFile(data + "/svg/tools/nothing_drawn.svg"), {}, &report);
+        QCOMPARE(g.strokeCount(), 0);
+        const std::string w = report.emptyWarning();
+        for (const char* part : {"1 <text>", "1 <image>", "1 filled shape without stroke", "1 <use> of a missing id", "1 hidden"})
+            QVERIFY2(w.find(part) != std::string::npos, qPrintable(QString::fromStdString(w)));
+        // The command line says so on stderr, in one line, and still succeeds.
+        const auto r = test::run(TOONALGO_CLI, {"info", QString::fromStdString(data + "/svg/tools/nothing_drawn.svg")});
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY2(r.err.startsWith("warning: ") && r.err.contains("no strokes read; skipped:") && r.err.count('\n') == 1, qPrintable(r.err));
+        // A drawing with strokes says nothing.
+        SvgReadReport fine;
+        readSvg(readFile(std::string(TOONALGO_SAMPLES) + "/tabler/bike.svg"), {}, &fine);
+        QCOMPARE(fine.emptyWarning(), std::string());
     }
 
     void brokenInputsFailWithOneLine()

@@ -9,6 +9,7 @@
 #include <zip.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -96,6 +97,48 @@ KraDocument KraDocument::fromBytes(const std::string& bytes, const std::string& 
     const pugi::xml_parse_result r = doc.d->maindoc.load_buffer(md->second.data(), md->second.size(), pugi::parse_default | pugi::parse_doctype | pugi::parse_declaration);
     if (!r) throw Error(name + ": maindoc.xml: " + r.description() + " at offset " + std::to_string(r.offset));
     if (!doc.d->image()) throw Error(name + ": maindoc.xml has no <IMAGE>");
+    return doc;
+}
+
+KraDocument KraDocument::blank(int width, int height, double dpi, const std::string& name)
+{
+    if (width < 1 || height < 1 || width > 100000 || height > 100000) throw Error("a Krita document needs a size of 1 … 100000 px");
+    if (!(dpi > 0)) throw Error("a Krita document needs a positive resolution");
+    std::string image;  // an image name Krita accepts as a folder name
+    for (char c : name) image += std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' ? c : '_';
+    if (image.empty()) image = "drawing";
+    KraDocument doc;
+    doc.d->source = name;
+    doc.d->put("mimetype", "application/x-krita");
+    // The elements a Krita 5 document has (tests/data/krita/tee.kra, saved by Krita 5.1.5).
+    std::ostringstream md;
+    md << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+          "<!DOCTYPE DOC PUBLIC '-//KDE//DTD krita 2.0//EN' 'http://www.calligra.org/DTD/krita-2.0.dtd'>\n"
+          "<DOC xmlns=\"http://www.calligra.org/DTD/krita\" kritaVersion=\"5.1.5\" syntaxVersion=\"2.0\" editor=\"Krita\">\n"
+          " <IMAGE name=\"" << image << "\" width=\"" << width << "\" height=\"" << height
+       << "\" mime=\"application/x-kra\" colorspacename=\"RGBA\" x-res=\"" << dpi << "\" y-res=\"" << dpi
+       << "\" description=\"\" profile=\"sRGB-elle-V2-srgbtrc.icc\">\n"
+          "  <layers/>\n"
+          "  <ProjectionBackgroundColor ColorData=\"AAAAAA==\"/>\n"
+          "  <GlobalAssistantsColor SimpleColorData=\"176,176,176,255\"/>\n"
+          "  <Palettes/>\n"
+          "  <resources/>\n"
+          "  <animation>\n"
+          "   <framerate value=\"24\" type=\"value\"/>\n"
+          "   <range from=\"0\" to=\"100\" type=\"timerange\"/>\n"
+          "   <currentTime value=\"0\" type=\"value\"/>\n"
+          "  </animation>\n"
+          " </IMAGE>\n"
+          "</DOC>\n";
+    doc.d->put("maindoc.xml", md.str());
+    doc.d->put("documentinfo.xml",
+               "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+               "<!DOCTYPE document-info PUBLIC '-//KDE//DTD document-info 1.1//EN' 'http://www.calligra.org/DTD/document-info-1.1.dtd'>\n"
+               "<document-info xmlns=\"http://www.calligra.org/DTD/document-info\">\n <about>\n  <title>" + image +
+                   "</title>\n </about>\n</document-info>\n");
+    const std::string& bytes = doc.d->entries["maindoc.xml"];
+    const pugi::xml_parse_result r = doc.d->maindoc.load_buffer(bytes.data(), bytes.size(), pugi::parse_default | pugi::parse_doctype | pugi::parse_declaration);
+    if (!r) throw Error("blank Krita document: " + std::string(r.description()));
     return doc;
 }
 

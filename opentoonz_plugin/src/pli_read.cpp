@@ -140,6 +140,7 @@ private:
         const long magnitude = static_cast<long>(v & (signBit - 1));
         return (v & signBit) ? -magnitude : magnitude;
     }
+    static double signMagnitude16(unsigned v) { return (v & 0x8000) ? -static_cast<double>(v & 0x7fff) : static_cast<double>(v & 0x7fff); }
     // §1 "float": signed integer part + unsigned fraction / 65536, both 2 bytes (as read: u16 values).
     static double fixedFloat(unsigned wholeBits, unsigned fractionBits)
     {
@@ -269,8 +270,10 @@ private:
             q.p[0] = p / scale;
             q.t[0] = t;
             const Vec2 d1 = readPoint();
-            // Old files store t1 in two bytes as 8.8 fixed point (ink.pli: t0 = 0x82, t1 = 0x8200, t2 = 0x82).
-            const double t1 = modern ? u8() * ratio : u16() / 256.0 * ratio;
+            // Before 5.7 the middle thickness takes two bytes: a 16-bit sign-magnitude integer in the
+            // file's byte order, times the ratio, as the ends (pli_io.cpp readThickQuadraticChainTag,
+            // complement2; pare.pli: 0x001e, 0x0032, 0x0042 → 30, 50, 66 × 40/255).
+            const double t1 = modern ? u8() * ratio : signMagnitude16(u16()) * ratio;
             const Vec2 d2 = readPoint();
             const double t2 = u8() * ratio;
             q.p[1] = (p + d1) / scale;
@@ -419,6 +422,10 @@ private:
             f.loadIndex.push_back(index);
             f.vertexW.push_back(std::move(vertexW));
             f.quadratics.push_back(static_cast<int>(ch->second.quads.size()));
+            std::vector<PliControlPoint> cps;
+            for (const Quadratic& q : ch->second.quads)
+                for (int j = cps.empty() ? 0 : 1; j < 3; ++j) cps.push_back({q.p[j].x(), q.p[j].y(), q.t[j]});
+            f.controlPoints.push_back(std::move(cps));
             s.label = label;
             auto st = styles_.find(style);
             if (st != styles_.end() && st->second.hasColor) s.color = formatColor(st->second.color);
@@ -454,7 +461,7 @@ private:
         std::vector<double> w;
         auto push = [&](const Vec2& u, double thick, double param) {
             s.points.push_back(toPixels(u));
-            s.width.push_back(2 * thick * k);  // width = 2 × thickness
+            s.width.push_back(2 * std::max(thick, 0.0) * k);  // width = 2 × thickness (a negative one draws nothing)
             w.push_back(param);
         };
         const double m = static_cast<double>(c.quads.size());

@@ -547,7 +547,10 @@ private:
                     at += 2 * w;
                     pts.emplace_back(std::lround(x * k), std::lround(y * k));
                     if (modern) thick.push_back(bytes.byte(at++) * ratio);
-                    else { thick.push_back(bytes.u(at, 2) / 256.0 * ratio); at += 2; }
+                    else {  // before 5.7: 16-bit sign-magnitude × ratio (the reader's rule)
+                        thick.push_back(static_cast<double>(bytes.s(at, 2)) * ratio);
+                        at += 2;
+                    }
                     x += bytes.s(at, w);
                     y += bytes.s(at + w, w);
                     at += 2 * w;

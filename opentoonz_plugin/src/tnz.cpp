@@ -117,22 +117,10 @@ TnzScene readTnz(std::string_view xml)
     return s;
 }
 
-std::string rewriteTnz(std::string_view xml, int column, const std::vector<TnzExposure>& rows, const std::map<int, std::string>& levelPaths)
+// Runs of a column's rows: a hold (INC 0) or consecutive frames (INC 1) of one level.
+std::vector<TnzCellRun> cellRuns(const std::vector<TnzExposure>& rows)
 {
-    pugi::xml_document doc;
-    const pugi::xml_parse_result res = doc.load_buffer(xml.data(), xml.size(), pugi::parse_default | pugi::parse_ws_pcdata | pugi::parse_declaration);
-    if (!res) throw Error(std::string("tnz: malformed XML: ") + res.description());
-    pugi::xml_node target;
-    int index = 0;
-    for (pugi::xml_node col = columnsNode(doc).first_child(); col; col = col.next_sibling()) {
-        if (col.type() != pugi::node_element) continue;
-        if (++index == column) target = col;
-    }
-    if (!target || std::string(target.name()) != "levelColumn") throw Error("tnz: column " + std::to_string(column) + " is not a level column");
-    pugi::xml_node cells = target.child("cells");
-    if (!cells) cells = target.append_child("cells");
-    while (cells.first_child()) cells.remove_child(cells.first_child());
-    // Runs: a hold (INC 0) or consecutive frames (INC 1) of one level.
+    std::vector<TnzCellRun> runs;
     for (size_t r = 0; r < rows.size();) {
         if (rows[r].level < 0) { ++r; continue; }
         size_t n = 1;
@@ -144,27 +132,106 @@ std::string rewriteTnz(std::string_view xml, int column, const std::vector<TnzEx
         }
         if (inc >= 0)
             while (r + n < rows.size() && rows[r + n].level == rows[r].level && rows[r + n].frame == rows[r].frame + static_cast<int>(n) * inc) ++n;
-        if (inc < 0) inc = 0;
-        pugi::xml_node cell = cells.append_child("cell");
-        cell.append_child(pugi::node_pcdata).set_value((std::to_string(r) + " " + std::to_string(n) + " ").c_str());
-        cell.append_child("level").append_attribute("id") = rows[r].level;
-        char fid[16];
-        std::snprintf(fid, sizeof fid, "%04d %d", rows[r].frame, inc);
-        cell.append_child(pugi::node_pcdata).set_value(fid);
+        TnzCellRun run;
+        run.row = static_cast<int>(r);
+        run.count = static_cast<int>(n);
+        run.level = rows[r].level;
+        run.frame = rows[r].frame;
+        run.increment = std::max(inc, 0);
+        runs.push_back(run);
         r += n;
     }
+    return runs;
+}
+
+// The scene is edited as text, so that everything OpenToonz wrote stays byte for byte and what is
+// new is laid out as OpenToonz's TOStream lays it out (tests/data/opentoonz/scenes, saved by
+// OpenToonz 1.8): a tag and its text on lines of their own, two spaces per level, a space after each
+// value, closing tags of a list one level too deep, attributes of child tags in single quotes.
+std::string rewriteTnz(std::string_view xml, int column, const std::vector<TnzExposure>& rows, const std::map<int, std::string>& levelPaths)
+{
+    pugi::xml_document doc;
+    const pugi::xml_parse_result res = doc.load_buffer(xml.data(), xml.size(), pugi::parse_default);
+    if (!res) throw Error(std::string("tnz: malformed XML: ") + res.description());
+    const pugi::xml_node root = doc.child("tnz");
+    if (!root) throw Error("tnz: not an OpenToonz scene (no <tnz> element)");
+    pugi::xml_node target;
+    int index = 0;
+    for (pugi::xml_node col = columnsNode(doc).first_child(); col; col = col.next_sibling()) {
+        if (col.type() != pugi::node_element) continue;
+        if (++index == column) target = col;
+    }
+    if (!target || std::string(target.name()) != "levelColumn") throw Error("tnz: column " + std::to_string(column) + " is not a level column");
+    const std::string text(xml);
+    struct Edit {
+        size_t begin, end;
+        std::string with;
+    };
+    std::vector<Edit> edits;
+    auto tagStart = [&](const pugi::xml_node& n) { return static_cast<size_t>(n.offset_debug()) - 1; };  // at '<'
+    auto indentBefore = [&](size_t at) {
+        size_t b = at;
+        while (b > 0 && (text[b - 1] == ' ' || text[b - 1] == '\t')) --b;
+        return text.substr(b, at - b);
+    };
+    // The cells.
+    const std::vector<TnzCellRun> runs = cellRuns(rows);
+    const pugi::xml_node cells = target.child("cells");
+    std::string indent;
+    size_t begin, end;
+    if (cells) {
+        begin = tagStart(cells);
+        indent = indentBefore(begin);
+        const size_t selfClosing = text.find('>', begin);
+        if (selfClosing != std::string::npos && text[selfClosing - 1] == '/') end = selfClosing + 1;
+        else {
+            const size_t close = text.find("</cells>", begin);
+            if (close == std::string::npos) throw Error("tnz: column " + std::to_string(column) + ": <cells> is not closed");
+            end = close + 8;
+        }
+    } else {  // a column without cells: they go first inside it
+        const size_t open = text.find('>', tagStart(target));
+        begin = end = open + 1;
+        indent = indentBefore(tagStart(target)) + "  ";
+    }
+    std::string block = cells ? "" : "\n" + indent;
+    block += "<cells>\n";
+    for (const TnzCellRun& r : runs) {
+        char fid[16];
+        std::snprintf(fid, sizeof fid, "%04d", r.frame);
+        block += indent + "  <cell>\n" + indent + "    " + std::to_string(r.row) + " " + std::to_string(r.count) + " <level id='" +
+                 std::to_string(r.level) + "'/>" + fid + " " + std::to_string(r.increment) + " \n" + indent + "  </cell>\n";
+    }
+    block += indent + "  </cells>";
+    edits.push_back({begin, end, block});
+    // Level paths: the quoted text of the level's <path>.
     for (const auto& [id, path] : levelPaths)
         for (const pugi::xpath_node& xn : doc.select_nodes("//levelSet//level[@id]")) {
-            pugi::xml_node l = xn.node();
-            if (l.attribute("id").as_int() != id || !l.child("path")) continue;
-            l.child("path").text() = ("\"" + path + "\"").c_str();
+            const pugi::xml_node l = xn.node();
+            const pugi::xml_node p = l.child("path");
+            if (l.attribute("id").as_int() != id || !p) continue;
+            const size_t open = text.find('>', tagStart(p)) + 1, close = text.find("</path>", open);
+            if (close == std::string::npos) throw Error("tnz: level " + std::to_string(id) + ": <path> is not closed");
+            const std::string inside = text.substr(open, close - open);
+            const size_t first = inside.find_first_not_of(" \t\r\n"), last = inside.find_last_not_of(" \t\r\n");
+            const size_t a = first == std::string::npos ? open : open + first, b = last == std::string::npos ? open : open + last + 1;
+            edits.push_back({a, b, "\"" + path + "\""});
         }
-    pugi::xml_node root = doc.child("tnz");
-    if (root.attribute("framecount").as_int(0) < static_cast<int>(rows.size()))
-        (root.attribute("framecount") ? root.attribute("framecount") : root.append_attribute("framecount")) = static_cast<int>(rows.size());
-    std::ostringstream out;
-    doc.save(out, "", pugi::format_raw);
-    return out.str();
+    // framecount, grown to fit.
+    const int frameCount = std::max(root.attribute("framecount").as_int(0), static_cast<int>(rows.size()));
+    const size_t rootAt = tagStart(root), rootEnd = text.find('>', rootAt);
+    const size_t fc = text.find("framecount=", rootAt);
+    if (fc != std::string::npos && fc < rootEnd) {
+        const char q = text[fc + 11];
+        const size_t close = text.find(q, fc + 12);
+        edits.push_back({fc + 12, close, std::to_string(frameCount)});
+    } else {
+        edits.push_back({rootAt + 4, rootAt + 4, " framecount=\"" + std::to_string(frameCount) + "\""});
+    }
+    std::sort(edits.begin(), edits.end(), [](const Edit& x, const Edit& y) { return x.begin > y.begin; });
+    std::string out = text;
+    for (const Edit& e : edits) out.replace(e.begin, e.end - e.begin, e.with);
+    return out;
 }
 
 }  // namespace toonalgo

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 
 namespace toonalgo {
 
@@ -29,7 +30,13 @@ StrokeGraph loadGraph(const std::string& path, const SvgReadOptions& svg)
     try {
         switch (format) {
         case GraphFormat::Json: return readJsonGraph(bytes);
-        case GraphFormat::Svg: return readSvg(bytes, svg);
+        case GraphFormat::Svg: {
+            SvgReadReport report;
+            StrokeGraph g = readSvg(bytes, svg, &report);
+            // Never a silent empty result: say what the document had that gave no strokes.
+            if (const std::string w = report.emptyWarning(); !w.empty()) std::fprintf(stderr, "warning: %s: %s\n", path.c_str(), w.c_str());
+            return g;
+        }
         case GraphFormat::Scap: return readScap(bytes);
         }
     } catch (const Error& e) {

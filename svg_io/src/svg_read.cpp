@@ -2,6 +2,7 @@
 #include "toonalgo/io/svg_read.h"
 
 #include "number_format.h"
+#include "svg_css.h"
 #include "svg_path.h"
 #include "toonalgo/core/build_nodes.h"
 #include "toonalgo/core/color.h"
@@ -15,6 +16,7 @@
 #include <cstdlib>
 #include <map>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <unordered_map>
 
@@ -141,6 +143,10 @@ struct Style {
     double strokeWidth = 1.0;  // user units
     Rgba color{0, 0, 0, 1};
     bool fillNone = false;
+    bool fillSet = false;  // a fill declared somewhere in the cascade (the initial black is not recorded)
+    bool fillCurrent = false;
+    Rgba fill{0, 0, 0, 1};
+    bool hidden = false;  // visibility: hidden or collapse (inherited; a child may be visible again)
     std::string layer;
     std::string label;
 };
@@ -152,7 +158,7 @@ struct Loose {
 
 class SvgReader {
 public:
-    SvgReader(const SvgReadOptions& opt) : opt_(opt) {}
+    SvgReader(const SvgReadOptions& opt, SvgReadReport* report) : opt_(opt), report_(report ? report : &ownReport_) {}
 
     StrokeGraph read(std::string_view text)
     {
@@ -163,10 +169,14 @@ public:
         if (!root || localName(root.name()) != "svg")
             throw Error(std::string("not an SVG document (root element is <") + (root ? root.name() : "nothing") + ">)");
         setupViewport(root);
+        collect(root);
         Style style;
         style.ctm = viewBoxTransform_;
         if (applyStyle(root, style)) walk(root, style);  // the root's own paint is inherited too
-        return build(root);
+        else ++report_->hidden;
+        StrokeGraph g = build(root);
+        report_->strokes = g.strokeCount();
+        return g;
     }
 
 private:
@@ -192,51 +202,85 @@ private:
         };
         width_ = dimension("width", 0);
         height_ = dimension("height", 1);
-        viewBoxTransform_ = Affine::Identity();
         if (vb) {
             if (width_ <= 0) width_ = (*vb)[2];
             if (height_ <= 0) height_ = (*vb)[3];
-            const double sx = width_ / (*vb)[2], sy = height_ / (*vb)[3];
-            std::string par = trim(root.attribute("preserveAspectRatio").as_string("xMidYMid meet"));
-            Eigen::Vector2d scale(sx, sy), offset(0, 0);
-            if (par.rfind("none", 0) != 0) {
-                const bool slice = par.find("slice") != std::string::npos;
-                const double s = slice ? std::max(sx, sy) : std::min(sx, sy);
-                scale = Eigen::Vector2d(s, s);
-                auto align = [&](const std::string& minKey, const std::string& midKey, double extra) {
-                    if (par.find(minKey) != std::string::npos) return 0.0;
-                    if (par.find(midKey) != std::string::npos) return 0.5 * extra;
-                    return extra;  // *Max
-                };
-                offset.x() = align("xMin", "xMid", width_ - s * (*vb)[2]);
-                offset.y() = align("YMin", "YMid", height_ - s * (*vb)[3]);
+        }
+        viewBoxTransform_ = viewportTransform(root, 0, 0, width_, height_);
+    }
+
+    // The viewBox of `el` (root, nested <svg>, <symbol>) fitted into the viewport x y w h (user units
+    // of the parent) as preserveAspectRatio says (SVG 1.1 §7.8); without a viewBox, a translation.
+    Affine viewportTransform(const pugi::xml_node& el, double x, double y, double w, double h) const
+    {
+        Affine t = Affine::Identity();
+        t.translate(Eigen::Vector2d(x, y));
+        const pugi::xml_attribute a = el.attribute("viewBox");
+        if (!a) return t;
+        const std::vector<double> vb = numberList(a.value(), "viewBox");
+        if (vb.size() != 4 || vb[2] <= 0 || vb[3] <= 0) throw Error("malformed SVG: viewBox must be 'x y width height' with positive size");
+        if (w <= 0 || h <= 0) return t;
+        const double sx = w / vb[2], sy = h / vb[3];
+        const std::string par = trim(el.attribute("preserveAspectRatio").as_string("xMidYMid meet"));
+        Eigen::Vector2d scale(sx, sy), offset(0, 0);
+        if (par.rfind("none", 0) != 0) {
+            const bool slice = par.find("slice") != std::string::npos;
+            const double s = slice ? std::max(sx, sy) : std::min(sx, sy);
+            scale = Eigen::Vector2d(s, s);
+            auto align = [&](const std::string& minKey, const std::string& midKey, double extra) {
+                if (par.find(minKey) != std::string::npos) return 0.0;
+                if (par.find(midKey) != std::string::npos) return 0.5 * extra;
+                return extra;  // *Max
+            };
+            offset.x() = align("xMin", "xMid", w - s * vb[2]);
+            offset.y() = align("YMin", "YMid", h - s * vb[3]);
+        }
+        t.translate(offset);
+        t.scale(scale);
+        t.translate(Eigen::Vector2d(-vb[0], -vb[1]));
+        return t;
+    }
+
+    // The document's style sheets (every <style> of type text/css) and its elements by id.
+    void collect(const pugi::xml_node& root)
+    {
+        std::vector<pugi::xml_node> stack{root};
+        while (!stack.empty()) {
+            const pugi::xml_node el = stack.back();
+            stack.pop_back();
+            if (localName(el.name()) == "style") {
+                const std::string type = trim(el.attribute("type").as_string("text/css"));
+                if (type.empty() || type == "text/css") {
+                    std::string css;
+                    for (pugi::xml_node t = el.first_child(); t; t = t.next_sibling())
+                        if (t.type() == pugi::node_pcdata || t.type() == pugi::node_cdata) css += t.value();
+                    sheet_.add(css);
+                }
+                continue;
             }
-            viewBoxTransform_.translate(offset);
-            viewBoxTransform_.scale(scale);
-            viewBoxTransform_.translate(Eigen::Vector2d(-(*vb)[0], -(*vb)[1]));
+            if (auto id = el.attribute("id")) ids_.emplace(id.value(), el);
+            std::vector<pugi::xml_node> children;
+            for (pugi::xml_node c = el.first_child(); c; c = c.next_sibling())
+                if (c.type() == pugi::node_element) children.push_back(c);
+            stack.insert(stack.end(), children.rbegin(), children.rend());
         }
     }
 
-    // Presentation attributes, then style="…" declarations (which win).
+    // The cascade (CSS 2.1 §6.4.1, SVG 1.1 §6.4): presentation attributes, then the style sheets'
+    // rules by specificity and order, then style="…"; !important declarations above all of these.
     std::map<std::string, std::string> properties(const pugi::xml_node& el) const
     {
         static const char* names[] = {"stroke", "stroke-width", "color", "display", "visibility", "fill"};
         std::map<std::string, std::string> props;
         for (const char* n : names)
             if (auto a = el.attribute(n)) props[n] = trim(a.value());
-        if (auto st = el.attribute("style")) {
-            std::stringstream ss(st.value());
-            std::string decl;
-            while (std::getline(ss, decl, ';')) {
-                const size_t colon = decl.find(':');
-                if (colon == std::string::npos) continue;
-                std::string key = trim(decl.substr(0, colon));
-                std::string value = trim(decl.substr(colon + 1));
-                const size_t important = value.find("!important");
-                if (important != std::string::npos) value = trim(value.substr(0, important));
-                props[key] = value;
-            }
-        }
+        std::vector<detail::CssDeclaration> normal, important;
+        if (!sheet_.empty()) sheet_.matching(el, normal, important);
+        std::vector<detail::CssDeclaration> inline_;
+        if (auto st = el.attribute("style")) inline_ = detail::parseDeclarations(st.value());
+        for (const auto& d : inline_) (d.important ? important : normal).push_back(d);
+        for (const auto* list : {&normal, &important})
+            for (const detail::CssDeclaration& d : *list) props[d.property] = d.value;
         return props;
     }
 
@@ -248,7 +292,7 @@ private:
             return it == props.end() || it->second == "inherit" ? nullptr : &it->second;
         };
         if (const auto* v = get("display"); v && *v == "none") return false;
-        if (const auto* v = get("visibility"); v && (*v == "hidden" || *v == "collapse")) return false;
+        if (const auto* v = get("visibility")) s.hidden = *v == "hidden" || *v == "collapse";
         if (const auto* v = get("color"))
             if (auto c = parseColor(*v)) s.color = *c;
         if (const auto* v = get("stroke")) {
@@ -260,8 +304,11 @@ private:
         }
         if (const auto* v = get("fill")) {
             bool none = false;
-            parseColor(*v, &none);
+            const auto c = parseColor(*v, &none);
             s.fillNone = none;
+            s.fillSet = !none && (c || *v == "currentColor");
+            s.fillCurrent = *v == "currentColor";
+            if (c) s.fill = *c;
         }
         if (const auto* v = get("stroke-width")) {
             const double diag = std::sqrt(0.5 * (width_ * width_ + height_ * height_));
@@ -277,23 +324,104 @@ private:
         return true;
     }
 
+    // SVG 1.1 §5.8.2 conditional processing: the first child of a <switch> whose conditions hold
+    // (no extensions are supported; the reader's language is English).
+    static bool conditionsHold(const pugi::xml_node& el)
+    {
+        if (el.attribute("requiredExtensions")) return false;  // even an empty list is false
+        if (auto l = el.attribute("systemLanguage")) {
+            std::stringstream ss(l.value());
+            std::string lang;
+            bool any = false;
+            while (std::getline(ss, lang, ',')) {
+                lang = trim(lang);
+                any = any || lang == "en" || lang.rfind("en-", 0) == 0;
+            }
+            return any;
+        }
+        return true;
+    }
+
     void walk(const pugi::xml_node& parent, const Style& parentStyle)
     {
+        const bool isSwitch = localName(parent.name()) == "switch";
         for (pugi::xml_node el = parent.first_child(); el; el = el.next_sibling()) {
             if (el.type() != pugi::node_element) continue;
-            const std::string name = localName(el.name());
-            static const char* skipped[] = {"defs", "symbol", "clipPath", "mask", "marker", "pattern", "linearGradient",
-                                            "radialGradient", "metadata", "title", "desc", "style", "script", "text",
-                                            "foreignObject", "namedview", "filter", "image"};
-            if (std::any_of(std::begin(skipped), std::end(skipped), [&](const char* s) { return name == s; })) continue;
-            Style style = parentStyle;
-            if (!applyStyle(el, style)) continue;
-            if (name == "g" || name == "svg" || name == "a" || name == "switch") {
-                walk(el, style);
-                continue;
-            }
-            shape(el, name, style);
+            if (isSwitch && !conditionsHold(el)) continue;
+            element(el, parentStyle);
+            if (isSwitch) break;  // only the first child that passes is rendered
         }
+    }
+
+    void element(const pugi::xml_node& el, const Style& parentStyle)
+    {
+        const std::string name = localName(el.name());
+        static const char* skipped[] = {"defs", "symbol", "clipPath", "mask", "marker", "pattern", "linearGradient",
+                                        "radialGradient", "metadata", "title", "desc", "style", "script",
+                                        "namedview", "filter"};
+        if (std::any_of(std::begin(skipped), std::end(skipped), [&](const char* s) { return name == s; })) return;
+        if (name == "text" || name == "image" || name == "foreignObject") {
+            ++report_->skipped["<" + name + ">"];
+            return;
+        }
+        Style style = parentStyle;
+        if (!applyStyle(el, style)) {
+            ++report_->hidden;
+            return;
+        }
+        if (name == "svg") {  // a nested viewport (§7.9): x, y, width, height and its viewBox
+            const double w = el.attribute("width") ? length(el, "width", width_) : width_;
+            const double h = el.attribute("height") ? length(el, "height", height_) : height_;
+            style.ctm = style.ctm * viewportTransform(el, length(el, "x", width_), length(el, "y", height_), w, h);
+            walk(el, style);
+            return;
+        }
+        if (name == "g" || name == "a" || name == "switch") {
+            walk(el, style);
+            return;
+        }
+        if (name == "use") {
+            use(el, style);
+            return;
+        }
+        shape(el, name, style);
+    }
+
+    // <use> (SVG 1.1 §5.6): the referenced element drawn as if a child of the <use> (inheriting its
+    // style), moved by x, y after the use's own transform; a <symbol> or <svg> becomes a viewport of
+    // the use's width and height (100 % by default) fitted by its viewBox.
+    void use(const pugi::xml_node& el, Style style)
+    {
+        std::string href = el.attribute("href").as_string(el.attribute("xlink:href").as_string());
+        if (href.empty() || href[0] != '#') {
+            ++report_->skipped[href.empty() ? "<use> without href" : "<use> of another file"];
+            return;
+        }
+        auto target = ids_.find(href.substr(1));
+        if (target == ids_.end()) {
+            ++report_->skipped["<use> of a missing id"];
+            return;
+        }
+        if (active_.count(href) || active_.size() > 64) throw Error("malformed SVG: <use> of '" + href + "' refers to itself");
+        active_.insert(href);
+        const double x = length(el, "x", width_), y = length(el, "y", height_);
+        Affine shift = Affine::Identity();
+        shift.translate(Eigen::Vector2d(x, y));
+        const pugi::xml_node ref = target->second;
+        const std::string refName = localName(ref.name());
+        if (refName == "symbol" || refName == "svg") {
+            Style inner = style;
+            if (applyStyle(ref, inner)) {
+                const double w = el.attribute("width") ? length(el, "width", width_) : (ref.attribute("width") ? length(ref, "width", width_) : width_);
+                const double h = el.attribute("height") ? length(el, "height", height_) : (ref.attribute("height") ? length(ref, "height", height_) : height_);
+                inner.ctm = style.ctm * viewportTransform(ref, x, y, w, h);
+                walk(ref, inner);
+            }
+        } else {
+            style.ctm = style.ctm * shift;
+            element(ref, style);
+        }
+        active_.erase(href);
     }
 
     double length(const pugi::xml_node& el, const char* name, double base = 0.0) const
@@ -309,7 +437,16 @@ private:
     {
         const bool stroked = !st.strokeNone;
         const bool meta = el.attribute("data-toonalgo-id");  // ours: taken whatever its paint
-        if (!meta && !stroked && !(opt_.includeUnstroked && !st.fillNone)) return;
+        static const char* drawable[] = {"path", "line", "polyline", "polygon", "rect", "circle", "ellipse"};
+        const bool known = std::any_of(std::begin(drawable), std::end(drawable), [&](const char* d) { return name == d; });
+        if (known && st.hidden && !meta) {
+            ++report_->hidden;
+            return;
+        }
+        if (!meta && !stroked && !(opt_.includeUnstroked && !st.fillNone)) {
+            if (known && !st.fillNone) ++report_->skipped["filled shape without stroke (--include-fills takes them)"];
+            return;
+        }
         const double tol = opt_.tolerance / maxScale(st.ctm);
         std::vector<FlatSubpath> subpaths;
         if (name == "path") {
@@ -339,6 +476,7 @@ private:
             if (rx > 0 && ry > 0)
                 subpaths.push_back({detail::flattenEllipse(Vec2(length(el, "cx", width_), length(el, "cy", height_)), rx, ry, tol), true});
         } else {
+            ++report_->skipped["<" + name + ">"];
             return;  // unknown element: ignored
         }
 
@@ -352,6 +490,8 @@ private:
             for (const Vec2& p : sp.points) s.points.push_back(st.ctm * p);
             s.width.assign(s.points.size(), stroked ? st.strokeWidth * widthScale : opt_.defaultWidth);
             s.color = stroked ? formatColor(paint) : std::string();
+            // A closed shape's declared fill, for formats that keep areas (OpenToonz fill regions).
+            if (sp.closed && st.fillSet && !meta) s.properties["fill"] = formatColor(st.fillCurrent ? st.color : st.fill);
             s.layer = st.layer;
             s.label = st.label;
             loose.order = order;
@@ -504,6 +644,11 @@ private:
     }
 
     SvgReadOptions opt_;
+    SvgReadReport ownReport_;
+    SvgReadReport* report_;
+    detail::StyleSheet sheet_;
+    std::map<std::string, pugi::xml_node> ids_;
+    std::set<std::string> active_;  // the <use> references being drawn (a cycle is an error)
     double width_ = 0, height_ = 0;
     Affine viewBoxTransform_ = Affine::Identity();
     std::vector<Loose> tagged_;
@@ -512,10 +657,20 @@ private:
 
 }  // namespace
 
-StrokeGraph readSvg(std::string_view text, const SvgReadOptions& options)
+StrokeGraph readSvg(std::string_view text, const SvgReadOptions& options, SvgReadReport* report)
 {
     if (!(options.tolerance > 0)) throw Error("SVG flattening tolerance must be positive");
-    return SvgReader(options).read(text);
+    if (report) *report = {};
+    return SvgReader(options, report).read(text);
+}
+
+std::string SvgReadReport::emptyWarning() const
+{
+    if (strokes > 0 || (skipped.empty() && hidden == 0)) return {};
+    std::string what;
+    for (const auto& [kind, count] : skipped) what += (what.empty() ? "" : ", ") + std::to_string(count) + " " + kind;
+    if (hidden) what += (what.empty() ? "" : ", ") + std::to_string(hidden) + " hidden (display:none or visibility:hidden)";
+    return "no strokes read; skipped: " + what;
 }
 
 }  // namespace toonalgo

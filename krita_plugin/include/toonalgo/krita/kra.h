@@ -36,6 +36,9 @@ public:
     // Throws Error "PATH: …" (one line) for files that are not Krita documents.
     static KraDocument read(const std::string& path);
     static KraDocument fromBytes(const std::string& bytes, const std::string& name = "document");
+    // A new, empty document as Krita writes one (maindoc.xml, documentinfo.xml; RGBA 8-bit, sRGB):
+    // width × height px at `dpi`, its image named `name`. Layers are then added.
+    static KraDocument blank(int width, int height, double dpi, const std::string& name);
     // The ZIP with `mimetype` first and stored; written atomically.
     void write(const std::string& path) const;
     std::string toBytes() const;

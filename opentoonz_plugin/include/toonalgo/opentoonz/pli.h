@@ -46,6 +46,11 @@ struct PliFillBranch {
     }
 };
 
+// A control point of a thick quadratic chain as the file holds it: stage units, thickness = half width.
+struct PliControlPoint {
+    double x = 0, y = 0, thickness = 0;
+};
+
 struct PliFrame {
     int number = 0;
     std::string suffix;  // letter or suffix of the frame id ("a", "b", …), empty when none
@@ -64,6 +69,9 @@ struct PliFrame {
     std::vector<std::vector<double>> vertexW;
     std::vector<int> quadratics;  // per stroke: its chain's quadratics (w = (quadratic + t) / quadratics)
     double sourcePrecision = 128;  // the precision scale in force when the frame began (it persists)
+    // Per stroke of `drawing` read from a file: its chain's 2m + 1 control points, decoded as OpenToonz
+    // decodes them (for checks of exactness; the writer works from the strokes).
+    std::vector<std::vector<PliControlPoint>> controlPoints;
 
     // Whether loadIndex, vertexW and quadratics still describe `drawing` stroke for stroke (a frame
     // read from a level whose strokes kept their vertices): its fill data's w then apply to it.
@@ -79,6 +87,7 @@ struct PliFrame {
         loadIndex.clear();
         vertexW.clear();
         quadratics.clear();
+        controlPoints.clear();
     }
 };
 

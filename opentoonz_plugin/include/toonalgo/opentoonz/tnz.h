@@ -48,8 +48,11 @@ struct TnzScene {
 TnzScene readTnz(std::string_view xml);
 
 // The scene with column `column`'s cells replaced by `rows` (runs of holds and of consecutive frames),
-// level paths changed as given (level id → path as to write it), and framecount grown to fit. Every
-// other element is kept.
+// level paths changed as given (level id → path as to write it), and framecount grown to fit. The
+// text is edited in place: every other byte is kept, and the new cells are laid out as OpenToonz
+// writes them (checked against scenes OpenToonz saved: tests/data/opentoonz/scenes).
+// The runs alone: cellRuns.
+std::vector<TnzCellRun> cellRuns(const std::vector<TnzExposure>& rows);
 std::string rewriteTnz(std::string_view xml, int column, const std::vector<TnzExposure>& rows, const std::map<int, std::string>& levelPaths);
 
 }  // namespace toonalgo
