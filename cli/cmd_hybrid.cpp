@@ -6,6 +6,7 @@
 #include "stats.h"
 
 #include "toonalgo/core/error.h"
+#include "toonalgo/core/image_file.h"
 #include "toonalgo/hybrid/ewa_render.h"
 #include "toonalgo/hybrid/textured_drawings.h"
 #include "toonalgo/io/graph_file.h"
@@ -36,8 +37,7 @@ int build(const Argv& argv)
     refuseOverwrite(out, {in, a.get("--graph")});
     Stats stats("hybrid build");
     stats.stage("read");
-    const cv::Mat image = cv::imread(in, cv::IMREAD_UNCHANGED);
-    if (image.empty()) throw Error(in + ": not an image OpenCV can read");
+    const cv::Mat image = readImageFile(in);
     StrokeGraph graph;
     if (a.has("--graph")) {
         graph = loadGraph(a.get("--graph"));

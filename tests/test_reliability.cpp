@@ -205,6 +205,29 @@ private Q_SLOTS:
         QVERIFY(names(refusal([] { readSvg(nestedSvg(200000)); }), "xml_depth"));
     }
 
+    void useChains()
+    {
+        const std::int64_t limit = limits().useDepth;
+        // use0 → use1 → … → use(n−1) → the path: a chain of n <use>s.
+        auto chain = [](int n) {
+            std::string s = "<svg xmlns='http://www.w3.org/2000/svg' xmlns:xlink='http://www.w3.org/1999/xlink' width='10' height='10'><defs>"
+                            "<path id='p0' d='M1 1 L5 5' stroke='black'/>";
+            for (int i = 1; i <= n; ++i) s += "<use id='p" + std::to_string(i) + "' href='#p" + std::to_string(i - 1) + "'/>";
+            return s + "</defs><use href='#p" + std::to_string(n) + "'/></svg>";
+        };
+        QCOMPARE(readSvg(chain(static_cast<int>(limit) - 1)).strokeCount(), 1);  // limit − 1 in defs + the drawn one
+        QVERIFY(names(refusal([&] { readSvg(chain(static_cast<int>(limit))); }), "use_depth"));
+        // Ten <use>s of the level below, eight levels deep: 10⁸ expansions, refused after 10⁶.
+        std::string laughs = "<svg xmlns='http://www.w3.org/2000/svg' width='10' height='10'><defs><g id='l0'/>";
+        for (int level = 1; level <= 8; ++level) {
+            laughs += "<g id='l" + std::to_string(level) + "'>";
+            for (int k = 0; k < 10; ++k) laughs += "<use href='#l" + std::to_string(level - 1) + "'/>";
+            laughs += "</g>";
+        }
+        laughs += "</defs><use href='#l8'/></svg>";
+        QVERIFY(names(refusal([&] { readSvg(laughs); }), "use_instances"));
+    }
+
     void sceneRows()
     {
         const std::int64_t limit = limits().sceneRows;
@@ -294,7 +317,7 @@ private Q_SLOTS:
         QVERIFY2(keys, qPrintable(QJsonDocument(kra).toJson()));
         const QJsonObject tee = info(data + "/krita/tee.kra");
         QCOMPARE(tee["canvas"].toObject()["width"].toInt(), 200);
-        const QJsonObject tnz = info(data + "/opentoonz/ant_scene.tnz");
+        const QJsonObject tnz = info(data + "/opentoonz/scenes/ant_holds.tnz");
         QCOMPARE(tnz["document"].toString(), QString("tnz"));
         QVERIFY(!tnz["levels"].toArray().isEmpty() && !tnz["columns"].toArray().isEmpty());
         QVERIFY(tnz["columns"].toArray()[0].toObject()["exposed_rows"].toInt() > 0);

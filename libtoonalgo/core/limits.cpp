@@ -27,6 +27,7 @@ const Field kFields[] = {
     {"vertices", &Limits::vertices, "vertices in one drawing"},
     {"xml_depth", &Limits::xmlDepth, "element nesting of SVG, .tnz, .tpl and maindoc.xml"},
     {"use_depth", &Limits::useDepth, "SVG <use> chains (a <use> of a <use> …)"},
+    {"use_instances", &Limits::useInstances, "SVG <use> expansions in one document"},
     {"json_depth", &Limits::jsonDepth, "array and object nesting of JSON files"},
     {"entry_bytes", &Limits::entryBytes, "bytes of one inflated ZIP entry of a .kra"},
     {"archive_bytes", &Limits::archiveBytes, "bytes of all inflated entries of a .kra"},

@@ -405,7 +405,11 @@ private:
             ++report_->skipped["<use> of a missing id"];
             return;
         }
-        if (active_.count(href) || active_.size() > 64) throw Error("malformed SVG: <use> of '" + href + "' refers to itself");
+        if (active_.count(href)) throw Error("malformed SVG: <use> of '" + href + "' refers to itself");
+        // A chain of <use>s, and their expansions in all (a <use> of a group of <use>s of …: a
+        // "billion laughs" multiplies them), are bounded before the walk can run away.
+        checkLimit("use_depth", static_cast<std::int64_t>(active_.size()) + 1, "SVG <use> of '" + href + "'", "chain depth");
+        checkLimit("use_instances", ++useInstances_, "SVG", "<use> expansions");
         active_.insert(href);
         const double x = length(el, "x", width_), y = length(el, "y", height_);
         Affine shift = Affine::Identity();
@@ -658,7 +662,8 @@ private:
     Affine viewBoxTransform_ = Affine::Identity();
     std::vector<Loose> tagged_;
     std::vector<Loose> loose_;
-    std::int64_t vertices_ = 0;  // flattened so far, against the vertices limit
+    std::int64_t vertices_ = 0;      // flattened so far, against the vertices limit
+    std::int64_t useInstances_ = 0;  // <use> expansions so far, against use_instances
 };
 
 }  // namespace

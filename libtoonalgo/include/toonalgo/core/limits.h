@@ -22,6 +22,7 @@ struct Limits {
     std::int64_t vertices = 50'000'000;                       // vertices: per drawing (about 1.2 GB of points and widths)
     std::int64_t xmlDepth = 256;                              // xml_depth: element nesting of SVG, .tnz, .tpl, maindoc.xml
     std::int64_t useDepth = 16;                               // use_depth: SVG <use> referring to <use> …
+    std::int64_t useInstances = 1'000'000;                    // use_instances: SVG <use> expansions in one document
     std::int64_t jsonDepth = 128;                             // json_depth: array/object nesting of JSON files
     std::int64_t entryBytes = std::int64_t(512) << 20;        // entry_bytes: one inflated ZIP entry of a .kra (512 MiB)
     std::int64_t archiveBytes = std::int64_t(2) << 30;        // archive_bytes: all inflated entries of a .kra (2 GiB)
