@@ -5,17 +5,12 @@
 
 #include "toonalgo/core/error.h"
 
-#include <fcntl.h>
-#include <spawn.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <map>
-
-extern char** environ;
 
 namespace fs = std::filesystem;
 
@@ -32,6 +27,13 @@ const char* stateName(State s)
     case State::notRun: return "not run";
     }
     return "?";
+}
+
+State stateOfRecord(const nlohmann::json& record)
+{
+    if (!record.is_object()) return State::notRun;
+    const std::string st = record.value("status", "");
+    return st == "done" ? State::done : st == "blocked" ? State::blocked : State::failed;
 }
 
 Outcomes startingOutcomes(const Plan& plan, const WorkFolder& work)
@@ -67,24 +69,15 @@ void collectRecords(const Plan& plan, const WorkFolder& work, Outcomes& outcomes
         for (size_t i = 0; i < plan.stages[s].units.size(); ++i) {
             Outcome& o = outcomes[s][i];
             if (o.state == State::skipped) continue;
-            const std::string path = work.record(plan, {static_cast<int>(s), static_cast<int>(i)});
-            o.record = nullptr;
-            o.state = State::notRun;
-            std::error_code ec;
-            if (!fs::exists(path, ec)) continue;
-            try {
-                o.record = readJsonDocument(path);
-            } catch (const Error&) {
-                continue;
-            }
-            const std::string st = o.record.value("status", "");
-            o.state = st == "done" ? State::done : st == "blocked" ? State::blocked : State::failed;
+            o.record = readRecord(work.record(plan, {static_cast<int>(s), static_cast<int>(i)}));
+            o.state = stateOfRecord(o.record);
         }
 }
 
 std::string failureLine(const Plan& plan, UnitId id, const Outcome& o)
 {
-    const std::string error = o.record.is_object() ? o.record.value("error", "") : "no record (the task never ran or was killed)";
+    const std::string error = o.record.is_object() ? o.record.value("error", "")
+                                                   : "no record: it never ran (Slurm cancels a task whose dependency failed) or was killed";
     return std::string(stateName(o.state)) + ": " + unitName(plan, id) + ": " + commandLine(plan.stages[id.stage].units[id.index]) + ": " + error;
 }
 
@@ -140,17 +133,8 @@ void runLocal(const Plan& plan, const WorkFolder& work, Outcomes& outcomes, int 
                 ++it;
                 continue;
             }
-            std::vector<std::string> args = {"toonalgo", "batch", "--unit", work.unitFile(plan, id)};
-            std::vector<char*> cargv;
-            for (std::string& a : args) cargv.push_back(a.data());
-            cargv.push_back(nullptr);
-            posix_spawn_file_actions_t actions;
-            posix_spawn_file_actions_init(&actions);
-            posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-            pid_t pid = 0;
-            const int rc = posix_spawn(&pid, toonalgoExe.c_str(), &actions, nullptr, cargv.data(), environ);
-            posix_spawn_file_actions_destroy(&actions);
-            if (rc != 0) throw Error("cannot start " + toonalgoExe + " for " + unitName(plan, id));
+            const pid_t pid = spawnToonalgo(toonalgoExe, {"batch", "--unit", work.unitFile(plan, id)}, "/dev/null", false, "");
+            if (pid <= 0) throw Error("cannot start " + toonalgoExe + " for " + unitName(plan, id));
             running.emplace(pid, id);
             it = waiting.erase(it);
         }
@@ -165,14 +149,8 @@ void runLocal(const Plan& plan, const WorkFolder& work, Outcomes& outcomes, int 
         const UnitId id = it->second;
         running.erase(it);
         Outcome& o = outcomes[id.stage][id.index];
-        o.record = nullptr;
-        const std::string path = work.record(plan, id);
-        try {
-            o.record = readJsonDocument(path);
-        } catch (const Error&) {
-        }
-        const std::string st = o.record.is_object() ? o.record.value("status", "") : "";
-        o.state = st == "done" ? State::done : st == "blocked" ? State::blocked : o.record.is_object() ? State::failed : State::notRun;
+        o.record = readRecord(work.record(plan, id));
+        o.state = stateOfRecord(o.record);
         settle(id);
         show();
     }

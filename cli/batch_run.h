@@ -20,6 +20,9 @@ struct Outcome {
 };
 using Outcomes = std::vector<std::vector<Outcome>>;  // [stage][unit]
 
+// The state a unit's record (or its absence, null) says.
+State stateOfRecord(const nlohmann::json& record);
+
 // Finished units (by their records) are skipped; every other unit is pending, and so is every unit that
 // depends on a pending one (its input will be written again).
 Outcomes startingOutcomes(const Plan& plan, const WorkFolder& work);

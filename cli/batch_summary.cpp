@@ -59,7 +59,7 @@ std::string timeline(const nlohmann::ordered_json& units)
         t0 = std::min(t0, bars.back().a);
         t1 = std::max(t1, bars.back().b);
     }
-    if (bars.empty()) return "<p>No unit ran in this run.</p>\n";
+    if (bars.empty()) return "";
     std::sort(bars.begin(), bars.end(), [](const Bar& x, const Bar& y) { return x.a < y.a; });
     std::vector<double> laneEnd;
     std::vector<int> lane(bars.size());
@@ -72,7 +72,7 @@ std::string timeline(const nlohmann::ordered_json& units)
     }
     const double width = 900, rowH = 14, span = std::max(t1 - t0, 1e-3);
     std::ostringstream s;
-    s << "<svg width=\"" << width + 60 << "\" height=\"" << laneEnd.size() * rowH + 30 << "\" style=\"font:11px sans-serif\">\n";
+    s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width + 60 << "\" height=\"" << laneEnd.size() * rowH + 30 << "\" style=\"font:11px sans-serif\">\n";
     for (size_t i = 0; i < bars.size(); ++i)
         s << "<rect x=\"" << fixed(50 + (bars[i].a - t0) / span * width, 1) << "\" y=\"" << lane[i] * rowH << "\" width=\""
           << fixed(std::max(1.0, (bars[i].b - bars[i].a) / span * width), 1) << "\" height=\"" << rowH - 2 << "\" fill=\""
@@ -80,7 +80,7 @@ std::string timeline(const nlohmann::ordered_json& units)
     for (int k = 0; k <= 4; ++k)
         s << "<text x=\"" << 50 + k * width / 4 << "\" y=\"" << laneEnd.size() * rowH + 20 << "\" text-anchor=\"middle\">"
           << fixed(k * span / 4, 1) << " s</text>\n";
-    s << "<text x=\"0\" y=\"10\">lanes</text></svg>\n";
+    s << "<text x=\"0\" y=\"10\">" << laneEnd.size() << " lanes</text></svg>\n";
     return s.str();
 }
 
@@ -144,7 +144,9 @@ std::string writeSummary(const WorkFolder& work, const nlohmann::ordered_json& s
           << st.value("done", 0) << "</td><td>" << st.value("skipped", 0) << "</td><td>" << st.value("failed", 0) << "</td><td>"
           << st.value("blocked", 0) + st.value("not run", 0) << "</td><td>" << fixed(st["unit_seconds"], 2) << "</td><td>"
           << fixed(st["unit_cpu_seconds"], 2) << "</td></tr>\n";
-    h << "</table>\n<h2>Timeline of this run</h2>\n" << timeline(sum["units"]) << "<h2>Units</h2>\n"
+    const std::string picture = timeline(sum["units"]);
+    if (!picture.empty()) writeFileAtomically(work.root + "/timeline.svg", picture);
+    h << "</table>\n<h2>Timeline of this run</h2>\n" << (picture.empty() ? "<p>No unit ran in this run.</p>\n" : picture) << "<h2>Units</h2>\n"
       << "<table><tr><th>unit</th><th>state</th><th>s</th><th>CPU s</th><th>command line (run in the plan's folder)</th><th>log</th></tr>\n";
     std::vector<const nlohmann::ordered_json*> rows;
     for (const auto& u : sum["units"]) rows.push_back(&u);

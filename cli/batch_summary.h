@@ -1,5 +1,6 @@
 // cli/batch_summary.h — the summary of a batch run: WORK/summary.json and WORK/summary.html (counts per
-// stage, a timeline of the units, and every unit with its state, times in seconds and command line).
+// stage, a timeline of the units — also WORK/timeline.svg — and every unit with its state, times in
+// seconds and command line).
 #pragma once
 
 #include "batch_run.h"
@@ -14,7 +15,8 @@ namespace toonalgo::cli::batch {
 nlohmann::ordered_json summarize(const Plan& plan, const WorkFolder& work, const Outcomes& outcomes, const std::string& backend,
                                  double wallSeconds);
 
-// Writes summary.json and summary.html into the work folder (atomically); returns the HTML's path.
+// Writes summary.json, summary.html and (when a unit ran) timeline.svg into the work folder, atomically;
+// returns the HTML's path.
 std::string writeSummary(const WorkFolder& work, const nlohmann::ordered_json& summary);
 
 }  // namespace toonalgo::cli::batch

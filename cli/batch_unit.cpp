@@ -173,14 +173,8 @@ nlohmann::json finishedRecord(const Plan& plan, const WorkFolder& work, UnitId i
     const Unit& u = plan.stages[id.stage].units[id.index];
     const std::string path = work.record(plan, id);
     std::error_code ec;
-    if (!fs::exists(path, ec)) return nullptr;
-    nlohmann::json r;
-    try {
-        r = readJsonDocument(path);
-    } catch (const Error&) {
-        return nullptr;  // a damaged record: run the unit again
-    }
-    if (r.value("status", "") != "done" || r.value("command", nlohmann::json()) != nlohmann::json(u.argv) ||
+    const nlohmann::json r = readRecord(path);  // missing or damaged: run the unit again
+    if (!r.is_object() || r.value("status", "") != "done" || r.value("command", nlohmann::json()) != nlohmann::json(u.argv) ||
         r.value("toonalgo", "") != TOONALGO_VERSION_STRING)
         return nullptr;
     if (!u.output.empty() && !fs::exists(fs::path(plan.folder) / u.output, ec)) return nullptr;
@@ -203,6 +197,37 @@ void writeBlockedRecord(const Plan& plan, const WorkFolder& work, UnitId id, con
                                       {"command_line", commandLine(u)}, {"error", why}, {"toonalgo", TOONALGO_VERSION_STRING}});
 }
 
+nlohmann::json readRecord(const std::string& path)
+{
+    std::error_code ec;
+    if (!fs::exists(path, ec)) return nullptr;
+    try {
+        return readJsonDocument(path);
+    } catch (const Error&) {
+        return nullptr;
+    }
+}
+
+int spawnToonalgo(const std::string& exe, const std::vector<std::string>& args, const std::string& output, bool bothStreams,
+                  const std::string& folder)
+{
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (bothStreams) posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+    if (!folder.empty()) posix_spawn_file_actions_addchdir_np(&actions, folder.c_str());
+    std::vector<std::string> full = {"toonalgo"};
+    full.insert(full.end(), args.begin(), args.end());
+    std::vector<char*> cargv;
+    for (std::string& a : full) cargv.push_back(a.data());
+    cargv.push_back(nullptr);
+    pid_t pid = 0;
+    const int rc = posix_spawn(&pid, exe.c_str(), &actions, nullptr, cargv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    return rc == 0 ? pid : -1;
+}
+
 std::string selfExecutable()
 {
     std::error_code ec;
@@ -222,11 +247,7 @@ int runUnitFile(const std::string& unitFile, const std::string& toonalgoExe)
     nlohmann::json r = {{"unit", uf.at("unit")}, {"command", u.argv}, {"command_line", commandLine(u)},
                         {"toonalgo", TOONALGO_VERSION_STRING}, {"host", hostName()}, {"log", log}};
     for (const auto& d : uf.at("deps")) {
-        nlohmann::json dr;
-        try {
-            dr = readJsonDocument(d.at("record"));
-        } catch (const Error&) {
-        }
+        const nlohmann::json dr = readRecord(d.at("record"));
         if (!dr.is_object() || dr.value("status", "") != "done") {
             r["status"] = "blocked";
             r["error"] = "blocked: " + d.at("unit").get<std::string>() + " is not done";
@@ -252,24 +273,12 @@ int runUnitFile(const std::string& unitFile, const std::string& toonalgoExe)
     }
     fs::create_directories(fs::path(log).parent_path(), ec);
 
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-    posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_addchdir_np(&actions, folder.c_str());
-    std::vector<std::string> full = {"toonalgo"};
-    full.insert(full.end(), argv.begin(), argv.end());
-    std::vector<char*> cargv;
-    for (std::string& a : full) cargv.push_back(a.data());
-    cargv.push_back(nullptr);
     const double started = now();
-    pid_t pid = 0;
-    const int spawned = posix_spawn(&pid, toonalgoExe.c_str(), &actions, nullptr, cargv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
+    const pid_t pid = spawnToonalgo(toonalgoExe, argv, log, true, folder);
+    const int spawned = pid > 0 ? 0 : 1;
     int status = 0;
     rusage ru{};
-    if (spawned == 0) ::wait4(pid, &status, 0, &ru);
+    if (spawned == 0) ::wait4(pid, &status, 0, &ru);  // the command's own CPU time
     const double finished = now();
     const int exitCode = spawned != 0 ? 127 : WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
     r["started"] = started;

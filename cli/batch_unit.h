@@ -44,4 +44,12 @@ void writeBlockedRecord(const Plan& plan, const WorkFolder& work, UnitId id, con
 // The path of the running toonalgo executable (what the units call).
 std::string selfExecutable();
 
+// A record file's JSON; null when it is missing or damaged.
+nlohmann::json readRecord(const std::string& path);
+
+// Starts `exe` with argv {"toonalgo", args…}, stdin from /dev/null, stdout into `output` (truncated;
+// stderr too when `bothStreams`, else stderr inherited), in `folder` when not empty. The process id, or −1.
+int spawnToonalgo(const std::string& exe, const std::vector<std::string>& args, const std::string& output, bool bothStreams,
+                  const std::string& folder);
+
 }  // namespace toonalgo::cli::batch

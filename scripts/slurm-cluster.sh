@@ -3,7 +3,8 @@
 #   scripts/slurm-cluster.sh start DIR   writes DIR/slurm.conf, starts munged (unless one answers), slurmctld and
 #                                        slurmd, waits until the node is idle; prints `export SLURM_CONF=…`
 #   scripts/slurm-cluster.sh stop DIR    stops what `start` started, by the process ids it wrote into DIR
-# Needs root (the daemons run as root here; manuals/batch.md). No cgroups: proctrack/linuxproc, task/none.
+# Needs root (the daemons run as root here; manuals/batch.md). No cgroups: proctrack/linuxproc, task/none;
+# the daemons talk over 127.0.0.1 only (no name lookup of the host needed).
 set -euo pipefail
 action="${1:-}"
 dir="${2:-}"
@@ -57,7 +58,7 @@ cat >"$dir/slurm.conf" <<EOF
 ClusterName=toonalgo
 MailProg=/bin/true
 MpiDefault=none
-SlurmctldHost=$host
+SlurmctldHost=$host(127.0.0.1)
 SlurmUser=root
 SlurmdUser=root
 AuthType=auth/munge
@@ -79,7 +80,7 @@ SchedulerParameters=defer_batch,sched_min_interval=100000
 MinJobAge=300
 MaxArraySize=100001
 MaxJobCount=200000
-NodeName=$host CPUs=$(nproc) State=UNKNOWN
+NodeName=$host NodeAddr=127.0.0.1 CPUs=$(nproc) State=UNKNOWN
 PartitionName=main Nodes=$host Default=YES MaxTime=INFINITE State=UP
 EOF
 export SLURM_CONF="$dir/slurm.conf"

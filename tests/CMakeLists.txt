@@ -42,6 +42,8 @@ ecm_add_tests(
 )
 add_dependencies(test_cli toonalgo_cli)
 add_dependencies(test_batch toonalgo_cli)
+# Dozens of real commands per case (and a Slurm cluster's queue): longer than QtTest's 5-minute watchdog.
+set_tests_properties(test_batch PROPERTIES TIMEOUT 1800 ENVIRONMENT "QTEST_FUNCTION_TIMEOUT=1800000")
 
 # The plugin test needs the Python module's path (empty when it is not built).
 set(_toonalgo_module "")

@@ -148,7 +148,13 @@ void failThenRepair(const QString& backend)
         const QJsonObject o = u.toObject();
         if (o["state"] == "done") QVERIFY(o["seconds"].toDouble() > 0 && o["cpu_seconds"].toDouble() >= 0);
     }
-    QVERIFY(QFile::exists(root + "/plan.batch/summary.html"));
+    // The page lists the failure with its command line; the timeline has one bar per unit that ran.
+    QFile html(root + "/plan.batch/summary.html");
+    QVERIFY(html.open(QIODevice::ReadOnly));
+    QVERIFY(html.readAll().contains("toonalgo vectorize png/broken.png -o vec/broken.svg"));
+    QFile svg(root + "/plan.batch/timeline.svg");
+    QVERIFY(svg.open(QIODevice::ReadOnly));
+    QCOMPARE(svg.readAll().count("<rect"), 38);  // 37 done and the failed one
     checkOutputs(root, false);
     QCOMPARE(hashes(root + "/svg"), inputs);
     QCOMPARE(hashes(root + "/shots"), shot);
@@ -274,6 +280,31 @@ private Q_SLOTS:
             QSKIP("no Slurm answers (sinfo); scripts/test-slurm.sh starts a one-node cluster and runs this test");
         }
         failThenRepair("slurm");
+    }
+
+    void slurmNoWaitThenStatus()
+    {
+        if (!slurmAnswers()) {
+            if (qEnvironmentVariableIsSet("TOONALGO_REQUIRE_SLURM")) QFAIL("TOONALGO_REQUIRE_SLURM is set but sinfo does not answer");
+            QSKIP("no Slurm answers (sinfo)");
+        }
+        QTemporaryDir dir;
+        QDir().mkpath(dir.path() + "/svg");
+        for (const char* icon : {"cat.svg", "star.svg", "bike.svg"}) QFile::copy(samples + "/tabler/" + icon, dir.path() + "/svg/" + icon);
+        const QString plan = dir.path() + "/p.json";
+        writeText(plan, "{\"stages\": [{\"name\": \"json\", \"command\": \"convert\", \"inputs\": \"svg/*.svg\", \"output\": \"json/{stem}.json\"}]}");
+        const auto r = runLong({"batch", plan, "--run", "slurm", "--no-wait"});
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY2(r.out.contains("submitted json (3 units) as job ") && r.out.contains("--status"), qPrintable(r.out));
+        // --status reports "not run" until the tasks have written their records, then exits 0.
+        ProcessResult status;
+        for (int i = 0; i < 300; ++i) {
+            status = runLong({"batch", plan, "--status"});
+            if (status.exitCode == 0) break;
+            QTest::qWait(1000);
+        }
+        QVERIFY2(status.exitCode == 0 && status.out.contains("done 3, skipped 0, failed 0"), qPrintable(status.out + status.err));
+        for (const char* stem : {"cat", "star", "bike"}) QVERIFY(QFile::exists(dir.path() + "/json/" + stem + ".json"));
     }
 };
 
