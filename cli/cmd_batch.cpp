@@ -75,7 +75,7 @@ int runBatch(const Argv& argv)
     } else if (backend == "slurm") {
         int maxArray = 1001;  // Slurm's default, for a dry run where no Slurm answers
         try {
-            maxArray = slurmMaxArraySize();
+            if (pending > 0) maxArray = slurmMaxArraySize();  // nothing to submit: Slurm need not answer
         } catch (const Error&) {
             if (!dry) throw;
         }
