@@ -20,4 +20,4 @@ if(TOONALGO_XIMGPROC_INCLUDE AND TOONALGO_XIMGPROC_LIB)
     target_link_libraries(bench_vectorize PRIVATE ${TOONALGO_XIMGPROC_LIB})
 endif()
 add_executable(bench_hybrid bench_hybrid.cpp)
-target_link_libraries(bench_hybrid PRIVATE toonalgo)
+target_link_libraries(bench_hybrid PRIVATE toonalgo)  # --figures writes the manual's pictures

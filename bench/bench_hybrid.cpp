@@ -1,7 +1,7 @@
 // bench_hybrid — the vector–splats hybrid (seed 3.4.1): build and render speed on 1024² drawings, and the
 // quality figures of manuals/hybrid.md on held-out procedural drawings (fit seeds 1–3, report seeds 4–9).
 //
-//   bench_hybrid [--speed] [--quality] [--sweep] [--repeat N]
+//   bench_hybrid [--speed] [--quality] [--sweep] [--repeat N] [--figures DIR]   (DIR: the manual's pictures)
 // Speed: per-process CPU time (CLOCK_PROCESS_CPUTIME_ID) and wall time, median of N runs.
 #include "toonalgo/core/transform.h"
 #include "toonalgo/hybrid/ewa_render.h"
@@ -9,6 +9,7 @@
 #include "toonalgo/hybrid/centerline_frame.h"
 #include "toonalgo/hybrid/textured_drawings.h"
 
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -173,11 +174,105 @@ void quality(const std::vector<std::uint32_t>& seeds, const SplatKernel& kernel,
                 label, sum[0] / n, worst[0], sum[1] / n, worst[1], sum[2] / n, worst[2], sum[3] / n, worst[3]);
 }
 
+// A hand of five loops on a palm line, drawn in charcoal; the index finger is bent about its base.
+StrokeGraph hand()
+{
+    StrokeGraph g;
+    g.canvasWidth = 240, g.canvasHeight = 260;
+    auto loop = [&](Vec2 base, double angle, double length, double halfWidth) {
+        Stroke s;
+        const Vec2 dir(std::sin(angle), -std::cos(angle)), side(std::cos(angle), std::sin(angle));
+        for (int k = 0; k < 40; ++k) {
+            const double a = 2 * M_PI * k / 40;
+            const double along = 0.5 * length * (1 - std::cos(a)), across = halfWidth * std::sin(a);
+            s.points.push_back(base + along * dir + across * side);
+        }
+        s.width.assign(s.points.size(), 4.0);
+        s.closed = true;
+        s.from = s.to = g.addNode(s.points.front());
+        g.addStroke(s);
+    };
+    loop({70, 140}, -0.35, 80, 13);   // little finger … thumb
+    loop({100, 125}, -0.12, 105, 14);  // ring
+    loop({132, 122}, 0.05, 112, 14);   // middle
+    loop({162, 130}, 0.22, 100, 14);   // index (stroke 3)
+    loop({180, 175}, 0.95, 75, 16);    // thumb
+    Stroke palm;
+    for (int k = 0; k <= 30; ++k) {
+        const double a = M_PI * (0.1 + 0.8 * k / 30.0);
+        palm.points.emplace_back(120 - 70 * std::cos(a), 150 + 95 * std::sin(a) * 0.9);
+    }
+    palm.width.assign(palm.points.size(), 6.0);
+    g.addStrokeWithNodes(palm);
+    return g;
+}
+
+cv::Mat labelled(const cv::Mat& img, const std::string& text)
+{
+    cv::Mat out;
+    cv::copyMakeBorder(img, out, 22, 4, 4, 4, cv::BORDER_CONSTANT, cv::Scalar::all(255));
+    cv::putText(out, text, {6, 16}, cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(40, 40, 40), 1, cv::LINE_AA);
+    return out;
+}
+
+void figures(const std::string& dir)
+{
+    const StrokeGraph g = hand();
+    const cv::Mat scan = drawTextured(g, Medium::Charcoal, 8);
+    const HybridDrawing d = buildHybrid(scan, g);
+    StrokeGraph edited = g;
+    const Vec2 base(162, 130);
+    const Eigen::Affine2d bend = Eigen::Translation2d(base) * Eigen::Rotation2Dd(0.6) * Eigen::Translation2d(-base);
+    for (Vec2& p : edited.stroke(3).points) p = bend * p;
+    edited.node(edited.stroke(3).from).pos = edited.stroke(3).points.front();
+    const cv::Mat after = renderCanvas(placeSplats(d, edited), d.splats.kernel, 240, 260);
+    // Close-ups (3×) of the index finger's tip before and after.
+    auto closeUp = [&](const std::vector<PlacedSplat>& s, Vec2 centre) {
+        EwaRenderParams p;
+        p.scale = 3, p.size = {150, 150}, p.origin = centre - Vec2(25, 25);
+        return overPaper(renderSplats(s, d.splats.kernel, p));
+    };
+    const Vec2 tipBefore = base + 100 * Vec2(std::sin(0.22), -std::cos(0.22)) + Vec2(0, 8);
+    const Vec2 tipAfter = bend * tipBefore;
+    cv::Mat row1, row2;
+    cv::hconcat(std::vector<cv::Mat>{labelled(scan, "drawing (procedural charcoal)"), labelled(after, "index finger edited")}, row1);
+    cv::hconcat(std::vector<cv::Mat>{labelled(closeUp(placeSplats(d), tipBefore), "tip before, 3x"),
+                                     labelled(closeUp(placeSplats(d, edited), tipAfter), "tip after, 3x")},
+                row2);
+    cv::Mat pad(row2.rows, row1.cols - row2.cols, CV_8UC3, cv::Scalar::all(255)), row2p, sheet;
+    cv::hconcat(row2, pad, row2p);
+    cv::vconcat(row1, row2p, sheet);
+    cv::imwrite(dir + "/hybrid-finger-edit.png", sheet);
+    // 4× zoom of the middle finger's tip: nearest, Lanczos, EWA.
+    const cv::Rect crop(112, 12, 40, 40);
+    cv::Mat nearest, lanczos;
+    cv::resize(scan(crop), nearest, {}, 4, 4, cv::INTER_NEAREST);
+    cv::resize(scan(crop), lanczos, {}, 4, 4, cv::INTER_LANCZOS4);
+    EwaRenderParams p;
+    p.scale = 4, p.size = {160, 160}, p.origin = Vec2(crop.x, crop.y);
+    const cv::Mat ours = overPaper(renderSplats(placeSplats(d), d.splats.kernel, p));
+    cv::Mat zoom;
+    cv::hconcat(std::vector<cv::Mat>{labelled(nearest, "nearest 4x"), labelled(lanczos, "Lanczos 4x"), labelled(ours, "EWA splats 4x")}, zoom);
+    cv::imwrite(dir + "/hybrid-zoom.png", zoom);
+    // The three media.
+    std::vector<cv::Mat> media;
+    for (Medium m : {Medium::Pencil, Medium::Charcoal, Medium::DryBrush}) {
+        const StrokeGraph s = clutterScene(200, 8, 5);
+        media.push_back(labelled(drawTextured(s, m, 5), mediumName(m)));
+    }
+    cv::Mat strip;
+    cv::hconcat(media, strip);
+    cv::imwrite(dir + "/hybrid-media.png", strip);
+    std::printf("wrote %s/hybrid-finger-edit.png, hybrid-zoom.png, hybrid-media.png\n", dir.c_str());
+}
+
 }  // namespace
 
 int main(int argc, char** argv)
 {
+    std::setvbuf(stdout, nullptr, _IOLBF, 0);  // line by line, also into a file
     bool doSpeed = false, doQuality = false, doSweep = false;
+    std::string figureDir;
     int repeat = 5;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
@@ -185,10 +280,15 @@ int main(int argc, char** argv)
         else if (a == "--quality") doQuality = true;
         else if (a == "--sweep") doSweep = true;
         else if (a == "--repeat" && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
+        else if (a == "--figures" && i + 1 < argc) figureDir = argv[++i];
         else {
-            std::fprintf(stderr, "usage: bench_hybrid [--speed] [--quality] [--sweep] [--repeat N]\n");
+            std::fprintf(stderr, "usage: bench_hybrid [--speed] [--quality] [--sweep] [--repeat N] [--figures DIR]\n");
             return 2;
         }
+    }
+    if (!figureDir.empty()) {
+        figures(figureDir);
+        if (!doSpeed && !doQuality && !doSweep) return 0;
     }
     if (!doSpeed && !doQuality && !doSweep) doSpeed = doQuality = true;
     if (doSweep) {  // on the fit seeds only

@@ -7,6 +7,7 @@
 
 #include "toonalgo/core/error.h"
 #include "toonalgo/hybrid/ewa_render.h"
+#include "toonalgo/hybrid/hybrid_inbetween.h"
 #include "toonalgo/hybrid/textured_drawings.h"
 #include "toonalgo/io/graph_file.h"
 #include "toonalgo/io/hybrid_file.h"
@@ -15,6 +16,8 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 namespace toonalgo::cli {
@@ -117,6 +120,37 @@ int texture(const Argv& argv)
     return 0;
 }
 
+int inbetween(const Argv& argv)
+{
+    Args a("hybrid inbetween", "A.hybrid B.hybrid --frames N -o DIR [--scale S]",
+           "BetweenIT inbetweens of two raster keys, each key's splats carried along its strokes and the two\n"
+           "textures cross-faded: an inbetween of pencil keys is drawn in pencil. Writes DIR/frame_001.png …");
+    a.positionals("A.hybrid B.hybrid", 2, 2, "the two keys (hybrid build)");
+    a.option("-o,--output", "DIR", "folder for the frames (created)");
+    a.option("--frames", "N", "inbetweens between the keys", "3");
+    a.option("--scale", "S", "output px per drawing px", "1");
+    a.flag("--keys", "also write the keys themselves (frame_000 and the last)");
+    if (!a.parse(argv)) return 0;
+    const int frames = a.integer("--frames");
+    if (frames < 1 || frames > 1000) throw UsageError{"--frames: expected 1 … 1000"};
+    const double scale = a.number("--scale");
+    if (!(scale > 0 && scale <= 64)) throw UsageError{"--scale: expected a number in (0, 64]"};
+    const HybridDrawing ka = loadHybrid(a.inputs()[0]), kb = loadHybrid(a.inputs()[1]);
+    const std::string dir = a.required("--output");
+    std::filesystem::create_directories(dir);
+    const HybridInbetween ib(ka, kb);
+    ProgressBar bar;
+    const int first = a.has("--keys") ? 0 : 1, last = a.has("--keys") ? frames + 1 : frames;
+    for (int i = first; i <= last; ++i) {
+        char name[32];
+        std::snprintf(name, sizeof name, "frame_%03d.png", i);
+        writePng((std::filesystem::path(dir) / name).string(), ib.picture(static_cast<double>(i) / (frames + 1), scale));
+        bar.update(static_cast<double>(i - first + 1) / (last - first + 1), "inbetweens");
+    }
+    bar.finish();
+    return 0;
+}
+
 }  // namespace
 
 int runHybrid(const Argv& argv)
@@ -126,14 +160,16 @@ int runHybrid(const Argv& argv)
     if (sub == "build") return build(rest);
     if (sub == "render") return render(rest);
     if (sub == "texture") return texture(rest);
+    if (sub == "inbetween") return inbetween(rest);
     if (sub == "--help" || sub == "-h" || sub.empty()) {
         std::cout << "usage: toonalgo hybrid build|render|texture …   (toonalgo hybrid <sub> --help)\n"
                      "  build    SCAN.png [--graph G.json] -o D.hybrid   splats anchored to centerlines\n"
                      "  render   D.hybrid [--deform EDITED.json] [--scale S] -o OUT.png\n"
-                     "  texture  G.json --medium pencil|charcoal|brush -o SCAN.png   procedural test drawings\n";
+                     "  texture  G.json --medium pencil|charcoal|brush -o SCAN.png   procedural test drawings\n"
+                     "  inbetween A.hybrid B.hybrid --frames N -o DIR    inbetweens of raster keys in their own texture\n";
         return sub.empty() ? 2 : 0;
     }
-    throw UsageError{"hybrid: unknown subcommand '" + sub + "' (build, render, texture)"};
+    throw UsageError{"hybrid: unknown subcommand '" + sub + "' (build, render, texture, inbetween)"};
 }
 
 }  // namespace toonalgo::cli

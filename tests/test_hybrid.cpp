@@ -9,6 +9,7 @@
 #include "toonalgo/core/transform.h"
 #include "toonalgo/hybrid/centerline_frame.h"
 #include "toonalgo/hybrid/ewa_render.h"
+#include "toonalgo/hybrid/hybrid_inbetween.h"
 #include "toonalgo/hybrid/image_metrics.h"
 #include "toonalgo/hybrid/stroke_boundary.h"
 #include "toonalgo/hybrid/textured_drawings.h"
@@ -286,6 +287,33 @@ private Q_SLOTS:
         const auto placed = placeBoundary(boundary, edited, shifted);
         QCOMPARE(placed.size(), boundary.size());
         QVERIFY(std::abs(placed[0][0].y() - boundary[0][0].point.y() - 5) < 3.5);
+    }
+
+    // Raster keys: the inbetween carries each key's splats along BetweenIT's strokes and cross-fades them —
+    // t = 0 is key A's texture, t = 1 key B's, t = ½ sits halfway and is still textured (not flat ink).
+    void rasterKeyInbetween()
+    {
+        const StrokeGraph ga = straightStrokeScene(8);
+        StrokeGraph gb = ga;
+        for (Vec2& p : gb.stroke(0).points) p.y() += 12;
+        for (int k = 0; k < gb.nodeCount(); ++k) gb.node(k).pos.y() += 12;
+        const cv::Mat sa = drawTextured(ga, Medium::Pencil, 21), sb = drawTextured(gb, Medium::Pencil, 22);
+        const HybridDrawing a = buildHybrid(sa, ga), b = buildHybrid(sb, gb);
+        const HybridInbetween ib(a, b);
+        const cv::Rect boxA = inkBox(sa, 2), boxB = inkBox(sb, 2);
+        const double at0 = psnr(ib.picture(0), sa, boxA), at1 = psnr(ib.picture(1), sb, boxB);
+        qInfo("keys reproduced: t=0 %.1f dB, t=1 %.1f dB", at0, at1);
+        QVERIFY(at0 >= 40 && at1 >= 40);
+        // Halfway: the cross-fade of the two textures, each moved 6 px towards the other.
+        const cv::Mat mid = ib.picture(0.5);
+        cv::Mat downA, upB, expected;
+        const cv::Mat down = (cv::Mat_<double>(2, 3) << 1, 0, 0, 0, 1, 6), up = (cv::Mat_<double>(2, 3) << 1, 0, 0, 0, 1, -6);
+        cv::warpAffine(sa, downA, down, sa.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT, cv::Scalar::all(255));
+        cv::warpAffine(sb, upB, up, sb.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT, cv::Scalar::all(255));
+        cv::addWeighted(downA, 0.5, upB, 0.5, 0, expected);
+        const double db = psnr(mid, expected, inkBox(expected, 2));
+        qInfo("t = 0.5 vs the cross-faded, moved keys: %.1f dB", db);
+        QVERIFY(db >= 35);
     }
 
     // write → read gives the same drawing bit for bit, and the same render.

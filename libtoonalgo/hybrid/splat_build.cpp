@@ -119,7 +119,7 @@ void SplatSet::computeValues()
     const cv::Vec4d bb = dot4(b, b);
     for (int it = 0; it < kernel.compensationIterations; ++it) {
         bool done = true;
-        for (int k = 0; k < 4; ++k) done = done && rr[k] <= 1e-12 * std::max(bb[k], 1e-12);
+        for (int k = 0; k < 4; ++k) done = done && rr[k] <= 1e-9 * std::max(bb[k], 1e-12);  // |r| ≤ 3e-5 |b|: far below 8-bit steps
         if (done) break;
         const cv::Mat gp = applyMasked(p, mask4, kernelMat);
         const cv::Vec4d pgp = dot4(p, gp);
