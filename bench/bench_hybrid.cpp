@@ -139,8 +139,9 @@ double bendNcc(Medium m, std::uint32_t seed, const SplatKernel& kernel, double w
     auto along = [](const cv::Mat& img, const Stroke& st, double hw) {
         const CenterlineFrame f(st);
         std::vector<double> v;
-        for (double t = 3; t <= f.length() - 3; t += 0.5)
+        for (int k = 0; k < 240; ++k)  // the same fractions of arc length before and after the bend
             for (double n = -hw; n <= hw; n += 0.5) {
+                const double t = 3 + (f.length() - 6) * k / 239.0;
                 const auto c = f.at(t);
                 cv::Mat patch;
                 const Vec2 p = c.point + n * c.normal();

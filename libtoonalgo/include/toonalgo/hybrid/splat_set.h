@@ -30,7 +30,7 @@ struct SplatKernel {
     double prefilterSigma = 0.3;       // σ_h, screen px
     double cutoff = 3.0;               // the kernel is zero past this Mahalanobis radius
     bool compensate = true;            // coefficients that reproduce the input at scale 1 (see above)
-    int compensationIterations = 80;   // at most, conjugate-gradient steps (stops at a relative residual of 3e-5)
+    int compensationIterations = 10;   // at most, conjugate-gradient steps (stops earlier at a relative residual of 3e-5)
     // Normalisation divides by max(weight sum, this): the kernels are densities (they sum to ≈ 1 where
     // splats cover the plane), so past the ink's ring the missing weight counts as transparent paper
     // instead of stretching the ring's values outwards.
