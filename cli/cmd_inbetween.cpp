@@ -14,11 +14,17 @@
 #include "toonalgo/core/error.h"
 #include "toonalgo/inbetween/session.h"
 #include "toonalgo/io/graph_file.h"
+#include "toonalgo/io/json_graph.h"
 #include "toonalgo/render/render.h"
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <atomic>
 #include <cstdio>
+#include <exception>
+#include <mutex>
+#include <thread>
 #include <filesystem>
 #include <sstream>
 
@@ -135,24 +141,71 @@ int runInbetween(const Argv& argv)
         blendTrajectoriesAcrossKeys(chain);
     }
 
-    int frameNo = 0;
+    // Every frame of every interval is one job; both cores compute and write them (the sessions are
+    // read-only now). Frames are rounded to 1/1000 px: interpolated coordinates carry no exactness.
+    struct Job {
+        size_t interval, index;
+        std::string name;
+        std::vector<GuardedStroke> guarded;
+        StrokeGraph frame;  // kept for the onion skin (first interval)
+    };
+    std::vector<Job> jobs;
+    for (size_t k = 0; k < sessions.size(); ++k)
+        for (size_t i = 0; i < times.size(); ++i) {
+            char name[64];
+            std::snprintf(name, sizeof name, "inbetween_%04d%s", static_cast<int>(jobs.size() + 1), ext.c_str());
+            jobs.push_back({k, i, name, {}, {}});
+        }
+    stats.stage("interpolate");
+    const bool keepFrames = a.has("--onion");
+    std::atomic<size_t> next{0}, done{0};
+    std::exception_ptr failure;
+    std::mutex failureLock;
+    auto worker = [&] {
+        for (size_t j; (j = next++) < jobs.size();) {
+            try {
+                Job& job = jobs[j];
+                StrokeGraph f = sessions[job.interval]->frame(times[job.index], nullptr, &job.guarded);
+                const std::string path = (outDir / job.name).string();
+                if (ext == ".json") writeFileAtomically(path, writeJsonGraph(f, 3));
+                else saveGraph(path, f);
+                if (keepFrames && job.interval == 0) job.frame = std::move(f);
+            } catch (...) {
+                const std::lock_guard<std::mutex> lock(failureLock);
+                if (!failure) failure = std::current_exception();
+                next = jobs.size();
+            }
+            ++done;
+        }
+    };
+    {
+        const unsigned threads = std::clamp(std::thread::hardware_concurrency(), 1u, 2u);
+        std::vector<std::thread> pool;
+        for (unsigned w = 1; w < threads; ++w) pool.emplace_back(worker);
+        worker();
+        for (std::thread& t : pool) t.join();
+    }
+    if (failure) std::rethrow_exception(failure);
+    bar.update(1.0, "inbetweening");
+    int frameNo = static_cast<int>(jobs.size());
     std::vector<StrokeGraph> firstSequence;
     for (size_t k = 0; k < sessions.size(); ++k) {
         const InbetweenSession& session = *sessions[k];
         const Matching m = session.matching();
         nlohmann::ordered_json interval = describe(session.key(Key::A), session.key(Key::B), m);
         interval["edits"] = editResults[k];
-        stats.stage("interpolate");
+        nlohmann::ordered_json fallbacks = nlohmann::ordered_json::array();
         if (k == 0) firstSequence.push_back(session.key(Key::A));
-        for (size_t i = 0; i < times.size(); ++i) {
-            bar.update(static_cast<double>(k * times.size() + i) / (sessions.size() * times.size()), "inbetweening");
-            const StrokeGraph f = session.frame(times[i]);
-            char name[64];
-            std::snprintf(name, sizeof name, "inbetween_%04d%s", ++frameNo, ext.c_str());
-            saveGraph((outDir / name).string(), f);
-            frames.push_back({{"file", name}, {"from_key", k}, {"t", times[i]}});
-            if (k == 0) firstSequence.push_back(f);
+        for (Job& job : jobs) {
+            if (job.interval != k) continue;
+            frames.push_back({{"file", job.name}, {"from_key", k}, {"t", times[job.index]}});
+            for (const GuardedStroke& g : job.guarded)
+                fallbacks.push_back({{"file", job.name}, {"t", g.t}, {"a", g.strokeA}, {"b", g.strokeB}, {"reason", g.reason}, {"fallback", g.fallback}});
+            if (k == 0 && keepFrames) firstSequence.push_back(std::move(job.frame));
         }
+        // No wild inbetweens: the strokes the guard replaced, and why.
+        interval["guard_fallbacks"] = fallbacks;
+        stats.count("guard_fallbacks_" + std::to_string(k), static_cast<double>(fallbacks.size()));
         if (k == 0) firstSequence.push_back(session.key(Key::B));
         stats.count("matched_pairs_" + std::to_string(k), static_cast<double>(m.pairs.size()));
         stats.count("unmatched_" + std::to_string(k), static_cast<double>(m.unmatchedA.size() + m.unmatchedB.size()));

@@ -19,7 +19,10 @@ add_library(toonalgo STATIC
     denoise/resketch.cpp
     denoise/temporal_noise.cpp
     inbetween/composite_interpolation.cpp
+    inbetween/coverage.cpp
+    inbetween/global_motion.cpp
     inbetween/session.cpp
+    inbetween/stroke_guard.cpp
     inbetween/stroke_matching.cpp
     render/raster.cpp
     render/render.cpp

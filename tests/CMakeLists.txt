@@ -30,6 +30,7 @@ ecm_add_tests(
     test_lazybrush.cpp
     test_inbetween.cpp
     test_inbetween_tools.cpp
+    test_inbetween_matching.cpp
     test_denoise.cpp
     test_pli.cpp
     test_pli_fills.cpp

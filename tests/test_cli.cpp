@@ -403,15 +403,16 @@ private Q_SLOTS:
         const QJsonObject leafStats = QJsonDocument::fromJson(toonalgo::readFile((dir.path() + "/leaf.json").toStdString()).c_str()).object()["counts"].toObject();
         QCOMPARE(leafStats["inbetweens_filled"].toDouble(), 3.0);
         QCOMPARE(leafStats["key_pairs_matched_in_order"].toDouble(), 1.0);
-        // Matched automatically instead of stroke for stroke, the veins' ends stop short of the outline
-        // and are moved back onto it.
+        // Matched automatically instead of stroke for stroke: the position-aware matching keeps the veins'
+        // ends on the outline, so every inbetween carries its fills without moving an end (the repair of
+        // ends that stop short is tested in test_pli_fills).
         const auto la = run(cli, {"inbetween", leaf, "--keys", "1,2", "--frames", "3", "--match", "auto", "-o", dir.path() + "/leaf_auto.pli",
                                   "--stats", dir.path() + "/leaf_auto.json"});
         QVERIFY2(la.exitCode == 0, qPrintable(la.err));
         const QJsonObject autoStats = QJsonDocument::fromJson(toonalgo::readFile((dir.path() + "/leaf_auto.json").toStdString()).c_str()).object()["counts"].toObject();
         QCOMPARE(autoStats["inbetweens_filled"].toDouble(), 3.0);
         QCOMPARE(autoStats["key_pairs_matched_in_order"].toDouble(), 0.0);
-        QVERIFY(autoStats["contacts_kept"].toDouble() >= 1);
+        QCOMPARE(autoStats["inbetweens_unfilled"].toDouble(), 0.0);
         QCOMPARE(run(cli, {"inbetween", leaf, "--keys", "1,2", "--match", "nearest", "-o", dir.path() + "/x.pli"}).exitCode, 2);
         // New strokes are fitted with quadratics (0.25 px): a fraction of the control points that one
         // quadratic per segment (--fit-tolerance 0) takes.

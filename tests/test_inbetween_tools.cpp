@@ -89,7 +89,16 @@ private Q_SLOTS:
         StrokeGraph a = graphFromStrokes({whole}, 200, 200, 1e-6);
         StrokeGraph b = graphFromStrokes({makeStroke(left, 2), makeStroke(right, 2)}, 200, 200, 1e-6);
         transformGraph(b, Eigen::Affine2d(Eigen::Translation2d(4, 2)));
-        InbetweenSession s(a, b);
+        // By default the session covers it itself: A's stroke is split where B's pieces meet (coverage.h).
+        {
+            const InbetweenSession covered(a, b);
+            QVERIFY(covered.matching().unmatchedA.empty() && covered.matching().unmatchedB.empty());
+            QCOMPARE(covered.key(Key::A).strokeCount(), 2);
+            QCOMPARE(covered.matching().pairs.size(), size_t(2));
+        }
+        MatchParams manual;
+        manual.coverSplits = false;
+        InbetweenSession s(a, b, manual);
         // One stroke for two: at best one half gets matched (a poor partial match), the other is left.
         QVERIFY(!s.matching().unmatchedB.empty());
         QVERIFY(s.mergeAlong(Key::B, {left[6] + Vec2(4, 2), right[6] + Vec2(4, 2)}));

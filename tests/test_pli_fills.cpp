@@ -328,7 +328,12 @@ private Q_SLOTS:
         // the key's crossings lie on the outline again; then the fills carry, and trace the key's areas.
         const PliLevel l = level("leaf.pli");
         const PliFrame &A = l.frames[0], &B = l.frames[1];
-        const InbetweenSession session(A.drawing, B.drawing);
+        // The position-blind matching makes that inbetween (the position-aware default keeps the veins on
+        // the outline here: see test_cli's inbetweenAnOpenToonzLevel).
+        MatchParams blind;
+        blind.globalMotion = false;
+        blind.coverSplits = false;
+        const InbetweenSession session(A.drawing, B.drawing, blind);
         std::vector<StrokeOrigin> origins;
         const StrokeGraph mid = session.frame(0.5, &origins);
         const std::vector<StrokeDescent> descent = descentFrom(origins, true);

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -64,6 +65,8 @@ struct StrokePair {
     std::vector<double> turnA, turnB;  // turning angles at interior vertices
     double startA = 0, startB = 0;     // absolute angle of the first edge
     double endA = 0, endB = 0;         // absolute angle of the last edge
+    Polyline guardA, guardB;           // pa, pb as points, for the fallbacks
+    StrokeGuard guard;                 // the checks every inbetween of this pair passes
     Spiral loop;                       // closed strokes: the spiral of their least-squares similarity
     C loopZ{1, 0}, loopT{0, 0};        // that similarity, A → B: z·p + T
 };
@@ -84,6 +87,92 @@ std::vector<C> points(const Stroke& s)
     std::vector<C> out;
     for (const Vec2& p : s.points) out.push_back(cx(p));
     return out;
+}
+
+
+// A closed stroke starting at the point of its polyline nearest p (inserted as its first vertex).
+Stroke loopStartingAt(const Stroke& s, const Vec2& p)
+{
+    const int n = s.size();
+    double best = std::numeric_limits<double>::infinity(), at = 0;
+    int seg = 0;
+    for (int i = 0; i < n; ++i) {
+        const Vec2 a = s.points[i], ab = s.points[(i + 1) % n] - a;
+        const double len2 = ab.squaredNorm();
+        const double u = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+        const double d = (p - (a + u * ab)).squaredNorm();
+        if (d < best) { best = d; seg = i; at = u; }
+    }
+    Stroke out = s;
+    out.points.clear();
+    out.width.clear();
+    const auto widthAt = [&](int i) { return i < static_cast<int>(s.width.size()) ? s.width[i] : 1.0; };
+    const int j = (seg + 1) % n;
+    const Vec2 start = s.points[seg] + at * (s.points[j] - s.points[seg]);
+    const double w = (1 - at) * widthAt(seg) + at * widthAt(j);
+    out.points.push_back(start);
+    out.width.push_back(w);
+    for (int k = 0; k < n; ++k) {
+        const int i = (j + k) % n;
+        if (k == n - 1 && at <= 1e-12) break;  // the start is a vertex already: not twice
+        if (k == 0 && at >= 1 - 1e-12) continue;
+        out.points.push_back(s.points[i]);
+        out.width.push_back(widthAt(i));
+    }
+    out.time.clear();
+    out.pressure.clear();
+    return out;
+}
+
+// Key B's loop oriented like key A's (resampled ra, n vertices) and starting at the point that corresponds
+// to A's first vertex: the matching's shift is coarse (one of 32 samples), so the start is refined by
+// the least-squares similarity of the two loops, projected onto B — exact for a similarity motion.
+Stroke alignedLoop(const Stroke& ra, const Stroke& b, const StrokeMatch& m, int n, const GlobalMotion& motion)
+{
+    Stroke loop = b;
+    loop.time.clear();
+    loop.pressure.clear();
+    if (loop.width.size() != loop.points.size()) loop.width.assign(loop.points.size(), 1.0);
+    if (m.reversed) {
+        std::reverse(loop.points.begin(), loop.points.end());
+        std::reverse(loop.width.begin(), loop.width.end());
+    }
+    // Coarse start: B's sample `shift` (of 32, in B's own direction), as the matching measured it.
+    const std::vector<double> cum = cumulativeArcLength(b.points, true);
+    Vec2 start = b.points.front();
+    if (m.shift != 0) start = sampleStroke(b, cum, cum.back() * m.shift / 32.0).point;
+    // With the keys' global motion the start is where it takes A's (exact for a similarity, and the only
+    // way for a symmetric loop such as a circle, whose own fit cannot tell its start).
+    if (motion.share > 0) {
+        const Stroke even = resampleCount(loop, n);  // arc-length centroids, comparable with ra's
+        Vec2 ca(0, 0), cb(0, 0);
+        for (const Vec2& p : ra.points) ca += p;
+        for (const Vec2& p : even.points) cb += p;
+        ca /= static_cast<double>(std::max<size_t>(1, ra.points.size()));
+        cb /= static_cast<double>(std::max<size_t>(1, even.points.size()));
+        const double size = strokeLength(ra) / (2 * M_PI);
+        if ((motion.apply(ca) - cb).norm() <= 0.05 * size + 1e-9)  // this loop moves with the drawing
+            return resampleCount(loopStartingAt(loop, motion.apply(ra.points.front())), n);
+    }
+    Stroke rb = resampleCount(loopStartingAt(loop, start), n);
+    for (int iter = 0; iter < 3; ++iter) {
+        C ca(0, 0), cb(0, 0);
+        for (int k = 0; k < n; ++k) { ca += cx(ra.points[k]); cb += cx(rb.points[k]); }
+        ca /= double(n);
+        cb /= double(n);
+        C num(0, 0);
+        double den = 0;
+        for (int k = 0; k < n; ++k) {
+            num += (cx(rb.points[k]) - cb) * std::conj(cx(ra.points[k]) - ca);
+            den += std::norm(cx(ra.points[k]) - ca);
+        }
+        if (den <= 1e-18) break;
+        const C z = num / den;
+        const Vec2 target = vec(z * (cx(ra.points[0]) - ca) + cb);
+        if ((target - rb.points[0]).norm() < 1e-9) break;
+        rb = resampleCount(loopStartingAt(loop, target), n);
+    }
+    return rb;
 }
 
 }  // namespace
@@ -147,6 +236,33 @@ struct InbetweenModel::Impl {
         return I;
     }
 
+    // No wild inbetweens: a stroke that fails its checks becomes the safe inbetween (ends on the nodes'
+    // positions at t), or the linear one when that fails too.
+    void guardStroke(const StrokePair& sp, double t, Stroke& s, std::vector<GuardedStroke>* guarded) const
+    {
+        const GuardVerdict verdict = sp.guard.check(s.points, sp.closed);
+        if (verdict.ok()) return;
+        const Vec2 start = vec(node(sp.nodeA0, t)), end = vec(node(sp.nodeA1, t));
+        auto fallback = [&](bool linear) {
+            Polyline out = sp.closed ? (linear ? linearInbetween(sp.guardA, sp.guardB, t) : safeInbetween(sp.guardA, sp.guardB, t))
+                                     : (linear ? linearInbetween(sp.guardA, sp.guardB, t, &start, &end)
+                                               : safeInbetween(sp.guardA, sp.guardB, t, &start, &end));
+            if (sp.closed && !out.empty()) {  // a loop keeps its shape: shifted onto its node
+                const Vec2 d = start - out.front();
+                for (Vec2& p : out) p += d;
+            }
+            return out;
+        };
+        Polyline safe = fallback(false);
+        std::string used = "safe";
+        if (!sp.guard.check(safe, sp.closed).ok()) {
+            safe = fallback(true);
+            used = "linear";
+        }
+        s.points = std::move(safe);
+        if (guarded) guarded->push_back({A.stroke(sp.a).id, B.stroke(sp.b).id, t, verdict.reason(), used});
+    }
+
     std::vector<C> closedStroke(const StrokePair& sp, double t) const
     {
         // In A's frame, blend A with B mapped back by the inverse similarity; then move by the spiral.
@@ -185,20 +301,15 @@ InbetweenModel::InbetweenModel(const StrokeGraph& keyA, const StrokeGraph& keyB,
         const int n = std::clamp(static_cast<int>(std::ceil(L / params.spacing)) + 1, params.minVertices, params.maxVertices);
         auto smoothed = [&](const Stroke& s) { return params.smooth ? subdivideAdaptive(s, params.smoothTolerance * strokeLength(s)) : s; };
         const Stroke ra = resampleCount(smoothed(sa), n);
-        const Stroke rbRaw = resampleCount(smoothed(sb), n);
-        Stroke rb = rbRaw;
-        if (m.reversed) {
-            std::reverse(rb.points.begin(), rb.points.end());
-            std::reverse(rb.width.begin(), rb.width.end());
-            if (sb.closed) {
-                std::rotate(rb.points.rbegin(), rb.points.rbegin() + 1, rb.points.rend());
-                std::rotate(rb.width.rbegin(), rb.width.rbegin() + 1, rb.width.rend());
+        Stroke rb;
+        if (sb.closed && sa.closed) {
+            rb = alignedLoop(ra, smoothed(sb), m, n, d_->matching.motion);
+        } else {
+            rb = resampleCount(smoothed(sb), n);
+            if (m.reversed) {
+                std::reverse(rb.points.begin(), rb.points.end());
+                std::reverse(rb.width.begin(), rb.width.end());
             }
-        }
-        if (sb.closed && m.shift != 0) {
-            const int s = static_cast<int>(std::lround(static_cast<double>(m.shift) * n / 32.0)) % n;
-            std::rotate(rb.points.begin(), rb.points.begin() + s, rb.points.end());
-            std::rotate(rb.width.begin(), rb.width.begin() + s, rb.width.end());
         }
         sp.pa = points(ra);
         sp.pb = points(rb);
@@ -207,6 +318,11 @@ InbetweenModel::InbetweenModel(const StrokeGraph& keyA, const StrokeGraph& keyB,
         sp.nodeA0 = sa.from;
         sp.nodeA1 = sa.to;
         sp.loopLike = sp.closed || sa.from == sa.to;
+        if (params.guard) {
+            sp.guardA = ra.points;
+            sp.guardB = rb.points;
+            sp.guard = StrokeGuard(sp.guardA, sp.guardB, sp.closed, params.guardParams);
+        }
         if (!sp.loopLike) {
             intrinsic(sp.pa, sp.lenA, sp.turnA, sp.startA, sp.endA);
             intrinsic(sp.pb, sp.lenB, sp.turnB, sp.startB, sp.endB);
@@ -233,6 +349,7 @@ InbetweenModel::InbetweenModel(const StrokeGraph& keyA, const StrokeGraph& keyB,
     struct Incident { C a0, a1, b0, b1; double weight; };
     std::map<int, std::vector<Incident>> incident;
     std::map<int, int>& partnerNode = d_->partnerNode;  // node of A → node of B
+    std::map<int, C> nodeEndB;
     for (size_t i = 0; i < d_->pairs.size(); ++i) {
         const StrokePair& sp = d_->pairs[i];
         const StrokeMatch& m = d_->matching.pairs[i];
@@ -240,13 +357,17 @@ InbetweenModel::InbetweenModel(const StrokeGraph& keyA, const StrokeGraph& keyB,
         const int b0 = m.reversed ? sb.to : sb.from, b1 = m.reversed ? sb.from : sb.to;
         partnerNode.emplace(sp.nodeA0, b0);
         partnerNode.emplace(sp.nodeA1, b1);
+        // Where the node lands in B: the pair's end (a loop's start is re-anchored, alignedLoop).
+        nodeEndB.emplace(sp.nodeA0, sp.pb.front());
+        nodeEndB.emplace(sp.nodeA1, sp.closed ? sp.pb.front() : sp.pb.back());
         const double w = strokeLength(keyA.stroke(m.a)) + strokeLength(sb);  // L^i of eq. 6.1
         if (sp.loopLike) continue;  // no chord: its node moves with the other strokes, or with the loop
         incident[sp.nodeA0].push_back({sp.pa.front(), sp.pb.front(), sp.pa.back(), sp.pb.back(), w});
         incident[sp.nodeA1].push_back({sp.pa.back(), sp.pb.back(), sp.pa.front(), sp.pb.front(), w});
     }
     for (const auto& [na, nb] : partnerNode) {
-        const C p0 = cx(keyA.node(na).pos), p1 = cx(keyB.node(nb).pos);
+        (void)nb;
+        const C p0 = cx(keyA.node(na).pos), p1 = nodeEndB.at(na);
         d_->nodeStart[na] = p0;
         auto it = incident.find(na);
         double alpha = 0, rho = 1;
@@ -336,7 +457,9 @@ std::vector<double> ownFractions(const Stroke& s)
 
 }  // namespace
 
-StrokeGraph InbetweenModel::frame(double t, std::vector<StrokeOrigin>* origins) const
+StrokeGraph InbetweenModel::frame(double t, std::vector<StrokeOrigin>* origins) const { return frame(t, origins, nullptr); }
+
+StrokeGraph InbetweenModel::frame(double t, std::vector<StrokeOrigin>* origins, std::vector<GuardedStroke>* guarded) const
 {
     const Impl& m = *d_;
     std::vector<Stroke> strokes;
@@ -357,6 +480,7 @@ StrokeGraph InbetweenModel::frame(double t, std::vector<StrokeOrigin>* origins) 
             s.points.push_back(vec(pts[k]));
             s.width.push_back((1 - t) * sp.wa[k] + t * sp.wb[k]);
         }
+        if (m.params.guard) m.guardStroke(sp, t, s, guarded);
         // Vertex k sits at fraction k / divisions of both resampled keys (6.3.3); B's were reversed
         // (closed: and rotated by one) and shifted as in the constructor.
         StrokeOrigin origin;

@@ -1,6 +1,8 @@
 // The artist's tools of BetweenIT (seed 6.4) on an inbetweening session.
 #include "toonalgo/inbetween/session.h"
 
+#include "toonalgo/inbetween/coverage.h"
+
 #include "toonalgo/core/arc_length.h"
 #include "toonalgo/core/build_nodes.h"
 #include "toonalgo/core/error.h"
@@ -20,6 +22,7 @@ namespace {
 struct IdPair {
     int a, b;
     bool reversed;
+    int shift = 0;  // closed strokes: B's loop start (StrokeMatch::shift)
 };
 
 // Closest point of a stroke to p: distance and arc length.
@@ -119,6 +122,7 @@ struct InbetweenSession::Impl {
     MatchParams mp;
     InterpolationParams ip;
     std::vector<IdPair> pairs;
+    GlobalMotion motion;  // of the automatic matching (Matching::motion)
     std::map<int, std::function<Vec2(double)>> trajectories;  // by key-A node id
     std::vector<double> timing = uniformTiming(3);
     bool haveBreakdown = false;
@@ -133,6 +137,7 @@ struct InbetweenSession::Impl {
     Matching toMatching() const
     {
         Matching m;
+        m.motion = motion;
         for (const IdPair& p : pairs) {
             const int a = A.findStroke(p.a), b = B.findStroke(p.b);
             if (a < 0 || b < 0) continue;
@@ -140,7 +145,8 @@ struct InbetweenSession::Impl {
             s.a = a;
             s.b = b;
             s.reversed = p.reversed;
-            s.error = strokeError(A.stroke(a), B.stroke(b), p.reversed, 0, mp.samples);
+            s.shift = A.stroke(a).closed && B.stroke(b).closed ? p.shift : 0;
+            s.error = strokeError(A.stroke(a), B.stroke(b), p.reversed, s.shift, mp.samples);
             m.pairs.push_back(s);
         }
         listUnmatched(A, B, m);
@@ -149,7 +155,7 @@ struct InbetweenSession::Impl {
     void fromMatching(const Matching& m)
     {
         pairs.clear();
-        for (const StrokeMatch& s : m.pairs) pairs.push_back({A.stroke(s.a).id, B.stroke(s.b).id, s.reversed});
+        for (const StrokeMatch& s : m.pairs) pairs.push_back({A.stroke(s.a).id, B.stroke(s.b).id, s.reversed, s.shift});
     }
 
     void rebuild()
@@ -207,7 +213,10 @@ InbetweenSession::InbetweenSession(StrokeGraph keyA, StrokeGraph keyB, MatchPara
     d_->B = std::move(keyB);
     d_->mp = match;
     d_->ip = interpolation;
-    autoMatch();
+    const Matching m = matchWithCoverage(d_->A, d_->B, d_->mp);
+    d_->motion = m.motion;
+    d_->fromMatching(m);
+    d_->rebuild();
 }
 
 InbetweenSession::~InbetweenSession() = default;
@@ -216,6 +225,8 @@ void InbetweenSession::autoMatch()
 {
     Matching m = d_->toMatching();
     extendMatching(d_->A, d_->B, d_->mp, m);
+    // A stroke whole in one key and split in the other: split it too and match the pieces (coverage.h).
+    if (d_->mp.coverSplits && coverStrokeSplits(d_->A, d_->B, m, d_->mp) > 0) extendMatching(d_->A, d_->B, d_->mp, m);
     d_->fromMatching(m);
     d_->rebuild();
 }
@@ -332,8 +343,8 @@ bool InbetweenSession::splitAlong(const Polyline& guide, double radius)
     const int newA = d_->A.stroke(d_->A.strokeCount() - 1).id, newB = d_->B.stroke(d_->B.strokeCount() - 1).id;
     d_->pairs.erase(d_->pairs.begin() + bestPair);
     // The first part of A goes with B's first part, or with its second part when B runs the other way.
-    d_->pairs.push_back({p.a, p.reversed ? newB : p.b, p.reversed});
-    d_->pairs.push_back({newA, p.reversed ? p.b : newB, p.reversed});
+    d_->pairs.push_back({p.a, p.reversed ? newB : p.b, p.reversed, 0});
+    d_->pairs.push_back({newA, p.reversed ? p.b : newB, p.reversed, 0});
     d_->rebuild();
     return true;
 }
@@ -532,13 +543,15 @@ void blendTrajectoriesAcrossKeys(std::vector<InbetweenSession*>& chain)
 
 StrokeGraph InbetweenSession::frame(double t) const { return frame(t, nullptr); }
 
-StrokeGraph InbetweenSession::frame(double t, std::vector<StrokeOrigin>* origins) const
+StrokeGraph InbetweenSession::frame(double t, std::vector<StrokeOrigin>* origins) const { return frame(t, origins, nullptr); }
+
+StrokeGraph InbetweenSession::frame(double t, std::vector<StrokeOrigin>* origins, std::vector<GuardedStroke>* guarded) const
 {
-    StrokeGraph f = d_->model->frame(t, origins);
+    StrokeGraph f = d_->model->frame(t, origins, guarded);
     if (!d_->haveBreakdown) return f;
     // Strokes the breakdown covers: A → breakdown before it, breakdown → B after it.
     const double tb = d_->breakdownT;
-    StrokeGraph part = t <= tb ? d_->before->frame(t / tb) : d_->after->frame((t - tb) / (1 - tb));
+    StrokeGraph part = t <= tb ? d_->before->frame(t / tb, nullptr, guarded) : d_->after->frame((t - tb) / (1 - tb), nullptr, guarded);
     std::vector<Stroke> strokes(f.strokes().begin(), f.strokes().end());
     for (Stroke s : part.strokes()) {
         if (t > tb) {  // the breakdown's ids → key A's

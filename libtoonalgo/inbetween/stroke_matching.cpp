@@ -4,6 +4,7 @@
 #include "toonalgo/core/arc_length.h"
 #include "toonalgo/core/point_kdtree.h"
 #include "toonalgo/core/resample.h"
+#include "stroke_samples.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,85 +13,12 @@
 namespace toonalgo {
 namespace {
 
-using C = std::complex<double>;
-C cx(const Vec2& p) { return {p.x(), p.y()}; }
+using namespace detail;
 
-struct Sampled {
-    std::vector<C> p;
-    double length = 0;
-    bool closed = false;
-};
-
-Sampled sample(const Stroke& s, int n)
-{
-    Sampled out;
-    out.closed = s.closed;
-    out.length = strokeLength(s);
-    const Stroke r = resampleCount(s, n);
-    for (const Vec2& q : r.points) out.p.push_back(cx(q));
-    return out;
-}
-
-double triangleArea(C a, C b, C c) { return 0.5 * std::abs(std::imag(std::conj(b - a) * (c - a))); }
-
-// E = (E_A + E_L²) / (L_A + L_B)², B taken reversed / shifted as asked.
-double errorOf(const Sampled& a, const Sampled& b, bool reversed, int shift)
-{
-    const int n = static_cast<int>(a.p.size());
-    if (n < 2 || static_cast<int>(b.p.size()) != n) return std::numeric_limits<double>::infinity();
-    std::vector<C> q(n);
-    for (int k = 0; k < n; ++k) {
-        int j = reversed ? (b.closed ? (n - k) % n : n - 1 - k) : k;
-        if (b.closed) j = (j + shift) % n;
-        q[k] = b.p[j];
-    }
-    // Endpoint alignment: the similarity taking B's ends onto A's (loops: the least-squares similarity).
-    C z(1, 0), t0(0, 0);
-    if (!a.closed) {
-        const C chordB = q[n - 1] - q[0], chordA = a.p[n - 1] - a.p[0];
-        if (std::abs(chordB) > 1e-12 && std::abs(chordA) > 1e-12) z = chordA / chordB;
-        t0 = a.p[0] - z * q[0];
-    } else {
-        C ca(0, 0), cb(0, 0);
-        for (int k = 0; k < n; ++k) { ca += a.p[k]; cb += q[k]; }
-        ca /= double(n);
-        cb /= double(n);
-        C num(0, 0);
-        double den = 0;
-        for (int k = 0; k < n; ++k) {
-            num += (a.p[k] - ca) * std::conj(q[k] - cb);
-            den += std::norm(q[k] - cb);
-        }
-        if (den > 1e-12) z = num / den;
-        t0 = ca - z * cb;
-    }
-    for (C& v : q) v = z * v + t0;
-    double area = 0;
-    const int quads = a.closed ? n : n - 1;
-    for (int k = 0; k < quads; ++k) {
-        const int k1 = (k + 1) % n;
-        area += triangleArea(a.p[k], a.p[k1], q[k1]) + triangleArea(a.p[k], q[k1], q[k]);
-    }
-    const double el = a.length - b.length;
-    const double sum = a.length + b.length;
-    return sum > 0 ? (area + el * el) / (sum * sum) : std::numeric_limits<double>::infinity();
-}
-
-// Mean squared displacement of corresponding samples over diag²: E is blind to position (and a straight
-// stroke matches its own reverse), so seeds and their orientation also prefer what moved least.
-double displacement(const Sampled& a, const Sampled& b, bool reversed, int shift, double diag)
-{
-    const int n = static_cast<int>(a.p.size());
-    double sum = 0;
-    for (int k = 0; k < n; ++k) {
-        int j = reversed ? (b.closed ? (n - k) % n : n - 1 - k) : k;
-        if (b.closed) j = (j + shift) % n;
-        sum += std::norm(a.p[k] - b.p[j]);
-    }
-    return sum / (n * diag * diag);
-}
-
-StrokeMatch align(const Sampled& a, const Sampled& b, int ia, int ib, bool anchored, double diag, double proximity, double* score = nullptr)
+// The best orientation (and loop shift) of b against a, by E + proximity·(residual displacement once a is
+// moved by the global motion z·p + c)/diag²; *score gets that sum.
+StrokeMatch align(const Sampled& a, const Sampled& b, int ia, int ib, bool anchored, double diag, double proximity, double* score = nullptr,
+                  C z = C(1, 0), C c = C(0, 0))
 {
     StrokeMatch best;
     best.a = ia;
@@ -100,10 +28,14 @@ StrokeMatch align(const Sampled& a, const Sampled& b, int ia, int ib, bool ancho
     if (score) *score = bestScore;
     if (a.closed != b.closed) return best;
     const int shifts = a.closed && !anchored ? static_cast<int>(a.p.size()) : 1;
+    // Ranked under the global motion: E of A moved (its scale change is the drawing's, not a difference)
+    // plus the residual displacement; the match keeps E itself.
+    const bool movedA = z != C(1, 0) || c != C(0, 0);
+    const Sampled am = movedA ? moved(a, z, c) : Sampled{};
     for (bool rev : {false, true})
         for (int s = 0; s < shifts; ++s) {
             const double e = errorOf(a, b, rev, s);
-            const double sc = e + proximity * displacement(a, b, rev, s, diag);
+            const double sc = (movedA ? errorOf(am, b, rev, s) : e) + proximity * residual(a, b, rev, s, z, c, diag);
             if (sc < bestScore) {
                 bestScore = sc;
                 best.error = e;
@@ -224,6 +156,12 @@ void extendMatching(const StrokeGraph& A, const StrokeGraph& B, const MatchParam
     for (const Stroke& s : A.strokes()) sa.push_back(sample(s, p.samples));
     for (const Stroke& s : B.strokes()) sb.push_back(sample(s, p.samples));
     const double diag = std::max(1.0, std::hypot(std::max(A.canvasWidth, B.canvasWidth), std::max(A.canvasHeight, B.canvasHeight)));
+    // Position-aware seeds (issue 14): the keys' global motion, when most of key A moves by one
+    // similarity, predicts where each stroke went; otherwise (articulated, non-rigid keys) plain proximity.
+    GlobalMotion motion;
+    if (p.globalMotion) motion = globalMotionOf(sa, sb, diag);
+    if (!motion.confident(p.minMotionShare)) motion = GlobalMotion{};
+    if (motion.confident(p.minMotionShare)) m.motion = motion;
     // Automatic seeds: every nearby pair scored once, then CTA from the best unmatched one, repeatedly.
     std::vector<Vec2> cb;
     for (const Stroke& s : B.strokes()) cb.push_back(centroid(s));
@@ -232,7 +170,7 @@ void extendMatching(const StrokeGraph& A, const StrokeGraph& B, const MatchParam
     const PointKdTree tree(cb);
     const size_t k = static_cast<size_t>(std::max(1, p.seedCandidates));
     for (int a = 0; a < A.strokeCount(); ++a) {
-        const Vec2 ca = centroid(A.stroke(a));
+        const Vec2 ca = motion.apply(centroid(A.stroke(a)));
         for (const auto& [nb, d2] : tree.nearest(ca, k)) {
             const int b = static_cast<int>(nb);
             const double d = (cb[b] - ca).norm() / diag;
@@ -241,7 +179,7 @@ void extendMatching(const StrokeGraph& A, const StrokeGraph& B, const MatchParam
             // E ≥ E_L²/(L_A + L_B)²: skip pairs whose lengths alone rule them out.
             if ((la - lb) * (la - lb) >= p.threshold * (la + lb) * (la + lb)) continue;
             double score = 0;
-            const StrokeMatch s = align(sa[a], sb[b], a, b, false, diag, p.proximity, &score);
+            const StrokeMatch s = align(sa[a], sb[b], a, b, false, diag, p.proximity, &score, motion.z, motion.c);
             if (s.error < p.threshold) candidates.push_back({score, s});
         }
     }

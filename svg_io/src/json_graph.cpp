@@ -196,8 +196,12 @@ StrokeGraph readJsonGraph(std::string_view input)
     return g;
 }
 
-std::string writeJsonGraph(const StrokeGraph& g)
+std::string writeJsonGraph(const StrokeGraph& g) { return writeJsonGraph(g, -1); }
+
+std::string writeJsonGraph(const StrokeGraph& g, int decimals)
 {
+    const double scale = decimals >= 0 ? std::pow(10.0, decimals) : 0.0;
+    auto num = [scale](double v) { return scale > 0 ? std::round(v * scale) / scale : v; };
     // One node or stroke per line: diff-friendly and still compact.
     std::string out = "{\"format\": \"toonalgo-graph\", \"version\": 1,\n";
     ojson canvas;
@@ -208,8 +212,8 @@ std::string writeJsonGraph(const StrokeGraph& g)
         const Node& n = g.node(i);
         ojson jn;
         jn["id"] = n.id;
-        jn["x"] = n.pos.x();
-        jn["y"] = n.pos.y();
+        jn["x"] = num(n.pos.x());
+        jn["y"] = num(n.pos.y());
         if (n.salient) jn["salient"] = true;
         out += (i ? ",\n  " : "\n  ") + jn.dump();
     }
@@ -222,9 +226,15 @@ std::string writeJsonGraph(const StrokeGraph& g)
         js["to"] = g.node(s.to).id;
         js["closed"] = s.closed;
         ojson pts = ojson::array();
-        for (const Vec2& p : s.points) pts.push_back({p.x(), p.y()});
+        for (const Vec2& p : s.points) pts.push_back({num(p.x()), num(p.y())});
         js["points"] = std::move(pts);
-        js["width"] = s.width;
+        if (scale > 0) {
+            ojson w = ojson::array();
+            for (double v : s.width) w.push_back(num(v));
+            js["width"] = std::move(w);
+        } else {
+            js["width"] = s.width;
+        }
         if (s.hasTime()) js["time"] = s.time;
         if (s.hasPressure()) js["pressure"] = s.pressure;
         if (!s.label.empty()) js["label"] = s.label;

@@ -13,10 +13,12 @@
 #pragma once
 
 #include "toonalgo/core/stroke_graph.h"
+#include "toonalgo/inbetween/stroke_guard.h"
 #include "toonalgo/inbetween/stroke_matching.h"
 
 #include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace toonalgo {
@@ -30,6 +32,17 @@ struct InterpolationParams {
     int minVertices = 8;
     int maxVertices = 1024;
     bool holdUnmatched = true;  // unmatched strokes are held from the nearer key
+    // No wild inbetweens: every interpolated stroke is checked (stroke_guard.h); one that fails is replaced
+    // by safeInbetween (then linearInbetween) and reported.
+    bool guard = true;
+    StrokeGuardParams guardParams;
+};
+
+// An inbetween stroke the guard replaced: key strokes (ids), why, and by what ("safe" or "linear").
+struct GuardedStroke {
+    int strokeA = -1, strokeB = -1;
+    double t = 0;
+    std::string reason, fallback;
 };
 
 // Where a stroke of an inbetween comes from, so that data tied to the keys' strokes (an OpenToonz
@@ -51,6 +64,8 @@ public:
     StrokeGraph frame(double t) const;
     // The same, with the origin of each of its strokes (origins->at(i) for stroke i).
     StrokeGraph frame(double t, std::vector<StrokeOrigin>* origins) const;
+    // The same, also listing the strokes the guard replaced (appended to *guarded).
+    StrokeGraph frame(double t, std::vector<StrokeOrigin>* origins, std::vector<GuardedStroke>* guarded) const;
     // Position of key A's node `node` at t (its spiral); throws for nodes no matched stroke touches.
     Vec2 nodeAt(int node, double t) const;
     // The nodes that move (touched by matched strokes), as indices into key A.

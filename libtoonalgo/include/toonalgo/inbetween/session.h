@@ -65,6 +65,8 @@ public:
     // The same, with where each stroke comes from (InbetweenModel::frame); strokes a breakdown drew
     // have no origin in the keys (−1).
     StrokeGraph frame(double t, std::vector<StrokeOrigin>* origins) const;
+    // The same, also listing the strokes the wild-inbetween guard replaced (appended to *guarded).
+    StrokeGraph frame(double t, std::vector<StrokeOrigin>* origins, std::vector<GuardedStroke>* guarded) const;
     std::vector<StrokeGraph> frames() const;  // at timing()
     const StrokeGraph& key(Key k) const;
     Matching matching() const;                // indices into the current keys

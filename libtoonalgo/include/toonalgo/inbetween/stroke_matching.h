@@ -8,6 +8,7 @@
 #pragma once
 
 #include "toonalgo/core/stroke_graph.h"
+#include "toonalgo/inbetween/global_motion.h"
 
 #include <vector>
 
@@ -30,11 +31,23 @@ struct MatchParams {
     double seedRadius = 0.25;
     double proximity = 1.0;
     int seedCandidates = 16;  // per stroke of A, only this many nearest strokes of B (by centroid) are scored
+    // Position-aware correspondence (issue 14): when one similarity (global_motion.h) explains at least
+    // minMotionShare of key A's arc length, candidates are looked for where it takes each stroke and the
+    // proximity term measures the residual displacement under it, so that of two identical strokes the
+    // one that moved less than the drawing wins. false: the plain proximity above (the earlier default).
+    bool globalMotion = true;
+    double minMotionShare = 0.5;
+    // Sessions: a stroke whole in one key and split in the other is split too and matched piece by piece
+    // (coverage.h). false: it stays a partial match and the merge/split tools are the artist's.
+    bool coverSplits = true;
 };
 
 struct Matching {
     std::vector<StrokeMatch> pairs;
     std::vector<int> unmatchedA, unmatchedB;
+    // The keys' global motion when one similarity explains most of them (share ≥ minMotionShare), else
+    // share 0: the interpolation then places a loop's start where the motion takes key A's.
+    GlobalMotion motion;
     int partner(int a) const;  // index into pairs of the match of A's stroke a, or −1
 };
 

@@ -14,5 +14,8 @@ namespace toonalgo {
 
 StrokeGraph readJsonGraph(std::string_view text);
 std::string writeJsonGraph(const StrokeGraph& graph);
+// The same with node positions, points and widths rounded to `decimals` places (computed drawings such as
+// inbetweens, whose digits past 1/1000 px carry nothing): files several times smaller. decimals < 0: exact.
+std::string writeJsonGraph(const StrokeGraph& graph, int decimals);
 
 }  // namespace toonalgo
