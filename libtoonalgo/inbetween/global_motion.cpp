@@ -33,25 +33,7 @@ Shape shapeOf(const Sampled& s)
 // The least-squares similarity taking a's samples onto b's (oriented and shifted): b ≈ z·a + c.
 void fitSimilarity(const Sampled& a, const Sampled& b, bool reversed, int shift, C& z, C& c)
 {
-    const int n = static_cast<int>(a.p.size());
-    std::vector<C> q(n);
-    for (int k = 0; k < n; ++k) {
-        int j = reversed ? (b.closed ? (n - k) % n : n - 1 - k) : k;
-        if (b.closed) j = (j + shift) % n;
-        q[k] = b.p[j];
-    }
-    C ca(0, 0), cb(0, 0);
-    for (int k = 0; k < n; ++k) { ca += a.p[k]; cb += q[k]; }
-    ca /= double(n);
-    cb /= double(n);
-    C num(0, 0);
-    double den = 0;
-    for (int k = 0; k < n; ++k) {
-        num += (q[k] - cb) * std::conj(a.p[k] - ca);
-        den += std::norm(a.p[k] - ca);
-    }
-    z = den > 1e-18 ? num / den : C(1, 0);
-    c = cb - z * ca;
+    leastSquaresSimilarity(a.p, oriented(b, reversed, shift), 1e-18, z, c);
 }
 
 struct Scene {

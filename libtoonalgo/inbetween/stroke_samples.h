@@ -34,17 +34,44 @@ inline Sampled sample(const Stroke& s, int n)
 
 inline double triangleArea(C a, C b, C c) { return 0.5 * std::abs(std::imag(std::conj(b - a) * (c - a))); }
 
-// E = (E_A + E_L²) / (L_A + L_B)², B taken reversed / shifted as asked.
-inline double errorOf(const Sampled& a, const Sampled& b, bool reversed, int shift)
+// B's samples in the order that corresponds to A's: reversed, and for loops started `shift` samples later.
+inline std::vector<C> oriented(const Sampled& b, bool reversed, int shift)
 {
-    const int n = static_cast<int>(a.p.size());
-    if (n < 2 || static_cast<int>(b.p.size()) != n) return std::numeric_limits<double>::infinity();
+    const int n = static_cast<int>(b.p.size());
     std::vector<C> q(n);
     for (int k = 0; k < n; ++k) {
         int j = reversed ? (b.closed ? (n - k) % n : n - 1 - k) : k;
         if (b.closed) j = (j + shift) % n;
         q[k] = b.p[j];
     }
+    return q;
+}
+
+// The least-squares similarity to ≈ z·from + c of corresponding points (z stays 1 when the points of
+// `from` spread less than minSpread, their summed squared distance to their centroid).
+inline void leastSquaresSimilarity(const std::vector<C>& from, const std::vector<C>& to, double minSpread, C& z, C& c)
+{
+    const int n = static_cast<int>(from.size());
+    C cf(0, 0), ct(0, 0);
+    for (int k = 0; k < n; ++k) { ct += to[k]; cf += from[k]; }
+    cf /= double(n);
+    ct /= double(n);
+    C num(0, 0);
+    double den = 0;
+    for (int k = 0; k < n; ++k) {
+        num += (to[k] - ct) * std::conj(from[k] - cf);
+        den += std::norm(from[k] - cf);
+    }
+    z = den > minSpread ? num / den : C(1, 0);
+    c = ct - z * cf;
+}
+
+// E = (E_A + E_L²) / (L_A + L_B)², B taken reversed / shifted as asked.
+inline double errorOf(const Sampled& a, const Sampled& b, bool reversed, int shift)
+{
+    const int n = static_cast<int>(a.p.size());
+    if (n < 2 || static_cast<int>(b.p.size()) != n) return std::numeric_limits<double>::infinity();
+    std::vector<C> q = oriented(b, reversed, shift);
     // Endpoint alignment: the similarity taking B's ends onto A's (loops: the least-squares similarity).
     C z(1, 0), t0(0, 0);
     if (!a.closed) {
@@ -52,18 +79,7 @@ inline double errorOf(const Sampled& a, const Sampled& b, bool reversed, int shi
         if (std::abs(chordB) > 1e-12 && std::abs(chordA) > 1e-12) z = chordA / chordB;
         t0 = a.p[0] - z * q[0];
     } else {
-        C ca(0, 0), cb(0, 0);
-        for (int k = 0; k < n; ++k) { ca += a.p[k]; cb += q[k]; }
-        ca /= double(n);
-        cb /= double(n);
-        C num(0, 0);
-        double den = 0;
-        for (int k = 0; k < n; ++k) {
-            num += (a.p[k] - ca) * std::conj(q[k] - cb);
-            den += std::norm(q[k] - cb);
-        }
-        if (den > 1e-12) z = num / den;
-        t0 = ca - z * cb;
+        leastSquaresSimilarity(q, a.p, 1e-12, z, t0);
     }
     for (C& v : q) v = z * v + t0;
     double area = 0;
