@@ -31,7 +31,10 @@ add_library(toonalgo STATIC
     hybrid/stroke_boundary.cpp
     hybrid/textured_drawings.cpp
     inbetween/composite_interpolation.cpp
+    inbetween/coverage.cpp
+    inbetween/global_motion.cpp
     inbetween/session.cpp
+    inbetween/stroke_guard.cpp
     inbetween/stroke_matching.cpp
     render/raster.cpp
     render/render.cpp
