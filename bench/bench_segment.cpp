@@ -4,6 +4,12 @@
 //       scaling curve (segments vs precompute/solve/re-solve time) and a 1024×1024 LazyBrush mask
 //   bench_segment strokestrip DIR [--max N]
 //       StrokeStrip sketches (ground truth: cluster ids): the largest clusters are scribbled
+//   bench_segment families [--drawings N] [--half dev|test|all] [--sizes 512,1024,2048]
+//       generated hard families (segment_families.h): ours, --preset seed and nearest scribble, mean and worst
+//   bench_segment sweep [--drawings N] [--rounds R] [--plot OUT.png]
+//       single-parameter sweeps (Fig. 5.15) fitted on the dev half, reported on the test half
+//   bench_segment picture FAMILY SEED OUT.png [--size S] [--param …]
+//       one generated drawing: truth, ours, --preset seed, nearest scribble
 //   bench_segment hanzi DIR [--max N]
 //       hanzi-writer-data glyphs (ground truth: radStrokes vs the rest), medians drawn as overdrawn
 //       sketchy strokes, stroke order as time (DIR: …/hanzi/package, from scripts/fetch-datasets.sh)
@@ -11,6 +17,8 @@
 // Simulated scribbles: a rough pass (jitter σ = 2 px, smoothed) along the middle 60% of a target
 // stroke, drawn fast (1.5 px/ms) or slow (0.2 px/ms). The baseline gives each stroke the label of the
 // nearest scribble point. Accuracy = share of strokes whose label matches the ground truth.
+#include "segment_sweep.h"
+
 #include "toonalgo/core/arc_length.h"
 #include "toonalgo/core/build_nodes.h"
 #include "toonalgo/core/resample.h"
@@ -25,6 +33,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -37,11 +46,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// CPU time of the (single-threaded) process in ms: the machine is shared, wall time is not the code's.
 double ms(const std::function<void()>& f)
 {
-    const auto t0 = std::chrono::steady_clock::now();
+    timespec a{}, b{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &a);
     f();
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &b);
+    return 1e3 * (b.tv_sec - a.tv_sec) + 1e-6 * (b.tv_nsec - a.tv_nsec);
 }
 
 // A rough pass along the middle 60 % of `target`.
@@ -79,22 +91,25 @@ std::vector<std::string> nearestBaseline(const StrokeGraph& g, const std::vector
 }
 
 struct Score {
-    double ours = 0, oursNoTime = 0, oursNoBackground = 0, baseline = 0, background = 0;
+    double ours = 0, oursNoTime = 0, seed = 0, baseline = 0, background = 0, worstOurs = 1, worstBaseline = 1;
     int cases = 0;
-    void add(double a, double b, double nb, double c, double bg)
+    void add(double a, double b, double sd, double c, double bg)
     {
         ours += a;
-        oursNoBackground += nb;
+        seed += sd;
         oursNoTime += b;
         baseline += c;
         background += bg;
+        worstOurs = std::min(worstOurs, a);
+        worstBaseline = std::min(worstBaseline, c);
         ++cases;
     }
     void print(const char* name) const
     {
         if (!cases) return;
-        std::printf("  %-34s %5d cases | ours %.3f (%.3f left to background) | without time %.3f | B = 0 %.3f | nearest scribble %.3f\n",
-                    name, cases, ours / cases, background / cases, oursNoTime / cases, oursNoBackground / cases, baseline / cases);
+        std::printf("  %-34s %5d cases | ours %.3f (worst %.3f) | without time %.3f | --preset seed %.3f (%.3f left to background) | nearest "
+                    "scribble %.3f (worst %.3f)\n",
+                    name, cases, ours / cases, worstOurs, oursNoTime / cases, seed / cases, background / cases, baseline / cases, worstBaseline);
     }
 };
 
@@ -105,14 +120,12 @@ double accuracy(const std::vector<std::string>& got, const std::vector<std::stri
     return truth.empty() ? 1.0 : double(ok) / truth.size();
 }
 
-// Runs one labelling case: ground truth per stroke, scribbles (stroke, label).
+// Runs one labelling case: ground truth per stroke, scribbles (stroke, label). Ours is the calibrated
+// default; "background" is the share the seed's energy leaves to the background label.
 void runCase(const StrokeGraph& g, const std::vector<std::string>& truth, const std::vector<std::pair<Stroke, std::string>>& scribbles,
              Locality locality, Score& score)
 {
-    auto solve = [&](bool useTime, double background = ScribbleParams().background) {
-        ScribbleParams p;
-        p.useTime = useTime;
-        p.background = background;
+    auto solve = [&](ScribbleParams p) {
         SmartScribbles solver(g, p);
         for (const auto& [s, l] : scribbles) solver.addScribble(s, l, locality);
         const Labeling lab = solver.solve();
@@ -120,9 +133,11 @@ void runCase(const StrokeGraph& g, const std::vector<std::string>& truth, const 
         for (int l : lab.strokeLabel) out.push_back(lab.labels[l]);
         return out;
     };
-    const std::vector<std::string> ours = solve(true);
-    const double bg = static_cast<double>(std::count(ours.begin(), ours.end(), std::string())) / std::max<size_t>(1, ours.size());
-    score.add(accuracy(ours, truth), accuracy(solve(false), truth), accuracy(solve(true, 0.0), truth),
+    ScribbleParams noTime = ScribbleParams::calibrated();
+    noTime.useTime = false;
+    const std::vector<std::string> seed = solve(ScribbleParams::seed());
+    const double bg = static_cast<double>(std::count(seed.begin(), seed.end(), std::string())) / std::max<size_t>(1, seed.size());
+    score.add(accuracy(solve(ScribbleParams::calibrated()), truth), accuracy(solve(noTime), truth), accuracy(seed, truth),
               accuracy(nearestBaseline(g, scribbles), truth), bg);
 }
 
@@ -156,7 +171,7 @@ StrokeGraph synthetic(int segmentsWanted, unsigned seed)
 
 int speed()
 {
-    std::printf("Smart Scribbles scaling (synthetic sketch, 1200 px artboard, 4 scribbles / 2 labels, single thread)\n");
+    std::printf("Smart Scribbles scaling (synthetic sketch, 1200 px artboard, 4 scribbles / 2 labels, single thread, CPU time)\n");
     std::printf("%10s %10s %14s %12s %16s\n", "segments", "pairs", "precompute ms", "solve ms", "+1 scribble ms");
     for (int n : {2000, 5000, 10000, 20000, 40000}) {
         const StrokeGraph g = synthetic(n, 7);
@@ -322,9 +337,42 @@ int main(int argc, char** argv)
     int maxItems = 1000000;
     for (int i = 1; i + 1 < argc; ++i)
         if (std::string(argv[i]) == "--max") maxItems = std::atoi(argv[i + 1]);
+    auto option = [&](const std::string& name, const std::string& fallback) {
+        for (int i = 1; i + 1 < argc; ++i)
+            if (argv[i] == name) return std::string(argv[i + 1]);
+        return fallback;
+    };
+    // --param NAME=VALUE (repeatable) on top of the calibrated preset, for families and sweep.
+    ScribbleParams ours = ScribbleParams::calibrated();
+    for (int i = 1; i + 1 < argc; ++i)
+        if (std::string(argv[i]) == "--param") {
+            const std::string kv = argv[i + 1];
+            const size_t eq = kv.find('=');
+            if (eq == std::string::npos) { std::fprintf(stderr, "--param NAME=VALUE\n"); return 2; }
+            ours.set(kv.substr(0, eq), std::stod(kv.substr(eq + 1)));
+        }
+    if (mode == "families") {
+        std::vector<double> sizes;
+        const std::string list = option("--sizes", "512,1024,2048");
+        for (size_t a = 0; a < list.size();) {
+            const size_t b = std::min(list.find(',', a), list.size());
+            sizes.push_back(std::stod(list.substr(a, b - a)));
+            a = b + 1;
+        }
+        return bench::families(sizes, std::stoi(option("--drawings", "10")), option("--half", "test"), ours);
+    }
+    if (mode == "picture" && argc > 4) {
+        for (bench::Family f : bench::allFamilies())
+            if (bench::familyName(f) == argv[2])
+                return bench::picture(f, std::stod(option("--size", "1024")), static_cast<unsigned>(std::stoi(argv[3])), argv[4], ours);
+        std::fprintf(stderr, "unknown family '%s'\n", argv[2]);
+        return 2;
+    }
+    if (mode == "sweep") return bench::sweep(std::stoi(option("--drawings", "8")), std::stoi(option("--rounds", "1")), option("--plot", ""), ours);
     if (mode == "speed") return speed();
     if (mode == "strokestrip" && argc > 2) return strokestrip(argv[2], maxItems);
     if (mode == "hanzi" && argc > 2) return hanzi(argv[2], maxItems);
-    std::fprintf(stderr, "usage: bench_segment speed | strokestrip DIR [--max N] | hanzi DIR [--max N]\n");
+    std::fprintf(stderr, "usage: bench_segment speed | families [--drawings N] [--half dev|test|all] [--sizes A,B] | sweep [--drawings N]\n"
+                         "       [--rounds R] [--plot OUT.png] | picture FAMILY SEED OUT.png [--size S] | strokestrip DIR [--max N] | hanzi DIR [--max N]\n");
     return 2;
 }

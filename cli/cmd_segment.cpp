@@ -59,6 +59,8 @@ int runSegment(const Argv& argv)
              "layer per label in a group named after the source layer (with --masks, area masks as paint layers)");
     a.option("--locality", "MODE", "global, local or speed (eq. 5.7, from the scribble's timing)", "global");
     a.flag("--no-time", "drop the time term from the smoothness (seed Fig. 5.16)");
+    a.option("--preset", "NAME", "calibrated (the normalised energy fitted on bench families) or seed (Table 5.1 literally)", "calibrated");
+    a.flag("--keep-unlabelled", "let the background label keep strokes far from every scribble (always so with local scribbles)");
     a.flag("--split", "split strokes where the label changes instead of taking the majority label");
     a.flag("--recolor", "colour each stroke like its label's scribbles");
     a.flag("--layers", "move each label to its own layer");
@@ -84,7 +86,8 @@ int runSegment(const Argv& argv)
     if (!kra) formatFromPath(out);
     if (a.has("--preview")) refuseOverwrite(a.get("--preview"), inputs);
 
-    ScribbleParams params;
+    ScribbleParams params = ScribbleParams::preset(a.get("--preset"));
+    if (a.has("--keep-unlabelled")) params.alwaysBackground = true;
     for (const std::string& kv : a.all("--param")) {
         const size_t eq = kv.find('=');
         if (eq == std::string::npos) throw UsageError{"--param expects NAME=VALUE, got '" + kv + "'"};

@@ -22,6 +22,8 @@ void writeLabelLayers(KraDocument& doc, const StrokeGraph& labelled, const std::
                       const std::string& source, bool masks, const ProgressFn& progress)
 {
     const std::string group = source + " labels";
+    // Layers are named as people read the labels: a scribble colour "#e6194b" becomes "red".
+    const std::vector<std::string> names = readableLabels(std::vector<std::string>(labels.begin() + std::min<size_t>(1, labels.size()), labels.end()));
     for (size_t l = 1; l < labels.size(); ++l) {  // label 0 is the background
         reportProgress(progress, static_cast<double>(l) / labels.size(), "layers");
         const std::string& label = labels[l];
@@ -37,7 +39,7 @@ void writeLabelLayers(KraDocument& doc, const StrokeGraph& labelled, const std::
         g.canvasWidth = labelled.canvasWidth;
         g.canvasHeight = labelled.canvasHeight;
         for (Stroke& s : strokes) g.addStrokeWithNodes(std::move(s));
-        doc.addVectorLayer(label, g, group);
+        doc.addVectorLayer(names[l - 1], g, group);
         if (!masks) continue;
         LazyBrushParams lp;
         lp.scale = static_cast<double>(doc.width()) / std::max(1.0, labelled.canvasWidth);
@@ -50,7 +52,7 @@ void writeLabelLayers(KraDocument& doc, const StrokeGraph& labelled, const std::
                 bgra.at<cv::Vec4b>(y, x) = cv::Vec4b(static_cast<uchar>(std::lround(255 * colour.b)), static_cast<uchar>(std::lround(255 * colour.g)),
                                                      static_cast<uchar>(std::lround(255 * colour.r)), m);
             }
-        doc.addPaintLayer(label + " area", bgra, group);
+        doc.addPaintLayer(names[l - 1] + " area", bgra, group);
     }
 }
 

@@ -54,3 +54,6 @@ target_compile_definitions(test_krita_plugin PRIVATE TOONALGO_PYTHON_MODULE="${_
                                                      TOONALGO_BINARY_DIR="${CMAKE_BINARY_DIR}")
 # Alone: real Krita under Xvfb is heavy, and its windows should not race another test's display.
 set_tests_properties(test_krita_plugin PROPERTIES TIMEOUT 400 RUN_SERIAL TRUE)
+# The Smart Scribbles tests score generated sketches (bench/segment_families: the bench's hard families).
+target_sources(test_smart_scribbles PRIVATE ${PROJECT_SOURCE_DIR}/bench/segment_families.cpp)
+target_include_directories(test_smart_scribbles PRIVATE ${PROJECT_SOURCE_DIR}/bench)

@@ -170,9 +170,12 @@ private Q_SLOTS:
         }
         QVERIFY2(same >= nextStrokes.size() * 9 / 10, qPrintable(QString("%1 of %2").arg(same).arg(nextStrokes.size())));
 
-        // SVG scribbles: colour or data-label is the label; --split keeps the graph valid.
+        // SVG scribbles: colour or data-label is the label; --split keeps the graph valid. The seed's energy:
+        // its local "hand" scribble lies 5–10 px off the strokes of this 283 px drawing, beyond the calibrated
+        // local reach (σ 10 px at 1200 px = 2.4 px here).
         const QString svgOut = dir.path() + "/labelled.svg";
-        const auto s2 = run(cli, {"segment", samples + "/strokestrip/phone.scap", "--scribbles", data + "/svg/phone_scribbles.svg", "-o", svgOut, "--split"});
+        const auto s2 = run(cli, {"segment", samples + "/strokestrip/phone.scap", "--scribbles", data + "/svg/phone_scribbles.svg", "-o", svgOut, "--split",
+                                  "--preset", "seed"});
         QVERIFY2(s2.exitCode == 0, qPrintable(s2.err));
         const auto info = run(cli, {"info", svgOut, "--json"});
         const QJsonObject i = QJsonDocument::fromJson(info.out.toUtf8()).object();
@@ -623,12 +626,12 @@ private Q_SLOTS:
         QVERIFY2(s.exitCode == 0, qPrintable(s.err));
         const toonalgo::KraDocument sd = toonalgo::KraDocument::read((dir.path() + "/s.kra").toStdString());
         QCOMPARE(sd.layer("Pencil labels").nodeType, std::string("grouplayer"));
-        const toonalgo::StrokeGraph left = sd.vectorLayer("Pencil labels/#ff0000"), right = sd.vectorLayer("Pencil labels/#0000ff");
+        const toonalgo::StrokeGraph left = sd.vectorLayer("Pencil labels/red"), right = sd.vectorLayer("Pencil labels/blue");
         QCOMPARE(left.strokeCount(), 4);
         QCOMPARE(right.strokeCount(), 4);
         for (const toonalgo::Stroke& st : left.strokes()) QVERIFY(st.points[0].x() < 100);
         QCOMPARE(sd.vectorLayer("Pencil").strokeCount(), 8);  // the original is kept
-        QCOMPARE(sd.layer("Pencil labels/#ff0000 area").nodeType, std::string("paintlayer"));
+        QCOMPARE(sd.layer("Pencil labels/red area").nodeType, std::string("paintlayer"));
         const auto bad = run(cli, {"segment", dir.path() + "/in.kra", "--layer", "Pencil", "-o", dir.path() + "/t.kra"});
         QCOMPARE(bad.exitCode, 2);
         QVERIFY(bad.err.contains("--scribbles-layer"));

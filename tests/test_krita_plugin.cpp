@@ -123,11 +123,11 @@ private Q_SLOTS:
         // Krita saved it: our reader finds the plugin's layers with the right shapes.
         const KraDocument out = KraDocument::read((dir.path() + "/out.kra").toStdString());
         QCOMPARE(out.layer("Pencil labels").nodeType, std::string("grouplayer"));
-        const StrokeGraph left = out.vectorLayer("Pencil labels/#ff0000"), right = out.vectorLayer("Pencil labels/#0000ff");
+        const StrokeGraph left = out.vectorLayer("Pencil labels/red"), right = out.vectorLayer("Pencil labels/blue");
         QCOMPARE(left.strokeCount(), 4);
         QCOMPARE(right.strokeCount(), 4);
         for (const Stroke& s : left.strokes()) QVERIFY(s.points.front().x() < 100);
-        QCOMPARE(out.layer("Pencil labels/#ff0000 area").nodeType, std::string("paintlayer"));
+        QCOMPARE(out.layer("Pencil labels/red area").nodeType, std::string("paintlayer"));
         QCOMPARE(out.vectorLayer("Pencil").strokeCount(), 8);  // the original is untouched
         QCOMPARE(out.vectorLayer("Ink centerlines").strokeCount(), 3);
         QCOMPARE(result["vectorized_strokes"].toInt(), 3);

@@ -4,9 +4,14 @@
 #include "toonalgo/core/build_nodes.h"
 #include "toonalgo/core/validate.h"
 #include "toonalgo/io/graph_file.h"
+#include "toonalgo/core/color.h"
 #include "toonalgo/segment/smart_scribbles.h"
 
+#include "segment_families.h"
+
 #include <QTest>
+
+#include <cmath>
 
 #include <map>
 #include <random>
@@ -100,7 +105,8 @@ private Q_SLOTS:
 
     void speedLocality()
     {
-        SmartScribbles solver(drawing({vertical(100, 300, 700, 0)}));
+        // Eq. 5.7 with the seed's σ_prox data range [10, 90] px.
+        SmartScribbles solver(drawing({vertical(100, 300, 700, 0)}), ScribbleParams::seed());
         Stroke fast = scribble(100, 300, 700, "x"), slow = fast;
         fast.time.clear();
         slow.time.clear();
@@ -143,12 +149,192 @@ private Q_SLOTS:
 
     void noScribblesOrOneLabelIsValid()
     {
+        // Without scribbles everything is background. One global scribble: the calibrated energy labels every
+        // stroke (nobody asked for locality); the seed's background B keeps the far stroke; so does
+        // keep-unlabelled (alwaysBackground) and a local scribble.
         std::vector<Stroke> s{vertical(100, 100, 500, 0), vertical(800, 100, 500, 9000)};
         SmartScribbles solver(drawing(s));
         const Labeling none = solver.solve();
         QCOMPARE(strokeLabels(none), (std::vector<std::string>{"", ""}));
         solver.addScribble(scribble(100, 200, 400, "only"), "only");
+        QCOMPARE(strokeLabels(solver.solve()), (std::vector<std::string>{"only", "only"}));
+        QVERIFY(!solver.solve().backgroundActive);
+        solver.clearScribbles();
+        solver.addScribble(scribble(100, 200, 400, "only"), "only", Locality::Local);
         QCOMPARE(strokeLabels(solver.solve()), (std::vector<std::string>{"only", ""}));
+        SmartScribbles seed(drawing(s), ScribbleParams::seed());
+        seed.addScribble(scribble(100, 200, 400, "only"), "only");
+        QCOMPARE(strokeLabels(seed.solve()), (std::vector<std::string>{"only", ""}));
+        ScribbleParams keep = ScribbleParams::calibrated();
+        keep.alwaysBackground = true;
+        SmartScribbles kept(drawing(s), keep);
+        kept.addScribble(scribble(100, 200, 400, "only"), "only");
+        QCOMPARE(strokeLabels(kept.solve()), (std::vector<std::string>{"only", ""}));
+    }
+
+    void seedPresetIsTheLiteralEnergy()
+    {
+        // A drawing small enough that every pair is a neighbour (min_weight 0): the seed preset's reported
+        // E(φ) is eq. 5.1–5.6 with Table 5.1 recomputed here from the segments, and with one label plus the
+        // background its single binary cut is the exact minimum (checked by enumerating all 2^n labellings).
+        std::vector<Stroke> s{vertical(100, 300, 330, 0), vertical(112, 300, 330, 600), vertical(140, 300, 335, 4000)};
+        ScribbleParams p = ScribbleParams::seed();
+        p.minWeight = 0;
+        SmartScribbles solver(drawing(s), p);
+        const std::vector<Segment>& seg = solver.segments();
+        const int n = static_cast<int>(seg.size());
+        QVERIFY2(n >= 12 && n <= 20, qPrintable(QString::number(n)));
+        QCOMPARE(solver.neighbourPairs(), static_cast<size_t>(n * (n - 1) / 2));
+        Stroke sc = scribble(103, 305, 325, "x");
+        solver.addScribble(sc, "x", Locality::Local);
+        const Labeling l = solver.solve();
+
+        auto delta = [](double g, double sigma) { return std::exp(-g * g / (sigma * sigma)); };  // eq. 5.3
+        SegmentOptions so;
+        so.length = 5;
+        so.curvatureWindow = 2;
+        so.radiusCap = 1200;
+        const std::vector<Segment> rs = makeStrokeSegments(sc, 0, so);
+        std::vector<double> affinity(n, 0.0);
+        for (int i = 0; i < n; ++i)
+            for (const Segment& r : rs)  // eq. 5.5 with 5.6 (σ_prox = 10 px, local)
+                affinity[i] = std::max(affinity[i], delta((seg[i].p - r.p).norm(), 10) / 10 * delta(1 - std::abs(seg[i].d.dot(r.d)), 0.1) *
+                                                        delta((seg[i].curvature - r.curvature).norm(), 0.25));
+        auto V = [&](int i, int j) {  // eq. 5.2
+            const double ra = std::max(seg[i].radius, 1e-9), rb = std::max(seg[j].radius, 1e-9);
+            return delta((seg[i].p - seg[j].p).norm(), 100) * delta(1 - std::abs(seg[i].d.dot(seg[j].d)), 0.5) *
+                   delta(1 - std::min(ra, rb) / std::max(ra, rb), 0.1) * delta(seg[i].time - seg[j].time, 1000);
+        };
+        auto energy = [&](const std::vector<int>& phi) {  // eq. 5.1, label 1 = "x", 0 = background (A = B = 1e-4)
+            double e = 0;
+            for (int i = 0; i < n; ++i) {
+                e += 4.0 * (1 - (phi[i] ? affinity[i] : 1e-4));
+                for (int j = i + 1; j < n; ++j) e += phi[i] != phi[j] ? V(i, j) : 0;
+            }
+            return e;
+        };
+        QVERIFY(std::abs(energy(l.segmentLabel) - l.energy) < 1e-9);
+        double best = 1e300;
+        for (int mask = 0; mask < (1 << n); ++mask) {
+            std::vector<int> phi(n);
+            for (int i = 0; i < n; ++i) phi[i] = (mask >> i) & 1;
+            best = std::min(best, energy(phi));
+        }
+        QVERIFY2(std::abs(best - l.energy) < 1e-9, qPrintable(QString("%1 vs %2").arg(best).arg(l.energy)));
+        QVERIFY(l.backgroundActive);
+        // The local scribble over the first stroke: it is labelled, the stroke 40 px away is not.
+        const auto labels = strokeLabels(l);
+        QCOMPARE(labels.front(), std::string("x"));
+        QCOMPARE(labels.back(), std::string());
+    }
+
+    void waitersLegsOnlyTimeSeparates()
+    {
+        // Generated waiter's legs: two long legs 2 px apart, drawn seconds apart, each scribbled only at its own
+        // far end. With time the calibrated energy separates them; without time it cannot, and neither can
+        // the nearest scribble.
+        double with = 0, without = 0, nearest = 0;
+        const int cases = 4;
+        for (unsigned seed = 0; seed < cases; ++seed) {
+            const bench::LabelledCase c = bench::makeCase(bench::Family::WaitersLegs, 1024, 100 + seed);
+            for (bool useTime : {true, false}) {
+                ScribbleParams p = ScribbleParams::calibrated();
+                p.useTime = useTime;
+                SmartScribbles solver(c.drawing, p);
+                for (const auto& [sc, label] : c.scribbles) solver.addScribble(sc, label);
+                (useTime ? with : without) += bench::lengthAccuracy(c.drawing, strokeLabels(solver.solve()), c.truth) / cases;
+            }
+            nearest += bench::lengthAccuracy(c.drawing, bench::nearestScribbleLabels(c.drawing, c.scribbles), c.truth) / cases;
+        }
+        qInfo("waiter's legs: with time %.3f, without %.3f, nearest scribble %.3f", with, without, nearest);
+        QVERIFY(with >= 0.95);
+        QVERIFY(without <= with - 0.15);
+        QVERIFY(nearest <= with - 0.15);
+    }
+
+    void clutterKnownAnswer()
+    {
+        // Two overlapping circles, each drawn in two passes before the other, one scribble each along the
+        // part of its circle outside the other: every stroke has one right label.
+        std::vector<Stroke> s;
+        std::vector<std::string> truth;
+        double t = 0;
+        for (int c = 0; c < 2; ++c)
+            for (int pass = 0; pass < 2; ++pass) {
+                Stroke st;
+                for (int k = 0; k <= 180; ++k) {
+                    const double a = 2 * M_PI * k / 180 + pass;
+                    st.points.emplace_back(500 + 160 * c + (200 + 1.5 * pass) * std::cos(a), 600 + (200 + 1.5 * pass) * std::sin(a));
+                    st.time.push_back(t += 7);
+                }
+                st.width.assign(st.points.size(), 2.0);
+                s.push_back(st);
+                truth.push_back(c ? "right" : "left");
+                t += 300;
+            }
+        SmartScribbles solver(drawing(s));
+        for (int c = 0; c < 2; ++c) {
+            Stroke sc;
+            for (int k = 0; k <= 30; ++k) {
+                const double a = (c ? 0.0 : M_PI) + (k - 15) * 0.04;
+                sc.points.emplace_back(500 + 160 * c + 195 * std::cos(a), 600 + 195 * std::sin(a));
+            }
+            sc.width.assign(sc.points.size(), 3.0);
+            solver.addScribble(sc, c ? "right" : "left");
+        }
+        QCOMPARE(strokeLabels(solver.solve()), truth);
+    }
+
+    void generatedClutterEveryStrokeLabelled()
+    {
+        // Generated clutter (3–5 overlapping objects with hatching, each drawn before the next), one global
+        // scribble per part: every stroke gets a part's label (no background without locality). The accuracy
+        // is reported, not asserted: clutter is the family the calibrated energy does not yet solve (manual).
+        double ours = 0, nearest = 0;
+        const int cases = 3;
+        for (unsigned seed = 0; seed < cases; ++seed) {
+            const bench::LabelledCase c = bench::makeCase(bench::Family::Clutter, 1024, 200 + seed);
+            SmartScribbles solver(c.drawing);
+            for (const auto& [sc, label] : c.scribbles) solver.addScribble(sc, label);
+            const Labeling l = solver.solve();
+            QVERIFY(!l.backgroundActive);
+            QVERIFY(std::find(l.strokeLabel.begin(), l.strokeLabel.end(), 0) == l.strokeLabel.end());
+            ours += bench::lengthAccuracy(c.drawing, strokeLabels(l), c.truth) / cases;
+            nearest += bench::lengthAccuracy(c.drawing, bench::nearestScribbleLabels(c.drawing, c.scribbles), c.truth) / cases;
+        }
+        qInfo("clutter: ours %.3f, nearest scribble %.3f", ours, nearest);
+    }
+
+    void localScribbleClaimsOnlyItsNeighbourhood()
+    {
+        // Fig. 5.3 with the calibrated energy: two global scribbles label two bundles; a local scribble on one
+        // stroke in the middle of a third, unscribbled bundle claims that stroke and its overdrawn twin only.
+        std::vector<Stroke> s;
+        for (int k = 0; k < 4; ++k) s.push_back(vertical(100 + 15 * k, 300, 700, 500.0 * k));
+        for (int k = 0; k < 4; ++k) s.push_back(vertical(1000 + 15 * k, 300, 700, 9000 + 500.0 * k));
+        for (int k = 0; k < 6; ++k) s.push_back(vertical(500 + 25 * k, 300, 700, 20000 + 3000.0 * k));
+        s.push_back(vertical(576, 300, 700, 40000));  // overdraws the stroke at x = 575
+        SmartScribbles solver(drawing(s));
+        solver.addScribble(scribble(120, 400, 600, "a"), "a");
+        solver.addScribble(scribble(1020, 400, 600, "b"), "b");
+        solver.addScribble(scribble(575, 400, 600, "c"), "c", Locality::Local);
+        const auto labels = strokeLabels(solver.solve());
+        for (int k = 0; k < 4; ++k) QCOMPARE(labels[k], std::string("a"));
+        for (int k = 4; k < 8; ++k) QCOMPARE(labels[k], std::string("b"));
+        QCOMPARE(labels[11], std::string("c"));
+        QCOMPARE(labels[14], std::string("c"));
+        for (int k : {8, 9, 13}) QVERIFY2(labels[k] != "c", qPrintable(QString::number(k)));
+    }
+
+    void colourLabelsGetCommonNames()
+    {
+        QCOMPARE(readableLabel("#e6194b"), std::string("red"));
+        QCOMPARE(readableLabel("#3cb44b"), std::string("green"));
+        QCOMPARE(readableLabel("#4363d8"), std::string("blue"));
+        QCOMPARE(readableLabel("#ffe119"), std::string("yellow"));
+        QCOMPARE(readableLabel("#000000"), std::string("black"));
+        QCOMPARE(readableLabel("legs"), std::string("legs"));
+        QCOMPARE(readableLabels({"#ff0000", "#e6194b", "red", "#0000ff"}), (std::vector<std::string>{"red 2", "red 3", "red", "blue"}));
     }
 
     void incrementalEqualsFreshAndIsDeterministic()

@@ -2,6 +2,7 @@
 // for the Krita plugin (Krita 5.1.5: Python 3.11, Qt5 — the core has no Qt, so it loads there). Pixels
 // travel as bytes (BGRA, row-major), so the plugin needs neither numpy nor a copy of any algorithm.
 // Long calls release the GIL; progress callbacks take it back and may return False to cancel.
+#include "toonalgo/core/color.h"
 #include "toonalgo/core/error.h"
 #include "toonalgo/core/progress.h"
 #include "toonalgo/denoise/temporal_noise.h"
@@ -176,8 +177,9 @@ PYBIND11_MODULE(toonalgo, m)
     m.def(
         "segment",
         [](const StrokeGraph& drawing, const StrokeGraph& scribbles, const std::string& locality, bool split, const py::object& progress,
-           const std::map<std::string, double>& parameters) {
-            ScribbleParams params;
+           const std::map<std::string, double>& parameters, const std::string& preset, bool keepUnlabelled) {
+            ScribbleParams params = ScribbleParams::preset(preset);
+            if (keepUnlabelled) params.alwaysBackground = true;
             for (const auto& [name, value] : parameters) params.set(name, value);  // Error for unknown names
             Locality loc = Locality::Global;
             if (locality == "local") loc = Locality::Local;
@@ -197,10 +199,13 @@ PYBIND11_MODULE(toonalgo, m)
             return py::make_tuple(out, labels);
         },
         py::arg("drawing"), py::arg("scribbles"), py::arg("locality") = "global", py::arg("split") = false, py::arg("progress") = py::none(),
-        py::arg("parameters") = std::map<std::string, double>{},
+        py::arg("parameters") = std::map<std::string, double>{}, py::arg("preset") = "calibrated", py::arg("keep_unlabelled") = false,
         "Smart Scribbles (seed ch. 5): (labelled drawing, labels); a scribble's label is its label, else its colour.\n"
-        "parameters: energy parameters by name (lambda, sigma_prox_smooth, …, background), Table 5.1 defaults");
+        "preset: 'calibrated' (default) or 'seed' (Table 5.1 literally); parameters: energy parameters by name\n"
+        "(lambda, sigma_prox_smooth, …, background) on top of the preset; keep_unlabelled: the background may keep far strokes");
     m.def("scribble_parameters", &ScribbleParams::names, "the names `segment(parameters=…)` accepts");
+    m.def("readable_labels", &readableLabels, py::arg("labels"),
+          "labels as layer names: hex colours become their common names ('#e6194b' → 'red'), made unique");
 
     m.def(
         "colour_layers",

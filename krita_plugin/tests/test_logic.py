@@ -44,6 +44,7 @@ class LogicTest(unittest.TestCase):
         self.assertEqual(by_label["#ff0000"].strokes, 4)
         self.assertEqual(by_label["#0000ff"].strokes, 4)
         self.assertEqual(result.unlabelled, 0)
+        self.assertEqual(sorted(layer.name for layer in result.layers), ["blue", "red"])  # layer names: common colour names
         # The layer's shapes read back at the document's resolution lie on the left.
         left = toonalgo.Graph.from_svg(by_label["#ff0000"].svg, DPI)
         self.assertTrue(all(s.points[0][0] < 100 for s in left.strokes))

@@ -112,6 +112,79 @@ Rgba labelColor(const std::string& label)
     }
 }
 
+namespace {
+
+struct Lab {
+    double l, a, b;
+};
+
+Lab toLab(const Rgba& c)
+{
+    // sRGB → linear → XYZ (D65) → CIELAB.
+    auto lin = [](double v) { return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4); };
+    const double r = lin(c.r), g = lin(c.g), b = lin(c.b);
+    const double x = (0.4124 * r + 0.3576 * g + 0.1805 * b) / 0.95047, y = 0.2126 * r + 0.7152 * g + 0.0722 * b,
+                 z = (0.0193 * r + 0.1192 * g + 0.9505 * b) / 1.08883;
+    auto f = [](double t) { return t > 0.008856 ? std::cbrt(t) : 7.787 * t + 16.0 / 116.0; };
+    return {116 * f(y) - 16, 500 * (f(x) - f(y)), 200 * (f(y) - f(z))};
+}
+
+}  // namespace
+
+std::string commonColorName(const Rgba& c)
+{
+    // Everyday names with representative sRGB values (the 20 of Trubetskoy's distinct-colour palette plus
+    // basics), so the palette scribble tools use maps to distinct words.
+    static const struct {
+        const char* name;
+        int r, g, b;
+    } names[] = {
+        {"red", 230, 25, 75},       {"red", 255, 0, 0},          {"dark red", 139, 0, 0},    {"green", 60, 180, 75},
+        {"green", 0, 160, 0},       {"dark green", 0, 90, 30},   {"yellow", 255, 225, 25},   {"yellow", 255, 255, 0},
+        {"blue", 0, 130, 200},      {"blue", 67, 99, 216},      {"blue", 0, 0, 255},         {"dark blue", 0, 0, 128},   {"orange", 245, 130, 48},
+        {"purple", 145, 30, 180},   {"cyan", 70, 240, 240},      {"cyan", 0, 255, 255},      {"magenta", 240, 50, 230},
+        {"magenta", 255, 0, 255},   {"lime", 210, 245, 60},      {"pink", 250, 190, 212},    {"teal", 0, 128, 128},
+        {"lavender", 220, 190, 255}, {"brown", 170, 110, 40},    {"beige", 255, 250, 200},   {"maroon", 128, 0, 0},
+        {"mint", 170, 255, 195},    {"olive", 128, 128, 0},      {"apricot", 255, 215, 180}, {"navy", 0, 0, 117},
+        {"grey", 128, 128, 128},    {"light grey", 200, 200, 200}, {"dark grey", 64, 64, 64}, {"white", 255, 255, 255},
+        {"black", 0, 0, 0},         {"light blue", 135, 190, 240}, {"light green", 150, 230, 130}, {"violet", 120, 60, 220},
+    };
+    const Lab q = toLab(c);
+    double best = 1e300;
+    std::string out;
+    for (const auto& n : names) {
+        const Lab p = toLab({n.r / 255.0, n.g / 255.0, n.b / 255.0, 1});
+        const double d = (p.l - q.l) * (p.l - q.l) + (p.a - q.a) * (p.a - q.a) + (p.b - q.b) * (p.b - q.b);
+        if (d < best) { best = d; out = n.name; }
+    }
+    return out;
+}
+
+std::string readableLabel(const std::string& label)
+{
+    if (label.empty() || label[0] != '#') return label;
+    const std::optional<Rgba> c = parseColor(label);
+    return c ? commonColorName(*c) : label;
+}
+
+std::vector<std::string> readableLabels(const std::vector<std::string>& labels)
+{
+    std::vector<std::string> out;
+    std::map<std::string, int> seen;
+    for (const std::string& l : labels) seen[l] = 0;  // a plain label keeps its name; colours avoid it
+    std::map<std::string, int> used;
+    for (const std::string& l : labels) {
+        std::string name = readableLabel(l);
+        if (name != l || used.count(name)) {
+            const std::string base = name;
+            for (int k = 2; used.count(name) || (name != l && seen.count(name)); ++k) name = base + " " + std::to_string(k);
+        }
+        used[name] = 1;
+        out.push_back(name);
+    }
+    return out;
+}
+
 Rgba valenceColor(int valence)
 {
     if (valence <= 0) return {0.5, 0.5, 0.5, 1};

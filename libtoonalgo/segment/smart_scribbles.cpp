@@ -19,34 +19,6 @@ double falloff(double g, double sigma) { return std::exp(-(g * g) / (sigma * sig
 
 }  // namespace
 
-void ScribbleParams::set(const std::string& name, double v)
-{
-    std::map<std::string, double*> table = {
-        {"lambda", &lambda}, {"sigma_prox_smooth", &sigmaProxSmooth}, {"sigma_dir_smooth", &sigmaDirSmooth},
-        {"sigma_time_smooth", &sigmaTimeSmooth}, {"sigma_curv_smooth", &sigmaCurvSmooth},
-        {"sigma_prox_local", &sigmaProxLocal}, {"sigma_prox_global", &sigmaProxGlobal},
-        {"sigma_dir_data", &sigmaDirData}, {"sigma_curv_data", &sigmaCurvData}, {"background", &background},
-        {"segment_length", &segmentLength}, {"speed_alpha", &speedAlpha}, {"speed_beta", &speedBeta},
-        {"min_weight", &minWeight}, {"reference_artboard", &referenceArtboard},
-    };
-    if (name == "max_neighbours") { maxNeighbours = static_cast<int>(v); }
-    else if (name == "curvature_window") { curvatureWindow = static_cast<int>(v); }
-    else if (name == "use_time") { useTime = v != 0; }
-    else {
-        auto it = table.find(name);
-        if (it == table.end()) throw Error("unknown segmentation parameter '" + name + "'");
-        *it->second = v;
-    }
-    if (!(v >= 0) || !std::isfinite(v)) throw Error("segmentation parameter '" + name + "' must be a non-negative number");
-}
-
-std::vector<std::string> ScribbleParams::names()
-{
-    return {"lambda", "sigma_prox_smooth", "sigma_dir_smooth", "sigma_time_smooth", "sigma_curv_smooth", "sigma_prox_local",
-            "sigma_prox_global", "sigma_dir_data", "sigma_curv_data", "background", "segment_length", "curvature_window",
-            "speed_alpha", "speed_beta", "max_neighbours", "min_weight", "use_time", "reference_artboard"};
-}
-
 struct SmartScribbles::Impl {
     ScribbleParams p;          // pixel values scaled to the artboard
     double scale = 1;          // artboard / reference artboard
@@ -59,10 +31,17 @@ struct SmartScribbles::Impl {
     struct Scribble {
         std::string label;
         std::vector<double> affinity;  // max_r A(i, r) over the scribble's segments, per drawing segment
+        std::vector<float> distance;   // px from each drawing segment to the nearest scribble segment (fallback)
+        bool asksLocality = false;     // σ_prox data below the global one: the user wants a local selection
     };
     std::map<int, Scribble> scribbles;
     int nextHandle = 0;
 
+    // The tie between the end of a stroke and the start of the next one drawn: the pen's travel and pause.
+    double orderTie(const Segment& a, const Segment& b) const
+    {
+        return falloff((a.p - b.p).norm(), p.sigmaProxSmooth) * falloff(a.time - b.time, p.sigmaTimeSmooth);
+    }
     // Smoothness weight V_ij (eq. 5.2) for φ_i ≠ φ_j.
     double smoothness(const Segment& a, const Segment& b) const
     {
@@ -70,7 +49,7 @@ struct SmartScribbles::Impl {
         w *= falloff(1.0 - std::abs(a.d.dot(b.d)), p.sigmaDirSmooth);
         const double ra = std::max(a.radius, 1e-9), rb = std::max(b.radius, 1e-9);
         w *= falloff(1.0 - std::min(ra, rb) / std::max(ra, rb), p.sigmaCurvSmooth);
-        if (p.useTime) w *= falloff(a.time - b.time, p.sigmaTimeSmooth);
+        if (p.useTime) w *= p.timeFloor + (1.0 - p.timeFloor) * falloff(a.time - b.time, p.sigmaTimeSmooth);
         return w;
     }
 };
@@ -118,12 +97,44 @@ SmartScribbles::SmartScribbles(const StrokeGraph& drawing, ScribbleParams params
         if (drawing.stroke(seg[i].stroke).closed && j > i) pairs.emplace_back(i, j);
         i = j + 1;
     }
+    // Drawing order: the pen goes from the end of one stroke to the start of the next. The k nearest
+    // segments of a dense, overdrawn area lie within a few px, so without this tie hatching drawn right after
+    // its outline would not be connected to it at all (the seed's graph is dense: every pair is a neighbour).
+    std::vector<std::pair<int, int>> order;  // (first, last) segment of each stroke, by start time
+    if (params.drawingOrderTies) {
+        for (size_t i = 0; i < n;) {
+            size_t j = i;
+            while (j + 1 < n && seg[j + 1].stroke == seg[i].stroke) ++j;
+            order.emplace_back(static_cast<int>(i), static_cast<int>(j));
+            i = j + 1;
+        }
+        std::stable_sort(order.begin(), order.end(), [&](const auto& x, const auto& y) { return seg[x.first].time < seg[y.first].time; });
+    }
+    std::vector<std::pair<int, int>> orderPairs;
+    for (size_t k = 0; k + 1 < order.size(); ++k)
+        orderPairs.emplace_back(std::min(order[k].second, order[k + 1].first), std::max(order[k].second, order[k + 1].first));
+    std::sort(orderPairs.begin(), orderPairs.end());
     std::sort(pairs.begin(), pairs.end());
     pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
     for (const auto& [a, b] : pairs) {
         const bool consecutive = seg[a].stroke == seg[b].stroke && (b == a + 1 || drawing.stroke(seg[a].stroke).closed);
         const double w = d_->smoothness(seg[a], seg[b]);
         if (consecutive || w >= params.minWeight) d_->edges.push_back({a, b, w});
+    }
+    if (params.normalised) {
+        // V_ij / √(W_i·W_j): every segment's smoothness sums to about 1, so the data term's balance does not
+        // depend on how many passes overdraw a line or how dense the neighbourhood is.
+        std::vector<double> total(n, 0.0);
+        for (const CutEdge& e : d_->edges) {
+            total[e.a] += e.weight;
+            total[e.b] += e.weight;
+        }
+        for (CutEdge& e : d_->edges) e.weight /= std::sqrt(std::max(total[e.a], 1e-12) * std::max(total[e.b], 1e-12));
+    }
+    // Order ties on the normalised scale (a segment's whole smoothness is ~1): density must not dilute them.
+    for (const auto& [a, b] : orderPairs) {
+        const double w = d_->orderTie(seg[a], seg[b]);
+        if (w >= params.minWeight) d_->edges.push_back({a, b, w});
     }
     reportProgress(progress, 1.0, "neighbourhood");
 }
@@ -165,19 +176,41 @@ int SmartScribbles::addScribble(const Stroke& scribble, const std::string& label
     Impl::Scribble s;
     s.label = label;
     s.affinity.assign(d_->segments.size(), 0.0);
-    // Beyond this distance even a perfect match has A < B and can never win the max of eq. 5.4.
-    const double peak = 1.0 / sigmaRef;
-    const double reach = peak > p.background ? sigma * std::sqrt(std::log(peak / p.background)) : 0.0;
+    s.asksLocality = sigma < 0.999 * p.sigmaProxGlobal;
+    // Eq. 5.6's amplitude; normalised, a global scribble peaks at 1 and a local one keeps the ratio σ_g/σ.
+    const double peak = p.normalised ? p.sigmaProxGlobal / sigma : 1.0 / sigmaRef;
+    // Beyond this distance even a perfect match cannot matter: A < B (seed), A < 1e-3 (normalised).
+    const double cutoff = p.normalised ? 1e-3 : p.background;
+    const double reach = peak > cutoff ? sigma * std::sqrt(std::log(peak / cutoff)) : 0.0;
     std::vector<std::pair<size_t, double>> found;
+    std::vector<double> a;
     for (const Segment& r : rs) {
         d_->tree->within(r.p, reach, found);
-        for (const auto& m : found) {
-            const Segment& i = d_->segments[m.first];
-            const double a = peak * std::exp(-m.second / (sigma * sigma)) * falloff(1.0 - std::abs(i.d.dot(r.d)), p.sigmaDirData) *
-                             falloff((i.curvature - r.curvature).norm(), p.sigmaCurvData);  // eq. 5.5, 5.6
-            double& best = s.affinity[m.first];
-            best = std::max(best, a);
+        a.resize(found.size());
+        size_t bestMatch = 0;
+        for (size_t k = 0; k < found.size(); ++k) {
+            const Segment& i = d_->segments[found[k].first];
+            a[k] = peak * std::exp(-found[k].second / (sigma * sigma)) * falloff(1.0 - std::abs(i.d.dot(r.d)), p.sigmaDirData) *
+                   falloff((i.curvature - r.curvature).norm(), p.sigmaCurvData);  // eq. 5.5, 5.6
+            if (a[k] > a[bestMatch]) bestMatch = k;
         }
+        // A scribble has no time of its own (5.3.1); it borrows the time of the stroke it matches best, so
+        // that another part's strokes under it, drawn at another moment, get less of its affinity.
+        const double t = found.empty() ? 0.0 : d_->segments[found[bestMatch].first].time;
+        for (size_t k = 0; k < found.size(); ++k) {
+            double v = a[k];
+            if (p.sigmaTimeData > 0) v *= falloff(d_->segments[found[k].first].time - t, p.sigmaTimeData);
+            double& best = s.affinity[found[k].first];
+            best = std::max(best, v);
+        }
+    }
+    if (p.fallback > 0 && !rs.empty()) {
+        std::vector<Vec2> mids;
+        for (const Segment& r : rs) mids.push_back(r.p);
+        const PointKdTree near(std::move(mids));
+        s.distance.resize(d_->segments.size());
+        for (size_t i = 0; i < d_->segments.size(); ++i)
+            s.distance[i] = static_cast<float>(std::sqrt(near.nearest(d_->segments[i].p, 1).front().second));
     }
     const int handle = d_->nextHandle++;
     d_->scribbles.emplace(handle, std::move(s));
@@ -215,18 +248,26 @@ Labeling SmartScribbles::solve() const
             out.labels.push_back(s.label);
         }
     const int L = static_cast<int>(out.labels.size());
+    // The background competes always (seed), or only where the user asked for locality; a scribble labelled
+    // "" is a background scribble and always brings it in.
+    out.backgroundActive = p.alwaysBackground || L == 1;
+    for (const auto& [h, s] : d_->scribbles) out.backgroundActive = out.backgroundActive || s.asksLocality || s.label.empty();
     // A_l(i) = max over the label's scribble segments; the background is at least B (eq. 5.4 with b).
     std::vector<std::vector<double>> A(L, std::vector<double>(n, 0.0));
-    std::fill(A[0].begin(), A[0].end(), p.background);
+    if (out.backgroundActive) std::fill(A[0].begin(), A[0].end(), p.background);
+    const double sg = p.sigmaProxGlobal;
     for (const auto& [h, s] : d_->scribbles) {
         std::vector<double>& a = A[labelIndex[s.label]];
         for (size_t i = 0; i < n; ++i) a[i] = std::max(a[i], s.affinity[i]);
+        if (!s.distance.empty())  // the nearest scribble's label wins where no affinity reaches
+            for (size_t i = 0; i < n; ++i) a[i] = std::max(a[i], p.fallback * sg / (sg + s.distance[i]));
     }
 
-    // N − 1 successive binary cuts (5.3.2): user labels in order, the background last.
+    // N − 1 successive binary cuts (5.3.2): user labels in order, the background last (when it takes part;
+    // otherwise the last user label takes what is left).
     std::vector<int> order;
     for (int l = 1; l < L; ++l) order.push_back(l);
-    order.push_back(0);
+    if (out.backgroundActive) order.push_back(0);
     out.segmentLabel.assign(n, order.back());
     std::vector<int> active(n);
     for (size_t i = 0; i < n; ++i) active[i] = static_cast<int>(i);

@@ -101,9 +101,9 @@ def run_smart_scribbles(doc, sketch_name, scribbles_name, local, masks, progress
                                    "local" if local else "global", masks, progress)
     group = add_group_above(doc, sketch, sketch.name() + " labels")
     for layer in result.layers:  # the original layer is never changed
-        add_vector_layer(doc, group, layer.label, layer.svg)
+        add_vector_layer(doc, group, layer.name or layer.label, layer.svg)
         if layer.mask is not None:
-            add_paint_layer(doc, group, layer.label + " area", layer.mask)
+            add_paint_layer(doc, group, (layer.name or layer.label) + " area", layer.mask)
     doc.refreshProjection()
     return result
 

@@ -19,6 +19,7 @@ class LabelLayer:
     svg: str         # shapes for VectorLayer.addShapesFromSvg (points)
     strokes: int
     mask: Optional[bytes] = None  # BGRA area fill (LazyBrush) or None
+    name: str = ""   # the layer name: the label, or a colour's common name ("red" for "#e6194b")
 
 
 @dataclass
@@ -77,12 +78,13 @@ def smart_scribbles(sketch_svg: str, scribbles: "toonalgo.Graph", width: int, he
     for s in scribbles.strokes:
         colours.setdefault(s.label or s.color, s.color or "#000000")
     out = SegmentResult()
-    for label in labels:
+    names = toonalgo.readable_labels(labels)
+    for label, name in zip(labels, names):
         part = toonalgo.Graph(width, height)
         for s in labelled.strokes:
             if s.label == label:
                 part.add_stroke(s.points, sum(s.width) / len(s.width), colours.get(label, "#000000"), label, s.closed)
-        layer = LabelLayer(label, colours.get(label, "#000000"), part.to_krita_svg(width, height, dpi), len(part))
+        layer = LabelLayer(label, colours.get(label, "#000000"), part.to_krita_svg(width, height, dpi), len(part), name=name)
         if masks:
             alpha = toonalgo.area_mask(labelled, label, width, height)
             c = colours.get(label, "#000000").lstrip("#")

@@ -3,6 +3,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace toonalgo {
 
@@ -18,6 +19,14 @@ std::optional<Rgba> parseColor(const std::string& text, bool* isNone = nullptr);
 std::string formatColor(const Rgba& c);
 // A stable, well-separated colour for a label name (the same name always gets the same colour).
 Rgba labelColor(const std::string& label);
+// The common English name of the nearest of ~30 everyday colours ("red", "dark blue", "light green",
+// "grey", …), nearest in CIELAB: what a layer named after a scribble colour is called.
+std::string commonColorName(const Rgba& c);
+// A label as people read it: a label that is a hex colour ("#e6194b") becomes its common name ("red");
+// other labels are returned as they are.
+std::string readableLabel(const std::string& label);
+// readableLabel of each, made unique ("red", "red 2") where two colours share a name or a name is taken.
+std::vector<std::string> readableLabels(const std::vector<std::string>& labels);
 // Colours for node valence overlays: 1 endpoint, 2 joint, >= 3 junction.
 Rgba valenceColor(int valence);
 

@@ -9,6 +9,7 @@
 //   V_ij = Π_g δ(g(i, j), σ_g) over prox, dir, curv, time when φ_i ≠ φ_j   (eq. 5.2, δ = exp(−g²/σ²), 5.3)
 //   D_i(l) = 1 − max_{r ∈ R(l)} A(i, r), A = δ'(prox)·δ(dir)·δ(curv_oriented)  (eq. 5.4, 5.5)
 //   δ'(prox) = exp(−prox²/σ_prox²) / σ_prox (locality control, eq. 5.6), A(i, b) = B (background).
+// ScribbleParams::seed() is that energy literally; the default normalises it (see ScribbleParams).
 #pragma once
 
 #include "toonalgo/core/progress.h"
@@ -28,7 +29,9 @@ enum class Locality {
     Speed,   // σ_prox data = W = β·L/(T − α) from the scribble's timing (eq. 5.7), clamped to [local, global]
 };
 
-// Table 5.1 defaults; pixel values are for a 1200 px artboard and are scaled by artboard size / 1200.
+// The energy's parameters. Pixel values are for a 1200 px artboard and are scaled by artboard size / 1200.
+// The default is the calibrated energy (ScribbleParams::calibrated(), manuals/segmentation.md); the
+// literal Table 5.1 energy is ScribbleParams::seed() (`--preset seed`).
 struct ScribbleParams {
     double lambda = 4.0;
     double sigmaProxSmooth = 100.0;  // px
@@ -49,6 +52,26 @@ struct ScribbleParams {
     double minWeight = 1e-4;   // … whose smoothness weight is at least this
     double referenceArtboard = 1200.0;
 
+    // Normalisation (not in the seed; 0/false is the literal energy):
+    bool normalised = false;  // V_ij / √(W_i·W_j) with W_i = Σ_j V_ij (each segment's smoothness sums to ~1
+                              // whatever the density), and eq. 5.6 scaled by σ_global so a global scribble's
+                              // affinity peaks at 1 (a local one at σ_global/σ_local, keeping eq. 5.6's ratio)
+    double timeFloor = 0;     // V's time factor is τ + (1 − τ)·δ(time): time weakens ties, never cuts them
+                              // (a part drawn at two far-apart moments, seed 5.5)
+    bool alwaysBackground = true;  // the background label B competes everywhere (seed); false: only when a
+                                   // scribble asks for locality (local, or speed slower than global)
+    double sigmaTimeData = 0;  // ms; > 0: each scribble segment takes the time of its best-matching stroke
+                               // segment, and its affinity falls off with δ(time − that time, σ) (0: off)
+    bool drawingOrderTies = false;  // the end of each stroke tied to the start of the next one drawn (δ prox · δ time)
+    double fallback = 0;       // affinity floor f·σ_g/(σ_g + d) to each label's nearest scribble (d px):
+                               // strokes no scribble reaches take the label of the nearest one
+
+    // The literal Table 5.1 energy of the seed, and the calibrated default (manuals/segmentation.md).
+    static ScribbleParams seed();
+    static ScribbleParams calibrated();
+    // "seed" or "calibrated"; throws Error otherwise.
+    static ScribbleParams preset(const std::string& name);
+
     // Sets one parameter by name ("lambda", "sigma_prox_smooth", …); throws Error for unknown names.
     void set(const std::string& name, double value);
     static std::vector<std::string> names();
@@ -59,12 +82,14 @@ struct Labeling {
     std::vector<int> segmentLabel;    // per drawing segment
     std::vector<int> strokeLabel;     // per stroke: the label of the majority of its arc length
     double energy = 0;                // E(φ) of the result
+    bool backgroundActive = false;    // whether the background label took part in the cut
 };
 
 class SmartScribbles {
 public:
     // artboard: the size the pixel parameters refer to (0: the drawing's longer canvas side).
-    SmartScribbles(const StrokeGraph& drawing, ScribbleParams params = {}, const ProgressFn& progress = {}, double artboard = 0);
+    SmartScribbles(const StrokeGraph& drawing, ScribbleParams params = ScribbleParams::calibrated(), const ProgressFn& progress = {},
+                   double artboard = 0);
     ~SmartScribbles();
     SmartScribbles(SmartScribbles&&) noexcept;
 

@@ -1,0 +1,23 @@
+// bench/segment_sweep.h — the generated families scored (mean and worst drawing) and the parameter
+// sweeps that calibrate the default energy (bench_segment families / sweep).
+#pragma once
+
+#include "segment_families.h"
+#include "toonalgo/segment/smart_scribbles.h"
+
+#include <string>
+#include <vector>
+
+namespace toonalgo::bench {
+
+// Prints, per family and size: ours (`ours` params), --preset seed and the nearest-scribble baseline.
+// half: "dev" (even seeds), "test" (odd seeds) or "all"; `drawings` per half.
+void printFamilies(const std::vector<double>& sizes, int drawings, const std::string& half, const ScribbleParams& ours);
+int families(const std::vector<double>& sizes, int drawings, const std::string& half, const ScribbleParams& ours);
+// Coordinate descent of single-parameter sweeps on the dev half; curves as a PNG at plotPath.
+int sweep(int drawings, int rounds, const std::string& plotPath, const ScribbleParams& start);
+
+// One drawing of a family: truth, ours, --preset seed and nearest scribble side by side (PNG).
+int picture(Family f, double size, unsigned seed, const std::string& path, const ScribbleParams& ours);
+
+}  // namespace toonalgo::bench

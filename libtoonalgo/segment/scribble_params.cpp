@@ -1,0 +1,74 @@
+// Smart Scribbles parameters: names for --param, the literal seed energy and the calibrated default.
+#include "toonalgo/core/error.h"
+#include "toonalgo/segment/smart_scribbles.h"
+
+#include <cmath>
+#include <map>
+
+namespace toonalgo {
+
+ScribbleParams ScribbleParams::seed() { return ScribbleParams{}; }  // Table 5.1, eq. 5.1–5.6 as written
+
+ScribbleParams ScribbleParams::calibrated()
+{
+    // Fitted on the dev half of bench_segment's families (bench_segment sweep; manuals/segmentation.md).
+    ScribbleParams p;
+    p.normalised = true;
+    p.alwaysBackground = false;
+    p.drawingOrderTies = true;
+    p.fallback = 1e-6;
+    p.lambda = 0.075;
+    p.sigmaProxSmooth = 400;
+    p.sigmaDirSmooth = 0.707;
+    p.sigmaTimeSmooth = 1414;
+    p.sigmaCurvSmooth = 0.4;
+    p.sigmaProxGlobal = 20;
+    p.sigmaDirData = 0.05;
+    p.sigmaCurvData = 0.0625;
+    p.timeFloor = 0;
+    p.background = 0.05;
+    return p;
+}
+
+ScribbleParams ScribbleParams::preset(const std::string& name)
+{
+    if (name == "seed") return seed();
+    if (name == "calibrated") return calibrated();
+    throw Error("unknown segmentation preset '" + name + "' (seed or calibrated)");
+}
+
+void ScribbleParams::set(const std::string& name, double v)
+{
+    std::map<std::string, double*> table = {
+        {"lambda", &lambda}, {"sigma_prox_smooth", &sigmaProxSmooth}, {"sigma_dir_smooth", &sigmaDirSmooth},
+        {"sigma_time_smooth", &sigmaTimeSmooth}, {"sigma_curv_smooth", &sigmaCurvSmooth},
+        {"sigma_prox_local", &sigmaProxLocal}, {"sigma_prox_global", &sigmaProxGlobal},
+        {"sigma_dir_data", &sigmaDirData}, {"sigma_curv_data", &sigmaCurvData}, {"background", &background},
+        {"segment_length", &segmentLength}, {"speed_alpha", &speedAlpha}, {"speed_beta", &speedBeta},
+        {"min_weight", &minWeight}, {"reference_artboard", &referenceArtboard}, {"time_floor", &timeFloor},
+        {"fallback", &fallback}, {"sigma_time_data", &sigmaTimeData},
+    };
+    if (!(v >= 0) || !std::isfinite(v)) throw Error("segmentation parameter '" + name + "' must be a non-negative number");
+    if (name == "max_neighbours") { maxNeighbours = static_cast<int>(v); }
+    else if (name == "curvature_window") { curvatureWindow = static_cast<int>(v); }
+    else if (name == "use_time") { useTime = v != 0; }
+    else if (name == "normalised") { normalised = v != 0; }
+    else if (name == "always_background") { alwaysBackground = v != 0; }
+    else if (name == "drawing_order_ties") { drawingOrderTies = v != 0; }
+    else {
+        auto it = table.find(name);
+        if (it == table.end()) throw Error("unknown segmentation parameter '" + name + "'");
+        if (name == "time_floor" && v > 1) throw Error("segmentation parameter 'time_floor' must be in [0, 1]");
+        *it->second = v;
+    }
+}
+
+std::vector<std::string> ScribbleParams::names()
+{
+    return {"lambda", "sigma_prox_smooth", "sigma_dir_smooth", "sigma_time_smooth", "sigma_curv_smooth", "sigma_prox_local",
+            "sigma_prox_global", "sigma_dir_data", "sigma_curv_data", "background", "segment_length", "curvature_window",
+            "speed_alpha", "speed_beta", "max_neighbours", "min_weight", "use_time", "reference_artboard", "normalised",
+            "time_floor", "always_background", "drawing_order_ties", "fallback", "sigma_time_data"};
+}
+
+}  // namespace toonalgo
