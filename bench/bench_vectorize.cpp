@@ -8,12 +8,17 @@
 //   bench_vectorize hanzi HANZI_DIR [--max N]
 //       hanzi-writer-data glyphs: the stroke outlines filled at 256 px, the medians as approximate
 //       centerlines (stroke width = ink area / median length); the same metrics.
-//   bench_vectorize speed ICON_DIR
-//       grids of icons at 1024² and 2048² (a few hundred strokes): time per stage, single-threaded, the
-//       median of five runs.
+//   bench_vectorize speed ICON_DIR [--size S] [--width W] [--threads T]
+//       grids of icons at 1024² and 2048² (or S²; a few hundred strokes, W px lines): CPU time per stage,
+//       the median of five runs.
 //   bench_vectorize selection ICON_DIR [--max N]
 //       Algorithm 1's selection accuracy against continuations labelled from the exact centerlines, and
 //       its misclassification as a function of t (the seed's Fig. 4.13), in vectorize_selection.cpp.
+//   bench_vectorize widths ICON_DIR [--max N] [--half fit|test|all]
+//       icons with ≥ 2 junctions at 512 px, lines 2–16 px wide: CE, SPE and count error per width
+//       (vectorize_widths.cpp).
+//   bench_vectorize brush - [--max N]
+//       N pressure-varying strokes (tapered ends, swells): CE, tip distance, width error (vectorize_brush.cpp).
 // ICON_DIR: @tabler/icons' icons/outline (scripts/fetch-datasets.sh) or samples/tabler.
 #include "toonalgo/core/arc_length.h"
 #include "toonalgo/core/atomic_file.h"
@@ -26,24 +31,23 @@
 #include "toonalgo/io/svg_read.h"
 #include "toonalgo/vectorize/vectorize.h"
 #include "vectorize_icons.h"
+#include "vectorize_metrics.h"
 
 #include <nlohmann/json.hpp>
-
-#ifdef TOONALGO_HAVE_XIMGPROC
-#include <opencv2/ximgproc.hpp>
-#endif
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <set>
 #include <string>
+#include <tuple>
 
 using namespace toonalgo;
 namespace fs = std::filesystem;
@@ -89,196 +93,13 @@ using namespace toonalgo::bench;
 
 namespace toonalgo {
 int selectionMode(const std::string& dir, int max);  // vectorize_selection.cpp
+int widthsMode(const std::string& dir, int max, const std::string& half, const VectorizeParams& ours);  // vectorize_widths.cpp
+int brushMode(int count, const VectorizeParams& ours);  // vectorize_brush.cpp
 }
 
 namespace {
 
 VectorizeParams oursParams;  // reverse drawing; --turn-threshold sets its t
-
-// Salient points the same way for ground truth and output: nodes of valence ≠ 2 and crossings of
-// strokes (an X vectorized as two continuous strokes has no node), merged within 1 px.
-std::vector<Vec2> salientPoints(const StrokeGraph& g)
-{
-    std::vector<Vec2> pts;
-    for (const Node& n : g.nodes())
-        if (n.valence() != 2) pts.push_back(n.pos);
-    std::vector<std::pair<Vec2, Vec2>> segs;
-    std::vector<int> owner;
-    for (int s = 0; s < g.strokeCount(); ++s) {
-        const Stroke& st = g.stroke(s);
-        for (int i = 0; i + 1 < st.size(); ++i) {
-            segs.emplace_back(st.points[i], st.points[i + 1]);
-            owner.push_back(s);
-        }
-    }
-    for (size_t i = 0; i < segs.size(); ++i)
-        for (size_t j = i + 2; j < segs.size(); ++j) {
-            if (owner[i] == owner[j] && j == i + 1) continue;
-            const Vec2 a = segs[i].first, r = segs[i].second - a, b = segs[j].first, q = segs[j].second - b;
-            const double den = r.x() * q.y() - r.y() * q.x();
-            if (std::abs(den) < 1e-12) continue;
-            const double t = ((b - a).x() * q.y() - (b - a).y() * q.x()) / den, u = ((b - a).x() * r.y() - (b - a).y() * r.x()) / den;
-            if (t <= 0 || t >= 1 || u <= 0 || u >= 1) continue;
-            const Vec2 x = a + t * r;
-            bool nearNode = false;
-            for (const Node& n : g.nodes()) nearNode = nearNode || ((n.pos - x).norm() < 1.0 && n.valence() != 2);
-            if (!nearNode) pts.push_back(x);
-        }
-    std::vector<Vec2> merged;
-    for (const Vec2& p : pts)
-        if (std::none_of(merged.begin(), merged.end(), [&](const Vec2& m) { return (m - p).norm() < 1.0; })) merged.push_back(p);
-    return merged;
-}
-
-double nearestOf(const Vec2& p, const std::vector<Vec2>& set)
-{
-    double d = 1e9;
-    for (const Vec2& q : set) d = std::min(d, (p - q).norm());
-    return d;
-}
-
-struct Score {
-    double ce = 0, spe = 0, chamfer = 0;
-    double f[5] = {0, 0, 0, 0, 0};
-    int salient = 0, salientTruth = 0;
-};
-
-Score score(const StrokeGraph& out, const StrokeGraph& truth, double width)
-{
-    Score s;
-    const StrokeIndex gt(truth), mine(out);
-    std::vector<double> dOut, dTruth;
-    for (const Stroke& st : out.strokes())
-        for (const Vec2& p : resampleSpacing(st, 0.5).points) dOut.push_back(gt.nearest(p).distance);
-    for (const Stroke& st : truth.strokes())
-        for (const Vec2& p : resampleSpacing(st, 0.5).points) dTruth.push_back(out.strokeCount() ? mine.nearest(p).distance : 1e9);
-    auto mean = [](const std::vector<double>& v) {
-        double m = 0;
-        for (double x : v) m += x;
-        return v.empty() ? 1e9 : m / v.size();
-    };
-    s.ce = 100 * mean(dOut) / width;  // seed 4.5.1: % of the stroke thickness
-    s.chamfer = 0.5 * (mean(dOut) + mean(dTruth));
-    for (int d = 1; d <= 5; ++d) {
-        const double p = dOut.empty() ? 0 : std::count_if(dOut.begin(), dOut.end(), [&](double x) { return x <= d; }) / double(dOut.size());
-        const double r = std::count_if(dTruth.begin(), dTruth.end(), [&](double x) { return x <= d; }) / double(dTruth.size());
-        s.f[d - 1] = p + r > 0 ? 2 * p * r / (p + r) : 0;
-    }
-    const std::vector<Vec2> so = salientPoints(out), st = salientPoints(truth);
-    double sum = 0;
-    for (const Vec2& p : so) sum += std::min(nearestOf(p, st), 4 * width);  // a spurious point costs at most 4 widths
-    for (const Vec2& p : st) sum += std::min(nearestOf(p, so), 4 * width);
-    s.spe = st.empty() ? 0 : 100 * sum / (2.0 * st.size()) / width;
-    s.salient = static_cast<int>(so.size());
-    s.salientTruth = static_cast<int>(st.size());
-    return s;
-}
-
-struct Tally {
-    double ce = 0, spe = 0, chamfer = 0, f[5] = {0, 0, 0, 0, 0}, worstCe = 0, worstSpe = 0, countErr = 0;
-    std::string worstCeName, worstSpeName;
-    int n = 0;
-    void add(const Score& s, const std::string& name)
-    {
-        ce += s.ce;
-        spe += s.spe;
-        chamfer += s.chamfer;
-        for (int i = 0; i < 5; ++i) f[i] += s.f[i];
-        countErr += std::abs(s.salient - s.salientTruth);
-        if (s.ce > worstCe) worstCe = s.ce, worstCeName = name;
-        if (s.spe > worstSpe) worstSpe = s.spe, worstSpeName = name;
-        ++n;
-    }
-    void print(const char* label) const
-    {
-        std::printf("%-16s CE %5.2f%% (worst %6.2f%% %s)  SPE %6.2f%% (worst %6.1f%% %s)  |#salient−truth| %.2f  F@1..5 %.3f %.3f %.3f %.3f %.3f  chamfer %.3f px\n",
-                    label, ce / n, worstCe, worstCeName.c_str(), spe / n, worstSpe, worstSpeName.c_str(), countErr / n, f[0] / n, f[1] / n, f[2] / n, f[3] / n,
-                    f[4] / n, chamfer / n);
-    }
-};
-
-#ifdef TOONALGO_HAVE_XIMGPROC
-// The thinning baseline: Zhang–Suen thinning (OpenCV ximgproc) of the ink (gray < 128), traced into
-// polylines between skeleton pixels of 8-valence ≠ 2; widths from the distance transform.
-StrokeGraph thinningBaseline(const cv::Mat& gray)
-{
-    cv::Mat ink, skel, dist;
-    cv::threshold(gray, ink, 127, 255, cv::THRESH_BINARY_INV);
-    cv::ximgproc::thinning(ink, skel, cv::ximgproc::THINNING_ZHANGSUEN);
-    cv::distanceTransform(ink, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
-    const int w = gray.cols, h = gray.rows;
-    auto on = [&](int x, int y) { return x >= 0 && y >= 0 && x < w && y < h && skel.at<uchar>(y, x) != 0; };
-    auto neighbours = [&](int x, int y) {
-        std::vector<int> out;
-        for (int dy = -1; dy <= 1; ++dy)
-            for (int dx = -1; dx <= 1; ++dx)
-                if ((dx || dy) && on(x + dx, y + dy)) out.push_back((y + dy) * w + x + dx);
-        return out;
-    };
-    // Rutovitz crossing number (0→1 transitions around the 8-neighbourhood): 1 an end, 2 a line, ≥ 3 a
-    // junction; plain neighbour counts call every stair step of a skeleton a junction.
-    auto crossings = [&](int x, int y) {
-        static const int ox[8] = {1, 1, 0, -1, -1, -1, 0, 1}, oy[8] = {0, 1, 1, 1, 0, -1, -1, -1};
-        int n = 0;
-        for (int k = 0; k < 8; ++k) n += !on(x + ox[k], y + oy[k]) && on(x + ox[(k + 1) % 8], y + oy[(k + 1) % 8]);
-        return n;
-    };
-    std::vector<char> isNode(static_cast<size_t>(w) * h, 0);
-    std::vector<int> pixels;
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x)
-            if (on(x, y)) {
-                pixels.push_back(y * w + x);
-                isNode[y * w + x] = crossings(x, y) != 2;
-            }
-    std::set<std::pair<int, int>> used;
-    std::vector<Stroke> strokes;
-    auto trace = [&](int from, int first) {
-        Stroke s;
-        int prev = from, cur = first;
-        auto add = [&](int p) {
-            s.points.emplace_back(p % w + 0.5, p / w + 0.5);
-            s.width.push_back(2.0 * dist.at<float>(p / w, p % w));
-        };
-        add(from);
-        used.insert({std::min(from, first), std::max(from, first)});
-        while (true) {
-            add(cur);
-            if (isNode[cur] || cur == from) break;
-            int next = -1;  // 4-neighbours first: a diagonal step past one would skip a pixel of the line
-            for (int q : neighbours(cur % w, cur / w))
-                if (q != prev && !used.count({std::min(cur, q), std::max(cur, q)}) && (next < 0 || (q % w == cur % w || q / w == cur / w))) next = q;
-            if (next < 0) break;
-            used.insert({std::min(cur, next), std::max(cur, next)});
-            prev = cur;
-            cur = next;
-        }
-        // Links of a pixel or two between junction pixels are the junction itself, not strokes.
-        if (s.points.size() >= 2 && !(s.points.size() <= 3 && isNode[from] && isNode[cur])) strokes.push_back(std::move(s));
-    };
-    for (int p : pixels)
-        if (isNode[p])
-            for (int q : neighbours(p % w, p / w))
-                if (!used.count({std::min(p, q), std::max(p, q)})) trace(p, q);
-    for (int p : pixels)  // cycles without nodes
-        for (int q : neighbours(p % w, p / w))
-            if (!used.count({std::min(p, q), std::max(p, q)})) trace(p, q);
-    StrokeGraph g = graphFromStrokes(std::move(strokes), w, h, 1.5);  // ends on neighbouring junction pixels meet
-    // Spur pruning, as thinning pipelines do: a branch from a junction to a free end that is shorter
-    // than the stroke is wide is boundary noise.
-    std::vector<int> spurs;
-    for (int i = 0; i < g.strokeCount(); ++i) {
-        const Stroke& st = g.stroke(i);
-        if (st.closed) continue;
-        const int a = g.node(st.from).valence(), b = g.node(st.to).valence();
-        const double wide = std::max(st.width.front(), st.width.back());
-        if (((a == 1 && b >= 3) || (b == 1 && a >= 3)) && strokeLength(st) < wide) spurs.push_back(i);
-    }
-    g.removeStrokes(spurs);
-    g.removeIsolatedNodes();
-    return g;
-}
-#endif
 
 int iconsMode(const std::string& dir, int max)
 {
@@ -303,9 +124,7 @@ int iconsMode(const std::string& dir, int max)
                 const std::string name = f.stem().string() + "@" + std::to_string(int(scale)) + "/" + std::to_string(int(width));
                 ours.add(so, name);
                 base.add(sb, name);
-#ifdef TOONALGO_HAVE_XIMGPROC
-                thin.add(score(thinningBaseline(gray), truth, width), name);
-#endif
+                if (haveThinning()) thin.add(score(thinningBaseline(gray), truth, width), name);
                 betterCe += so.ce < sb.ce;
                 betterSpe += so.spe < sb.spe;
                 muchWorse += so.ce > 1.25 * sb.ce + 0.5 || so.spe > 1.25 * sb.spe + 5;
@@ -381,9 +200,7 @@ int hanziMode(const std::string& dir, int max)
         const Score so = score(vectorizeImage(gray, oursParams).graph, truth, width), sb = score(vectorizeImage(gray, bp).graph, truth, width);
         ours.add(so, f.stem().string());
         base.add(sb, f.stem().string());
-#ifdef TOONALGO_HAVE_XIMGPROC
-        thin.add(score(thinningBaseline(gray), truth, width), f.stem().string());
-#endif
+        if (haveThinning()) thin.add(score(thinningBaseline(gray), truth, width), f.stem().string());
         betterCe += so.ce < sb.ce;
         betterSpe += so.spe < sb.spe;
         widthSum += width;
@@ -398,17 +215,17 @@ int hanziMode(const std::string& dir, int max)
     return 0;
 }
 
-int speedMode(const std::string& dir)
+int speedMode(const std::string& dir, int threads, const std::vector<int>& sizes, double lineWidth)
 {
     const std::vector<fs::path> all = icons(dir, 100000);
-    for (int size : {1024, 2048}) {
-        // A grid of icons at 8 px per unit (192 px cells), 4 px lines.
+    for (int size : sizes) {
+        // A grid of icons at 8 px per unit (192 px cells).
         std::vector<Stroke> strokes;
         const int cells = size / 200;
         size_t k = 0;
         for (int cy = 0; cy < cells; ++cy)
             for (int cx = 0; cx < cells; ++cx, ++k) {
-                StrokeGraph g = iconAt(all[k % all.size()], 8, 4);
+                StrokeGraph g = iconAt(all[k % all.size()], 8, lineWidth);
                 transformGraph(g, Eigen::Affine2d(Eigen::Translation2d(cx * 200.0 + 4, cy * 200.0 + 4)), false);
                 for (const Stroke& s : g.strokes()) {
                     Stroke c = s;
@@ -418,19 +235,25 @@ int speedMode(const std::string& dir)
             }
         const size_t n = strokes.size();
         const cv::Mat gray = grayOf(graphFromStrokes(std::move(strokes), size, size, 1e-6));
-        // This is a shared virtual machine whose speed drifts by ±20 % over minutes: five runs, and the
-        // one of median total time is reported, with the fastest.
-        std::vector<std::pair<double, VectorizeResult>> runs;
+        // This machine is shared: wall time is inflated by other work, so the runs are ordered by the
+        // process's CPU time (std::clock, all threads) and the median run is reported, with the fastest.
+        VectorizeParams params = oursParams;
+        params.clustering.threads = threads;
+        std::vector<std::tuple<double, double, VectorizeResult>> runs;
         for (int rep = 0; rep < 5; ++rep) {
             const auto t0 = std::chrono::steady_clock::now();
-            VectorizeResult r = vectorizeImage(gray);
-            runs.emplace_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), std::move(r));
+            const std::clock_t c0 = std::clock();
+            VectorizeResult r = vectorizeImage(gray, params);
+            const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+            runs.emplace_back(cpu, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), std::move(r));
         }
-        std::sort(runs.begin(), runs.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-        const auto& [total, r] = runs[runs.size() / 2];
-        std::printf("%d² with %zu strokes (%d ink pixels moving): median %.2f s (fastest %.2f s) —", size, n, r.movingPixels, total, runs.front().first);
-        for (const auto& [stage, s] : r.stageSeconds) std::printf(" %s %.0f ms", stage.c_str(), 1000 * s);
+        std::sort(runs.begin(), runs.end(), [](const auto& a, const auto& b) { return std::get<0>(a) < std::get<0>(b); });
+        const auto& [cpu, wall, r] = runs[runs.size() / 2];
+        std::printf("%d² with %zu strokes %.0f px wide (%d ink pixels moving, %d threads): CPU median %.3f s (fastest %.3f s), wall %.3f s —", size, n, lineWidth,
+                    r.movingPixels, threads, cpu, std::get<0>(runs.front()), wall);
+        for (const auto& [stage, s] : r.stageCpuSeconds) std::printf(" %s %.0f ms", stage.c_str(), 1000 * s);
         std::printf("; %d output strokes\n", r.graph.strokeCount());
+        std::fflush(stdout);
     }
     return 0;
 }
@@ -440,19 +263,33 @@ int speedMode(const std::string& dir)
 int main(int argc, char** argv)
 {
     if (argc < 3) {
-        std::fprintf(stderr, "usage: bench_vectorize icons|hanzi|speed|selection DIR [--max N]\n");
+        std::fprintf(stderr, "usage: bench_vectorize icons|hanzi|speed|selection|widths|brush DIR [--max N] [--half fit|test|all]\n");
         return 2;
     }
     const std::string mode = argv[1], dir = argv[2];
-    int max = 60;
+    int max = 60, threads = 2;
+    double lineWidth = 4;
+    std::vector<int> sizes = {1024, 2048};
+    std::string half = "all";
     for (int i = 3; i + 1 < argc; ++i)
         if (std::string(argv[i]) == "--max") max = std::stoi(argv[i + 1]);
+        else if (std::string(argv[i]) == "--half") half = argv[i + 1];
+        else if (std::string(argv[i]) == "--threads") threads = std::stoi(argv[i + 1]);
+        else if (std::string(argv[i]) == "--ink-widths") oursParams.centerlines.inkWidths = std::stoi(argv[i + 1]) != 0;
+        else if (std::string(argv[i]) == "--step") oursParams.clustering.step = std::stod(argv[i + 1]);
+        else if (std::string(argv[i]) == "--ray-rounds") oursParams.clustering.rayRounds = std::stoi(argv[i + 1]);
+        else if (std::string(argv[i]) == "--merge-cell") oursParams.clustering.mergeCell = std::stod(argv[i + 1]);
+        else if (std::string(argv[i]) == "--clustering") oursParams.clustering.method = std::string(argv[i + 1]) == "simulated" ? ClusteringMethod::Simulated : ClusteringMethod::Rays;
+        else if (std::string(argv[i]) == "--width") lineWidth = std::stod(argv[i + 1]);
+        else if (std::string(argv[i]) == "--size") sizes = {std::stoi(argv[i + 1])};
         else if (std::string(argv[i]) == "--turn-threshold") oursParams.reverse.turnThreshold = std::stod(argv[i + 1]);
     try {
         if (mode == "icons") return iconsMode(dir, max);
-        if (mode == "speed") return speedMode(dir);
+        if (mode == "speed") return speedMode(dir, threads, sizes, lineWidth);
         if (mode == "hanzi") return hanziMode(dir, max);
         if (mode == "selection") return selectionMode(dir, max);
+        if (mode == "widths") return widthsMode(dir, max, half, oursParams);
+        if (mode == "brush") return brushMode(max, oursParams);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return 1;

@@ -87,11 +87,13 @@ int runVectorize(const Argv& argv)
     stats.count("endpoints", res.endpoints);
     stats.count("junctions", res.junctionCount);
     stats.count("ambiguous_regions", static_cast<double>(res.junctions.regions.size()));
+    stats.count("filled_areas", static_cast<double>(res.areas.size()));
     if (a.has("--edits")) {
         stats.stage("edits");
         const nlohmann::ordered_json applied = applyJunctionEdits(res.junctions, a.get("--edits"));
         stats.count("junction_edits", static_cast<double>(applied.size()));
         res.graph = assembleCenterlines(res.junctions);
+        addAreaStrokes(res.graph, res.areas);
     }
     if (a.has("--junctions")) {
         refuseOverwrite(a.get("--junctions"), a.inputs());

@@ -28,6 +28,7 @@ add_library(toonalgo STATIC
     segment/segments.cpp
     segment/smart_scribbles.cpp
     vectorize/base_centerlines.cpp
+    vectorize/filled_areas.cpp
     vectorize/gradient_clustering.cpp
     vectorize/junction_editing.cpp
     vectorize/reverse_drawing.cpp

@@ -35,6 +35,7 @@ ecm_add_tests(
     test_pli_fills.cpp
     test_vectorize.cpp
     test_reverse_drawing.cpp
+    test_filled_areas.cpp
     test_kra.cpp
     test_krita_plugin.cpp
     LINK_LIBRARIES toonalgo_testsupport

@@ -383,8 +383,25 @@ std::string kritaShapesSvg(const StrokeGraph& graph, int width, int height, doub
         << fmt(width * k) << "pt\" height=\"" << fmt(height * k) << "pt\" viewBox=\"0 0 " << fmt(width * k) << " " << fmt(height * k) << "\">\n"
         << "<defs/>\n";
     int id = 0;
+    auto ring = [&](const Stroke& s) {
+        for (int i = 0; i < s.size(); ++i) svg << (i ? " L" : "M") << fmt(s.points[i].x() * k) << " " << fmt(s.points[i].y() * k);
+        svg << " Z";
+    };
     for (const Stroke& s : graph.strokes()) {
         if (s.points.empty()) continue;
+        if (const auto fill = s.properties.find("fill"); s.closed && fill != s.properties.end()) {
+            // A filled area (vectorize/filled_areas.h): a filled shape, its holes as even-odd subpaths.
+            if (fill->second == "none") continue;
+            svg << "<path id=\"shape" << id++ << "\" krita:type=\"toonalgo-area\" fill=\"" << fill->second << "\" fill-rule=\"evenodd\" stroke=\"none\" d=\"";
+            ring(s);
+            for (const Stroke& h : graph.strokes())
+                if (const auto of = h.properties.find("hole-of"); h.closed && of != h.properties.end() && of->second == std::to_string(s.id)) {
+                    svg << " ";
+                    ring(h);
+                }
+            svg << "\"/>\n";
+            continue;
+        }
         svg << "<path id=\"shape" << id++ << "\" krita:type=\"toonalgo-stroke\" fill=\"none\" stroke=\"" << (s.color.empty() ? "#000000" : s.color)
             << "\" stroke-opacity=\"1\" stroke-width=\"" << fmt(std::max(0.01, s.meanWidth()) * k)
             << "\" stroke-linecap=\"round\" stroke-linejoin=\"round\" d=\"";

@@ -5,6 +5,7 @@
 #include "toonalgo/core/error.h"
 
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -23,11 +24,43 @@ cv::Size outputSize(const StrokeGraph& g, double scale)
     return {std::max(1, static_cast<int>(std::ceil(w * scale - 1e-9))), std::max(1, static_cast<int>(std::ceil(h * scale - 1e-9)))};
 }
 
+namespace {
+
+// A filled area (a closed stroke with a "fill" property, vectorize/filled_areas.h): its boundary and
+// the holes that name it ("hole-of"), filled even-odd, anti-aliased (16× sub-pixel vertices).
+void fillArea(Raster& raster, const StrokeGraph& g, const Stroke& s, double scale, const Rgba& color)
+{
+    std::vector<std::vector<cv::Point>> rings;
+    auto ring = [&](const Stroke& r) {
+        rings.emplace_back();
+        for (const Vec2& p : r.points) rings.back().emplace_back(static_cast<int>(std::lround((p.x() * scale - 0.5) * 16)), static_cast<int>(std::lround((p.y() * scale - 0.5) * 16)));
+    };
+    ring(s);
+    const std::string id = std::to_string(s.id);
+    for (const Stroke& h : g.strokes()) {
+        const auto it = h.properties.find("hole-of");
+        if (h.closed && it != h.properties.end() && it->second == id) ring(h);
+    }
+    cv::Mat mask = cv::Mat::zeros(raster.height(), raster.width(), CV_8U), coverage;
+    cv::fillPoly(mask, rings, cv::Scalar(255), cv::LINE_AA, 4);
+    mask.convertTo(coverage, CV_32F, 1.0 / 255.0);
+    raster.fillCoverage(coverage, color);
+}
+
+}  // namespace
+
 void drawGraph(Raster& raster, const StrokeGraph& g, const RenderOptions& opt, const Rgba* tint)
 {
     std::vector<Vec2> pts;
     std::vector<double> radii;
     for (const Stroke& s : g.strokes()) {
+        if (const auto fill = s.properties.find("fill"); s.closed && fill != s.properties.end()) {
+            if (fill->second == "none") continue;  // a hole, filled with its area
+            Rgba c = tint ? *tint : opt.colorMode == ColorMode::StrokeColor ? parseColor(fill->second).value_or(opt.ink) : opt.ink;
+            c.a *= opt.opacity;
+            fillArea(raster, g, s, opt.scale, c);
+            continue;
+        }
         Rgba c = opt.ink;
         if (tint) c = *tint;
         else if (opt.colorMode == ColorMode::StrokeColor && !s.color.empty()) c = parseColor(s.color).value_or(opt.ink);

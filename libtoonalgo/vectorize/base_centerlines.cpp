@@ -6,47 +6,37 @@
 #include "toonalgo/core/point_kdtree.h"
 #include "toonalgo/core/resample.h"
 
-#include <boost/graph/compressed_sparse_row_graph.hpp>
-#include <boost/graph/dijkstra_shortest_paths_no_color_map.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <queue>
 
 namespace toonalgo {
 namespace {
 
-// The full cluster graph, both directions of each edge, in Boost's compressed sparse row form (built in
-// one pass; an adjacency_list allocates per vertex and took longer to build than the searches).
-struct Length {
-    double value = 0;
+// The full cluster graph, both directions of each edge, as compressed sparse rows (built in one pass).
+struct Graph {
+    std::vector<int> start, target;  // arcs of vertex v: start[v] .. start[v + 1]
+    std::vector<double> length;
+    Graph(int n, const std::vector<std::pair<int, int>>& edges, const std::vector<Vec2>& pts) : start(n + 1, 0), target(2 * edges.size()), length(2 * edges.size())
+    {
+        for (const auto& [a, b] : edges) ++start[a + 1], ++start[b + 1];
+        for (int v = 0; v < n; ++v) start[v + 1] += start[v];
+        std::vector<int> fill(start.begin(), start.end() - 1);
+        for (const auto& [a, b] : edges) {
+            const double d = (pts[a] - pts[b]).norm();
+            target[fill[a]] = b, length[fill[a]++] = d;
+            target[fill[b]] = a, length[fill[b]++] = d;
+        }
+    }
 };
-using Graph = boost::compressed_sparse_row_graph<boost::directedS, boost::no_property, Length>;
-
-struct TargetReached {};
 
 // Dijkstra from one point to another that touches only what it visits: the legs are short and the graph
-// is the whole drawing, so the O(n) initialisation of every run would dominate. `dist` must hold +inf
-// everywhere on entry and does again on return.
-struct LegSearch : boost::default_dijkstra_visitor {
-    int target;
-    std::vector<int>* touched;
-    LegSearch(int t, std::vector<int>* seen) : target(t), touched(seen) {}
-    template <class V, class G>
-    void discover_vertex(V u, const G&)
-    {
-        touched->push_back(static_cast<int>(u));
-    }
-    template <class V, class G>
-    void examine_vertex(V u, const G&)
-    {
-        if (static_cast<int>(u) == target) throw TargetReached{};
-    }
-};
-
+// is the whole drawing, so any O(n) set-up per run (Boost's heap index map) would dominate. `dist` must
+// hold +inf everywhere on entry and does again on return.
 std::vector<int> shortestPath(const Graph& g, int from, int to, std::vector<int>& pred, std::vector<double>& dist)
 {
-    const size_t n = boost::num_vertices(g);
+    const size_t n = g.start.size() - 1;
     if (pred.size() != n) {
         pred.assign(n, -1);
         dist.assign(n, std::numeric_limits<double>::infinity());
@@ -54,13 +44,28 @@ std::vector<int> shortestPath(const Graph& g, int from, int to, std::vector<int>
     std::vector<int> touched = {from};
     dist[from] = 0;
     pred[from] = from;
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
+    heap.emplace(0.0, from);
     bool reached = false;
-    try {
-        boost::dijkstra_shortest_paths_no_color_map_no_init(g, from, pred.data(), dist.data(), boost::get(&Length::value, g), boost::get(boost::vertex_index, g),
-                                                            std::less<double>(), std::plus<double>(), std::numeric_limits<double>::infinity(), 0.0,
-                                                            LegSearch(to, &touched));
-    } catch (const TargetReached&) {
-        reached = true;
+    while (!heap.empty()) {
+        const auto [d, u] = heap.top();
+        heap.pop();
+        if (d > dist[u]) continue;  // a stale entry
+        if (u == to) {
+            reached = true;
+            break;
+        }
+        for (int k = g.start[u]; k < g.start[u + 1]; ++k) {
+            const int v = g.target[k];
+            const double nd = d + g.length[k];
+            if (nd < dist[v]) {
+                if (dist[v] == std::numeric_limits<double>::infinity()) touched.push_back(v);
+                dist[v] = nd;
+                pred[v] = u;
+                heap.emplace(nd, v);
+            }
+        }
     }
     std::vector<int> path;
     if (reached || from == to) {
@@ -80,18 +85,7 @@ std::vector<int> shortestPath(const Graph& g, int from, int to, std::vector<int>
 StrokeGraph baseCenterlines(const PixelCluster& c, const Topology& t, double w, double h, const CenterlineParams& p)
 {
     const int n = static_cast<int>(c.points.size());
-    std::vector<std::pair<int, int>> arcs;
-    std::vector<Length> lengths;
-    arcs.reserve(2 * t.clusterEdges.size());
-    lengths.reserve(2 * t.clusterEdges.size());
-    for (const auto& [a, b] : t.clusterEdges) {
-        const double d = (c.points[a] - c.points[b]).norm();
-        arcs.emplace_back(a, b);
-        arcs.emplace_back(b, a);
-        lengths.push_back({d});
-        lengths.push_back({d});
-    }
-    const Graph g(boost::edges_are_unsorted_multi_pass, arcs.begin(), arcs.end(), lengths.begin(), static_cast<size_t>(n));
+    const Graph g(n, t.clusterEdges, c.points);
     const PointKdTree tree(c.points);
     std::vector<Stroke> strokes;
     std::vector<std::pair<size_t, double>> found;
@@ -160,7 +154,7 @@ StrokeGraph baseCenterlines(const PixelCluster& c, const Topology& t, double w, 
                 Vec2 sum(0, 0);
                 double wsum = 0;
                 for (const auto& [j, d2] : found) {
-                    const double wgt = std::exp(-d2 / (2 * sigma * sigma));
+                    const double wgt = std::exp(-d2 / (2 * sigma * sigma)) * (c.weight.empty() ? 1 : c.weight[j]);
                     sum += wgt * c.points[j];
                     wsum += wgt;
                 }
@@ -186,24 +180,52 @@ StrokeGraph baseCenterlines(const PixelCluster& c, const Topology& t, double w, 
                 const Vec2 dir = (tip - back).normalized();
                 const double near = 0.5 * std::max(1.0, 0.5 * r);  // how close a cluster point must be
                 double reach = 0;
+                std::vector<std::pair<double, double>> radiusAt;  // (distance, largest cluster radius there)
                 for (double step = 0.5; step <= 3 * r; step += 0.5) {
                     tree.within(tip + step * dir, near, found);
                     if (found.empty()) break;
                     reach = step;
+                    double rr = 0;
+                    for (const auto& f : found) rr = std::max(rr, c.radius[f.first]);
+                    radiusAt.emplace_back(step, rr);
                 }
                 reach -= near;  // the last ray point seen lies up to `near` beyond the last cluster point
                 if (reach < 0.5) continue;
+                // The width keeps the clustered pixels' radius: a round end stays as wide as its line, a
+                // tapered brush tip narrows to its point (never wider than where the prolongation began).
                 const double w = last ? s.width.back() : s.width.front();
+                auto widthAt = [&](double u) {
+                    double rr = radiusAt.front().second;
+                    for (const auto& [at, rad] : radiusAt)
+                        if (at <= u + 1e-9) rr = rad;
+                    return std::min(w, 2 * rr);
+                };
                 const int steps = static_cast<int>(std::ceil(reach - 1e-9));  // 1 px apart, the last at `reach`
                 for (int k = 1; k <= steps; ++k) {
-                    const Vec2 q = tip + std::min<double>(k, reach) * dir;
-                    if (last) s.points.push_back(q), s.width.push_back(w);
-                    else s.points.insert(s.points.begin(), q), s.width.insert(s.width.begin(), w);
+                    const double u = std::min<double>(k, reach);
+                    const Vec2 q = tip + u * dir;
+                    if (last) s.points.push_back(q), s.width.push_back(widthAt(u));
+                    else s.points.insert(s.points.begin(), q), s.width.insert(s.width.begin(), widthAt(u));
                 }
             }
         strokes.push_back(std::move(s));
     }
     return graphFromStrokes(std::move(strokes), w, h, 1e-6);
+}
+
+void widthsFromInk(StrokeGraph& g, const cv::Mat& dist, double scale)
+{
+    auto at = [&](const Vec2& q) {
+        const Vec2 p = q * scale;
+        const double fx = std::clamp(p.x() - 0.5, 0.0, dist.cols - 1.0), fy = std::clamp(p.y() - 0.5, 0.0, dist.rows - 1.0);
+        const int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy), x1 = std::min(x0 + 1, dist.cols - 1), y1 = std::min(y0 + 1, dist.rows - 1);
+        const double tx = fx - x0, ty = fy - y0;
+        return (1 - ty) * ((1 - tx) * dist.at<float>(y0, x0) + tx * dist.at<float>(y0, x1)) + ty * ((1 - tx) * dist.at<float>(y1, x0) + tx * dist.at<float>(y1, x1));
+    };
+    for (int i = 0; i < g.strokeCount(); ++i) {
+        Stroke& s = g.stroke(i);
+        for (int k = 0; k < s.size(); ++k) s.width[k] = std::max(0.5, 2 * (at(s.points[k]) - 0.5) / scale);
+    }
 }
 
 }  // namespace toonalgo

@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <thread>
 
 namespace toonalgo {
 namespace {
@@ -56,6 +58,52 @@ private:
     std::vector<int> start_, items_, cellOf_;
 };
 
+// The seed's motion (4.4.1): every step, pixels move δt along their direction unless a pixel of the
+// opposing band within the neighbourhood has travelled past them. Returns the steps taken.
+int simulate(std::vector<Vec2>& pos, const std::vector<Vec2>& dir, std::vector<double>& travelled, std::vector<char>& wandered, Grid& grid,
+             double maxTravel, const ClusteringParams& p, const ProgressFn& progress)
+{
+    const int n = static_cast<int>(pos.size());
+    const double r2 = p.neighbourhood * p.neighbourhood;
+    std::vector<char> moving(n, 1);
+    int stillMoving = n;
+    int it = 0;
+    for (; it < p.maxIterations && stillMoving >= std::max(1.0, p.stopFraction * n); ++it) {
+        grid.build(pos);
+        // Stop where a pixel of the opposing band (∇_i·∇_j < 0) has travelled past p_i ((p_j − p_i)·∇_i < 0).
+        std::vector<char> stop(n, 0);
+        auto test = [&](int begin, int end) {  // independent per pixel: split over the threads
+            for (int i = begin; i < end; ++i) {
+                if (!moving[i]) continue;
+                stop[i] = grid.any(pos[i], [&](int j) {
+                    const Vec2 d = pos[j] - pos[i];
+                    return j != i && d.squaredNorm() <= r2 && dir[i].dot(dir[j]) < 0 && d.dot(dir[i]) < 0;
+                });
+            }
+        };
+        const int threads = stillMoving < 20000 ? 1 : std::clamp(p.threads, 1, 8);
+        std::vector<std::thread> pool;
+        for (int t = 1; t < threads; ++t) pool.emplace_back(test, static_cast<int>(static_cast<long>(n) * t / threads), static_cast<int>(static_cast<long>(n) * (t + 1) / threads));
+        test(0, n / threads);
+        for (std::thread& th : pool) th.join();
+        stillMoving = 0;
+        for (int i = 0; i < n; ++i) {
+            if (!moving[i]) continue;
+            if (stop[i]) { moving[i] = 0; continue; }
+            if (travelled[i] + p.step > maxTravel) {
+                moving[i] = 0;
+                wandered[i] = 1;
+                continue;
+            }
+            pos[i] += p.step * dir[i];
+            travelled[i] += p.step;
+            ++stillMoving;
+        }
+        if ((it & 15) == 0) reportProgress(progress, 1.0 - static_cast<double>(stillMoving) / std::max(1, n), "clustering");
+    }
+    return it;
+}
+
 }  // namespace
 
 PixelCluster clusterPixels(const cv::Mat& input, const ClusteringParams& p, const ProgressFn& progress)
@@ -96,39 +144,77 @@ PixelCluster clusterPixels(const cv::Mat& input, const ClusteringParams& p, cons
     cv::minMaxLoc(dist, nullptr, &maxInscribed);
     const double maxTravel = 1.5 * (maxInscribed + 1.0);
     std::vector<char> wandered(n, 0);
-    std::vector<char> moving(n, 1);
     std::vector<double> travelled(n, 0.0);
     Grid grid(std::max(p.neighbourhood, 1e-3), gray.cols, gray.rows);
     const double r2 = p.neighbourhood * p.neighbourhood;
-    int stillMoving = n;
-    int it = 0;
-    for (; it < p.maxIterations && stillMoving >= std::max(1.0, p.stopFraction * n); ++it) {
-        grid.build(pos);
-        // Stop where a pixel of the opposing band (∇_i·∇_j < 0) has travelled past p_i ((p_j − p_i)·∇_i < 0).
-        std::vector<char> stop(n, 0);
-        for (int i = 0; i < n; ++i) {
-            if (!moving[i]) continue;
-            stop[i] = grid.any(pos[i], [&](int j) {
-                const Vec2 d = pos[j] - pos[i];
-                return j != i && d.squaredNorm() <= r2 && dir[i].dot(dir[j]) < 0 && d.dot(dir[i]) < 0;
-            });
-        }
-        stillMoving = 0;
-        for (int i = 0; i < n; ++i) {
-            if (!moving[i]) continue;
-            if (stop[i]) { moving[i] = 0; continue; }
-            if (travelled[i] + p.step > maxTravel) {
-                moving[i] = 0;
-                wandered[i] = 1;
-                continue;
+    if (p.method == ClusteringMethod::Rays) {
+        out.iterations = 1;
+        // Each moving pixel of the image grid, by pixel.
+        std::vector<int> owner(static_cast<size_t>(gray.rows) * gray.cols, -1);
+        for (int i = 0; i < n; ++i) owner[static_cast<size_t>(pos[i].y()) * gray.cols + static_cast<size_t>(pos[i].x())] = i;
+        // Walk each pixel's ray in half-pixel steps over the 3×3 pixels around it. A pixel j of the opposing
+        // band (∇_i·∇_j < 0) ahead, moving along its own direction until it stops at T_j, has travelled
+        // past p_i at t = (p_j − p_i)·d_i / (1 − d_i·d_j) (half the distance when they face each other)
+        // or, when that is after T_j, once p_i reaches j's resting place; the stopping rule counts it
+        // when it is then within the neighbourhood. p_i stops at the first such t; the walk ends once no
+        // pixel further on can come sooner. None within the largest travel: an outlier (it never meets
+        // an opposing band). The stops depend on each other (the inner rows of two bands meet first and
+        // the outer rows pass them at rest): a few rounds, each from the last round's T.
+        const double reach2 = p.neighbourhood * p.neighbourhood;
+        std::vector<double> rest(n, std::numeric_limits<double>::infinity()), best(n);
+        auto walk = [&](int begin, int end) {
+            for (int i = begin; i < end; ++i) {
+                const Vec2 o = pos[i], d = dir[i];
+                double b = maxTravel + 1e-9;
+                for (double s = 0; b >= 0 && s <= 2 * b + 2; s += 0.5) {
+                    const int qx = static_cast<int>(std::floor(o.x() + s * d.x())), qy = static_cast<int>(std::floor(o.y() + s * d.y()));
+                    if (qx < -1 || qy < -1 || qx > gray.cols || qy > gray.rows) break;
+                    for (int y = std::max(0, qy - 1); y <= std::min(gray.rows - 1, qy + 1); ++y)
+                        for (int x = std::max(0, qx - 1); x <= std::min(gray.cols - 1, qx + 1); ++x) {
+                            const int j = owner[static_cast<size_t>(y) * gray.cols + x];
+                            if (j < 0 || j == i) continue;
+                            const double facing = d.dot(dir[j]);
+                            if (facing >= 0) continue;
+                            const Vec2 rel = pos[j] - o;
+                            const double along = rel.dot(d);
+                            if (along <= 0) {  // already past p_i: the rule stops it before it moves
+                                if (s == 0 && rel.squaredNorm() <= reach2) b = -1;
+                                continue;
+                            }
+                            double t = along / (1 - facing);
+                            Vec2 at = rel + t * (dir[j] - d);  // p_j − p_i when they pass
+                            if (t > rest[j]) {  // j is at rest by then: p_i passes its resting place
+                                const Vec2 still = rel + rest[j] * dir[j];
+                                t = std::max(rest[j], still.dot(d));
+                                at = still - t * d;
+                            }
+                            if (t < b && at.squaredNorm() <= reach2 + 1e-9) b = t;
+                        }
+                }
+                best[i] = b;
             }
-            pos[i] += p.step * dir[i];
-            travelled[i] += p.step;
-            ++stillMoving;
+        };
+        const int threads = std::clamp(p.threads, 1, 8);
+        for (int round = 0; round < p.rayRounds; ++round) {
+            if (threads == 1 || n < 20000) {
+                walk(0, n);
+            } else {
+                std::vector<std::thread> pool;
+                for (int t = 1; t < threads; ++t) pool.emplace_back(walk, static_cast<int>(static_cast<long>(n) * t / threads), static_cast<int>(static_cast<long>(n) * (t + 1) / threads));
+                walk(0, n / threads);
+                for (std::thread& th : pool) th.join();
+            }
+            for (int i = 0; i < n; ++i) rest[i] = best[i] > maxTravel ? std::numeric_limits<double>::infinity() : std::max(0.0, best[i]);
         }
-        if ((it & 15) == 0) reportProgress(progress, 1.0 - static_cast<double>(stillMoving) / std::max(1, n), "clustering");
+        for (int i = 0; i < n; ++i) {
+            if (best[i] > maxTravel) wandered[i] = 1;
+            else if (best[i] > 0) travelled[i] = best[i];  // else it never moved: dropped below
+        }
+        for (int i = 0; i < n; ++i) pos[i] += travelled[i] * dir[i];
+        reportProgress(progress, 1.0, "clustering");
+    } else {
+        out.iterations = simulate(pos, dir, travelled, wandered, grid, maxTravel, p, progress);
     }
-    out.iterations = it;
     // Outliers: pixels that never moved, or with fewer than two neighbours within the neighbourhood.
     grid.build(pos);
     std::vector<int> neighbours(n, 0);
@@ -141,10 +227,38 @@ PixelCluster clusterPixels(const cv::Mat& input, const ClusteringParams& p, cons
             ++neighbours[i];
             conservative[i] = std::max(conservative[i], travelled[j]);  // r_i = max r_j over the neighbourhood
         });
-    for (int i = 0; i < n; ++i) {
-        if (travelled[i] <= 0 || wandered[i] || neighbours[i] < 2) continue;
-        out.points.push_back(pos[i]);
-        out.radius.push_back(conservative[i]);
+    std::vector<int> kept;
+    for (int i = 0; i < n; ++i)
+        if (travelled[i] > 0 && !wandered[i] && neighbours[i] >= 2) kept.push_back(i);
+    if (p.mergeCell <= 0) {
+        for (int i : kept) {
+            out.points.push_back(pos[i]);
+            out.radius.push_back(conservative[i]);
+        }
+        return out;
+    }
+    // Pixels ending in the same cell become one point: ordered by cell (row-major), then merged.
+    const long cols = static_cast<long>(std::ceil(gray.cols / p.mergeCell)) + 2;
+    std::vector<std::pair<long, int>> byCell;
+    byCell.reserve(kept.size());
+    for (int i : kept) {
+        const long cx = std::clamp(static_cast<long>(std::floor(pos[i].x() / p.mergeCell)), -1L, cols - 2) + 1;
+        const long cy = static_cast<long>(std::floor(pos[i].y() / p.mergeCell)) + 1;
+        byCell.emplace_back(cy * cols + cx, i);
+    }
+    std::sort(byCell.begin(), byCell.end());
+    for (size_t a = 0; a < byCell.size();) {
+        size_t b = a;
+        Vec2 sum(0, 0);
+        double r = 0;
+        for (; b < byCell.size() && byCell[b].first == byCell[a].first; ++b) {
+            sum += pos[byCell[b].second];
+            r = std::max(r, conservative[byCell[b].second]);
+        }
+        out.points.push_back(sum / static_cast<double>(b - a));
+        out.radius.push_back(r);
+        out.weight.push_back(static_cast<int>(b - a));
+        a = b;
     }
     return out;
 }

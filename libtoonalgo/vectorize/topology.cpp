@@ -9,8 +9,7 @@
 #include <cstdint>
 #include <cstring>
 #include <cmath>
-#include <map>
-#include <set>
+#include <unordered_set>
 
 namespace toonalgo {
 namespace {
@@ -68,17 +67,37 @@ std::vector<Edge> mst(int n, const std::vector<Edge>& edges, const std::vector<d
     return out;
 }
 
-using Adjacency = std::vector<std::set<int>>;
+// Neighbour lists kept sorted (the order a std::set gave, at a fraction of its allocations).
+struct Adjacency {
+    std::vector<std::vector<int>> list;
+    explicit Adjacency(int n) : list(n) {}
+    size_t size() const { return list.size(); }
+    const std::vector<int>& operator[](int i) const { return list[i]; }
+    void insert(int a, int b)
+    {
+        auto& l = list[a];
+        const auto it = std::lower_bound(l.begin(), l.end(), b);
+        if (it == l.end() || *it != b) l.insert(it, b);
+    }
+    void erase(int a, int b)
+    {
+        auto& l = list[a];
+        const auto it = std::lower_bound(l.begin(), l.end(), b);
+        if (it != l.end() && *it == b) l.erase(it);
+    }
+};
 
 Adjacency adjacency(int n, const std::vector<Edge>& edges)
 {
     Adjacency adj(n);
     for (const auto& [a, b] : edges) {
-        adj[a].insert(b);
-        adj[b].insert(a);
+        adj.insert(a, b);
+        adj.insert(b, a);
     }
     return adj;
 }
+
+uint64_t edgeKey(int a, int b) { return (static_cast<uint64_t>(std::min(a, b)) << 32) | static_cast<uint32_t>(std::max(a, b)); }
 
 // Iterative leaf pruning (4.4.2): all leaves are removed together, round after round; each carries the
 // length already removed from its branch, and a leaf stays once removing it would make that length
@@ -86,26 +105,38 @@ Adjacency adjacency(int n, const std::vector<Edge>& edges)
 void pruneLeaves(Adjacency& adj, const PixelCluster& c)
 {
     const int n = static_cast<int>(adj.size());
-    std::vector<double> removed(n, 0.0);
-    std::vector<char> frozen(n, 0);
-    while (true) {
-        std::vector<std::pair<int, int>> cut;  // (leaf, its neighbour)
-        std::vector<double> carry(n, 0.0);
-        for (int leaf = 0; leaf < n; ++leaf) {
+    std::vector<double> removed(n, 0.0), carry(n, 0.0);
+    std::vector<char> frozen(n, 0), touched(n, 0);
+    std::vector<int> leaves;  // this round's leaves: at first all, then the neighbours of those cut
+    for (int i = 0; i < n; ++i)
+        if (adj[i].size() == 1) leaves.push_back(i);
+    std::vector<std::pair<int, int>> cut;  // (leaf, its neighbour)
+    while (!leaves.empty()) {
+        cut.clear();
+        for (int leaf : leaves) {
             if (adj[leaf].size() != 1 || frozen[leaf]) continue;
-            const int nb = *adj[leaf].begin();
+            const int nb = adj[leaf].front();
             if (adj[nb].size() == 1) { frozen[leaf] = 1; continue; }  // the last edge of a path: keep it
             const double length = removed[leaf] + (c.points[leaf] - c.points[nb]).norm();
             if (length > 2.0 * c.radius[leaf]) { frozen[leaf] = 1; continue; }
             cut.emplace_back(leaf, nb);
             carry[nb] = std::max(carry[nb], length);
+            touched[nb] = 1;
         }
-        if (cut.empty()) return;
+        leaves.clear();
         for (auto [leaf, nb] : cut) {
-            adj[leaf].erase(nb);
-            adj[nb].erase(leaf);
+            adj.erase(leaf, nb);
+            adj.erase(nb, leaf);
         }
-        for (int i = 0; i < n; ++i) removed[i] = std::max(removed[i], carry[i]);
+        for (auto [leaf, nb] : cut) {
+            if (touched[nb]) {
+                removed[nb] = std::max(removed[nb], carry[nb]);
+                carry[nb] = 0;
+                touched[nb] = 0;
+                if (adj[nb].size() == 1) leaves.push_back(nb);
+            }
+        }
+        std::sort(leaves.begin(), leaves.end());  // in index order, as a full scan would meet them
     }
 }
 
@@ -140,18 +171,15 @@ Topology extractTopology(const PixelCluster& c)
 
     // Loop fixing: a local MST around every leaf (range 4·r), global-MST edges at weight zero so it
     // follows the tree and only grows across the cut; the union is pruned again.
-    std::set<Edge> inGlobal;
-    for (auto [a, b] : global) inGlobal.insert({std::min(a, b), std::max(a, b)});
+    std::vector<uint64_t> inGlobal;
+    for (auto [a, b] : global) inGlobal.push_back(edgeKey(a, b));
+    std::sort(inGlobal.begin(), inGlobal.end());
     std::vector<Edge> extra;
     for (int leaf = 0; leaf < n; ++leaf) {
         if (adj[leaf].size() != 1) continue;
         tree.within(c.points[leaf], 4.0 * std::max(1.0, c.radius[leaf]), found);
         std::vector<int> local;
-        std::map<int, int> index;
-        for (const auto& [j, d2] : found) {
-            index[static_cast<int>(j)] = static_cast<int>(local.size());
-            local.push_back(static_cast<int>(j));
-        }
+        for (const auto& [j, d2] : found) local.push_back(static_cast<int>(j));
         std::vector<Edge> le;
         std::vector<double> lw;
         for (size_t a = 0; a < local.size(); ++a)
@@ -160,13 +188,13 @@ Topology extractTopology(const PixelCluster& c)
                 const double d = (c.points[i] - c.points[j]).norm();
                 if (d > std::max(1.0, std::max(c.radius[i], c.radius[j]))) continue;
                 le.emplace_back(static_cast<int>(a), static_cast<int>(b));
-                lw.push_back(inGlobal.count({std::min(i, j), std::max(i, j)}) ? 0.0 : d);
+                lw.push_back(std::binary_search(inGlobal.begin(), inGlobal.end(), edgeKey(i, j)) ? 0.0 : d);
             }
         for (auto [a, b] : mst(static_cast<int>(local.size()), le, lw)) extra.emplace_back(local[a], local[b]);
     }
     for (auto [a, b] : extra) {
-        adj[a].insert(b);
-        adj[b].insert(a);
+        adj.insert(a, b);
+        adj.insert(b, a);
     }
     pruneLeaves(adj, c);
     for (int i = 0; i < n; ++i)
@@ -183,7 +211,8 @@ Topology extractTopology(const PixelCluster& c)
     // them (flood fill over junction–junction edges) and let the group's first point stand for it.
     std::vector<int> rep(n);
     for (int i = 0; i < n; ++i) rep[i] = i;
-    std::set<Edge> used;
+    std::unordered_set<uint64_t> used;
+    used.reserve(4 * static_cast<size_t>(n));
     for (int i = 0; i < n; ++i) {
         if (adj[i].size() < 3 || rep[i] != i) continue;
         out.junctions.push_back(i);
@@ -193,7 +222,7 @@ Topology extractTopology(const PixelCluster& c)
             stack.pop_back();
             for (int v : adj[u])
                 if (adj[v].size() >= 3) {
-                    used.insert({std::min(u, v), std::max(u, v)});
+                    used.insert(edgeKey(u, v));
                     if (v != i && rep[v] == v) { rep[v] = i; stack.push_back(v); }
                 }
         }
@@ -202,7 +231,7 @@ Topology extractTopology(const PixelCluster& c)
         TopologySegment seg;
         seg.points = {rep[from]};
         int prev = from, cur = first;
-        used.insert({std::min(from, first), std::max(from, first)});
+        used.insert(edgeKey(from, first));
         while (true) {
             if (isNode[cur] || cur == from) { seg.points.push_back(rep[cur]); break; }
             seg.points.push_back(cur);
@@ -210,7 +239,7 @@ Topology extractTopology(const PixelCluster& c)
             for (int nb : adj[cur])
                 if (nb != prev) { next = nb; break; }
             if (next < 0) break;
-            used.insert({std::min(cur, next), std::max(cur, next)});
+            used.insert(edgeKey(cur, next));
             prev = cur;
             cur = next;
         }
@@ -220,12 +249,12 @@ Topology extractTopology(const PixelCluster& c)
     for (int i = 0; i < n; ++i)
         if (isNode[i])
             for (int nb : adj[i])
-                if (!used.count({std::min(i, nb), std::max(i, nb)})) walk(i, nb);
+                if (!used.count(edgeKey(i, nb))) walk(i, nb);
     // Loops with no node at all: start anywhere on them.
     for (int i = 0; i < n; ++i)
         if (adj[i].size() == 2)
             for (int nb : adj[i])
-                if (!used.count({std::min(i, nb), std::max(i, nb)})) {
+                if (!used.count(edgeKey(i, nb))) {
                     walk(i, nb);
                     break;
                 }

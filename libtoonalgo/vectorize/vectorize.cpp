@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <chrono>
+#include <ctime>
 
 namespace toonalgo {
 
@@ -60,15 +61,23 @@ VectorizeResult vectorizeImage(const cv::Mat& gray, const VectorizeParams& p, co
     using Clock = std::chrono::steady_clock;
     VectorizeResult res;
     auto t0 = Clock::now();
+    std::clock_t c0 = std::clock();
     auto lap = [&](const char* stage) {
         const auto t1 = Clock::now();
+        const std::clock_t c1 = std::clock();
         res.stageSeconds.emplace_back(stage, std::chrono::duration<double>(t1 - t0).count());
+        res.stageCpuSeconds.emplace_back(stage, static_cast<double>(c1 - c0) / CLOCKS_PER_SEC);
         t0 = t1;
+        c0 = c1;
     };
-    res.supersample = p.supersample > 0 ? p.supersample : chooseSupersampling(gray);
-    cv::Mat work = gray;
+    AreaSplit split = separateAreas(gray, p.areas);
+    res.areas = std::move(split.areas);
+    lap("areas");
+    const cv::Mat& lines = split.lines;
+    res.supersample = p.supersample > 0 ? p.supersample : chooseSupersampling(lines);
+    cv::Mat work = lines;
     if (res.supersample > 1) {  // bicubic super-sampling for thin strokes (seed 4.5)
-        cv::resize(gray, work, cv::Size(), res.supersample, res.supersample, cv::INTER_CUBIC);
+        cv::resize(lines, work, cv::Size(), res.supersample, res.supersample, cv::INTER_CUBIC);
         lap("supersample");
     }
     const PixelCluster cluster = clusterPixels(work, p.clustering, [&](double f, std::string_view s) { return !progress || progress(0.6 * f, s); });
@@ -82,19 +91,32 @@ VectorizeResult vectorizeImage(const cv::Mat& gray, const VectorizeParams& p, co
     lap("topology");
     reportProgress(progress, 0.75, "centerlines");
     StrokeGraph base = baseCenterlines(cluster, topo, work.cols, work.rows, p.centerlines);
+
     if (res.supersample > 1) {
         transformGraph(base, Eigen::Affine2d(Eigen::Scaling(1.0 / res.supersample)), true);
         base.canvasWidth = gray.cols;
         base.canvasHeight = gray.rows;
     }
     lap("centerlines");
+    // The output's widths from the ink (CenterlineParams::inkWidths); the stages keep the clustering's
+    // conservative radius, which sizes the ambiguous regions better (bench_vectorize widths).
+    auto finish = [&](StrokeGraph g) {
+        if (p.centerlines.inkWidths) {
+            cv::Mat ink, dist;
+            cv::threshold(work, ink, 127, 255, cv::THRESH_BINARY_INV);
+            cv::distanceTransform(ink, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+            widthsFromInk(g, dist, res.supersample);
+        }
+        addAreaStrokes(g, res.areas);
+        return g;
+    };
     if (!p.reverseDrawing) {
-        res.graph = std::move(base);
+        res.graph = finish(std::move(base));
         return res;
     }
     reportProgress(progress, 0.9, "reverse drawing");
     res.junctions = analyseJunctions(base, p.reverse);
-    res.graph = assembleCenterlines(res.junctions);
+    res.graph = finish(assembleCenterlines(res.junctions));
     lap("reverse drawing");
     reportProgress(progress, 1.0, "reverse drawing");
     return res;

@@ -164,7 +164,20 @@ std::string writeSvg(const StrokeGraph& g, const SvgWriteOptions& opt)
                 const std::string color = s.color.empty() ? opt.defaultColor : s.color;
                 pugi::xml_node path = parent.append_child("path");
                 path.append_attribute("id") = ("stroke-" + std::to_string(s.id)).c_str();
-                if (opt.outlines) {
+                const auto fill = s.properties.find("fill");
+                if (s.closed && fill != s.properties.end()) {
+                    // A filled area (vectorize/filled_areas.h): its boundary with the holes that name it,
+                    // filled even-odd; a hole itself is unpainted (it travels for the graph's sake).
+                    std::string d = centerlinePath(s);
+                    if (fill->second != "none")
+                        for (const Stroke& h : g.strokes())
+                            if (const auto of = h.properties.find("hole-of"); h.closed && of != h.properties.end() && of->second == std::to_string(s.id))
+                                d += " " + centerlinePath(h);
+                    path.append_attribute("d") = d.c_str();
+                    path.append_attribute("fill") = fill->second.c_str();
+                    path.append_attribute("fill-rule") = "evenodd";
+                    path.append_attribute("stroke") = "none";
+                } else if (opt.outlines) {
                     path.append_attribute("d") = outlinePath(s).c_str();
                     path.append_attribute("fill") = color.c_str();
                     path.append_attribute("fill-rule") = "nonzero";

@@ -9,13 +9,23 @@
 #include "toonalgo/core/stroke_graph.h"
 #include "toonalgo/vectorize/topology.h"
 
+#include <opencv2/core.hpp>
+
 namespace toonalgo {
 
 struct CenterlineParams {
     int smoothingIterations = 3;
     double spacing = 1.0;  // px between the vertices of the result
     bool extendEnds = true;  // prolong free ends over the clustered pixels the leaf pruning cut off
+    // Widths from the ink's distance transform at each vertex (2·(d − ½), d to the nearest paper pixel
+    // centre) instead of 2·r of the clustering, whose conservative r counts the outer pixels of the
+    // gradient band (≈ 1 px more than the line's half width) — brush widths kept to their profile.
+    bool inkWidths = true;
 };
+
+// Sets every vertex width of `graph` from `distance` (CV_32F, the distance transform of the ink at
+// `scale` samples per px of the graph): 2·(d − ½)/scale, bilinearly, at least 0.5 px.
+void widthsFromInk(StrokeGraph& graph, const cv::Mat& distance, double scale = 1);
 
 StrokeGraph baseCenterlines(const PixelCluster& cluster, const Topology& topology, double canvasWidth, double canvasHeight,
                             const CenterlineParams& params = {});

@@ -12,18 +12,33 @@
 
 namespace toonalgo {
 
+// How the bands meet. `Simulated` is the seed's motion (δt steps, the stopping rule tested among 1-px
+// neighbours every step) and the default. `Rays` computes each pixel's stop from the others' straight
+// motion (walking its ray once per round over the pixel grid): 40 % less clustering time, but it misses
+// opposing pixels that cross its path from the side, and bench_vectorize widths measures it worse on
+// junctions of lines wider than 6 px (manuals/vectorization.md).
+enum class ClusteringMethod { Simulated, Rays };
+
 struct ClusteringParams {
+    ClusteringMethod method = ClusteringMethod::Simulated;
     double gradientThreshold = 0.10;  // ε as a share of the largest gradient length
     double step = 0.1;                // δt: px moved per iteration
-    double stopFraction = 0.01;       // stop when fewer than this share of the moving pixels still move
+    double stopFraction = 0.01;       // Simulated: stop when fewer than this share of the moving pixels still move
     double neighbourhood = 1.0;       // px: the neighbourhood of the stopping rule and of the outlier test
-    int maxIterations = 2000;
+    int maxIterations = 2000;         // Simulated
+    int threads = 2;                  // the stopping tests (and rays) are independent per pixel: split over this many threads
+    int rayRounds = 3;                // Rays: rounds of stops computed from the last round's (see the .cpp)
+    // px: the contracted pixels that end in one cell of this size become one point (their mean position,
+    // largest radius, their count as its weight). The bands pile several pixels onto each spot of a
+    // centerline; merging them halves the points and quarters the cluster graph's edges. 0: no merging.
+    double mergeCell = 0.5;
 };
 
 struct PixelCluster {
     std::vector<Vec2> points;   // final positions (px, pixel centres at +0.5)
     std::vector<double> radius; // r_i: travelled distance, made conservative (max over the neighbourhood)
-    int iterations = 0;
+    std::vector<int> weight;    // pixels merged into each point (ClusteringParams::mergeCell); empty: 1 each
+    int iterations = 0;         // Simulated: steps taken; Rays: 1
     int movingAtStart = 0;
 };
 

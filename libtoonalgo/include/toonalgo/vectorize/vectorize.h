@@ -1,11 +1,13 @@
 // toonalgo/vectorize/vectorize.h — the whole vectorization of a clean line drawing (seed chapter 4):
 // optional super-sampling → gradient clustering (4.4.1) → topology (4.4.2) → base centerlines (4.4.3)
-// → reverse drawing at junctions (4.4.3). Each stage has its own header; this runs them in order and
-// times them.
+// → reverse drawing at junctions (4.4.3). Ink regions much wider than the lines are cut out first and
+// come back as filled areas (filled_areas.h, seed 3.4.2). Each stage has its own header; this runs them
+// in order and times them.
 #pragma once
 
 #include "toonalgo/core/progress.h"
 #include "toonalgo/vectorize/base_centerlines.h"
+#include "toonalgo/vectorize/filled_areas.h"
 #include "toonalgo/vectorize/gradient_clustering.h"
 #include "toonalgo/vectorize/reverse_drawing.h"
 
@@ -18,6 +20,7 @@
 namespace toonalgo {
 
 struct VectorizeParams {
+    AreaParams areas;
     ClusteringParams clustering;
     CenterlineParams centerlines;
     ReverseDrawingParams reverse;
@@ -26,11 +29,14 @@ struct VectorizeParams {
 };
 
 struct VectorizeResult {
-    StrokeGraph graph;            // px of the input image, full widths
+    StrokeGraph graph;            // px of the input image, full widths; the areas last, as closed strokes
+                                  // with a "fill" property (addAreaStrokes)
+    std::vector<FilledArea> areas;  // the filled areas, px
     ReverseDrawing junctions;     // the base graph and its ambiguous regions (empty with the base method)
     int supersample = 1;          // the factor used
     int movingPixels = 0, clusteredPixels = 0, endpoints = 0, junctionCount = 0;
-    std::vector<std::pair<std::string, double>> stageSeconds;
+    std::vector<std::pair<std::string, double>> stageSeconds;     // wall time per stage
+    std::vector<std::pair<std::string, double>> stageCpuSeconds;  // CPU time of the process per stage (all threads)
 };
 
 // The super-sampling factor for `gray` (CV_8U, dark on light): 4 when the typical stroke is under
