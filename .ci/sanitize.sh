@@ -10,5 +10,5 @@ start=$(date +%s)
 cmake --preset debug-asan >/dev/null
 cmake --build --preset debug-asan
 built=$(date +%s)
-ctest --preset debug-asan -j2
+ctest --preset debug-asan -j2 -E "^test_batch$"  # batch only re-runs the commands tested here; its Slurm run is not about memory
 echo "sanitizer suite: build $((built - start)) s, tests $(( $(date +%s) - built )) s"

@@ -47,7 +47,9 @@ int build(const Argv& argv)
     } else {
         stats.stage("vectorize");
         ProgressBar bar;
-        graph = vectorizeImage(lineArtOnWhite(image), {}, bar.callback()).graph;
+        VectorizeParams lines;
+        lines.areas.enabled = false;  // splats map to centerlines; an area's boundary has no width to carry them
+        graph = vectorizeImage(lineArtOnWhite(image), lines, bar.callback()).graph;
         bar.finish();
         if (graph.strokeCount() == 0) throw Error(in + ": the vectorizer found no line (an empty page?)");
     }
