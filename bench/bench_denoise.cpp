@@ -5,6 +5,10 @@
 //       clean icons moved by a known smooth motion (rigid, bending, stretching), every frame re-sketched
 //       with fresh noise; flicker and fidelity of the input, the neighbourhood-averaging baseline and ours
 //       at L = 0.25 … 1 (uniform sampling w = 7, and keyframes), plus the registration's end-point error.
+//   bench_denoise families ICON_DIR [--frames F] [--split dev|test|all] [--pictures DIR]
+//       issue 15's sequences: drawings with closed outlines, re-sketched roughly (2–3 passes, broken and
+//       merged strokes changing per frame, loops started anywhere), larger motions; every sequence
+//       reported (bench/denoise_families.cpp).
 //   bench_denoise speed ICON_DIR
 //       a 1024×1024 canvas with ~300 strokes per frame: registration + correspondence per frame pair
 //
@@ -20,8 +24,11 @@
 #include "toonalgo/denoise/temporal_noise.h"
 #include "toonalgo/io/graph_file.h"
 
+#include "denoise_metrics.h"
+
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -30,46 +37,10 @@
 #include <thread>
 
 using namespace toonalgo;
+using namespace toonalgo::bench;
 namespace fs = std::filesystem;
 
 namespace {
-
-using Motion = std::function<Vec2(const Vec2&, double)>;  // clean point, time τ ∈ [0, 1] → position
-
-double directedMean(const StrokeGraph& a, const StrokeIndex& b)
-{
-    double sum = 0;
-    long n = 0;
-    for (const Stroke& s : a.strokes())
-        for (const Vec2& p : resampleSpacing(s, 1.0).points) {
-            sum += b.nearest(p).distance;
-            ++n;
-        }
-    return n ? sum / n : 0.0;
-}
-
-double chamfer(const StrokeGraph& a, const StrokeGraph& b)
-{
-    const StrokeIndex ia(a), ib(b);
-    return 0.5 * (directedMean(a, ib) + directedMean(b, ia));
-}
-
-StrokeGraph moveGraph(const StrokeGraph& g, const std::function<Vec2(const Vec2&)>& f)
-{
-    StrokeGraph out = g;
-    for (int i = 0; i < out.strokeCount(); ++i)
-        for (Vec2& p : out.stroke(i).points) p = f(p);
-    for (int n = 0; n < out.nodeCount(); ++n) out.node(n).pos = f(out.node(n).pos);
-    return out;
-}
-
-// The inverse of motion(·, τ) by fixed-point iteration (the motions are close to the identity).
-Vec2 inverse(const Motion& m, const Vec2& q, double tau)
-{
-    Vec2 p = q;
-    for (int k = 0; k < 60; ++k) p += q - m(p, tau);
-    return p;
-}
 
 struct Sequence {
     std::vector<StrokeGraph> frames, clean;
@@ -207,14 +178,29 @@ int speed(const std::string& dir)
     const StrokeGraph f1 = resketch(clean, rp);
     rp.seed = 2;
     const StrokeGraph f2 = resketch(moveGraph(clean, [](const Vec2& p) { return Vec2(p + Vec2(5, 3)); }), rp);
-    const auto t0 = std::chrono::steady_clock::now();
-    const InbetweenPair pair = prepareInbetween(f1, f2);
-    const auto t1 = std::chrono::steady_clock::now();
-    const StrokeGraph mid = createInbetween(pair, 0.5);
-    const auto t2 = std::chrono::steady_clock::now();
+    // One core: CPU time of this process (the pair runs on one thread), minimum of five runs, with wall time.
+    auto cpuMs = [] {
+        timespec ts{};
+        clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+        return ts.tv_sec * 1e3 + ts.tv_nsec / 1e6;
+    };
     auto ms = [](auto d) { return std::chrono::duration<double, std::milli>(d).count(); };
-    std::printf("1024x1024 canvas, %d and %d strokes: registration + correspondence %.0f ms (%zu pairs), one inbetween %.0f ms\n",
-                f1.strokeCount(), f2.strokeCount(), ms(t1 - t0), pair.pairs.size(), ms(t2 - t1));
+    double bestCpu = 1e18, bestWall = 1e18, bestMidCpu = 1e18;
+    InbetweenPair pair;
+    for (int run = 0; run < 5; ++run) {
+        const double c0 = cpuMs();
+        const auto t0 = std::chrono::steady_clock::now();
+        pair = prepareInbetween(f1, f2);
+        const auto t1 = std::chrono::steady_clock::now();
+        const double c1 = cpuMs();
+        const StrokeGraph mid = createInbetween(pair, 0.5);
+        bestMidCpu = std::min(bestMidCpu, cpuMs() - c1);
+        bestCpu = std::min(bestCpu, c1 - c0);
+        bestWall = std::min(bestWall, ms(t1 - t0));
+    }
+    std::printf("1024x1024 canvas, %d and %d strokes: registration + correspondence %.0f ms CPU (%.0f ms wall; %d pairs, %d + %d held),"
+                " one inbetween %.0f ms CPU (minimum of 5)\n",
+                f1.strokeCount(), f2.strokeCount(), bestCpu, bestWall, pair.tracks.paired, pair.tracks.heldFirst, pair.tracks.heldSecond, bestMidCpu);
     // Both cores across frames: a 9-frame noise-free sequence.
     std::vector<StrokeGraph> frames;
     for (int f = 0; f < 9; ++f) {
@@ -236,13 +222,18 @@ int speed(const std::string& dir)
 int main(int argc, char** argv)
 {
     const std::string mode = argc > 1 ? argv[1] : "";
-    int max = 5, frames = 24;
+    int max = 0, frames = 24;
+    std::string split = "all", pictures;
     for (int i = 1; i + 1 < argc; ++i) {
         if (std::string(argv[i]) == "--max") max = std::atoi(argv[i + 1]);
         if (std::string(argv[i]) == "--frames") frames = std::atoi(argv[i + 1]);
+        if (std::string(argv[i]) == "--split") split = argv[i + 1];
+        if (std::string(argv[i]) == "--pictures") pictures = argv[i + 1];
     }
-    if (mode == "quality" && argc > 2) return quality(argv[2], max, std::max(3, frames));
+    if (mode == "families" && argc > 2) return runDenoiseFamilies(argv[2], std::max(3, frames), split, pictures, max);
+    if (mode == "quality" && argc > 2) return quality(argv[2], max > 0 ? max : 5, std::max(3, frames));
     if (mode == "speed" && argc > 2) return speed(argv[2]);
-    std::fprintf(stderr, "usage: bench_denoise quality ICON_DIR [--max N] [--frames F] | speed ICON_DIR\n");
+    std::fprintf(stderr, "usage: bench_denoise quality ICON_DIR [--max N] [--frames F] | families ICON_DIR [--frames F] [--split dev|test|all]"
+                         " [--pictures DIR] | speed ICON_DIR\n");
     return 2;
 }

@@ -17,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstdio>
 #include <filesystem>
 #include <optional>
 #include <sstream>
@@ -70,6 +71,8 @@ int runDenoise(const Argv& argv)
     a.option("--pins", "PINS.json", "{\"pins\": [{\"frame\": k, \"from\": [x, y], \"to\": [x, y]}]} for the registration");
     a.option("--timing", "TIMING.json", "{\"timing\": [t per frame]}: each frame's t inside its interval");
     a.flag("--baseline", "write the neighbourhood-averaging baseline (7.4.2) instead");
+    a.flag("--literal", "the seed's correspondence (every stroke with its best partner) and BetweenIT's interpolation");
+    a.option("--noise-band", "PX", "keep every frame's vertices this close to its input's ink (default: 3x the estimated jitter)");
     a.option("--contact-sheet", "OUT.png", "input (top row) and output (bottom row) side by side");
     a.option("--animation", "OUT.gif", "the output frames as an animated GIF (12 frames per second)");
     declareFitTolerance(a);
@@ -98,6 +101,13 @@ int runDenoise(const Argv& argv)
     np.window = a.integer("--window");
     if (np.window < 1) throw UsageError{"--window must be at least 1"};
     if (a.has("--keys")) np.keys = a.integers("--keys", 0);
+    np.inbetween.literal = a.has("--literal");
+    LevelParams lp;
+    lp.inbetween = np.inbetween;
+    if (a.has("--noise-band")) {
+        lp.noiseBand = a.number("--noise-band");
+        if (!(lp.noiseBand > 0)) throw UsageError{"--noise-band must be a positive number of px"};
+    }
     Stats stats("denoise");
     ProgressBar bar;
     stats.stage("read");
@@ -151,12 +161,25 @@ int runDenoise(const Argv& argv)
     } else {
         stats.stage("noise-free");
         bar.update(0, "noise-free sequence");
-        const std::vector<StrokeGraph> nf = noiseFree(frames, np);
+        const std::vector<StrokeGraph> nf = noiseFree(frames, np, {}, &lp.jitter);
         stats.stage("levels");
         bar.update(0.6, "noise levels");
-        out = reduceNoise(frames, nf, levels, np.registration);
+        lp.registration = np.registration;
+        LevelReport report;
+        out = reduceNoise(frames, nf, levels, lp, &report);
         std::vector<int> reps = representativeFrames(n, np);
         stats.count("representative_frames", static_cast<double>(reps.size()));
+        stats.count("sketch_jitter_px", report.jitter);
+        stats.count("noise_band_px", report.band);
+        stats.count("guarded_frames", static_cast<double>(report.guarded.size()));
+        if (!report.guarded.empty()) {
+            // The guard's word: which frames it built at a lower level than asked, and at which.
+            std::ostringstream note;
+            note << "denoise: " << report.guarded.size() << " frame(s) built at a lower level to stay within the " << report.band
+                 << " px noise band:";
+            for (int k : report.guarded) note << " " << k << " (L " << report.levelUsed[k] << ")";
+            std::fprintf(stderr, "%s\n", note.str().c_str());
+        }
     }
     stats.stage("write");
     double outStrokes = 0;

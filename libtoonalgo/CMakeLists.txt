@@ -16,7 +16,9 @@ add_library(toonalgo STATIC
     core/transform.cpp
     core/validate.cpp
     denoise/arap_registration.cpp
+    denoise/noise_guard.cpp
     denoise/resketch.cpp
+    denoise/stroke_tracks.cpp
     denoise/temporal_noise.cpp
     inbetween/composite_interpolation.cpp
     inbetween/session.cpp

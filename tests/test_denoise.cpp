@@ -5,12 +5,15 @@
 #include "toonalgo/core/build_nodes.h"
 #include "toonalgo/core/resample.h"
 #include "toonalgo/core/transform.h"
+#include "toonalgo/denoise/resketch.h"
 #include "toonalgo/denoise/temporal_noise.h"
 #include "toonalgo/io/graph_file.h"
 
 #include <QTest>
 
+#include <complex>
 #include <random>
+#include <set>
 
 using namespace toonalgo;
 using toonalgo::test::graphDifference;
@@ -51,6 +54,35 @@ StrokeGraph sketch(const StrokeGraph& clean, std::mt19937& rng)
         }
     }
     return graphFromStrokes(out, clean.canvasWidth, clean.canvasHeight, 1e-9);
+}
+
+// Flicker: mean chamfer distance between frame i moved by the true motion and frame i + 1 (px).
+double flicker(const std::vector<StrokeGraph>& frames, const std::function<Vec2(const Vec2&, int, int)>& motion)
+{
+    double sum = 0;
+    for (size_t i = 0; i + 1 < frames.size(); ++i) {
+        StrokeGraph moved = frames[i];
+        for (int s = 0; s < moved.strokeCount(); ++s)
+            for (Vec2& p : moved.stroke(s).points) p = motion(p, static_cast<int>(i), static_cast<int>(i + 1));
+        sum += chamferDistance(moved, frames[i + 1]);
+    }
+    return sum / (frames.size() - 1);
+}
+
+double fidelity(const std::vector<StrokeGraph>& frames, const std::vector<StrokeGraph>& clean)
+{
+    double sum = 0;
+    for (size_t i = 0; i < frames.size(); ++i) sum += chamferDistance(frames[i], clean[i]);
+    return sum / frames.size();
+}
+
+Stroke circle(const Vec2& c, double r, int n = 64)
+{
+    std::vector<Vec2> pts;
+    for (int k = 0; k < n; ++k) pts.push_back(c + r * Vec2(std::cos(2 * M_PI * k / n), std::sin(2 * M_PI * k / n)));
+    Stroke s = makeStroke(pts, 2.5);
+    s.closed = true;
+    return s;
 }
 
 }  // namespace
@@ -132,13 +164,169 @@ private Q_SLOTS:
         QCOMPARE(graphDifference(nf[4], frames[4]), std::string());
         QVERIFY(!graphDifference(nf[2], frames[2]).empty());
         const auto zero = reduceNoise(frames, nf, std::vector<double>(5, 0.0));
-        const auto one = reduceNoise(frames, nf, std::vector<double>(5, 1.0));
+        LevelParams unguarded;
+        unguarded.guard = false;
+        const auto one = reduceNoise(frames, nf, std::vector<double>(5, 1.0), unguarded);
         for (int f = 0; f < 5; ++f) {
             QCOMPARE(graphDifference(zero[f], frames[f]), std::string());
             QCOMPARE(graphDifference(one[f], nf[f]), std::string());
         }
-        const auto half = reduceNoise(frames, nf, std::vector<double>{0, 0.5, 0.5, 0.5, 0});
-        QVERIFY(half[2].strokeCount() >= frames[2].strokeCount());  // every stroke of both frames takes part
+        // Halfway, a frame has the strokes of one of its two sources (pairs and held strokes), never both.
+        const auto half = reduceNoise(frames, nf, std::vector<double>{0, 0.5, 0.5, 0.5, 0}, unguarded);
+        QVERIFY(half[2].strokeCount() <= std::max(frames[2].strokeCount(), nf[2].strokeCount()));
+        QVERIFY(half[2].strokeCount() >= std::min(frames[2].strokeCount(), nf[2].strokeCount()));
+    }
+
+    void spiralBlendTakesASimilarityAlongItsSpiral()
+    {
+        // b = S(a) for S = rotation 0.4 rad, scale 1.2 about (30, 10), then a shift: the blend at t is
+        // S_t(a), the spiral (rotation 0.4 t, scale 1.2^t about S's fixed point), exactly.
+        const Polyline a = {Vec2(0, 0), Vec2(10, 0), Vec2(20, 5), Vec2(25, 15)};
+        const std::complex<double> alpha = std::polar(1.2, 0.4), beta(7, -3);
+        Polyline b;
+        for (const Vec2& p : a) {
+            const std::complex<double> z = alpha * std::complex<double>(p.x(), p.y()) + beta;
+            b.push_back(Vec2(z.real(), z.imag()));
+        }
+        const std::complex<double> fixed = beta / (1.0 - alpha);
+        for (double t : {0.0, 0.3, 0.5, 1.0}) {
+            const Polyline m = spiralBlend(a, b, t);
+            for (size_t k = 0; k < a.size(); ++k) {
+                const std::complex<double> z = fixed + std::polar(std::pow(1.2, t), 0.4 * t) * (std::complex<double>(a[k].x(), a[k].y()) - fixed);
+                QVERIFY2((m[k] - Vec2(z.real(), z.imag())).norm() < 1e-9, qPrintable(QString("t %1 vertex %2").arg(t).arg(k)));
+            }
+        }
+        QCOMPARE(spiralBlend(a, b, 0.0), a);
+        QCOMPARE(spiralBlend(a, b, 1.0), b);
+    }
+
+    void closedShapeDrawnInPassesThatChangeCount()
+    {
+        // A ring and a rounded box outline (closed strokes), turning and sliding over 15 frames, every
+        // frame re-drawn roughly: 2–3 passes, 1–3 pieces each, loops started anywhere.
+        const Vec2 centre(120, 110);
+        const std::vector<Stroke> lines = {circle(Vec2(90, 110), 40), circle(Vec2(160, 110), 25, 48),
+                                           makeStroke({Vec2(50, 170), Vec2(190, 170)}, 2.5)};
+        auto motion = [&](const Vec2& p, double tau) { return Vec2(centre + Eigen::Rotation2Dd(0.35 * tau) * (p - centre) + Vec2(30 * tau, 10 * tau)); };
+        const int n = 15;
+        std::vector<StrokeGraph> frames, clean;
+        std::set<int> counts;
+        for (int f = 0; f < n; ++f) {
+            std::vector<Stroke> moved = lines;
+            for (Stroke& s : moved)
+                for (Vec2& p : s.points) p = motion(p, f / (n - 1.0));
+            clean.push_back(graphFromStrokes(moved, 260, 220, 1e-9));
+            frames.push_back(resketch(clean.back(), roughResketch(100 + f)));
+            counts.insert(frames.back().strokeCount());
+            for (const Stroke& s : frames.back().strokes()) QVERIFY(!s.closed);  // loops are drawn as passes
+        }
+        QVERIFY2(counts.size() >= 3, "the construction: stroke counts change from frame to frame");
+        NoiseParams np;
+        np.window = 7;  // representatives 0, 7, 14
+        LevelParams lp;
+        const std::vector<StrokeGraph> nf = noiseFree(frames, np, {}, &lp.jitter);
+        for (int k = 1; k < n - 1; ++k) {
+            if (k == 7) continue;
+            const int a = k < 7 ? 0 : 7, b = k < 7 ? 7 : 14;
+            // Coherent counts: the strokes of one representative or the other, never both (no duplicates).
+            QVERIFY2(nf[k].strokeCount() <= std::max(frames[a].strokeCount(), frames[b].strokeCount()) &&
+                         nf[k].strokeCount() >= std::min(frames[a].strokeCount(), frames[b].strokeCount()),
+                     qPrintable(QString("frame %1: %2 strokes, representatives %3 and %4").arg(k).arg(nf[k].strokeCount())
+                                    .arg(frames[a].strokeCount()).arg(frames[b].strokeCount())));
+        }
+        LevelReport report;
+        const auto out = reduceNoise(frames, nf, std::vector<double>(n, 1.0), lp, &report);
+        auto trueMotion = [&](const Vec2& q, int i, int j) {
+            const double ti = i / (n - 1.0), tj = j / (n - 1.0);
+            const Vec2 p = centre + Eigen::Rotation2Dd(-0.35 * ti) * (q - centre - Vec2(30 * ti, 10 * ti));
+            return motion(p, tj);
+        };
+        const double inF = flicker(frames, trueMotion), outF = flicker(out, trueMotion);
+        const double inFid = fidelity(frames, clean), outFid = fidelity(out, clean);
+        qInfo("flicker %.3f -> %.3f px, fidelity %.3f -> %.3f px, band %.2f px, %zu frames guarded", inF, outF, inFid, outFid, report.band,
+              report.guarded.size());
+        QVERIFY2(outF <= 0.5 * inF, qPrintable(QString("flicker %1 -> %2").arg(inF).arg(outF)));
+        QVERIFY2(outFid <= 1.2 * inFid, qPrintable(QString("fidelity %1 -> %2").arg(inFid).arg(outFid)));
+        // The jitter is 1.2 px: the band the guard keeps is about 3× that, and every frame is inside it.
+        QVERIFY2(report.band > 2.0 && report.band < 6.0, qPrintable(QString::number(report.band)));
+        for (int k = 0; k < n; ++k) QVERIFY(report.inkDistance[k] <= report.band);
+    }
+
+    void strokesThatAppearAndDisappearAreHeldNotDoubled()
+    {
+        // Three lines in every frame; frames 0–2 have a short extra tick, frames 4–6 another one
+        // elsewhere. Exact copies sliding by 2 px per frame.
+        const std::vector<Stroke> lines = {makeStroke({Vec2(20, 20), Vec2(120, 25)}), makeStroke({Vec2(20, 60), Vec2(120, 70)}),
+                                           makeStroke({Vec2(30, 100), Vec2(60, 140), Vec2(110, 110)})};
+        const Stroke tickA = makeStroke({Vec2(140, 30), Vec2(150, 45)}), tickB = makeStroke({Vec2(140, 120), Vec2(155, 135)});
+        std::vector<StrokeGraph> frames;
+        for (int f = 0; f < 7; ++f) {
+            std::vector<Stroke> s = lines;
+            if (f <= 2) s.push_back(tickA);
+            if (f >= 4) s.push_back(tickB);
+            for (Stroke& st : s)
+                for (Vec2& p : st.points) p += Vec2(2.0 * f, 0);
+            frames.push_back(graphFromStrokes(s, 200, 170, 1e-9));
+        }
+        const InbetweenPair pair = prepareInbetween(frames[0], frames[6]);
+        QCOMPARE(pair.tracks.paired, 3);
+        QCOMPARE(pair.tracks.heldFirst, 1);
+        QCOMPARE(pair.tracks.heldSecond, 1);
+        NoiseParams np;
+        np.window = 6;
+        const std::vector<StrokeGraph> nf = noiseFree(frames, np);
+        for (int k = 1; k <= 5; ++k) {
+            QCOMPARE(nf[k].strokeCount(), 4);  // three pairs and one tick: the one of the nearer representative
+            // Frames 1–2 show tick A (the upper one), 4–5 tick B; frame 3 (no tick drawn) one of them.
+            // (A held stroke follows the registration, which has no ink to follow there: only its side
+            // of the drawing is checked.)
+            int upper = 0, lower = 0;
+            for (const Stroke& s : nf[k].strokes())
+                if (s.size() == 2 && s.points.front().x() > 125) (s.points.front().y() < 80 ? upper : lower)++;
+            QCOMPARE(upper + lower, 1);
+            if (k < 3) QCOMPARE(upper, 1);
+            if (k > 3) QCOMPARE(lower, 1);
+            // No stroke drawn on top of another.
+            for (int i = 0; i < nf[k].strokeCount(); ++i)
+                for (int j = i + 1; j < nf[k].strokeCount(); ++j) {
+                    const StrokeGraph si = graphFromStrokes({nf[k].stroke(i)}, 200, 170, 1e-9), sj = graphFromStrokes({nf[k].stroke(j)}, 200, 170, 1e-9);
+                    QVERIFY(chamferDistance(si, sj) > 3);
+                }
+        }
+    }
+
+    void guardFiresOnABadFrame()
+    {
+        std::mt19937 rng(5);
+        StrokeGraph clean = loadGraph(std::string(TOONALGO_SAMPLES) + "/tabler/bike.svg");
+        transformGraph(clean, Eigen::Affine2d(Eigen::Scaling(8.0)));
+        clean.canvasWidth = clean.canvasHeight = 192;
+        std::vector<StrokeGraph> frames;
+        for (int f = 0; f < 7; ++f) {
+            StrokeGraph moved = clean;
+            transformGraph(moved, Eigen::Affine2d(Eigen::Translation2d(1.5 * f, 0)));
+            frames.push_back(sketch(moved, rng));
+        }
+        NoiseParams np;
+        np.window = 3;
+        std::vector<StrokeGraph> nf = noiseFree(frames, np);
+        // A noise-free frame gone wild (the spaghetti of issue 15): frame 4's strokes 20 px off.
+        transformGraph(nf[4], Eigen::Affine2d(Eigen::Translation2d(20, -12)));
+        LevelParams unguarded;
+        unguarded.guard = false;
+        LevelReport before, after;
+        reduceNoise(frames, nf, std::vector<double>(7, 1.0), unguarded, &before);
+        const auto out = reduceNoise(frames, nf, std::vector<double>(7, 1.0), LevelParams{}, &after);
+        QVERIFY2(before.inkDistance[4] > after.band, qPrintable(QString("%1 vs %2").arg(before.inkDistance[4]).arg(after.band)));
+        QVERIFY(std::find(after.guarded.begin(), after.guarded.end(), 4) != after.guarded.end());
+        QVERIFY(after.levelUsed[4] < 1);
+        for (int k = 0; k < 7; ++k) {
+            QVERIFY2(farthestFromInk(out[k], frames[k]) <= after.band, qPrintable(QString("frame %1").arg(k)));
+            QCOMPARE(after.inkDistance[k], farthestFromInk(out[k], frames[k]));
+        }
+        // Frames the guard did not touch are the noise-free frames exactly.
+        for (int k : {1, 2, 5})
+            if (std::find(after.guarded.begin(), after.guarded.end(), k) == after.guarded.end()) QCOMPARE(graphDifference(out[k], nf[k]), std::string());
     }
 
     void levelCurves()

@@ -224,6 +224,20 @@ MotionField registerFrames(const StrokeGraph& f1, const StrokeGraph& f2, const R
     return out;
 }
 
+MotionField composeMotions(const std::vector<MotionField>& chain)
+{
+    if (chain.empty()) return {};
+    MotionField out = chain.front();
+    for (int j = 0; j < out.rows; ++j)
+        for (int i = 0; i < out.cols; ++i) {
+            const Vec2 p = out.controlPoint(i, j);
+            Vec2 q = p;
+            for (const MotionField& m : chain) q += m.at(q);
+            out.displacement[j * out.cols + i] = q - p;
+        }
+    return out;
+}
+
 StrokeGraph deformFrame(const MotionField& m, const StrokeGraph& frame)
 {
     StrokeGraph out = frame;

@@ -1,10 +1,8 @@
 // Temporal noise control for sketchy animation (seed chapter 7).
 #include "toonalgo/denoise/temporal_noise.h"
 
-#include "toonalgo/core/arc_length.h"
 #include "toonalgo/core/error.h"
 #include "toonalgo/core/point_kdtree.h"
-#include "toonalgo/core/resample.h"
 #include "toonalgo/inbetween/composite_interpolation.h"
 
 
@@ -14,36 +12,10 @@
 #include <future>
 #include <mutex>
 #include <map>
-#include <set>
 #include <thread>
 
 namespace toonalgo {
 namespace {
-
-// h(A, B) = max_a min_b |a − b| (the directed Hausdorff distance over vertices).
-double directedHausdorff(const Polyline& a, const Polyline& b)
-{
-    double worst = 0;
-    for (const Vec2& p : a) {
-        double best = std::numeric_limits<double>::infinity();
-        for (const Vec2& q : b) best = std::min(best, (p - q).squaredNorm());
-        worst = std::max(worst, best);
-    }
-    return std::sqrt(worst);
-}
-
-Polyline samples(const Stroke& s)
-{
-    const double L = strokeLength(s);
-    return resampleCount(s, std::clamp(static_cast<int>(L / 2.0) + 1, 2, 48)).points;
-}
-
-Vec2 centroid(const Polyline& p)
-{
-    Vec2 c(0, 0);
-    for (const Vec2& q : p) c += q;
-    return c / std::max<size_t>(1, p.size());
-}
 
 // Runs f(i) for i in [0, n) on up to all cores (the seed's per-frame work is independent).
 template <class F> void parallelFor(int n, F f)
@@ -68,70 +40,51 @@ template <class F> void parallelFor(int n, F f)
     if (failure) std::rethrow_exception(failure);
 }
 
-}  // namespace
-
-std::vector<StrokeCorrespondence> pairStrokes(const StrokeGraph& d1, const StrokeGraph& f2)
+// A representative frame is its own noise-free frame: every level gives the input.
+bool sameStrokes(const StrokeGraph& a, const StrokeGraph& b)
 {
-    std::vector<Polyline> s1, s2;
-    std::vector<Vec2> c2;
-    for (const Stroke& s : d1.strokes()) s1.push_back(samples(s));
-    for (const Stroke& s : f2.strokes()) {
-        s2.push_back(samples(s));
-        c2.push_back(centroid(s2.back()));
-    }
-    std::vector<Vec2> c1;
-    for (const Polyline& p : s1) c1.push_back(centroid(p));
-    auto measure = [&](int i, int j) { return directedHausdorff(s1[i], s2[j]) * directedHausdorff(s2[j], s1[i]); };
-    auto orient = [&](int i, int j) {
-        const Polyline &a = s1[i], &b = s2[j];
-        const double same = (a.front() - b.front()).norm() + (a.back() - b.back()).norm();
-        const double flipped = (a.front() - b.back()).norm() + (a.back() - b.front()).norm();
-        return flipped < same;  // relative orientation, read while the frames overlap (7.5.2)
-    };
-    std::map<std::pair<int, int>, double> chosen;
-    // Best partner of every stroke, in both directions (no stroke of either frame is lost). Candidates:
-    // the strokes with the nearest centroids — the frames overlap after deformation.
-    auto bestPartners = [&](const std::vector<Vec2>& from, const std::vector<Vec2>& to, bool forward) {
-        if (to.empty()) return;
-        const PointKdTree tree(to);
-        for (size_t i = 0; i < from.size(); ++i) {
-            int best = -1;
-            double bestM = std::numeric_limits<double>::infinity();
-            for (const auto& [j, d2] : tree.nearest(from[i], 12)) {
-                const int a = forward ? static_cast<int>(i) : static_cast<int>(j);
-                const int b = forward ? static_cast<int>(j) : static_cast<int>(i);
-                const double m = measure(a, b);
-                if (m < bestM) { bestM = m; best = static_cast<int>(j); }
-            }
-            if (best < 0) continue;
-            const std::pair<int, int> key = forward ? std::pair{static_cast<int>(i), best} : std::pair{best, static_cast<int>(i)};
-            chosen[key] = bestM;
-        }
-    };
-    bestPartners(c1, c2, true);
-    bestPartners(c2, c1, false);
-    std::vector<StrokeCorrespondence> out;
-    for (const auto& [ij, m] : chosen) out.push_back({ij.first, ij.second, orient(ij.first, ij.second), m});
-    return out;
+    if (a.strokeCount() != b.strokeCount()) return false;
+    for (int i = 0; i < a.strokeCount(); ++i)
+        if (a.stroke(i).points != b.stroke(i).points) return false;
+    return true;
 }
 
-InbetweenPair prepareInbetween(const StrokeGraph& first, const StrokeGraph& second, const RegistrationParams& params, const std::vector<Pin>& pins)
+}  // namespace
+
+InbetweenPair prepareInbetween(const StrokeGraph& first, const StrokeGraph& second, const RegistrationParams& params, const std::vector<Pin>& pins,
+                               const InbetweenOptions& options)
 {
     InbetweenPair p;
     p.first = first;
     p.second = second;
+    p.literal = options.literal;
     p.motion = registerFrames(first, second, params, pins);
-    p.pairs = pairStrokes(deformFrame(p.motion, first), second);
+    if (p.literal) p.pairs = pairEveryStroke(deformFrame(p.motion, first), second);
+    else p.tracks = buildTracks(first, second, p.motion, options.tracks);
+    return p;
+}
+
+InbetweenPair prepareInbetween(const StrokeGraph& first, const StrokeGraph& second, MotionField motion, const InbetweenOptions& options)
+{
+    InbetweenPair p;
+    p.first = first;
+    p.second = second;
+    p.literal = options.literal;
+    p.motion = std::move(motion);
+    if (p.literal) p.pairs = pairEveryStroke(deformFrame(p.motion, first), second);
+    else p.tracks = buildTracks(first, second, p.motion, options.tracks);
     return p;
 }
 
 StrokeGraph createInbetween(const InbetweenPair& pair, double t)
 {
-    // Algorithm 2: every pair interpolated on its own (each copy with its own nodes), with the
-    // orientation stored by the correspondence.
+    const double W = std::max(pair.first.canvasWidth, pair.second.canvasWidth), H = std::max(pair.first.canvasHeight, pair.second.canvasHeight);
+    if (!pair.literal) return trackFrame(pair.tracks, t, W, H);
+    // The literal preset, Algorithm 2: every pair interpolated on its own (each copy with its own
+    // nodes), with the orientation stored by the correspondence.
     StrokeGraph a, b;
-    a.canvasWidth = b.canvasWidth = std::max(pair.first.canvasWidth, pair.second.canvasWidth);
-    a.canvasHeight = b.canvasHeight = std::max(pair.first.canvasHeight, pair.second.canvasHeight);
+    a.canvasWidth = b.canvasWidth = W;
+    a.canvasHeight = b.canvasHeight = H;
     Matching m;
     for (size_t k = 0; k < pair.pairs.size(); ++k) {
         const StrokeCorrespondence& c = pair.pairs[k];
@@ -169,41 +122,120 @@ std::vector<int> representativeFrames(int n, const NoiseParams& p)
     return reps;
 }
 
-std::vector<StrokeGraph> noiseFree(const std::vector<StrokeGraph>& frames, const NoiseParams& p, const ProgressFn& progress)
+std::vector<StrokeGraph> noiseFree(const std::vector<StrokeGraph>& frames, const NoiseParams& p, const ProgressFn& progress, double* jitter)
 {
     const int n = static_cast<int>(frames.size());
     std::vector<StrokeGraph> out(frames);
     const std::vector<int> reps = representativeFrames(n, p);
     if (!p.timing.empty() && static_cast<int>(p.timing.size()) != n)
         throw Error("timing chart has " + std::to_string(p.timing.size()) + " values for " + std::to_string(n) + " frames");
+    // Intervals whose motion is composed from consecutive frames, and those registrations (in parallel).
+    auto chained = [&](int ra, int rb) { return p.chainRegistration && !p.inbetween.literal && rb - ra >= 2 && !p.pins.count(ra); };
+    std::vector<MotionField> step(std::max(0, n - 1));
+    std::vector<int> steps;
+    for (size_t r = 0; r + 1 < reps.size(); ++r)
+        if (chained(reps[r], reps[r + 1]))
+            for (int k = reps[r]; k < reps[r + 1]; ++k) steps.push_back(k);
+    parallelFor(static_cast<int>(steps.size()), [&](int i) { step[steps[i]] = registerFrames(frames[steps[i]], frames[steps[i] + 1], p.registration); });
+    std::vector<double> pairNoise(reps.size(), 0.0);
+    // The composed motion carries every step's registration error; registering the representative
+    // frames once more, after it, leaves only one step's.
+    auto refinedChain = [&](int ra, int rb) {
+        const MotionField chain = composeMotions(std::vector<MotionField>(step.begin() + ra, step.begin() + rb));
+        return composeMotions({chain, registerFrames(deformFrame(chain, frames[ra]), frames[rb], p.registration)});
+    };
     parallelFor(static_cast<int>(reps.size()) - 1, [&](int r) {
         const int ra = reps[r], rb = reps[r + 1];
         if (rb - ra < 2) return;
         auto pins = p.pins.find(ra);
-        const InbetweenPair pair = prepareInbetween(frames[ra], frames[rb], p.registration, pins == p.pins.end() ? std::vector<Pin>{} : pins->second);
+        const InbetweenPair pair =
+            chained(ra, rb) ? prepareInbetween(frames[ra], frames[rb], refinedChain(ra, rb), p.inbetween)
+                            : prepareInbetween(frames[ra], frames[rb], p.registration, pins == p.pins.end() ? std::vector<Pin>{} : pins->second, p.inbetween);
+        std::vector<double> t(rb - ra - 1);
         for (int k = ra + 1; k < rb; ++k) {
-            const double t = p.timing.empty() ? static_cast<double>(k - ra) / (rb - ra) : p.timing[k];
-            out[k] = createInbetween(pair, std::clamp(t, 0.0, 1.0));
+            const double uniform = static_cast<double>(k - ra) / (rb - ra);
+            t[k - ra - 1] = !p.timing.empty() ? p.timing[k] : p.fitTiming && !p.inbetween.literal ? fitTime(pair, frames[k]) : uniform;
         }
+        if (p.timing.empty() && p.fitTiming && !p.inbetween.literal) {
+            // One curve per interval, t(u) = u + c·u(1 − u) (monotonic for |c| < 1), fit to the frames'
+            // own t by least squares: the input's ease in or out without the noise of single fits.
+            double num = 0, den = 0;
+            for (int k = ra + 1; k < rb; ++k) {
+                const double u = static_cast<double>(k - ra) / (rb - ra), b = u * (1 - u);
+                num += (t[k - ra - 1] - u) * b;
+                den += b * b;
+            }
+            const double c = den > 0 ? std::clamp(num / den, -0.9, 0.9) : 0.0;
+            for (int k = ra + 1; k < rb; ++k) {
+                const double u = static_cast<double>(k - ra) / (rb - ra);
+                t[k - ra - 1] = u + c * u * (1 - u);
+            }
+        }
+        for (int k = ra + 1; k < rb; ++k) out[k] = createInbetween(pair, std::clamp(t[k - ra - 1], 0.0, 1.0));
+        pairNoise[r] = pair.literal ? 0.0 : pair.tracks.noise;
     });
+    if (jitter) {
+        // Registered representative frames differ by their sketches' noise alone (the motion removed).
+        std::vector<double> v;
+        for (double x : pairNoise)
+            if (x > 0) v.push_back(x);
+        std::sort(v.begin(), v.end());
+        constexpr double registeredMedianPerJitter = 0.41;  // fit on bench_denoise's development drawings
+        *jitter = v.empty() ? 0.0 : v[v.size() / 2] / registeredMedianPerJitter;
+    }
     reportProgress(progress, 1.0, "noise-free sequence");
+    return out;
+}
+
+std::vector<StrokeGraph> reduceNoise(const std::vector<StrokeGraph>& frames, const std::vector<StrokeGraph>& nf, const std::vector<double>& levels,
+                                     const LevelParams& params, LevelReport* report, const ProgressFn& progress)
+{
+    const int n = static_cast<int>(frames.size());
+    if (static_cast<int>(nf.size()) != n || static_cast<int>(levels.size()) != n) throw Error("reduceNoise: frames, noise-free frames and levels differ in number");
+    LevelReport rep;
+    rep.jitter = params.jitter > 0 ? params.jitter : estimateJitter(frames, nf);
+    rep.band = params.noiseBand > 0 ? params.noiseBand : params.bandPerJitter * rep.jitter;
+    rep.levelUsed.assign(n, 0.0);
+    rep.inkDistance.assign(n, 0.0);
+    rep.pulledVertices.assign(n, 0);
+    std::vector<StrokeGraph> out(n);
+    parallelFor(n, [&](int k) {
+        double L = std::clamp(levels[k], 0.0, 1.0);
+        std::optional<InbetweenPair> pair;  // input → noise-free, registered only when needed
+        const bool representative = sameStrokes(frames[k], nf[k]);
+        auto build = [&](double level) {
+            if (level <= 0 || representative) return frames[k];  // the input, exactly
+            if (level >= 1) return nf[k];      // the noise-free frame, exactly
+            if (!pair) pair = prepareInbetween(frames[k], nf[k], params.registration, {}, params.inbetween);
+            return createInbetween(*pair, level);
+        };
+        out[k] = build(L);
+        // The guard. Isolated vertices outside the band are pulled in; a frame with many is rebuilt at a
+        // lower level — the level that would bring its vertices inside if distances shrank with it, then
+        // lower — down to the input itself, which is always inside.
+        auto tooFar = [&](const StrokeGraph& g) { return L > 0 && farShare(g, frames[k], rep.band) > params.maxPulledShare; };
+        for (int attempt = 0; params.guard && tooFar(out[k]); ++attempt) {
+            L = attempt < 4 ? L * std::clamp(0.9 * rep.band / farthestFromInk(out[k], frames[k]), 0.25, 0.75) : 0.0;
+            if (L < 0.05) L = 0;
+            out[k] = build(L);
+        }
+        if (params.guard && L > 0) rep.pulledVertices[k] = pullIntoBand(out[k], frames[k], rep.band);
+        rep.levelUsed[k] = L;
+        rep.inkDistance[k] = L > 0 ? farthestFromInk(out[k], frames[k]) : 0.0;
+    });
+    for (int k = 0; k < n; ++k)
+        if (rep.levelUsed[k] < std::clamp(levels[k], 0.0, 1.0)) rep.guarded.push_back(k);
+    if (report) *report = rep;
+    reportProgress(progress, 1.0, "noise level");
     return out;
 }
 
 std::vector<StrokeGraph> reduceNoise(const std::vector<StrokeGraph>& frames, const std::vector<StrokeGraph>& nf, const std::vector<double>& levels,
                                      const RegistrationParams& params, const ProgressFn& progress)
 {
-    const int n = static_cast<int>(frames.size());
-    if (static_cast<int>(nf.size()) != n || static_cast<int>(levels.size()) != n) throw Error("reduceNoise: frames, noise-free frames and levels differ in number");
-    std::vector<StrokeGraph> out(n);
-    parallelFor(n, [&](int k) {
-        const double L = std::clamp(levels[k], 0.0, 1.0);
-        if (L <= 0) out[k] = frames[k];        // the input, exactly
-        else if (L >= 1) out[k] = nf[k];       // the noise-free frame, exactly
-        else out[k] = createInbetween(prepareInbetween(frames[k], nf[k], params), L);
-    });
-    reportProgress(progress, 1.0, "noise level");
-    return out;
+    LevelParams lp;
+    lp.registration = params;
+    return reduceNoise(frames, nf, levels, lp, nullptr, progress);
 }
 
 std::vector<StrokeGraph> neighbourhoodAverage(const std::vector<StrokeGraph>& frames)

@@ -49,6 +49,11 @@ struct RegistrationParams {
 MotionField registerFrames(const StrokeGraph& frame1, const StrokeGraph& frame2, const RegistrationParams& params = {},
                            const std::vector<Pin>& pins = {}, const ProgressFn& progress = {});
 
+// The motion of following `chain[0]`, then `chain[1]`, …: registrations of consecutive frames, each
+// small, composed into the motion across the interval (on chain[0]'s lattice). Large motions between
+// representative frames (beyond the pyramid's reach) are tracked this way.
+MotionField composeMotions(const std::vector<MotionField>& chain);
+
 // D(M, F): every vertex (and node) moved by the field.
 StrokeGraph deformFrame(const MotionField& motion, const StrokeGraph& frame);
 

@@ -1,17 +1,24 @@
 // toonalgo/denoise/temporal_noise.h — continuous control of temporal noise in sketchy animation
-// (seed chapter 7).
+// (seed chapter 7). Frames are stroke graphs in canvas px; levels are in [0, 1].
 //
-//   pairStrokes:      the Hausdorff correspondence h(s1, s2)·h(s2, s1) between D(M, F1) and F2, every
-//                     stroke of each frame with its best partner in the other, the relative orientation
-//                     kept from the deformed frames (7.5.2).
-//   createInbetween:  Algorithm 2, each pair interpolated by the BetweenIT composite interpolation.
+//   prepareInbetween: registration M of F1 onto F2, then the stroke tracks (stroke_tracks.h): strokes
+//                     paired one to one by the seed's Hausdorff measure where their inbetween stays on the
+//                     ink, the others held (no stroke drawn twice, none lost).
+//   createInbetween:  Algorithm 2 at t.
 //   noiseFree:        phase 1 — representative frames (uniform window or keyframes), every other frame
 //                     replaced by the inbetween of its two representatives at its place in time.
-//   reduceNoise:      phase 2 — each input frame with its noise-free counterpart at level L ∈ [0, 1].
+//   reduceNoise:      phase 2 — each input frame with its noise-free counterpart at level L ∈ [0, 1],
+//                     guarded: a frame is never farther from its input's ink than the noise band (3× the
+//                     sketch jitter); a frame that would be is built at a lower level, and the report says so.
 //   neighbourhoodAverage: the baseline of 7.4.2.
+// The seed's literal correspondence (every stroke with its best partner in the other frame, both ways,
+// interpolated by BetweenIT's composite interpolation) stays as the `literal` preset: on re-sketched
+// frames it pairs pieces with several partners and loops of a closed outline with other arcs, and its
+// inbetweens leave the drawing (issue 15).
 #pragma once
 
 #include "toonalgo/denoise/arap_registration.h"
+#include "toonalgo/denoise/stroke_tracks.h"
 
 #include <map>
 #include <optional>
@@ -19,30 +26,39 @@
 
 namespace toonalgo {
 
-struct StrokeCorrespondence {
-    int first = -1, second = -1;  // stroke indices in F1 and F2
-    bool reversed = false;        // F2's stroke runs the other way
-    double measure = 0;           // h(s1, s2)·h(s2, s1) in the deformed frames (px²)
+struct InbetweenOptions {
+    bool literal = false;  // the seed's pairing and BetweenIT's composite interpolation
+    TrackParams tracks;
 };
-
-std::vector<StrokeCorrespondence> pairStrokes(const StrokeGraph& deformedFirst, const StrokeGraph& second);
 
 struct InbetweenPair {
     StrokeGraph first, second;
     MotionField motion;
-    std::vector<StrokeCorrespondence> pairs;
+    bool literal = false;
+    std::vector<StrokeCorrespondence> pairs;  // literal preset
+    StrokeTracks tracks;                      // default
 };
 
 // Precompute (registration, correspondence) once per frame pair; inbetweens at any t are then cheap.
 InbetweenPair prepareInbetween(const StrokeGraph& first, const StrokeGraph& second, const RegistrationParams& params = {},
-                               const std::vector<Pin>& pins = {});
+                               const std::vector<Pin>& pins = {}, const InbetweenOptions& options = {});
+// The same with the motion already known (e.g. composed from consecutive frames).
+InbetweenPair prepareInbetween(const StrokeGraph& first, const StrokeGraph& second, MotionField motion, const InbetweenOptions& options = {});
 StrokeGraph createInbetween(const InbetweenPair& pair, double t);
 
 struct NoiseParams {
     int window = 7;                      // uniform sampling of representative frames
     std::vector<int> keys;               // or these frames (0-based), sorted; overrides window
     std::vector<double> timing;          // optional per-frame t inside its interval (a timing chart)
+    // Without a chart: each frame's t read from the frame itself (the inbetween nearest to it, kept in
+    // order) instead of uniform steps — the input's own timing (ease in, ease out), 7.3.2.
+    bool fitTiming = true;
+    // The motion between representative frames composed from the registrations of consecutive frames
+    // (each small) rather than registered in one step; pairs with pins, and the literal preset, register
+    // directly.
+    bool chainRegistration = true;
     RegistrationParams registration;
+    InbetweenOptions inbetween;
     std::map<int, std::vector<Pin>> pins;  // by the first frame of a registered pair
 };
 
@@ -50,12 +66,63 @@ struct NoiseParams {
 std::vector<int> representativeFrames(int frameCount, const NoiseParams& params);
 
 // Phase 1. Representative frames are kept as they are. `progress` sees one step per frame.
-std::vector<StrokeGraph> noiseFree(const std::vector<StrokeGraph>& frames, const NoiseParams& params, const ProgressFn& progress = {});
+// `jitter`, when given, receives the sketch jitter (px) read from the representative pairs: the median
+// distance of D(M, F1)'s vertices to F2's ink ÷ 0.41, the ratio re-sketched lines give (0 without pairs).
+std::vector<StrokeGraph> noiseFree(const std::vector<StrokeGraph>& frames, const NoiseParams& params, const ProgressFn& progress = {},
+                                   double* jitter = nullptr);
 
-// Phase 2: frame i at level levels[i] (0: the input exactly, 1: the noise-free frame exactly).
+struct LevelParams {
+    RegistrationParams registration;
+    InbetweenOptions inbetween;
+    bool guard = true;      // keep every frame within the noise band of its input
+    double noiseBand = 0;   // px; 0: bandPerJitter × the sketch jitter
+    double jitter = 0;      // px: the sketch jitter (noiseFree's); 0: estimated from the frames (estimateJitter)
+    double bandPerJitter = 3;
+    // A frame with at most this share of its vertices outside the band has them pulled in (each by its
+    // excess, spread along its stroke); a frame with more is rebuilt at a lower level.
+    double maxPulledShare = 0.03;
+};
+
+struct LevelReport {
+    double jitter = 0;                  // px: the sketch jitter estimated from the sequence
+    double band = 0;                    // px: the noise band the guard kept every frame within
+    std::vector<double> levelUsed;      // per frame: the level built (below the one asked where guarded)
+    std::vector<double> inkDistance;    // per frame: farthest output vertex from the input frame's ink (px)
+    std::vector<int> guarded;           // frames built at a lower level than asked
+    std::vector<int> pulledVertices;    // per frame: vertices pulled into the band
+};
+
+// Phase 2: frame i at level levels[i] (0: the input exactly, 1: the noise-free frame exactly, unless
+// the guard had to lower it).
+std::vector<StrokeGraph> reduceNoise(const std::vector<StrokeGraph>& frames, const std::vector<StrokeGraph>& noiseFree,
+                                     const std::vector<double>& levels, const LevelParams& params, LevelReport* report = nullptr,
+                                     const ProgressFn& progress = {});
 std::vector<StrokeGraph> reduceNoise(const std::vector<StrokeGraph>& frames, const std::vector<StrokeGraph>& noiseFree,
                                      const std::vector<double>& levels, const RegistrationParams& params = {},
                                      const ProgressFn& progress = {});
+
+// The sketch jitter (px) of a sequence, from how far its noise-free frames lie from the inputs' ink:
+// the median over re-built frames of their median vertex distance, divided by the ratio that distance
+// has to the jitter of re-sketched lines (fit on the benchmark's development drawings). 0 when no
+// frame was re-built.
+double estimateJitter(const std::vector<StrokeGraph>& frames, const std::vector<StrokeGraph>& noiseFree);
+// Farthest vertex of `out` from the ink of `input` (px; 0 for an empty output).
+double farthestFromInk(const StrokeGraph& out, const StrokeGraph& input);
+
+// The t ∈ [0, 1] whose inbetween lies nearest `frame` (symmetric mean vertex-to-ink distance): a
+// coarse scan, then golden-section refinement around the best step.
+double fitTime(const InbetweenPair& pair, const StrokeGraph& frame);
+
+// Chamfer distance (px): the mean of both directed mean distances from 1-px samples of one frame's
+// strokes to the other's. Flicker and fidelity of the benchmark and tests are built from it.
+double chamferDistance(const StrokeGraph& a, const StrokeGraph& b);
+
+// Share of the vertices of `out` farther than `band` px from the ink of `input`.
+double farShare(const StrokeGraph& out, const StrokeGraph& input, double band);
+// Moves the vertices of `g` farther than `band` from `input`'s ink toward it, each by its excess spread
+// over its ±3 neighbours along the stroke (no kinks), then clamps what is left: afterwards every vertex
+// is within the band. Returns the number of vertices that were outside.
+int pullIntoBand(StrokeGraph& g, const StrokeGraph& input, double band);
 
 // Baseline (7.4.2): every sample point averaged with its nearest points in the previous and next frame.
 std::vector<StrokeGraph> neighbourhoodAverage(const std::vector<StrokeGraph>& frames);

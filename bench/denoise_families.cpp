@@ -1,0 +1,217 @@
+// bench_denoise families — issue 15's sequences, every one reported (manuals/denoising.md).
+//
+// Drawings: tabler icons with 3–8 strokes, two or more of them closed outlines, 10× on a 512 px
+// canvas; every other one is development data (parameters were fit there), the rest is reported as
+// held out. Motions: a smooth (eased) rotation + translation over the sequence, "turn" 0.6 rad and
+// (80, 30) px, "large" 1.2 rad and (160, 60) px. Every frame re-sketched with roughResketch: 2–3 passes
+// per line, 1–3 pieces cut at random, loops started anywhere, neighbouring lines merged now and then,
+// a time per vertex; offsets σ = 1.2 px (the sketch jitter), wobble 0.35 px.
+// flicker  = mean over consecutive frames of chamfer(frame i moved by the true motion to i+1, frame i+1)
+// fidelity = mean over frames of chamfer(frame i, the clean drawing at that time)
+// far      = the farthest output vertex from its input frame's ink, over the sequence, in σ
+#include "denoise_metrics.h"
+
+#include "toonalgo/core/arc_length.h"
+#include "toonalgo/core/build_nodes.h"
+#include "toonalgo/core/transform.h"
+#include "toonalgo/denoise/resketch.h"
+#include "toonalgo/denoise/temporal_noise.h"
+#include "toonalgo/io/graph_file.h"
+#include "toonalgo/render/render.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+
+using namespace toonalgo;
+using namespace toonalgo::bench;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kJitter = 1.2;  // px: roughResketch's offset σ
+
+struct Rigid {
+    double angle = 0;
+    Vec2 shift{0, 0}, centre{180, 180};
+    // Position at τ ∈ [0, 1] of a clean point, eased in and out.
+    Vec2 at(const Vec2& p, double tau) const
+    {
+        const double s = tau * tau * (3 - 2 * tau);
+        return centre + Eigen::Rotation2Dd(angle * s) * (p - centre) + s * shift;
+    }
+    Vec2 back(const Vec2& q, double tau) const
+    {
+        const double s = tau * tau * (3 - 2 * tau);
+        return centre + Eigen::Rotation2Dd(-angle * s) * (q - centre - s * shift);
+    }
+};
+
+struct Measure {
+    double flicker = 0, fidelity = 0, far = 0, strokes = 0, maxStrokes = 0;
+};
+
+Measure measure(const std::vector<StrokeGraph>& out, const std::vector<StrokeGraph>& input, const std::vector<StrokeGraph>& clean,
+                const Rigid& motion, const std::vector<double>& tau)
+{
+    Measure m;
+    const int n = static_cast<int>(out.size());
+    for (int i = 0; i < n; ++i) {
+        m.fidelity += chamfer(out[i], clean[i]) / n;
+        m.far = std::max(m.far, farthestFromInk(out[i], input[i]) / kJitter);
+        m.strokes += static_cast<double>(out[i].strokeCount()) / n;
+        m.maxStrokes = std::max(m.maxStrokes, static_cast<double>(out[i].strokeCount()));
+        if (i + 1 < n) {
+            const StrokeGraph moved = moveGraph(out[i], [&](const Vec2& q) { return motion.at(motion.back(q, tau[i]), tau[i + 1]); });
+            m.flicker += chamfer(moved, out[i + 1]) / (n - 1);
+        }
+    }
+    return m;
+}
+
+// Tabler draws circles and outlines as paths that end where they start: those are closed outlines.
+StrokeGraph withClosedOutlines(const StrokeGraph& g)
+{
+    std::vector<Stroke> strokes;
+    for (Stroke s : g.strokes()) {
+        if (!s.closed && s.size() > 3 && (s.points.front() - s.points.back()).norm() < 1e-3 * (1 + strokeLength(s))) {
+            s.points.pop_back();
+            s.width.pop_back();
+            s.time.clear();
+            s.pressure.clear();
+            s.closed = true;
+        }
+        strokes.push_back(std::move(s));
+    }
+    return graphFromStrokes(std::move(strokes), g.canvasWidth, g.canvasHeight, 1e-9);
+}
+
+std::vector<fs::path> familyIcons(const std::string& dir)
+{
+    std::vector<fs::path> all;
+    for (const auto& e : fs::directory_iterator(dir))
+        if (e.path().extension() == ".svg") all.push_back(e.path());
+    std::sort(all.begin(), all.end());
+    std::vector<fs::path> fit;
+    for (const fs::path& p : all) {
+        try {
+            const StrokeGraph g = withClosedOutlines(loadGraph(p.string()));
+            int closed = 0;
+            for (const Stroke& s : g.strokes()) closed += s.closed;
+            if (g.strokeCount() >= 3 && g.strokeCount() <= 8 && closed >= 2) fit.push_back(p);
+        } catch (...) {
+        }
+    }
+    std::vector<fs::path> chosen;  // 12 spread over the alphabet
+    for (int k = 0; k < 12 && !fit.empty(); ++k) chosen.push_back(fit[(k * fit.size()) / 12 + fit.size() / 24]);
+    return chosen;
+}
+
+}  // namespace
+
+int runDenoiseFamilies(const std::string& dir, int frameCount, const std::string& split, const std::string& pictures, int maxIcons)
+{
+    std::vector<fs::path> icons = familyIcons(dir);
+    if (maxIcons > 0 && static_cast<int>(icons.size()) > maxIcons) icons.resize(maxIcons);
+    const std::map<std::string, Rigid> motions = {{"turn", {0.6, Vec2(80, 30)}}, {"large", {1.2, Vec2(160, 60)}}};
+    const std::vector<double> levels = {0.25, 0.5, 0.75, 1.0};
+    std::printf("%d-frame sequences, 512 px canvas, rough re-sketching (σ = %.1f px), window 7; flicker / fidelity in px, far in σ\n",
+                frameCount, kJitter);
+    std::printf("%-28s %-6s %-5s | %-13s | %-13s | %-13s | %-18s | %-30s | far  | strokes in/out(max) | guarded\n", "drawing", "motion", "set",
+                "input", "baseline", "literal L=1", "ours L=1", "ours flicker L=.25 .5 .75");
+    std::map<std::string, std::vector<Measure>> all;
+    int index = 0, worstSeq = -1;
+    double worstRatio = -1;
+    unsigned seed = 1;
+    std::vector<std::vector<StrokeGraph>> worstRows;
+    for (const fs::path& icon : icons) {
+        const bool dev = index++ % 2 == 0;
+        if ((split == "dev" && !dev) || (split == "test" && dev)) { seed += 100; continue; }
+        StrokeGraph drawing = withClosedOutlines(loadGraph(icon.string()));
+        transformGraph(drawing, Eigen::Affine2d(Eigen::Translation2d(60, 60) * Eigen::Scaling(10.0)));
+        drawing.canvasWidth = drawing.canvasHeight = 512;
+        for (int i = 0; i < drawing.strokeCount(); ++i)
+            for (double& w : drawing.stroke(i).width) w = 2.5;
+        for (const auto& [name, motion] : motions) {
+            std::vector<StrokeGraph> frames, clean;
+            std::vector<double> tau;
+            for (int f = 0; f < frameCount; ++f) {
+                tau.push_back(static_cast<double>(f) / (frameCount - 1));
+                clean.push_back(moveGraph(drawing, [&](const Vec2& p) { return motion.at(p, tau.back()); }));
+                frames.push_back(resketch(clean.back(), roughResketch(seed++)));
+            }
+            auto score = [&](const std::vector<StrokeGraph>& out) { return measure(out, frames, clean, motion, tau); };
+            const Measure in = score(frames), base = score(neighbourhoodAverage(frames));
+            NoiseParams literal;
+            literal.inbetween.literal = true;
+            const std::vector<StrokeGraph> nfLiteral = noiseFree(frames, literal);
+            const Measure lit = score(nfLiteral);
+            LevelParams lp;
+            const std::vector<StrokeGraph> nf = noiseFree(frames, NoiseParams{}, {}, &lp.jitter);
+            std::vector<Measure> ours;
+            LevelReport report;
+            std::vector<StrokeGraph> one;
+            for (double L : levels) {
+                LevelReport r;
+                auto out = reduceNoise(frames, nf, std::vector<double>(frames.size(), L), lp, &r);
+                ours.push_back(score(out));
+                if (L == 1.0) { report = r; one = std::move(out); }
+            }
+            const Measure& o = ours.back();
+            std::printf("%-28s %-6s %-5s | %5.2f / %5.2f | %5.2f / %5.2f | %5.2f / %5.2f | %5.2f / %5.2f %s | %5.2f %5.2f %5.2f       | %4.2f | %4.1f / %4.1f (%2.0f)    | %zu (band %.2f px)\n",
+                        icon.stem().string().c_str(), name.c_str(), dev ? "dev" : "test", in.flicker, in.fidelity, base.flicker, base.fidelity,
+                        lit.flicker, lit.fidelity, o.flicker, o.fidelity,
+                        o.flicker <= 0.5 * in.flicker && o.fidelity <= 1.2 * in.fidelity ? "ok  " : "MISS", ours[0].flicker, ours[1].flicker,
+                        ours[2].flicker, o.far, in.strokes, o.strokes, o.maxStrokes, report.guarded.size(), report.band);
+            std::fflush(stdout);
+            all["input"].push_back(in);
+            all["baseline"].push_back(base);
+            all["literal"].push_back(lit);
+            for (size_t l = 0; l < levels.size(); ++l) all["ours " + std::to_string(l)].push_back(ours[l]);
+            const double ratio = o.flicker / in.flicker;
+            if (ratio > worstRatio) {
+                worstRatio = ratio;
+                worstSeq = static_cast<int>(all["input"].size()) - 1;
+                worstRows = {frames, one, nfLiteral};
+            }
+        }
+    }
+    auto summary = [&](const std::string& key, const char* label) {
+        const auto& v = all[key];
+        if (v.empty()) return;
+        Measure mean, worst;
+        for (const Measure& m : v) {
+            mean.flicker += m.flicker / v.size();
+            mean.fidelity += m.fidelity / v.size();
+            mean.far += m.far / v.size();
+            worst.flicker = std::max(worst.flicker, m.flicker);
+            worst.fidelity = std::max(worst.fidelity, m.fidelity);
+            worst.far = std::max(worst.far, m.far);
+        }
+        std::printf("  %-16s mean flicker %.3f fidelity %.3f far %.2f σ | worst flicker %.3f fidelity %.3f far %.2f σ\n", label, mean.flicker,
+                    mean.fidelity, mean.far, worst.flicker, worst.fidelity, worst.far);
+    };
+    std::printf("over %zu sequences (%s):\n", all["input"].size(), split.c_str());
+    summary("input", "input");
+    summary("baseline", "baseline");
+    summary("literal", "literal L=1");
+    for (size_t l = 0; l < levels.size(); ++l) summary("ours " + std::to_string(l), ("ours L=" + std::to_string(levels[l]).substr(0, 4)).c_str());
+    if (!pictures.empty() && worstSeq >= 0) {
+        // The sequence where ours gains least: input, ours and the literal preset, frames 7–14.
+        fs::create_directories(pictures);
+        RenderOptions opt;
+        opt.scale = 0.375;
+        std::vector<Raster> tiles;
+        std::vector<std::string> captions;
+        const char* rows[] = {"in", "ours", "literal"};
+        for (int r = 0; r < 3; ++r)
+            for (int f = 7; f < std::min(frameCount, 15); ++f) {
+                tiles.push_back(renderGraph(worstRows[r][f], opt));
+                captions.push_back(std::string(rows[r]) + " " + std::to_string(f));
+            }
+        writePng((fs::path(pictures) / "denoise_families_worst.png").string(), contactSheet(tiles, captions, std::min(frameCount, 15) - 7));
+    }
+    return 0;
+}

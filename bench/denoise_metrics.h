@@ -1,0 +1,36 @@
+// bench/denoise_metrics.h — the temporal-noise measures of bench_denoise (manuals/denoising.md).
+// chamfer(A, B) = chamferDistance (temporal_noise.h); flicker and fidelity are built from it by the modes.
+#pragma once
+
+#include "toonalgo/denoise/temporal_noise.h"
+
+#include <functional>
+#include <string>
+
+namespace toonalgo::bench {
+
+using Motion = std::function<Vec2(const Vec2&, double)>;  // clean point, time τ ∈ [0, 1] → position
+
+inline double chamfer(const StrokeGraph& a, const StrokeGraph& b) { return chamferDistance(a, b); }
+
+inline StrokeGraph moveGraph(const StrokeGraph& g, const std::function<Vec2(const Vec2&)>& f)
+{
+    StrokeGraph out = g;
+    for (int i = 0; i < out.strokeCount(); ++i)
+        for (Vec2& p : out.stroke(i).points) p = f(p);
+    for (int n = 0; n < out.nodeCount(); ++n) out.node(n).pos = f(out.node(n).pos);
+    return out;
+}
+
+// The inverse of motion(·, τ) by fixed-point iteration (for motions close to the identity).
+inline Vec2 inverse(const Motion& m, const Vec2& q, double tau)
+{
+    Vec2 p = q;
+    for (int k = 0; k < 60; ++k) p += q - m(p, tau);
+    return p;
+}
+
+}  // namespace toonalgo::bench
+
+// The issue-15 families mode (bench/denoise_families.cpp).
+int runDenoiseFamilies(const std::string& iconDir, int frames, const std::string& split, const std::string& picturesDir, int maxIcons);
