@@ -56,6 +56,22 @@ StrokeGraph sketch(const StrokeGraph& clean, std::mt19937& rng)
     return graphFromStrokes(out, clean.canvasWidth, clean.canvasHeight, 1e-9);
 }
 
+// The bike icon (8×) sliding right by `step` px per frame, every frame re-sketched.
+std::vector<StrokeGraph> slidingBike(int count, double step, unsigned seed)
+{
+    std::mt19937 rng(seed);
+    StrokeGraph clean = loadGraph(std::string(TOONALGO_SAMPLES) + "/tabler/bike.svg");
+    transformGraph(clean, Eigen::Affine2d(Eigen::Scaling(8.0)));
+    clean.canvasWidth = clean.canvasHeight = 192;
+    std::vector<StrokeGraph> frames;
+    for (int f = 0; f < count; ++f) {
+        StrokeGraph moved = clean;
+        transformGraph(moved, Eigen::Affine2d(Eigen::Translation2d(step * f, 0)));
+        frames.push_back(sketch(moved, rng));
+    }
+    return frames;
+}
+
 // Flicker: mean chamfer distance between frame i moved by the true motion and frame i + 1 (px).
 double flicker(const std::vector<StrokeGraph>& frames, const std::function<Vec2(const Vec2&, int, int)>& motion)
 {
@@ -146,16 +162,7 @@ private Q_SLOTS:
 
     void levelsZeroAndOneAreExact()
     {
-        std::mt19937 rng(3);
-        StrokeGraph clean = loadGraph(std::string(TOONALGO_SAMPLES) + "/tabler/bike.svg");
-        transformGraph(clean, Eigen::Affine2d(Eigen::Scaling(8.0)));
-        clean.canvasWidth = clean.canvasHeight = 192;
-        std::vector<StrokeGraph> frames;
-        for (int f = 0; f < 5; ++f) {
-            StrokeGraph moved = clean;
-            transformGraph(moved, Eigen::Affine2d(Eigen::Translation2d(2.0 * f, 0)));
-            frames.push_back(sketch(moved, rng));
-        }
+        const std::vector<StrokeGraph> frames = slidingBike(5, 2.0, 3);
         NoiseParams np;
         np.window = 4;  // representatives: frames 0 and 4
         QCOMPARE(representativeFrames(5, np), (std::vector<int>{0, 4}));
@@ -297,16 +304,7 @@ private Q_SLOTS:
 
     void guardFiresOnABadFrame()
     {
-        std::mt19937 rng(5);
-        StrokeGraph clean = loadGraph(std::string(TOONALGO_SAMPLES) + "/tabler/bike.svg");
-        transformGraph(clean, Eigen::Affine2d(Eigen::Scaling(8.0)));
-        clean.canvasWidth = clean.canvasHeight = 192;
-        std::vector<StrokeGraph> frames;
-        for (int f = 0; f < 7; ++f) {
-            StrokeGraph moved = clean;
-            transformGraph(moved, Eigen::Affine2d(Eigen::Translation2d(1.5 * f, 0)));
-            frames.push_back(sketch(moved, rng));
-        }
+        const std::vector<StrokeGraph> frames = slidingBike(7, 1.5, 5);
         NoiseParams np;
         np.window = 3;
         std::vector<StrokeGraph> nf = noiseFree(frames, np);
