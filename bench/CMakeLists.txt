@@ -6,7 +6,7 @@ add_executable(bench_segment bench_segment.cpp segment_families.cpp segment_swee
 target_link_libraries(bench_segment PRIVATE toonalgo toonalgo_io nlohmann_json::nlohmann_json)
 add_executable(bench_inbetween bench_inbetween.cpp)
 target_link_libraries(bench_inbetween PRIVATE toonalgo toonalgo_io)
-add_executable(bench_denoise bench_denoise.cpp)
+add_executable(bench_denoise bench_denoise.cpp denoise_families.cpp)
 target_link_libraries(bench_denoise PRIVATE toonalgo toonalgo_io)
 add_executable(bench_pli bench_pli.cpp)
 target_link_libraries(bench_pli PRIVATE toonalgo toonalgo_opentoonz)

@@ -18,7 +18,9 @@ add_library(toonalgo STATIC
     core/transform.cpp
     core/validate.cpp
     denoise/arap_registration.cpp
+    denoise/noise_guard.cpp
     denoise/resketch.cpp
+    denoise/stroke_tracks.cpp
     denoise/temporal_noise.cpp
     hybrid/centerline_frame.cpp
     hybrid/ewa_render.cpp
