@@ -119,12 +119,7 @@ Scores measure(const StrokeGraph& g, Medium m, std::uint32_t seed, const SplatKe
 // Bend: a straight stroke of the medium, bent 45°; NCC of the texture in the stroke's coordinates.
 double bendNcc(Medium m, std::uint32_t seed, const SplatKernel& kernel, double width)
 {
-    StrokeGraph g;
-    g.canvasWidth = 160, g.canvasHeight = 112;
-    Stroke s;
-    for (int k = 0; k <= 12; ++k) s.points.emplace_back(20 + 10.0 * k, 20);
-    s.width.assign(s.points.size(), width);
-    g.addStrokeWithNodes(s);
+    const StrokeGraph g = straightStrokeScene(width, 112, 20);
     const cv::Mat scan = drawTextured(g, m, seed);
     HybridBuildParams bp;
     bp.splats.kernel = kernel;

@@ -73,16 +73,7 @@ Stroke bent(const Stroke& straight, double degrees)
     return s;
 }
 
-StrokeGraph bendScene(double width)
-{
-    StrokeGraph g;
-    g.canvasWidth = 160, g.canvasHeight = 112;
-    Stroke s;
-    for (int k = 0; k <= 12; ++k) s.points.emplace_back(20 + 10.0 * k, 20);
-    s.width.assign(s.points.size(), width);
-    g.addStrokeWithNodes(s);
-    return g;
-}
+StrokeGraph bendScene(double width) { return straightStrokeScene(width, 112, 20); }
 
 }  // namespace
 

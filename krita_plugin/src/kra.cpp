@@ -491,8 +491,16 @@ std::string kritaShapesSvg(const StrokeGraph& graph, int width, int height, doub
         if (s.points.empty()) continue;
         if (const auto fill = s.properties.find("fill"); s.closed && fill != s.properties.end()) {
             // A filled area (vectorize/filled_areas.h): a filled shape, its holes as even-odd subpaths.
+            // A closed shape drawn with a line and filled (another tool's SVG) keeps its line too.
             if (fill->second == "none") continue;
-            svg << "<path id=\"shape" << id++ << "\" krita:type=\"toonalgo-area\" fill=\"" << fill->second << "\" fill-rule=\"evenodd\" stroke=\"none\" d=\"";
+            const bool line = s.meanWidth() > 0;
+            svg << "<path id=\"shape" << id++ << "\" krita:type=\"" << (line ? "toonalgo-stroke" : "toonalgo-area") << "\" fill=\"" << fill->second
+                << "\" fill-rule=\"evenodd\" ";
+            if (line)
+                svg << "stroke=\"" << (s.color.empty() ? "#000000" : s.color) << "\" stroke-width=\"" << fmt(s.meanWidth() * k)
+                    << "\" stroke-linecap=\"round\" stroke-linejoin=\"round\" d=\"";
+            else
+                svg << "stroke=\"none\" d=\"";
             ring(s);
             for (const Stroke& h : graph.strokes())
                 if (const auto of = h.properties.find("hole-of"); h.closed && of != h.properties.end() && of->second == std::to_string(s.id)) {

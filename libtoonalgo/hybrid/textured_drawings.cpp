@@ -107,12 +107,12 @@ cv::Mat drawTextured(const StrokeGraph& graph, Medium medium, std::uint32_t seed
     return out;
 }
 
-StrokeGraph straightStrokeScene(double width)
+StrokeGraph straightStrokeScene(double width, double height, double y)
 {
     StrokeGraph g;
-    g.canvasWidth = 160, g.canvasHeight = 64;
+    g.canvasWidth = 160, g.canvasHeight = height;
     Stroke s;
-    for (int k = 0; k <= 12; ++k) s.points.emplace_back(20 + 10.0 * k, 32);
+    for (int k = 0; k <= 12; ++k) s.points.emplace_back(20 + 10.0 * k, y);
     s.width.assign(s.points.size(), width);
     g.addStrokeWithNodes(s);
     return g;

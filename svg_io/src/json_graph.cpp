@@ -88,9 +88,11 @@ Stroke readStroke(const json& js, const std::string& field)
     if (js.contains("color")) s.color = text(js["color"], field + ".color");
     // Unknown string fields travel along (compatible extensions such as a scribble's "locality").
     static const char* known[] = {"id", "from", "to", "closed", "points", "width", "time", "pressure", "label", "layer", "color"};
-    for (const auto& [key, value] : js.items())
-        if (value.is_string() && std::none_of(std::begin(known), std::end(known), [&](const char* k) { return key == k; }))
-            s.properties[key] = value.get<std::string>();
+    for (const auto& item : js.items()) {
+        const std::string& key = item.key();  // not a structured binding: C++17 lambdas cannot capture those
+        if (item.value().is_string() && std::none_of(std::begin(known), std::end(known), [&](const char* k) { return key == k; }))
+            s.properties[key] = item.value().get<std::string>();
+    }
     return s;
 }
 

@@ -28,7 +28,8 @@ double valueNoise(double x, double y, std::uint32_t seed);
 cv::Mat drawTextured(const StrokeGraph& graph, Medium medium, std::uint32_t seed);
 
 // Test scenes, each with its canvas set:
-StrokeGraph straightStrokeScene(double width = 8.0);           // 160 × 64: one horizontal stroke
+// 160 × height px: one horizontal stroke from x 20 to 140 at y (13 vertices, 10 px apart)
+StrokeGraph straightStrokeScene(double width = 8.0, double height = 64, double y = 32);
 StrokeGraph crossingScene();                                   // 128 × 128: a T junction of two strokes
 StrokeGraph clutterScene(int canvas, int strokes, std::uint32_t seed);  // random curves, loops, thin and thick
 
