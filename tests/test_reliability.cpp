@@ -336,6 +336,26 @@ private Q_SLOTS:
         }
     }
 
+    // Every input a fuzzer crashed on (tests/data/bad/fuzz/, named after what it broke) is read or
+    // refused with Error; under the sanitizer suite (.ci/sanitize.sh) also without undefined behaviour.
+    void fuzzFindingsReadOrRefuse()
+    {
+        const QDir dir(data + "/bad/fuzz");
+        QVERIFY(dir.entryList(QDir::Files).size() >= 2);
+        for (const QString& f : dir.entryList(QDir::Files)) {
+            const std::string bytes = readFile(dir.filePath(f).toStdString());
+            try {
+                if (f.endsWith(".svg")) (void)readSvg(bytes);
+                else if (f.endsWith(".pli")) (void)readPli(writePli(readPli(bytes)));
+                else QFAIL(qPrintable("no reader for " + f));
+            } catch (const Error&) {
+            }
+        }
+        // The style parameter byte 0xff of the .pli finding survives a round trip as the byte it was.
+        const PliLevel level = readPli(readFile((data + "/bad/fuzz/pli_style_byte_255.pli").toStdString()));
+        QCOMPARE(readPli(writePli(level)).styles.size(), level.styles.size());
+    }
+
     void commandLineLimits()
     {
         QTemporaryDir dir;

@@ -335,7 +335,12 @@ private:
             Param prm{type, 0, {}};
             le += static_cast<char>(type);
             switch (type) {
-            case 1: prm.number = u8(); le += static_cast<char>(prm.number); break;
+            case 1: {  // the byte itself is kept: a double of 128–255 cast to char is undefined (found by fuzz_pli)
+                const unsigned byte = u8();
+                prm.number = byte;
+                le += static_cast<char>(byte);
+                break;
+            }
             case 2: case 3: {  // sign-magnitude integer part and 1/65536 fraction, two bytes each
                 const unsigned whole = u16(), fraction = u16();
                 prm.number = fixedFloat(whole, fraction);

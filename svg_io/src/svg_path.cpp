@@ -19,7 +19,10 @@ int arcSegments(double r, double angle, double tol)
 {
     if (r <= tol) return std::max(1, static_cast<int>(std::ceil(std::abs(angle) / (M_PI / 2))));
     const double step = 2.0 * std::acos(std::max(-1.0, 1.0 - tol / r));
-    return std::clamp(static_cast<int>(std::ceil(std::abs(angle) / step)), 1, 100000);
+    // Clamped as a double: a radius so large that 1 − tol/r rounds to 1 gives step 0 and an infinite
+    // count, which cast to int is undefined (found by fuzz_svg).
+    const double n = std::ceil(std::abs(angle) / step);
+    return std::isfinite(n) ? static_cast<int>(std::clamp(n, 1.0, 100000.0)) : 100000;
 }
 
 void cubicRecursive(const Vec2& p0, const Vec2& p1, const Vec2& p2, const Vec2& p3, double tol, int depth, Polyline& out)
