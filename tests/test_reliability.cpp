@@ -341,12 +341,13 @@ private Q_SLOTS:
     void fuzzFindingsReadOrRefuse()
     {
         const QDir dir(data + "/bad/fuzz");
-        QVERIFY(dir.entryList(QDir::Files).size() >= 2);
+        QVERIFY(dir.entryList(QDir::Files).size() >= 3);
         for (const QString& f : dir.entryList(QDir::Files)) {
             const std::string bytes = readFile(dir.filePath(f).toStdString());
             try {
                 if (f.endsWith(".svg")) (void)readSvg(bytes);
                 else if (f.endsWith(".pli")) (void)readPli(writePli(readPli(bytes)));
+                else if (f.endsWith(".kra")) (void)KraDocument::fromBytes(bytes, f.toStdString());
                 else QFAIL(qPrintable("no reader for " + f));
             } catch (const Error&) {
             }

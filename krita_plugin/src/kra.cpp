@@ -86,23 +86,24 @@ KraDocument KraDocument::fromBytes(const std::string& bytes, const std::string& 
     for (zip_int64_t i = 0; i < n; ++i) {
         zip_stat_t st;
         if (zip_stat_index(z, i, 0, &st) != 0) continue;
-        const std::string entry = name + ": entry " + st.name;
+        const std::string entryName = st.name;  // st.name lives in the archive, gone after zip_close
+        const std::string entry = name + ": entry " + entryName;
         const auto size = static_cast<std::int64_t>(st.size);
         refuse(entry, size, "entry_bytes", "inflated size");
         refuse(name, inflated += size, "archive_bytes", "inflated size of all entries");
         zip_file_t* f = zip_fopen_index(z, i, 0);
         if (!f) {
             zip_close(z);
-            throw Error(name + ": cannot read entry " + st.name);
+            throw Error(name + ": cannot read entry " + entryName);
         }
         std::string data(st.size, '\0');
         const zip_int64_t got = st.size ? zip_fread(f, data.data(), st.size) : 0;
         zip_fclose(f);
         if (got != static_cast<zip_int64_t>(st.size)) {
             zip_close(z);
-            throw Error(name + ": truncated entry " + st.name);
+            throw Error(name + ": truncated entry " + entryName);
         }
-        doc.d->put(st.name, std::move(data));
+        doc.d->put(entryName, std::move(data));
     }
     zip_close(z);
     zip_error_fini(&err);
