@@ -22,6 +22,17 @@ std::string extension(const std::string& path)
     return e;
 }
 
+// The file read by `reader` (text → document), its errors prefixed by the path.
+template <class Reader>
+auto readNamed(const std::string& path, Reader reader)
+{
+    try {
+        return reader(readFile(path));
+    } catch (const Error& e) {
+        throw Error(path + ": " + e.what());
+    }
+}
+
 // Layers (type, visibility, keyframes), canvas and animation range.
 DocumentInfo describeKra(const std::string& path)
 {
@@ -64,12 +75,7 @@ DocumentInfo describeKra(const std::string& path)
 // Levels, and per level column its cell runs and the rows it exposes.
 DocumentInfo describeTnz(const std::string& path)
 {
-    TnzScene scene;
-    try {
-        scene = readTnz(readFile(path));
-    } catch (const Error& e) {
-        throw Error(path + ": " + e.what());
-    }
+    const TnzScene scene = readNamed(path, readTnz);
     DocumentInfo info;
     auto& j = info.json;
     j["document"] = "tnz";
@@ -101,12 +107,7 @@ DocumentInfo describeTnz(const std::string& path)
 // Pages and their styles (solid colours as #rrggbb).
 DocumentInfo describeTpl(const std::string& path)
 {
-    TplPalette p;
-    try {
-        p = readTpl(readFile(path));
-    } catch (const Error& e) {
-        throw Error(path + ": " + e.what());
-    }
+    const TplPalette p = readNamed(path, readTpl);
     DocumentInfo info;
     auto& j = info.json;
     j["document"] = "tpl";
