@@ -383,6 +383,24 @@ private Q_SLOTS:
         QVERIFY(r.out.contains("image_pixels") && r.out.contains("entry_bytes") && r.out.contains("xml_depth"));
     }
 
+    // A dead writer's temporary file beside the target goes on the next write of that target; a running
+    // writer's, another target's and an unrelated file stay.
+    void deadWritersTemporariesAreRemoved()
+    {
+        QTemporaryDir dir;
+        const pid_t dead = ::fork();
+        if (dead == 0) ::_exit(0);
+        ::waitpid(dead, nullptr, 0);
+        const QString d = dir.path() + "/";
+        const QString deadTmp = QStringLiteral("a.json.tmp-%1-0badf00d").arg(dead);
+        const QString liveTmp = QStringLiteral("a.json.tmp-%1-0badf00d").arg(::getppid());
+        const QString otherTmp = QStringLiteral("b.json.tmp-%1-0badf00d").arg(dead);
+        for (const QString& f : {deadTmp, liveTmp, otherTmp, QStringLiteral("a.json.tmp-notes")})
+            writeFileAtomically((d + f).toStdString(), "x");
+        writeFileAtomically((d + "a.json").toStdString(), "{}");
+        QCOMPARE(filesIn(dir.path()), (std::set<QString>{"a.json", liveTmp, otherTmp, "a.json.tmp-notes"}));
+    }
+
     // The core's atomic write, killed while it writes 384 MiB: the old file is intact and nothing else is
     // left in the directory, whenever the kill lands.
     void killedWriteLeavesOldFile()
@@ -405,9 +423,14 @@ private Q_SLOTS:
             const bool killed = WIFSIGNALED(status);
             killedWhileWriting += killed;
             const QByteArray now = contents(QString::fromStdString(target));
-            QVERIFY2(now == "old content" || (!killed && now.size() == static_cast<int>(bytes.size())), "the target is neither old nor complete");
+            QVERIFY2(now == "old content" || now.size() == static_cast<int>(bytes.size()), "the target is neither old nor complete");
+            // Beside it at most the dead writer's finished temporary file (killed between naming and
+            // renaming it), which the next write removes.
+            const QString killedTemporary = QStringLiteral("level.pli.tmp-%1-").arg(child);
+            for (const QString& f : filesIn(dir.path()))
+                QVERIFY2(f == "level.pli" || f.startsWith(killedTemporary), qPrintable("left behind: " + f));
+            writeFileAtomically(target, "old content");
             QCOMPARE(filesIn(dir.path()), (std::set<QString>{"level.pli"}));
-            if (!killed) writeFileAtomically(target, "old content");
         }
         QVERIFY2(killedWhileWriting >= 3, "the writes finished before the kills: nothing was tested");
     }
@@ -459,9 +482,15 @@ private Q_SLOTS:
             QThread::msleep(static_cast<unsigned long>(duration * k / 11));
             ::kill(static_cast<pid_t>(p.processId()), SIGKILL);
             p.waitForFinished();
+            const QString killedTag = QStringLiteral(".tmp-%1-").arg(p.processId());
             for (const auto& [sub, expected] : finished) {
                 for (const QString& f : filesIn(work + sub)) {
                     const QString path = work + sub + "/" + f;
+                    // SIGKILL between naming the finished temporary file and renaming it can leave
+                    // it; it must be the killed writer's, beside a file the run writes, and the next
+                    // run removes it (checked below).
+                    const int tag = f.indexOf(killedTag);
+                    if (tag > 0 && expected.count(f.left(tag))) continue;
                     QVERIFY2(expected.count(f), qPrintable("left behind: " + path));
                     const QByteArray now = contents(path);
                     if (sub.isEmpty() && before.count(f) && now == before[f]) continue;  // untouched
@@ -475,6 +504,9 @@ private Q_SLOTS:
                 }
             }
         }
+        // A run to the end clears what the killed runs left: exactly the files of an uninterrupted run.
+        QCOMPARE(run(cli, args(work)).exitCode, 0);
+        for (const auto& [sub, expected] : finished) QCOMPARE(filesIn(work + sub), expected);
     }
 };
 
