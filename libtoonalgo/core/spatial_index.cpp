@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 
 namespace toonalgo {
 
@@ -124,8 +123,9 @@ NearestHit StrokeIndex::nearest(const Vec2& p, double maxDistance) const
 
 std::vector<NearestHit> StrokeIndex::within(const Vec2& p, double radius) const
 {
-    std::map<int, NearestHit> perStroke;
-    if (segA_.empty()) return {};
+    // Few strokes come near one point: a flat list searched linearly beats a map (no allocation per hit).
+    std::vector<NearestHit> out;
+    if (segA_.empty()) return out;
     const Vec2 lo = (p - origin_).array() - radius;
     const Vec2 hi = (p - origin_).array() + radius;
     const int x0 = std::max(0, static_cast<int>(std::floor(lo.x() / cell_)));
@@ -138,14 +138,15 @@ std::vector<NearestHit> StrokeIndex::within(const Vec2& p, double radius) const
             for (int i = cellStart_[c]; i < cellStart_[c + 1]; ++i) {
                 const NearestHit h = closestOnSegment(cellItems_[i], p);
                 if (h.distance > radius) continue;
-                auto it = perStroke.find(h.stroke);
-                if (it == perStroke.end() || h.distance < it->second.distance) perStroke[h.stroke] = h;
+                auto it = std::find_if(out.begin(), out.end(), [&](const NearestHit& o) { return o.stroke == h.stroke; });
+                if (it == out.end()) out.push_back(h);
+                else if (h.distance < it->distance) *it = h;
             }
         }
-    std::vector<NearestHit> out;
-    out.reserve(perStroke.size());
-    for (const auto& kv : perStroke) out.push_back(kv.second);
-    std::sort(out.begin(), out.end(), [](const NearestHit& a, const NearestHit& b) { return a.distance < b.distance; });
+    // Nearest first; equal distances by stroke, as the ordered map gave them.
+    std::sort(out.begin(), out.end(), [](const NearestHit& a, const NearestHit& b) {
+        return a.distance != b.distance ? a.distance < b.distance : a.stroke < b.stroke;
+    });
     return out;
 }
 

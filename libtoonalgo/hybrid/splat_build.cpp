@@ -5,7 +5,9 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <array>
 #include <cmath>
+#include <vector>
 
 namespace toonalgo {
 
@@ -66,12 +68,74 @@ cv::Mat identityKernel(const SplatKernel& k)
     return kernel;
 }
 
-// G c with G the kernel restricted to the mask: mask ⊙ (K ∗ (mask ⊙ c)); mask is CV_32F 0/1.
-cv::Mat applyMasked(const cv::Mat& c, const cv::Mat& mask4, const cv::Mat& kernel)
+// The Gaussian restricted to the splats, as a sparse symmetric matrix: for each splat, its neighbours
+// within the kernel's support (itself included) and the kernel value there. The splats sit on pixels, so
+// one table of offsets serves every row; ≤ 13 entries per row for the default kernel.
+struct SplatNeighbourhoods {
+    std::vector<int> start;   // n + 1 row starts into `index` / `weight`
+    std::vector<int> index;   // neighbour splat
+    std::vector<float> weight;
+};
+
+SplatNeighbourhoods neighbourhoods(const SplatSet& s, const cv::Mat& kernel)
 {
-    cv::Mat masked = c.mul(mask4), out;
-    cv::filter2D(masked, out, CV_32F, kernel, cv::Point(-1, -1), 0, cv::BORDER_CONSTANT);
-    return out.mul(mask4);
+    const int n = s.size(), radius = kernel.rows / 2;
+    int x0 = s.width, y0 = s.height, x1 = 0, y1 = 0;
+    for (int i = 0; i < n; ++i) {
+        x0 = std::min<int>(x0, s.px[i]), x1 = std::max<int>(x1, s.px[i]);
+        y0 = std::min<int>(y0, s.py[i]), y1 = std::max<int>(y1, s.py[i]);
+    }
+    const int w = x1 - x0 + 1, h = y1 - y0 + 1;
+    std::vector<int> at(static_cast<size_t>(w) * h, -1);  // splat index per pixel of the bounding box
+    for (int i = 0; i < n; ++i) at[static_cast<size_t>(s.py[i] - y0) * w + (s.px[i] - x0)] = i;
+    std::vector<std::array<int, 3>> offsets;  // dx, dy, kernel entry
+    for (int dy = -radius; dy <= radius; ++dy)
+        for (int dx = -radius; dx <= radius; ++dx)
+            if (kernel.at<float>(dy + radius, dx + radius) != 0.0f) offsets.push_back({dx, dy, (dy + radius) * kernel.cols + dx + radius});
+    SplatNeighbourhoods g;
+    g.start.assign(n + 1, 0);
+    g.index.reserve(static_cast<size_t>(n) * offsets.size());
+    g.weight.reserve(static_cast<size_t>(n) * offsets.size());
+    const float* k = kernel.ptr<float>();
+    for (int i = 0; i < n; ++i) {
+        const int x = s.px[i] - x0, y = s.py[i] - y0;
+        for (const auto& [dx, dy, e] : offsets) {
+            const int xx = x + dx, yy = y + dy;
+            if (xx < 0 || yy < 0 || xx >= w || yy >= h) continue;
+            const int j = at[static_cast<size_t>(yy) * w + xx];
+            if (j < 0) continue;
+            g.index.push_back(j);
+            g.weight.push_back(k[e]);
+        }
+        g.start[i + 1] = static_cast<int>(g.index.size());
+    }
+    return g;
+}
+
+using Values = std::vector<std::array<float, 4>>;
+
+// out = G v, with G the restricted Gaussian.
+void applyKernel(const SplatNeighbourhoods& g, const Values& v, Values& out)
+{
+    const int n = static_cast<int>(v.size());
+    out.resize(v.size());
+    for (int i = 0; i < n; ++i) {
+        std::array<float, 4> sum{0, 0, 0, 0};
+        for (int e = g.start[i]; e < g.start[i + 1]; ++e) {
+            const std::array<float, 4>& u = v[g.index[e]];
+            const float w = g.weight[e];
+            for (int c = 0; c < 4; ++c) sum[c] += w * u[c];
+        }
+        out[i] = sum;
+    }
+}
+
+std::array<double, 4> dot4(const Values& u, const Values& v)
+{
+    std::array<double, 4> s{0, 0, 0, 0};
+    for (size_t i = 0; i < u.size(); ++i)
+        for (int c = 0; c < 4; ++c) s[c] += static_cast<double>(u[i][c]) * v[i][c];
+    return s;
 }
 
 }  // namespace
@@ -85,62 +149,48 @@ void SplatSet::computeValues()
         value[i] = {rgba[i][0] / 255.0f * a, rgba[i][1] / 255.0f * a, rgba[i][2] / 255.0f * a, a};
     }
     if (!kernel.compensate || n == 0) return;
-    // Solve K c = D p / amp on the splats' bounding rectangle (K symmetric positive definite: a Gaussian
-    // restricted to a point set; D = max(W, floor) the renderer's normaliser), so that the normalised
-    // accumulation amp (K c) / D reproduces p.
-    int x0 = width, y0 = height, x1 = 0, y1 = 0;
-    for (int i = 0; i < n; ++i) {
-        x0 = std::min<int>(x0, px[i]), x1 = std::max<int>(x1, px[i]);
-        y0 = std::min<int>(y0, py[i]), y1 = std::max<int>(y1, py[i]);
-    }
-    const cv::Mat kernelMat = identityKernel(kernel);
-    const int pad = kernelMat.rows / 2;
-    const int ox = x0 - pad, oy = y0 - pad;
-    const cv::Size size(x1 - x0 + 1 + 2 * pad, y1 - y0 + 1 + 2 * pad);
-    cv::Mat mask4 = cv::Mat::zeros(size, CV_32FC4), target = cv::Mat::zeros(size, CV_32FC4);
-    for (int i = 0; i < n; ++i) {
-        mask4.at<cv::Vec4f>(py[i] - oy, px[i] - ox) = cv::Vec4f(1, 1, 1, 1);
-        target.at<cv::Vec4f>(py[i] - oy, px[i] - ox) = cv::Vec4f(value[i][0], value[i][1], value[i][2], value[i][3]);
-    }
+    // Solve K c = D p / amp over the splats (K symmetric positive definite: a Gaussian restricted to a
+    // point set; D = max(W, floor) the renderer's normaliser), so that the normalised accumulation
+    // amp (K c) / D reproduces p. Conjugate gradients per channel, on the sparse K: the work is
+    // proportional to the splats, not to their bounding box.
+    const SplatNeighbourhoods g = neighbourhoods(*this, identityKernel(kernel));
     // The renderer's kernels are densities: amplitude 1 / (2π var) at identity (ewa_render.cpp).
     const double var = kernel.reconstructionSigma * kernel.reconstructionSigma + kernel.prefilterSigma * kernel.prefilterSigma;
     const double amp = 1.0 / (2.0 * 3.14159265358979323846 * var);
-    cv::Mat weights = applyMasked(mask4, mask4, kernelMat) * amp;  // W_i = Σ_j ρ_ij over splats
-    cv::max(weights, cv::Scalar::all(kernel.coverageFloor), weights);
-    const cv::Mat b = target.mul(weights) / amp;  // K c = max(W, floor) ⊙ p / amp
-    cv::Mat c = target.clone();  // start from the pixel values
-    cv::Mat r = b - applyMasked(c, mask4, kernelMat);
-    cv::Mat p = r.clone();
-    auto dot4 = [](const cv::Mat& u, const cv::Mat& v) {
-        const cv::Scalar s = cv::sum(u.mul(v));
-        return cv::Vec4d(s[0], s[1], s[2], s[3]);
-    };
-    cv::Vec4d rr = dot4(r, r);
-    const cv::Vec4d bb = dot4(b, b);
+    Values b(n), c(value.begin(), value.end()), r(n), p, gp;
+    for (int i = 0; i < n; ++i) {
+        float w = 0;  // W_i = amp Σ_j ρ_ij over splats
+        for (int e = g.start[i]; e < g.start[i + 1]; ++e) w += g.weight[e];
+        const double d = std::max<double>(w * amp, kernel.coverageFloor);
+        for (int k = 0; k < 4; ++k) b[i][k] = static_cast<float>(value[i][k] * d / amp);
+    }
+    applyKernel(g, c, gp);
+    for (int i = 0; i < n; ++i)
+        for (int k = 0; k < 4; ++k) r[i][k] = b[i][k] - gp[i][k];
+    p = r;
+    std::array<double, 4> rr = dot4(r, r);
+    const std::array<double, 4> bb = dot4(b, b);
     for (int it = 0; it < kernel.compensationIterations; ++it) {
         bool done = true;
         for (int k = 0; k < 4; ++k) done = done && rr[k] <= 1e-9 * std::max(bb[k], 1e-12);  // |r| ≤ 3e-5 |b|: far below 8-bit steps
         if (done) break;
-        const cv::Mat gp = applyMasked(p, mask4, kernelMat);
-        const cv::Vec4d pgp = dot4(p, gp);
-        cv::Vec4d alpha, beta;
-        for (int k = 0; k < 4; ++k) alpha[k] = pgp[k] > 0 ? rr[k] / pgp[k] : 0;
-        const cv::Scalar sa(alpha[0], alpha[1], alpha[2], alpha[3]);
-        cv::Mat step, gstep;
-        cv::multiply(p, sa, step);
-        cv::multiply(gp, sa, gstep);
-        c += step;
-        r -= gstep;
-        const cv::Vec4d rr2 = dot4(r, r);
-        for (int k = 0; k < 4; ++k) beta[k] = rr[k] > 0 ? rr2[k] / rr[k] : 0;
-        cv::multiply(p, cv::Scalar(beta[0], beta[1], beta[2], beta[3]), p);
-        p += r;
+        applyKernel(g, p, gp);
+        const std::array<double, 4> pgp = dot4(p, gp);
+        std::array<float, 4> alpha{}, beta{};
+        for (int k = 0; k < 4; ++k) alpha[k] = pgp[k] > 0 ? static_cast<float>(rr[k] / pgp[k]) : 0.0f;
+        std::array<double, 4> rr2{0, 0, 0, 0};
+        for (int i = 0; i < n; ++i)
+            for (int k = 0; k < 4; ++k) {
+                c[i][k] += alpha[k] * p[i][k];
+                r[i][k] -= alpha[k] * gp[i][k];
+                rr2[k] += static_cast<double>(r[i][k]) * r[i][k];
+            }
+        for (int k = 0; k < 4; ++k) beta[k] = rr[k] > 0 ? static_cast<float>(rr2[k] / rr[k]) : 0.0f;
+        for (int i = 0; i < n; ++i)
+            for (int k = 0; k < 4; ++k) p[i][k] = r[i][k] + beta[k] * p[i][k];
         rr = rr2;
     }
-    for (int i = 0; i < n; ++i) {
-        const cv::Vec4f v = c.at<cv::Vec4f>(py[i] - oy, px[i] - ox);
-        value[i] = {v[0], v[1], v[2], v[3]};
-    }
+    for (int i = 0; i < n; ++i) value[i] = {c[i][0], c[i][1], c[i][2], c[i][3]};
 }
 
 SplatSet buildSplats(const cv::Mat& image, const SplatBuildParams& params)
