@@ -3,6 +3,7 @@
 // junction listing and edits files (Fig. 4.20) live in vectorize_junctions.cpp.
 #include "args.h"
 #include "commands.h"
+#include "convert_outputs.h"
 #include "drawing_input.h"
 #include "progress_bar.h"
 #include "stats.h"
@@ -109,17 +110,13 @@ int runVectorize(const Argv& argv)
         PliLevel level;
         const int frame = a.integer("--frame");
         if (frame > 0 && std::filesystem::exists(out)) level = readPli(readFile(out));
-        PliFrame f;
-        f.number = frame > 0 ? frame : 1;
-        f.drawing = g;
-        level.frames.erase(std::remove_if(level.frames.begin(), level.frames.end(), [&](const PliFrame& x) { return x.number == f.number && x.suffix.empty(); }),
-                           level.frames.end());
-        level.frames.push_back(std::move(f));
-        std::sort(level.frames.begin(), level.frames.end(), [](const PliFrame& x, const PliFrame& y) { return x.number < y.number; });
         PliReadOptions cam;
         cam.cameraWidth = gray.cols;
         cam.cameraHeight = gray.rows;
         cam.cameraInches = 16.0 * gray.cols / 1920.0;  // the image's pixels at OpenToonz's default camera scale
+        // As `convert` puts a drawing in a level: a style per ink colour, and the filled areas (closed
+        // strokes with "fill") as fill regions, so OpenToonz shows them filled.
+        putDrawingInLevel(level, g, frame > 0 ? frame : 1, "", levelWriteOptions(a, cam));
         writeFileAtomically(out, writePli(level, levelWriteOptions(a, cam)));
     } else {
         saveGraph(out, g);

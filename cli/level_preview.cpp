@@ -29,7 +29,7 @@ std::vector<SvgArea> levelFrameAreas(const PliLevel& level, const PliFrame& fram
 {
     std::vector<SvgArea> areas;
     for (const PliRegion& r : fillRegions(frame))
-        if (const auto c = fillColor(level, r.style)) areas.push_back({r.polygon, formatColor({c->r, c->g, c->b, 1}), c->a});
+        if (const auto c = fillColor(level, r.style)) areas.push_back({r.polygon, formatColor({c->r, c->g, c->b, 1}), c->a, r.holes});
     return areas;
 }
 
@@ -52,13 +52,20 @@ Raster renderLevelFrame(const PliLevel& level, const PliFrame& frame, const Rend
         if (!c) continue;
         const Rgba color = *c;
         constexpr int shift = 4;  // sub-pixel vertex positions for cv::fillPoly
-        std::vector<cv::Point> pts;
-        for (const Vec2& p : r.polygon) {
-            const Vec2 q = (p - origin) * opt.scale * (1 << shift);
-            pts.emplace_back(static_cast<int>(std::lround(q.x())), static_cast<int>(std::lround(q.y())));
-        }
+        // The outline and its holes in one fillPoly: crossings are counted over all contours, so the
+        // holes stay paper.
+        std::vector<std::vector<cv::Point>> contours;
+        auto add = [&](const std::vector<Vec2>& polygon) {
+            std::vector<cv::Point>& pts = contours.emplace_back();
+            for (const Vec2& p : polygon) {
+                const Vec2 q = (p - origin) * opt.scale * (1 << shift);
+                pts.emplace_back(static_cast<int>(std::lround(q.x())), static_cast<int>(std::lround(q.y())));
+            }
+        };
+        add(r.polygon);
+        for (const auto& hole : r.holes) add(hole);
         cv::Mat mask = cv::Mat::zeros(size, CV_8U);
-        cv::fillPoly(mask, std::vector<std::vector<cv::Point>>{pts}, cv::Scalar(255), cv::LINE_AA, shift);
+        cv::fillPoly(mask, contours, cv::Scalar(255), cv::LINE_AA, shift);
         cv::Mat coverage;
         mask.convertTo(coverage, CV_32F, 1.0 / 255);
         raster.fillCoverage(coverage, color);

@@ -630,6 +630,43 @@ private Q_SLOTS:
         }
     }
 
+    // A scanned blot with a hole and a line leaving it, vectorized straight into a level: the area is a
+    // fill region in the ink's colour with the hole left out (OpenToonz's sub-region), and the level's
+    // picture has the scan's ink: within 4 % of its dark pixels, the hole's centre paper.
+    void vectorizedAreasAreFilledInLevels()
+    {
+        QTemporaryDir dir;
+        const QString d = dir.path();
+        QFile svg(d + "/ring.svg");
+        QVERIFY(svg.open(QIODevice::WriteOnly));
+        svg.write("<svg xmlns='http://www.w3.org/2000/svg' width='300' height='200'><rect width='300' height='200' fill='white'/>"
+                  "<circle cx='100' cy='100' r='38' fill='none' stroke='black' stroke-width='44'/>"
+                  "<path d='M170 100 L280 60' stroke='black' stroke-width='4' fill='none'/></svg>");
+        svg.close();
+        QCOMPARE(run(cli, {"render", d + "/ring.svg", "-o", d + "/ring.png"}).exitCode, 0);
+        const auto v = run(cli, {"vectorize", d + "/ring.png", "-o", d + "/ring.pli"});
+        QVERIFY2(v.exitCode == 0, qPrintable(v.err));
+        const toonalgo::PliLevel lv = toonalgo::readPli(toonalgo::readFile((d + "/ring.pli").toStdString()));
+        QCOMPARE(lv.frames.size(), size_t(1));
+        const std::vector<toonalgo::PliRegion> regions = toonalgo::fillRegions(lv.frames[0]);
+        QCOMPARE(regions.size(), size_t(1));
+        QCOMPARE(regions[0].holes.size(), size_t(1));
+        const double ring = M_PI * (60.0 * 60.0 - 16.0 * 16.0);
+        QVERIFY2(std::abs(regions[0].area - M_PI * 60 * 60) < 0.04 * ring, qPrintable(QString::number(regions[0].area)));
+        QCOMPARE(run(cli, {"render", d + "/ring.pli", "-o", d + "/level.png"}).exitCode, 0);
+        const cv::Mat scan = cv::imread((d + "/ring.png").toStdString(), cv::IMREAD_GRAYSCALE);
+        const cv::Mat level = cv::imread((d + "/level.png").toStdString(), cv::IMREAD_GRAYSCALE);
+        QVERIFY(!scan.empty() && !level.empty());
+        const int scanInk = cv::countNonZero(scan < 128), levelInk = cv::countNonZero(level < 128);
+        QVERIFY2(std::abs(levelInk - scanInk) < 0.04 * scanInk, qPrintable(QString("%1 vs %2 dark pixels").arg(levelInk).arg(scanInk)));
+        // The drawing is centred on the camera, one pixel for one: the hole's centre.
+        const int cx = level.cols / 2 - 150 + 100, cy = level.rows / 2 - 100 + 100;
+        QVERIFY2(level.at<uchar>(cy, cx) > 200 && level.at<uchar>(cy, cx - 38) < 60, "the hole is filled, or the ring is not");
+        // The level's frames as SVG: one filled path with its hole, even-odd.
+        QCOMPARE(run(cli, {"convert", d + "/ring.pli", "-o", d + "/ring_out.svg"}).exitCode, 0);
+        QVERIFY(toonalgo::readFile((d + "/ring_out.svg").toStdString()).find("fill-rule=\"evenodd\"") != std::string::npos);
+    }
+
     void denoisedLevelsKeepTheirFills()
     {
         // bubb2.pli: a light-blue bubble with a highlight. Denoised, the frames that had fill regions still

@@ -67,6 +67,62 @@ private:
     std::map<long, int> byLoad_;
 };
 
+bool insidePolygon(const std::vector<Vec2>& poly, const Vec2& p)
+{
+    bool in = false;
+    for (size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)
+        if ((poly[i].y() > p.y()) != (poly[j].y() > p.y()) &&
+            p.x() < (poly[j].x() - poly[i].x()) * (p.y() - poly[i].y()) / (poly[j].y() - poly[i].y()) + poly[i].x())
+            in = !in;
+    return in;
+}
+
+double distanceToPolygon(const std::vector<Vec2>& poly, const Vec2& p)
+{
+    double best = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < poly.size(); ++i) {
+        const Vec2 a = poly[i], ab = poly[(i + 1) % poly.size()] - a;
+        const double len2 = ab.squaredNorm();
+        const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+        best = std::min(best, (p - (a + t * ab)).norm());
+    }
+    return best;
+}
+
+// Whether the whole of `inner` lies inside `outer`, clear of its boundary (a stroke of the boundary
+// itself lies on it).
+bool strictlyInside(const std::vector<Vec2>& outer, const Box2& outerBox, const std::vector<Vec2>& inner)
+{
+    constexpr double clearance = 1e-3;  // px
+    for (const Vec2& p : inner)
+        if (!outerBox.contains(p) || !insidePolygon(outer, p)) return false;
+    for (const Vec2& p : inner)
+        if (distanceToPolygon(outer, p) < clearance) return false;
+    return true;
+}
+
+// The closed strokes inside each region, the outermost of nested ones, as its holes.
+void findHoles(const PliFrame& frame, std::vector<PliRegion>& regions)
+{
+    std::vector<const Stroke*> loops;
+    for (const Stroke& s : frame.drawing.strokes())
+        if (s.closed && s.points.size() >= 3) loops.push_back(&s);
+    if (loops.empty()) return;
+    for (PliRegion& r : regions) {
+        Box2 box;
+        for (const Vec2& p : r.polygon) box.add(p);
+        std::vector<const Stroke*> inside;
+        for (const Stroke* s : loops)
+            if (strictlyInside(r.polygon, box, s->points)) inside.push_back(s);
+        for (const Stroke* s : inside) {
+            const bool nested = std::any_of(inside.begin(), inside.end(), [&](const Stroke* t) {
+                return t != s && insidePolygon(t->points, s->points.front()) && !insidePolygon(s->points, t->points.front());
+            });
+            if (!nested) r.holes.push_back(s->points);
+        }
+    }
+}
+
 }  // namespace
 
 std::vector<PliRegion> fillRegions(const PliFrame& frame)
@@ -151,6 +207,7 @@ std::vector<PliRegion> fillRegions(const PliFrame& frame)
             regions.push_back(std::move(r));
         }
     std::sort(regions.begin(), regions.end(), [](const PliRegion& x, const PliRegion& y) { return x.area > y.area; });
+    findHoles(frame, regions);
     return regions;
 }
 

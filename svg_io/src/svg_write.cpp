@@ -134,10 +134,17 @@ std::string writeSvg(const StrokeGraph& g, const SvgWriteOptions& opt)
         for (const SvgArea& a : opt.areas) {
             if (a.polygon.size() < 3) continue;
             std::string d;
-            for (size_t i = 0; i < a.polygon.size(); ++i) d += (i ? " L" : "M") + pointText(a.polygon[i]);
+            auto subpath = [&](const std::vector<Vec2>& polygon) {
+                for (size_t i = 0; i < polygon.size(); ++i) d += (i ? " L" : (d.empty() ? "M" : " M")) + pointText(polygon[i]);
+                d += " Z";
+            };
+            subpath(a.polygon);
+            for (const auto& hole : a.holes)
+                if (hole.size() >= 3) subpath(hole);
             pugi::xml_node path = fills.append_child("path");
-            path.append_attribute("d") = (d + " Z").c_str();
+            path.append_attribute("d") = d.c_str();
             path.append_attribute("fill") = a.color.c_str();
+            if (!a.holes.empty()) path.append_attribute("fill-rule") = "evenodd";
             if (a.opacity < 1) path.append_attribute("fill-opacity") = formatNumber(a.opacity).c_str();
             path.append_attribute("stroke") = "none";
         }

@@ -14,11 +14,15 @@ namespace toonalgo {
 // "quasi area" is positive (counter-clockwise with y up); its style, the last non-zero branch style met.
 // Autoclose strokes are the straight segments between their two end intersections.
 // Out: the regions, largest first (so that painting them in order leaves inner ones on top), each a
-//      closed polygon in px (the frame's strokes, flattened) with its fill style id (0: unfilled).
+//      closed polygon in px (the frame's strokes, flattened) with its fill style id (0: unfilled),
+//      and its holes: the closed strokes that lie inside it without touching it, as OpenToonz makes them
+//      sub-regions and leaves them out of the region's fill (TRegionOutline's interior boundaries);
+//      only the outermost of nested ones. A hole of several strokes is not found.
 struct PliRegion {
     unsigned style = 0;
     std::vector<Vec2> polygon;
-    double area = 0;  // px²
+    double area = 0;  // px², of the outer polygon
+    std::vector<std::vector<Vec2>> holes;
 };
 std::vector<PliRegion> fillRegions(const PliFrame& frame);
 

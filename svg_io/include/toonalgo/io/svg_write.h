@@ -20,6 +20,7 @@ struct SvgArea {
     std::vector<Vec2> polygon;
     std::string color;  // "#rrggbb"
     double opacity = 1;
+    std::vector<std::vector<Vec2>> holes;  // left unfilled (fill-rule evenodd)
 };
 
 struct SvgWriteOptions {
