@@ -92,6 +92,7 @@ int runInbetween(const Argv& argv)
     a.option("--onion", "OUT.png", "onion skin of the first two keys and their inbetweens");
     a.option("--trajectories", "OUT.png", "the nodes' paths between the keys, over the keys");
     a.option("--threshold", "T_E", "stroke similarity threshold of the matching", "1");
+    a.option("--texture", "splats|lines", "raster keys (.kra paint layers): inbetweens drawn with the keys' own pixels (splats) or as plain lines", "splats");
     declareFitTolerance(a);
     a.option("--stats", "FILE", "write counts and stage timings as JSON");
     if (!a.parse(argv)) return 0;

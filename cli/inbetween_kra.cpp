@@ -8,6 +8,8 @@
 
 #include "toonalgo/core/atomic_file.h"
 #include "toonalgo/core/error.h"
+#include "toonalgo/hybrid/hybrid_drawing.h"
+#include "toonalgo/hybrid/hybrid_inbetween.h"
 #include "toonalgo/inbetween/session.h"
 #include "toonalgo/krita/kra.h"
 #include "toonalgo/vectorize/vectorize.h"
@@ -30,6 +32,8 @@ int inbetweenKra(const Args& a)
     const Ease ease = easeOption(a);
     MatchParams mp;
     mp.threshold = a.number("--threshold");
+    const std::string texture = a.get("--texture");
+    if (texture != "splats" && texture != "lines") throw UsageError{"--texture must be splats or lines"};
 
     Stats stats("inbetween");
     ProgressBar bar;
@@ -61,8 +65,23 @@ int inbetweenKra(const Args& a)
         const int ta = keys[k], tb = keys[k + 1];
         frames[ta] = pixels.at(ta);
         const InbetweenSession session(graphs[ta], graphs[tb], mp);
-        for (int t = ta + 1; t < tb; ++t, ++made)
-            frames[t] = renderLayerPixels(session.frame(applyEase(static_cast<double>(t - ta) / (tb - ta), ease)), doc.width(), doc.height());
+        if (texture == "lines") {
+            for (int t = ta + 1; t < tb; ++t, ++made)
+                frames[t] = renderLayerPixels(session.frame(applyEase(static_cast<double>(t - ta) / (tb - ta), ease)), doc.width(), doc.height());
+            continue;
+        }
+        // The keys' own pixels carried along the inbetween strokes (seed 3.4.1): the splats are mapped to
+        // the session's keys, whose strokes the matching may have split.
+        const HybridDrawing hybridA = buildHybrid(pixels.at(ta), session.key(Key::A));
+        const HybridDrawing hybridB = buildHybrid(pixels.at(tb), session.key(Key::B));
+        for (int t = ta + 1; t < tb; ++t, ++made) {
+            const double u = applyEase(static_cast<double>(t - ta) / (tb - ta), ease);
+            std::vector<StrokeOrigin> origins;
+            const StrokeGraph frame = session.frame(u, &origins);
+            EwaImage img;
+            img.premultiplied = crossFadedSplats(hybridA, hybridB, frame, origins, u);
+            frames[t] = overPaper(img, {1, 1, 1, 0});  // BGRA, straight alpha: a paint layer's pixels
+        }
     }
     frames[keys.back()] = pixels.at(keys.back());
     stats.count("keys", static_cast<double>(keys.size()));

@@ -15,6 +15,7 @@
 #include "toonalgo/hybrid/textured_drawings.h"
 #include "toonalgo/io/hybrid_file.h"
 #include "toonalgo/io/json_graph.h"
+#include "toonalgo/krita/kra.h"
 
 #include <QTemporaryDir>
 #include <QTest>
@@ -402,6 +403,56 @@ private Q_SLOTS:
         QCOMPARE(r.exitCode, 1);
         QVERIFY(r.err.contains("not an image"));
         QVERIFY(test::run(cli, {"hybrid", "render", path("d.hybrid"), "-o", path("d.hybrid")}).exitCode != 0);
+    }
+
+    // A Krita animated paint layer of two pencil keys, the second the first moved 40 px: the inbetween at
+    // t = ½ drawn through the keys' splats is the pencil stroke moved 20 px, grain and all; as plain lines
+    // (--texture lines) it is not.
+    void rasterKeysInbetweenInTheirTexture()
+    {
+        QTemporaryDir dir;
+        StrokeGraph g = straightStrokeScene(8.0, 100, 50);
+        g.canvasWidth = 200;
+        const cv::Mat keyA = drawTextured(g, Medium::Pencil, 7);
+        auto shifted = [](const cv::Mat& m, double dx) {
+            cv::Mat out;
+            const cv::Mat shift = (cv::Mat_<double>(2, 3) << 1, 0, dx, 0, 1, 0);
+            cv::warpAffine(m, out, shift, m.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT, cv::Scalar::all(255));
+            return out;
+        };
+        KraDocument doc = KraDocument::blank(200, 100, 72, "keys");
+        std::map<int, cv::Mat> keys;
+        cv::cvtColor(keyA, keys[0], cv::COLOR_BGR2BGRA);
+        cv::cvtColor(shifted(keyA, 40), keys[2], cv::COLOR_BGR2BGRA);
+        doc.addAnimatedPaintLayer("Pencil", keys);
+        const std::string in = dir.filePath("keys.kra").toStdString();
+        doc.write(in);
+        const QString cli = TOONALGO_CLI;
+        auto inbetween = [&](const char* texture) {
+            const QString out = dir.filePath(QString("ib_%1.kra").arg(texture));
+            const test::ProcessResult r = test::run(cli, {"inbetween", QString::fromStdString(in), "--layer", "Pencil", "--frames", "1",
+                                                          "--texture", texture, "-o", out});
+            if (r.exitCode != 0) qWarning("%s", qPrintable(r.err));
+            const std::map<int, cv::Mat> frames = KraDocument::read(out.toStdString()).paintLayerFrames("Pencil inbetweens");
+            if (!frames.count(1)) return cv::Mat();
+            // Over white paper, as the keys were drawn.
+            cv::Mat bgra = frames.at(1), over(bgra.size(), CV_8UC3);
+            for (int y = 0; y < bgra.rows; ++y)
+                for (int x = 0; x < bgra.cols; ++x) {
+                    const cv::Vec4b p = bgra.at<cv::Vec4b>(y, x);
+                    for (int c = 0; c < 3; ++c) over.at<cv::Vec3b>(y, x)[c] = static_cast<uchar>(std::lround((p[c] * p[3] + 255.0 * (255 - p[3])) / 255.0));
+                }
+            return over;
+        };
+        const cv::Mat expected = shifted(keyA, 20), splats = inbetween("splats"), lines = inbetween("lines");
+        QVERIFY(!splats.empty() && !lines.empty());
+        const cv::Rect box = inkBox(expected, 2);
+        const double withSplats = psnr(expected, splats, box), withLines = psnr(expected, lines, box);
+        qInfo("t = 1/2 against the pencil key moved 20 px: %.1f dB through splats, %.1f dB as lines", withSplats, withLines);
+        // The keys' graphs come from the vectorizer, whose centerlines end short of the ink and wobble
+        // by a fraction of a pixel: 24.5 dB where the exact graph gives 50 (rigidMotion), 12.6 as lines.
+        QVERIFY2(withSplats >= 22, qPrintable(QString::number(withSplats)));
+        QVERIFY2(withSplats >= withLines + 8, qPrintable(QString("%1 vs %2").arg(withSplats).arg(withLines)));
     }
 };
 

@@ -43,23 +43,29 @@ HybridInbetween::HybridInbetween(const HybridDrawing& a, const HybridDrawing& b)
 {
 }
 
-cv::Mat HybridInbetween::premultiplied(double t, double scale) const
+cv::Mat crossFadedSplats(const HybridDrawing& a, const HybridDrawing& b, const StrokeGraph& frame, const std::vector<StrokeOrigin>& origins,
+                         double t, double scale)
 {
-    std::vector<StrokeOrigin> origins;
-    const StrokeGraph frame = model_.frame(t, &origins);
     EwaRenderParams p;
     p.scale = scale;
-    p.size = cv::Size(std::max(1, static_cast<int>(std::ceil(a_.splats.width * scale - 1e-9))),
-                      std::max(1, static_cast<int>(std::ceil(a_.splats.height * scale - 1e-9))));
+    p.size = cv::Size(std::max(1, static_cast<int>(std::ceil(a.splats.width * scale - 1e-9))),
+                      std::max(1, static_cast<int>(std::ceil(a.splats.height * scale - 1e-9))));
     cv::Mat out = cv::Mat::zeros(p.size, CV_32FC4);
     for (int key = 0; key < 2; ++key) {
         const double share = key == 0 ? 1.0 - t : t;
         if (share <= 0) continue;
-        const HybridDrawing& d = key == 0 ? a_ : b_;
+        const HybridDrawing& d = key == 0 ? a : b;
         const EwaImage img = renderSplats(placeSplats(d, keyStrokesAt(d.graph, frame, origins, key)), d.splats.kernel, p);
         cv::scaleAdd(img.premultiplied, share, out, out);
     }
     return out;
+}
+
+cv::Mat HybridInbetween::premultiplied(double t, double scale) const
+{
+    std::vector<StrokeOrigin> origins;
+    const StrokeGraph frame = model_.frame(t, &origins);
+    return crossFadedSplats(a_, b_, frame, origins, t, scale);
 }
 
 cv::Mat HybridInbetween::picture(double t, double scale, const Rgba& paper) const

@@ -21,6 +21,13 @@ namespace toonalgo {
 // (origins from InbetweenModel::frame(t, &origins); key 0 = A, 1 = B). Strokes without one are dropped.
 StrokeGraph keyStrokesAt(const StrokeGraph& keyGraph, const StrokeGraph& frame, const std::vector<StrokeOrigin>& origins, int key);
 
+// An inbetween frame made by any BetweenIT model or session whose keys are `a.graph` and `b.graph` (the
+// ids `origins` name), drawn with the keys' splats and cross-faded, (1 − t)·A + t·B. CV_32FC4
+// premultiplied RGBA of key A's canvas × scale. t here weighs the textures only (an eased frame passes
+// its eased t).
+cv::Mat crossFadedSplats(const HybridDrawing& a, const HybridDrawing& b, const StrokeGraph& frame, const std::vector<StrokeOrigin>& origins,
+                         double t, double scale = 1.0);
+
 class HybridInbetween {
 public:
     HybridInbetween(const HybridDrawing& a, const HybridDrawing& b);
