@@ -170,39 +170,6 @@ void quality(const std::vector<std::uint32_t>& seeds, const SplatKernel& kernel,
                 label, sum[0] / n, worst[0], sum[1] / n, worst[1], sum[2] / n, worst[2], sum[3] / n, worst[3]);
 }
 
-// A hand of five loops on a palm line, drawn in charcoal; the index finger is bent about its base.
-StrokeGraph hand()
-{
-    StrokeGraph g;
-    g.canvasWidth = 240, g.canvasHeight = 260;
-    auto loop = [&](Vec2 base, double angle, double length, double halfWidth) {
-        Stroke s;
-        const Vec2 dir(std::sin(angle), -std::cos(angle)), side(std::cos(angle), std::sin(angle));
-        for (int k = 0; k < 40; ++k) {
-            const double a = 2 * M_PI * k / 40;
-            const double along = 0.5 * length * (1 - std::cos(a)), across = halfWidth * std::sin(a);
-            s.points.push_back(base + along * dir + across * side);
-        }
-        s.width.assign(s.points.size(), 4.0);
-        s.closed = true;
-        s.from = s.to = g.addNode(s.points.front());
-        g.addStroke(s);
-    };
-    loop({70, 140}, -0.35, 80, 13);   // little finger … thumb
-    loop({100, 125}, -0.12, 105, 14);  // ring
-    loop({132, 122}, 0.05, 112, 14);   // middle
-    loop({162, 130}, 0.22, 100, 14);   // index (stroke 3)
-    loop({180, 175}, 0.95, 75, 16);    // thumb
-    Stroke palm;
-    for (int k = 0; k <= 30; ++k) {
-        const double a = M_PI * (0.1 + 0.8 * k / 30.0);
-        palm.points.emplace_back(120 - 70 * std::cos(a), 150 + 95 * std::sin(a) * 0.9);
-    }
-    palm.width.assign(palm.points.size(), 6.0);
-    g.addStrokeWithNodes(palm);
-    return g;
-}
-
 cv::Mat labelled(const cv::Mat& img, const std::string& text)
 {
     cv::Mat out;
@@ -213,7 +180,7 @@ cv::Mat labelled(const cv::Mat& img, const std::string& text)
 
 void figures(const std::string& dir)
 {
-    const StrokeGraph g = hand();
+    const StrokeGraph g = handScene();
     const cv::Mat scan = drawTextured(g, Medium::Charcoal, 8);
     const HybridDrawing d = buildHybrid(scan, g);
     StrokeGraph edited = g;

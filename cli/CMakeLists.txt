@@ -9,6 +9,7 @@ add_executable(toonalgo_cli
     level_preview.cpp
     gif_writer.cpp
     demo_denoise.cpp
+    demo_hybrid.cpp
     demo_inbetween.cpp
     demo_opentoonz.cpp
     demo_segment.cpp

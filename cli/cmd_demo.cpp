@@ -174,6 +174,7 @@ int runDemo(const Argv& argv)
     demoDenoising(samples, out, report);
     demoOpenToonz(samples, out, report);
     demoVectorization(samples, out, report);
+    demoHybrid(samples, out, report);
     report.write((out / "index.html").string());
     bar.finish();
     std::cout << "demo results written to " << fs::absolute(out).string() << "/index.html\n";

@@ -11,6 +11,7 @@ void demoDenoising(const std::filesystem::path& samples, const std::filesystem::
 void demoVectorization(const std::filesystem::path& samples, const std::filesystem::path& out, DemoReport& report);
 void demoOpenToonz(const std::filesystem::path& samples, const std::filesystem::path& out, DemoReport& report);
 void demoInbetweening(const std::filesystem::path& samples, const std::filesystem::path& out, DemoReport& report);
+void demoHybrid(const std::filesystem::path& samples, const std::filesystem::path& out, DemoReport& report);
 void demoSegmentation(const std::filesystem::path& samples, const std::filesystem::path& out, DemoReport& report);
 
 }  // namespace toonalgo::cli

@@ -895,6 +895,17 @@ private Q_SLOTS:
         int images = 0;
         for (auto it = img.globalMatch(page); it.hasNext(); ++images) QVERIFY(QFile::exists(dir.path() + "/demo/" + it.next().captured(1)));
         QVERIFY(images >= 10);
+        // The finger edit: the edited hand differs from the drawing only around the index finger, whose
+        // grain (dark pixels) survives the edit.
+        QVERIFY(page.contains("finger edit"));
+        const cv::Mat before = cv::imread((dir.path() + "/demo/hand.png").toStdString(), cv::IMREAD_GRAYSCALE);
+        const cv::Mat after = cv::imread((dir.path() + "/demo/hand.edited.png").toStdString(), cv::IMREAD_GRAYSCALE);
+        QVERIFY(!before.empty() && before.size() == after.size());
+        const cv::Rect otherFingers(0, 0, 140, 260);
+        QVERIFY(cv::norm(before(otherFingers), after(otherFingers), cv::NORM_INF) < 40);
+        QVERIFY(cv::norm(before, after, cv::NORM_INF) > 100);
+        const int darkBefore = cv::countNonZero(before < 100), darkAfter = cv::countNonZero(after < 100);
+        QVERIFY2(std::abs(darkAfter - darkBefore) < 0.1 * darkBefore, qPrintable(QString("%1 → %2 dark pixels").arg(darkBefore).arg(darkAfter)));
     }
 
     void readmeOpensWithTheTwoCommands()

@@ -32,5 +32,8 @@ cv::Mat drawTextured(const StrokeGraph& graph, Medium medium, std::uint32_t seed
 StrokeGraph straightStrokeScene(double width = 8.0, double height = 64, double y = 32);
 StrokeGraph crossingScene();                                   // 128 × 128: a T junction of two strokes
 StrokeGraph clutterScene(int canvas, int strokes, std::uint32_t seed);  // random curves, loops, thin and thick
+// 240 × 260: a hand of five finger loops (stroke 3 the index finger, its base at (162, 130)) and a palm
+// line — the chapter's finger edit (Fig. 3.8).
+StrokeGraph handScene();
 
 }  // namespace toonalgo
