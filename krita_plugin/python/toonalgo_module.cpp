@@ -6,6 +6,8 @@
 #include "toonalgo/core/error.h"
 #include "toonalgo/core/progress.h"
 #include "toonalgo/denoise/temporal_noise.h"
+#include "toonalgo/hybrid/hybrid_drawing.h"
+#include "toonalgo/hybrid/hybrid_inbetween.h"
 #include "toonalgo/inbetween/session.h"
 #include "toonalgo/io/json_graph.h"
 #include "toonalgo/io/svg_read.h"
@@ -273,6 +275,38 @@ PYBIND11_MODULE(toonalgo, m)
         },
         py::arg("key_a"), py::arg("key_b"), py::arg("count"), py::arg("seed_radius") = 0.25,
         "BetweenIT (seed ch. 6): `count` evenly timed inbetweens; seed_radius: how far (share of the diagonal) a stroke may move");
+
+    m.def(
+        "inbetween_textured",
+        [](const py::bytes& pixelsA, const py::bytes& pixelsB, int width, int height, const StrokeGraph& a, const StrokeGraph& b, int count,
+           double seedRadius) {
+            if (count < 0) throw Error("inbetween_textured: count must be ≥ 0");
+            const cv::Mat imageA = bgraOf(pixelsA, width, height), imageB = bgraOf(pixelsB, width, height);
+            std::vector<cv::Mat> frames;
+            {
+                py::gil_scoped_release release;
+                MatchParams mp;
+                mp.seedRadius = seedRadius;
+                const InbetweenSession s(a, b, mp);
+                // The keys' pixels as splats on the session's keys (seed 3.4.1), as `inbetween DOC.kra` does.
+                const HybridDrawing ha = buildHybrid(imageA, s.key(Key::A)), hb = buildHybrid(imageB, s.key(Key::B));
+                for (int k = 1; k <= count; ++k) {
+                    const double t = static_cast<double>(k) / (count + 1);
+                    std::vector<StrokeOrigin> origins;
+                    const StrokeGraph frame = s.frame(t, &origins);
+                    EwaImage img;
+                    img.premultiplied = crossFadedSplats(ha, hb, frame, origins, t);
+                    frames.push_back(overPaper(img, {1, 1, 1, 0}));
+                }
+            }
+            std::vector<py::bytes> out;
+            for (const cv::Mat& f : frames) out.push_back(bytesOf(f));
+            return out;
+        },
+        py::arg("pixels_a"), py::arg("pixels_b"), py::arg("width"), py::arg("height"), py::arg("key_a"), py::arg("key_b"), py::arg("count"),
+        py::arg("seed_radius") = 0.25,
+        "BetweenIT inbetweens of two painted keys (BGRA bytes and their vectorized graphs) drawn with the keys' own pixels: "
+        "`count` BGRA frames, each key's splats carried along the inbetween strokes and cross-faded");
 
     m.def(
         "add_animated_layer",

@@ -85,6 +85,21 @@ class LogicTest(unittest.TestCase):
         xs = [(i // 4) % W for i in range(0, len(mid), 4) if mid[i + 3] > 128]
         self.assertTrue(xs)
         self.assertLess(abs(sum(xs) / len(xs) - 100), 3)
+        # Drawn with the keys' pixels (the default): the dash keeps its painted length and colour; as
+        # lines it is redrawn in black.
+        self.assertLess(abs((max(xs) - min(xs)) - 40), 4)
+        lines = logic.inbetween_keys({0: a, 4: b}, W, H, texture=False)[2]
+        self.assertTrue(any(lines[i + 3] > 128 for i in range(0, len(lines), 4)))
+
+    def test_inbetweens_keep_the_keys_colour(self):
+        red = (40, 40, 220)  # BGR
+        a = painted([(60, 70, 100, 76, red)])
+        b = painted([(100, 70, 140, 76, red)])
+        mid = logic.inbetween_keys({0: a, 2: b}, W, H)[1]
+        inked = [i for i in range(0, len(mid), 4) if mid[i + 3] > 200]
+        self.assertTrue(inked)
+        reds = sum(1 for i in inked if mid[i + 2] > 150 and mid[i] < 100)
+        self.assertGreater(reds / len(inked), 0.9)
 
     def test_animated_layer_is_written_into_a_krita_document(self):
         """The plugin's route to new keyframes: a copy of a Krita-saved document with the frames as a

@@ -106,9 +106,11 @@ def vectorize_pixels(bgra: bytes, width: int, height: int, dpi: float, base: boo
     return graph.to_krita_svg(width, height, dpi), len(graph)
 
 
-def inbetween_keys(keys: Dict[int, bytes], width: int, height: int, progress: Progress = None) -> Dict[int, bytes]:
+def inbetween_keys(keys: Dict[int, bytes], width: int, height: int, progress: Progress = None,
+                   texture: bool = True) -> Dict[int, bytes]:
     """An animated paint layer's keyframes (time → BGRA) → BGRA frames for every time strictly between
-    consecutive keys: each key vectorized, BetweenIT inbetweens rendered back."""
+    consecutive keys: each key vectorized, BetweenIT inbetweens drawn with the keys' own pixels
+    (texture=True: splats carried along the strokes, cross-faded) or as plain lines."""
     times = sorted(keys)
     if len(times) < 2:
         raise ValueError("inbetweening needs at least two keyframes")
@@ -121,6 +123,11 @@ def inbetween_keys(keys: Dict[int, bytes], width: int, height: int, progress: Pr
     for n, (a, b) in enumerate(zip(times, times[1:])):
         if progress and progress(0.5 + 0.5 * n / (len(times) - 1), "inbetweening") is False:
             raise toonalgo.Cancelled("cancelled by the user")
+        if texture:
+            made = toonalgo.inbetween_textured(keys[a], keys[b], width, height, graphs[a], graphs[b], b - a - 1)
+            for k, f in enumerate(made):
+                frames[a + 1 + k] = f
+            continue
         for k, g in enumerate(toonalgo.inbetween(graphs[a], graphs[b], b - a - 1)):
             frames[a + 1 + k] = g.render(width, height)
     return frames
