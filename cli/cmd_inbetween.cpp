@@ -23,6 +23,7 @@
 #include <atomic>
 #include <cstdio>
 #include <exception>
+#include <future>
 #include <mutex>
 #include <thread>
 #include <filesystem>
@@ -113,7 +114,12 @@ int runInbetween(const Argv& argv)
     ProgressBar bar;
     stats.stage("read");
     std::vector<StrokeGraph> keys;
-    for (const std::string& k : a.inputs()) keys.push_back(loadGraph(k));
+    {
+        // Keys are read side by side (parsing is a third of a 505-stroke run); errors come in input order.
+        std::vector<std::future<StrokeGraph>> reading;
+        for (const std::string& k : a.inputs()) reading.push_back(std::async(std::launch::async, [k] { return loadGraph(k); }));
+        for (auto& r : reading) keys.push_back(r.get());
+    }
     const std::string ext = fs::path(a.inputs()[0]).extension().string() == ".svg" ? ".svg" : ".json";
     fs::create_directories(outDir);
 

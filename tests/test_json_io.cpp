@@ -2,6 +2,7 @@
 #include "test_support.h"
 
 #include "toonalgo/core/atomic_file.h"
+#include "toonalgo/core/build_nodes.h"
 #include "toonalgo/core/error.h"
 #include "toonalgo/core/validate.h"
 #include "toonalgo/io/graph_file.h"
@@ -9,6 +10,11 @@
 #include "toonalgo/io/scap.h"
 
 #include <QTest>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <random>
 
 using namespace toonalgo;
 using toonalgo::test::graphDifference;
@@ -31,6 +37,53 @@ const std::string head = "{\"format\": \"toonalgo-graph\", \"version\": 1, \"can
 // A document: the header plus `body`; keeps the braces of each literal balanced for moc.
 std::string doc(const std::string& body) { return head + body + "}"; }
 
+// The writer as it was before the streaming one (an nlohmann::ordered_json per node and stroke): the
+// reference the streaming writer must match byte for byte.
+std::string referenceWriter(const StrokeGraph& g, int decimals)
+{
+    using ojson = nlohmann::ordered_json;
+    const double scale = decimals >= 0 ? std::pow(10.0, decimals) : 0.0;
+    auto num = [scale](double v) { return scale > 0 ? std::round(v * scale) / scale : v; };
+    std::string out = "{\"format\": \"toonalgo-graph\", \"version\": 1,\n";
+    ojson canvas;
+    canvas["width"] = g.canvasWidth;
+    canvas["height"] = g.canvasHeight;
+    out += " \"canvas\": " + canvas.dump() + ",\n \"nodes\": [";
+    for (int i = 0; i < g.nodeCount(); ++i) {
+        const Node& n = g.node(i);
+        ojson jn;
+        jn["id"] = n.id;
+        jn["x"] = num(n.pos.x());
+        jn["y"] = num(n.pos.y());
+        if (n.salient) jn["salient"] = true;
+        out += (i ? ",\n  " : "\n  ") + jn.dump();
+    }
+    out += g.nodeCount() ? "\n ],\n \"strokes\": [" : "],\n \"strokes\": [";
+    for (int i = 0; i < g.strokeCount(); ++i) {
+        const Stroke& s = g.stroke(i);
+        ojson js;
+        js["id"] = s.id;
+        js["from"] = g.node(s.from).id;
+        js["to"] = g.node(s.to).id;
+        js["closed"] = s.closed;
+        ojson pts = ojson::array();
+        for (const Vec2& p : s.points) pts.push_back({num(p.x()), num(p.y())});
+        js["points"] = std::move(pts);
+        ojson w = ojson::array();
+        for (double v : s.width) w.push_back(num(v));
+        js["width"] = std::move(w);
+        if (s.hasTime()) js["time"] = s.time;
+        if (s.hasPressure()) js["pressure"] = s.pressure;
+        if (!s.label.empty()) js["label"] = s.label;
+        if (!s.layer.empty()) js["layer"] = s.layer;
+        if (!s.color.empty()) js["color"] = s.color;
+        for (const auto& [key, value] : s.properties) js[key] = value;
+        out += (i ? ",\n  " : "\n  ") + js.dump();
+    }
+    out += g.strokeCount() ? "\n ]}\n" : "]}\n";
+    return out;
+}
+
 }  // namespace
 
 // Declared first and defined below: moc's scanner cannot read the JSON raw strings in the bodies.
@@ -42,6 +95,7 @@ private Q_SLOTS:
     void writeReadIsExact();
     void realSketchRoundTrip();
     void malformedInputsNameTheField();
+    void streamingWriterMatchesTheOldOne();
 };
 
 void TestJsonIo::readsTheContractExample()
@@ -120,6 +174,45 @@ void TestJsonIo::malformedInputsNameTheField()
     QCOMPARE(errorOf(doc(R"("strokes": [{"id": 1, "points": [[0, 0], [1, 1]]}, {"id": 1, "points": [[0, 0], [1, 1]]}])")), QString("strokes[1].id: duplicate stroke id 1"));
     QVERIFY(!errorOf("").isEmpty());
     for (const QString& e : {errorOf(""), errorOf("[1, 2]"), errorOf(head)}) QVERIFY(!e.contains('\n'));
+}
+
+// The streaming writer (issue 14's CLI speed) prints what the nlohmann-built writer printed, byte for
+// byte, exact and rounded: a real sketch with times and labels, and random graphs with every kind of
+// number (tiny, huge, negative, integral, -0), salient nodes, escaped strings and extra properties.
+void TestJsonIo::streamingWriterMatchesTheOldOne()
+{
+    std::vector<StrokeGraph> graphs{loadGraph(std::string(TOONALGO_SAMPLES) + "/strokestrip/phone.scap")};
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-1, 1);
+    const double magnitudes[] = {1e-7, 1e-3, 0.5, 1, 37, 1e4, 1e9, 1e17};
+    for (int gi = 0; gi < 20; ++gi) {
+        std::vector<Stroke> strokes;
+        for (int si = 0; si < 6; ++si) {
+            Stroke s;
+            s.id = si * 3 + gi;
+            s.closed = si % 3 == 2;
+            const double m = magnitudes[(gi + si) % 8];
+            for (int k = 0; k < 5; ++k) {
+                s.points.emplace_back(k % 2 ? std::round(u(rng) * 100) : u(rng) * m, k == 3 ? -0.0 : u(rng) * m);
+                s.width.push_back(std::abs(u(rng)) * 4);
+            }
+            if (si % 2) s.time = {0, 16.5, 33, 1e-9, 1e12};
+            if (si % 3 == 1) s.pressure = {0.1, 0.25, 1, 0, 0.3333333333333333};
+            if (si == 4) { s.label = "hair \"front\"\t\\ é"; s.layer = "ink"; s.color = "#1a1a1a"; s.properties["locality"] = "0.5\n"; }
+            strokes.push_back(std::move(s));
+        }
+        StrokeGraph g = graphFromStrokes(std::move(strokes), 512 + gi, 300.5, 1e-9, true);
+        if (g.nodeCount() > 1) g.node(1).salient = true;
+        graphs.push_back(std::move(g));
+    }
+    for (const StrokeGraph& g : graphs)
+        for (int decimals : {-1, 0, 1, 3, 4, 6}) {
+            const std::string text = writeJsonGraph(g, decimals);
+            QCOMPARE(text, referenceWriter(g, decimals));
+            QVERIFY(nlohmann::json::parse(text) == nlohmann::json::parse(referenceWriter(g, decimals)));
+            if (decimals < 0) QCOMPARE(graphDifference(g, readJsonGraph(text)), std::string());
+        }
+    QCOMPARE(writeJsonGraph(graphs[0]), referenceWriter(graphs[0], -1));
 }
 
 QTEST_GUILESS_MAIN(TestJsonIo)

@@ -18,8 +18,11 @@ std::vector<double> cumulativeArcLength(const Polyline& points, bool closed)
 
 double strokeLength(const Polyline& points, bool closed)
 {
-    const std::vector<double> cum = cumulativeArcLength(points, closed);
-    return cum.empty() ? 0.0 : cum.back();
+    // The same sum as cumulativeArcLength's last entry, without its array (sortEnds asks per stroke end).
+    double L = 0.0;
+    for (size_t i = 1; i < points.size(); ++i) L += (points[i] - points[i - 1]).norm();
+    if (closed && points.size() > 1) L += (points.front() - points.back()).norm();
+    return L;
 }
 
 StrokeSample sampleStroke(const Stroke& stroke, const std::vector<double>& cum, double s)

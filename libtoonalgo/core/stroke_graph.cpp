@@ -145,7 +145,11 @@ Vec2 StrokeGraph::leavingDirection(const StrokeEnd& end, double probe) const
     const int n = s.size();
     if (n < 2) return Vec2(1, 0);
     // Walk from the end vertex into the stroke until `probe` px are covered (or a third of it).
-    const double limit = std::min(probe, strokeLength(s.points, s.closed) / 3.0);
+    // The length only matters below 3·probe: summed until it gets there (the same sum as strokeLength).
+    double length = 0;
+    for (int i = 1; i < n && length < 3 * probe; ++i) length += (s.points[i] - s.points[i - 1]).norm();
+    if (s.closed && length < 3 * probe) length += (s.points.front() - s.points.back()).norm();
+    const double limit = std::min(probe, length / 3.0);
     const Vec2 origin = endPoint(end);
     Vec2 target = origin;
     auto vertexFromEnd = [&](int k) -> const Vec2& {

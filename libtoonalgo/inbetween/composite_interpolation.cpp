@@ -195,12 +195,20 @@ struct InbetweenModel::Impl {
         return it->second.at(nodeStart.at(n), t);
     }
 
-    std::vector<C> openStroke(const StrokePair& sp, double t) const
+    // Buffers reused by every stroke of a frame (a frame of 505 strokes allocated ~50 k arrays before).
+    struct Scratch {
+        std::vector<C> I, W;
+        std::vector<double> cum;
+    };
+
+    // The open stroke at t, into scratch.I.
+    void openStroke(const StrokePair& sp, double t, Scratch& sc) const
     {
         const size_t n = sp.pa.size();
         const C At = node(sp.nodeA0, t), Bt = node(sp.nodeA1, t);
         // 1. Intrinsic shape interpolation (Sederberg & Greenwood): edge lengths and turning angles.
-        std::vector<C> I(n);
+        std::vector<C>& I = sc.I;
+        I.resize(n);
         I[0] = At;
         double dir = sp.startA + t * wrapAngle(sp.startB - sp.startA);
         for (size_t k = 0; k + 1 < n; ++k) {
@@ -219,10 +227,12 @@ struct InbetweenModel::Impl {
         const double a = wrapAngle(wantStart - std::arg(I[1] - I[0]));
         const double b = wrapAngle(wantEnd - std::arg(I[n - 1] - I[n - 2]));
         if (std::abs(a) > 1e-12 || std::abs(b) > 1e-12) {  // below that: rounding noise of an exact fit
-            std::vector<double> cum(n, 0.0);
+            std::vector<double>& cum = sc.cum;
+            cum.assign(n, 0.0);
             for (size_t k = 1; k < n; ++k) cum[k] = cum[k - 1] + std::abs(I[k] - I[k - 1]);
             const double L = cum.back();
-            std::vector<C> W(n);
+            std::vector<C>& W = sc.W;
+            W.resize(n);
             for (size_t k = 0; k < n; ++k) {
                 const double c1 = std::cos(M_PI / 2 * cum[k] / L), c2 = std::cos(M_PI / 2 * (L - cum[k]) / L);
                 const C PA = At + std::polar(1.0, a * c1 * c1) * (I[k] - At);
@@ -233,7 +243,6 @@ struct InbetweenModel::Impl {
         }
         I.front() = At;  // exactly on the nodes, so strokes sharing a node share it
         I.back() = Bt;
-        return I;
     }
 
     // No wild inbetweens: a stroke that fails its checks becomes the safe inbetween (ends on the nodes'
@@ -263,14 +272,20 @@ struct InbetweenModel::Impl {
         if (guarded) guarded->push_back({A.stroke(sp.a).id, B.stroke(sp.b).id, t, verdict.reason(), used});
     }
 
-    std::vector<C> closedStroke(const StrokePair& sp, double t) const
+    // The closed (or loop-like) stroke at t, into scratch.I.
+    void closedStroke(const StrokePair& sp, double t, Scratch& sc) const
     {
-        // In A's frame, blend A with B mapped back by the inverse similarity; then move by the spiral.
+        // In A's frame, blend A with B mapped back by the inverse similarity; then move by the spiral,
+        // whose factor at t is the same for every vertex.
         const size_t n = sp.pa.size();
-        std::vector<C> out(n);
+        std::vector<C>& out = sc.I;
+        out.resize(n);
+        const Spiral& sp_ = sp.loop;
+        const C Mt = sp_.translation ? C(1, 0) : std::polar(std::pow(sp_.rho, t), sp_.alpha * t);
         for (size_t k = 0; k < n; ++k) {
             const C back = (sp.pb[k] - sp.loopT) / sp.loopZ;
-            out[k] = sp.loop.at((1 - t) * sp.pa[k] + t * back, t);
+            const C p0 = (1 - t) * sp.pa[k] + t * back;
+            out[k] = sp_.translation ? p0 + t * sp_.delta : sp_.F + Mt * (p0 - sp_.F);
         }
         // Keep the anchor on its node's spiral (exactly, so strokes sharing the node share it).
         const C anchor = node(sp.nodeA0, t);
@@ -278,7 +293,6 @@ struct InbetweenModel::Impl {
         for (C& p : out) p += shift;
         out.front() = anchor;
         if (!sp.closed) out.back() = anchor;
-        return out;
     }
 };
 
@@ -466,6 +480,9 @@ StrokeGraph InbetweenModel::frame(double t, std::vector<StrokeOrigin>* origins, 
     std::vector<StrokeOrigin> from;
     int maxId = 0;
     for (const Stroke& s : m.A.strokes()) maxId = std::max(maxId, s.id);
+    const bool wantOrigins = origins != nullptr;
+    strokes.reserve(m.pairs.size() + m.matching.unmatchedA.size() + m.matching.unmatchedB.size());
+    Impl::Scratch scratch;
     for (size_t pi = 0; pi < m.pairs.size(); ++pi) {
         const StrokePair& sp = m.pairs[pi];
         const Stroke& src = m.A.stroke(sp.a);
@@ -475,10 +492,14 @@ StrokeGraph InbetweenModel::frame(double t, std::vector<StrokeOrigin>* origins, 
         s.layer = src.layer;
         s.color = src.color;
         s.closed = sp.closed;
-        const std::vector<C> pts = sp.loopLike ? m.closedStroke(sp, t) : m.openStroke(sp, t);
+        if (sp.loopLike) m.closedStroke(sp, t, scratch);
+        else m.openStroke(sp, t, scratch);
+        const std::vector<C>& pts = scratch.I;
+        s.points.resize(pts.size());
+        s.width.resize(pts.size());
         for (size_t k = 0; k < pts.size(); ++k) {
-            s.points.push_back(vec(pts[k]));
-            s.width.push_back((1 - t) * sp.wa[k] + t * sp.wb[k]);
+            s.points[k] = vec(pts[k]);
+            s.width[k] = (1 - t) * sp.wa[k] + t * sp.wb[k];
         }
         if (m.params.guard) m.guardStroke(sp, t, s, guarded);
         // Vertex k sits at fraction k / divisions of both resampled keys (6.3.3); B's were reversed
@@ -486,11 +507,13 @@ StrokeGraph InbetweenModel::frame(double t, std::vector<StrokeOrigin>* origins, 
         StrokeOrigin origin;
         origin.strokeA = src.id;
         origin.strokeB = m.B.stroke(sp.b).id;
-        {
+        if (wantOrigins) {
             const StrokeMatch& match = m.matching.pairs[pi];
             const int n = static_cast<int>(pts.size());
             const int divisions = s.closed ? n : n - 1;
             const int shift = s.closed && match.shift != 0 ? static_cast<int>(std::lround(static_cast<double>(match.shift) * n / 32.0)) % n : 0;
+            origin.fractionA.reserve(static_cast<size_t>(n));
+            origin.fractionB.reserve(static_cast<size_t>(n));
             for (int k = 0; k < n; ++k) {
                 origin.fractionA.push_back(static_cast<double>(k) / divisions);
                 int kb = s.closed ? (k + shift) % n : k;  // index into B's reversed, rotated samples
@@ -504,7 +527,7 @@ StrokeGraph InbetweenModel::frame(double t, std::vector<StrokeOrigin>* origins, 
         auto hidden = occ.properties.find("hidden");
         if (hidden == occ.properties.end()) {
             strokes.push_back(std::move(s));
-            from.push_back(std::move(origin));
+            if (wantOrigins) from.push_back(std::move(origin));
             continue;
         }
         // Keep the visible runs of vertices (uniform resampling: index ∝ arc length).
@@ -532,7 +555,7 @@ StrokeGraph InbetweenModel::frame(double t, std::vector<StrokeOrigin>* origins, 
                 out.id = piece == 0 ? src.id : maxId + 1 + 4096 * (1 + piece) + src.id;
                 out.properties.erase("hidden");
                 strokes.push_back(std::move(out));
-                from.push_back(runOrigin);
+                if (wantOrigins) from.push_back(runOrigin);
                 ++piece;
             }
             run.points.clear();
@@ -546,6 +569,7 @@ StrokeGraph InbetweenModel::frame(double t, std::vector<StrokeOrigin>* origins, 
             if (isHidden) { flush(); continue; }
             run.points.push_back(s.points[k]);
             run.width.push_back(s.width[k]);
+            if (!wantOrigins) continue;
             runOrigin.fractionA.push_back(origin.fractionA[static_cast<size_t>(k)]);
             runOrigin.fractionB.push_back(origin.fractionB[static_cast<size_t>(k)]);
         }
@@ -557,13 +581,15 @@ StrokeGraph InbetweenModel::frame(double t, std::vector<StrokeOrigin>* origins, 
         const StrokeGraph& key = fromA ? m.A : m.B;
         for (int i : fromA ? m.matching.unmatchedA : m.matching.unmatchedB) {
             Stroke s = key.stroke(i);
-            StrokeOrigin origin;
-            (fromA ? origin.strokeA : origin.strokeB) = s.id;
-            (fromA ? origin.fractionA : origin.fractionB) = ownFractions(s);
+            if (wantOrigins) {
+                StrokeOrigin origin;
+                (fromA ? origin.strokeA : origin.strokeB) = s.id;
+                (fromA ? origin.fractionA : origin.fractionB) = ownFractions(s);
+                from.push_back(std::move(origin));
+            }
             if (!fromA) s.id = maxId + 1 + s.id;  // keep ids unique
             s.time.clear();
             strokes.push_back(std::move(s));
-            from.push_back(std::move(origin));
         }
     }
     if (origins) *origins = std::move(from);

@@ -23,13 +23,15 @@ double polylineLength(const Vec2* p, int n, bool closed)
 
 double cross(const Vec2& u, const Vec2& v) { return u.x() * v.y() - u.y() * v.x(); }
 
-double segmentDistance(const Vec2& p, const Vec2& a, const Vec2& b)
+double segmentDistance2(const Vec2& p, const Vec2& a, const Vec2& b)
 {
     const Vec2 ab = b - a;
     const double len2 = ab.squaredNorm();
     const double u = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-    return (p - (a + u * ab)).norm();
+    return (p - (a + u * ab)).squaredNorm();
 }
+
+double segmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) { return std::sqrt(segmentDistance2(p, a, b)); }
 
 bool insideTriangle(const Vec2& p, const Vec2& a, const Vec2& b, const Vec2& c)
 {
@@ -63,6 +65,30 @@ void pinEnds(Polyline& out, const Vec2* start, const Vec2* end)
         const double s = n > 1 ? static_cast<double>(k) / (n - 1) : 0.0;
         out[k] += (1 - s) * d0 + s * d1;
     }
+}
+
+// An upper bound of totalTurning: |θ| ≤ |tan θ| = |u × v| / (u · v) while the turn is under π/2, and
+// |θ| ≤ π otherwise. Within 0.1 % of the exact sum for smooth strokes (θ of a few degrees a vertex).
+double turningBound(const Vec2* p, int n, bool closed)
+{
+    double total = 0;
+    Vec2 prev(0, 0), first(0, 0);
+    bool havePrev = false;
+    const int edges = closed ? n : n - 1;
+    auto turn = [](const Vec2& u, const Vec2& v) {
+        const double d = u.dot(v);
+        return d > 0 ? std::min(M_PI, std::abs(cross(u, v)) / d) : M_PI;
+    };
+    for (int k = 0; k < edges; ++k) {
+        const Vec2 e = p[(k + 1) % n] - p[k];
+        if (e.squaredNorm() < 1e-18) continue;  // as totalTurning: a repeated vertex has no direction
+        if (havePrev) total += turn(prev, e);
+        else first = e;
+        prev = e;
+        havePrev = true;
+    }
+    if (closed && havePrev) total += turn(prev, first);
+    return total;
 }
 
 }  // namespace
@@ -128,7 +154,9 @@ GuardVerdict StrokeGuard::check(const Vec2* q, int n, bool closed) const
         v.limit = L < lenLo_ ? lenLo_ : lenHi_;
         return v;
     }
-    const double T = totalTurning(q, n, closed);
+    // Σ|tan θ| (π where an edge turns back) bounds the turning from above for a division a vertex; only
+    // strokes it does not clear pay the exact atan2 sum.
+    const double T = turningBound(q, n, closed) <= turnMax_ ? 0.0 : totalTurning(q, n, closed);
     if (T > turnMax_) {
         v.failed = GuardTest::Turning;
         v.value = T;
@@ -140,9 +168,8 @@ GuardVerdict StrokeGuard::check(const Vec2* q, int n, bool closed) const
     const int m = static_cast<int>(a_.size());
     double worst = 0;
     for (int k = 0; k < n; ++k) {
-        const int j = n > 1 ? static_cast<int>(std::lround(static_cast<double>(k) * (m - 1) / (n - 1))) : 0;
-        const double da = segmentDistance(q[k], a_[j], b_[j]);
-        if (da <= margin_) continue;
+        const int j = n == m ? k : n > 1 ? static_cast<int>(std::lround(static_cast<double>(k) * (m - 1) / (n - 1))) : 0;
+        if (segmentDistance2(q[k], a_[j], b_[j]) <= margin_ * margin_) continue;
         worst = std::max(worst, sweepDistance(q[k], a_, b_, closed_));
         if (worst > margin_) break;
     }

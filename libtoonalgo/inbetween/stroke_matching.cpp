@@ -34,15 +34,18 @@ StrokeMatch align(const Sampled& a, const Sampled& b, int ia, int ib, bool ancho
     const Sampled am = movedA ? moved(a, z, c) : Sampled{};
     for (bool rev : {false, true})
         for (int s = 0; s < shifts; ++s) {
-            const double e = errorOf(a, b, rev, s);
-            const double sc = (movedA ? errorOf(am, b, rev, s) : e) + proximity * residual(a, b, rev, s, z, c, diag);
+            // E ≥ 0: an alignment whose displacement alone reaches the best score cannot win.
+            const double near = proximity * residual(a, b, rev, s, z, c, diag);
+            if (!(near < bestScore)) continue;
+            const double sc = errorOf(movedA ? am : a, b, rev, s) + near;
             if (sc < bestScore) {
                 bestScore = sc;
-                best.error = e;
                 best.reversed = rev;
                 best.shift = s;
             }
         }
+    // E itself only for the winner (under a motion the ranking's E is the moved stroke's).
+    if (bestScore < std::numeric_limits<double>::infinity()) best.error = errorOf(a, b, best.reversed, best.shift);
     if (score) *score = bestScore;
     return best;
 }

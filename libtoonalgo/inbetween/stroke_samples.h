@@ -34,16 +34,21 @@ inline Sampled sample(const Stroke& s, int n)
 
 inline double triangleArea(C a, C b, C c) { return 0.5 * std::abs(std::imag(std::conj(b - a) * (c - a))); }
 
-// B's samples in the order that corresponds to A's: reversed, and for loops started `shift` samples later.
+// The index into B's samples of the k-th sample in A's order: reversed, and for loops started `shift`
+// samples later.
+inline int orientedIndex(int k, int n, bool closed, bool reversed, int shift)
+{
+    int j = reversed ? (closed ? (n - k) % n : n - 1 - k) : k;
+    if (closed) j = (j + shift) % n;
+    return j;
+}
+
+// B's samples in the order that corresponds to A's.
 inline std::vector<C> oriented(const Sampled& b, bool reversed, int shift)
 {
     const int n = static_cast<int>(b.p.size());
     std::vector<C> q(n);
-    for (int k = 0; k < n; ++k) {
-        int j = reversed ? (b.closed ? (n - k) % n : n - 1 - k) : k;
-        if (b.closed) j = (j + shift) % n;
-        q[k] = b.p[j];
-    }
+    for (int k = 0; k < n; ++k) q[k] = b.p[orientedIndex(k, n, b.closed, reversed, shift)];
     return q;
 }
 
@@ -66,27 +71,43 @@ inline void leastSquaresSimilarity(const std::vector<C>& from, const std::vector
     c = ct - z * cf;
 }
 
-// E = (E_A + E_L²) / (L_A + L_B)², B taken reversed / shifted as asked.
+// E = (E_A + E_L²) / (L_A + L_B)², B taken reversed / shifted as asked. Matching calls it ~10⁵ times
+// for 505-stroke keys: B's samples are read in place (no oriented copy), in the order and with the
+// arithmetic of oriented() + leastSquaresSimilarity(), so the value is the same to the last bit.
 inline double errorOf(const Sampled& a, const Sampled& b, bool reversed, int shift)
 {
     const int n = static_cast<int>(a.p.size());
     if (n < 2 || static_cast<int>(b.p.size()) != n) return std::numeric_limits<double>::infinity();
-    std::vector<C> q = oriented(b, reversed, shift);
+    const auto q = [&](int k) -> const C& { return b.p[orientedIndex(k, n, b.closed, reversed, shift)]; };
     // Endpoint alignment: the similarity taking B's ends onto A's (loops: the least-squares similarity).
     C z(1, 0), t0(0, 0);
     if (!a.closed) {
-        const C chordB = q[n - 1] - q[0], chordA = a.p[n - 1] - a.p[0];
+        const C chordB = q(n - 1) - q(0), chordA = a.p[n - 1] - a.p[0];
         if (std::abs(chordB) > 1e-12 && std::abs(chordA) > 1e-12) z = chordA / chordB;
-        t0 = a.p[0] - z * q[0];
+        t0 = a.p[0] - z * q(0);
     } else {
-        leastSquaresSimilarity(q, a.p, 1e-12, z, t0);
+        C cf(0, 0), ct(0, 0);
+        for (int k = 0; k < n; ++k) { ct += a.p[k]; cf += q(k); }
+        cf /= double(n);
+        ct /= double(n);
+        C num(0, 0);
+        double den = 0;
+        for (int k = 0; k < n; ++k) {
+            num += (a.p[k] - ct) * std::conj(q(k) - cf);
+            den += std::norm(q(k) - cf);
+        }
+        z = den > 1e-12 ? num / den : C(1, 0);
+        t0 = ct - z * cf;
     }
-    for (C& v : q) v = z * v + t0;
     double area = 0;
     const int quads = a.closed ? n : n - 1;
+    const C q0 = z * q(0) + t0;
+    C qk = q0;
     for (int k = 0; k < quads; ++k) {
         const int k1 = (k + 1) % n;
-        area += triangleArea(a.p[k], a.p[k1], q[k1]) + triangleArea(a.p[k], q[k1], q[k]);
+        const C qk1 = k1 == 0 ? q0 : z * q(k1) + t0;
+        area += triangleArea(a.p[k], a.p[k1], qk1) + triangleArea(a.p[k], qk1, qk);
+        qk = qk1;
     }
     const double el = a.length - b.length;
     const double sum = a.length + b.length;
@@ -99,11 +120,7 @@ inline double displacement(const Sampled& a, const Sampled& b, bool reversed, in
 {
     const int n = static_cast<int>(a.p.size());
     double sum = 0;
-    for (int k = 0; k < n; ++k) {
-        int j = reversed ? (b.closed ? (n - k) % n : n - 1 - k) : k;
-        if (b.closed) j = (j + shift) % n;
-        sum += std::norm(a.p[k] - b.p[j]);
-    }
+    for (int k = 0; k < n; ++k) sum += std::norm(a.p[k] - b.p[orientedIndex(k, n, b.closed, reversed, shift)]);
     return sum / (n * diag * diag);
 }
 
@@ -112,11 +129,7 @@ inline double residual(const Sampled& a, const Sampled& b, bool reversed, int sh
 {
     const int n = static_cast<int>(a.p.size());
     double sum = 0;
-    for (int k = 0; k < n; ++k) {
-        int j = reversed ? (b.closed ? (n - k) % n : n - 1 - k) : k;
-        if (b.closed) j = (j + shift) % n;
-        sum += std::norm(z * a.p[k] + c - b.p[j]);
-    }
+    for (int k = 0; k < n; ++k) sum += std::norm(z * a.p[k] + c - b.p[orientedIndex(k, n, b.closed, reversed, shift)]);
     return sum / (n * diag * diag);
 }
 

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <unordered_map>
 #include <unordered_set>
@@ -20,6 +21,13 @@ using ojson = nlohmann::ordered_json;
 
 constexpr const char* kFormat = "toonalgo-graph";
 constexpr int kVersion = 1;
+
+// The stroke fields of the format; other string fields are kept as properties.
+bool isStrokeField(const std::string& key)
+{
+    static const char* known[] = {"id", "from", "to", "closed", "points", "width", "time", "pressure", "label", "layer", "color"};
+    return std::any_of(std::begin(known), std::end(known), [&](const char* k) { return key == k; });
+}
 
 [[noreturn]] void fail(const std::string& field, const std::string& what) { throw Error(field + ": " + what); }
 
@@ -87,12 +95,8 @@ Stroke readStroke(const json& js, const std::string& field)
     if (js.contains("layer")) s.layer = text(js["layer"], field + ".layer");
     if (js.contains("color")) s.color = text(js["color"], field + ".color");
     // Unknown string fields travel along (compatible extensions such as a scribble's "locality").
-    static const char* known[] = {"id", "from", "to", "closed", "points", "width", "time", "pressure", "label", "layer", "color"};
-    for (const auto& item : js.items()) {
-        const std::string& key = item.key();  // not a structured binding: C++17 lambdas cannot capture those
-        if (item.value().is_string() && std::none_of(std::begin(known), std::end(known), [&](const char* k) { return key == k; }))
-            s.properties[key] = item.value().get<std::string>();
-    }
+    for (const auto& item : js.items())
+        if (item.value().is_string() && !isStrokeField(item.key())) s.properties[item.key()] = item.value().get<std::string>();
     return s;
 }
 
@@ -206,53 +210,125 @@ StrokeGraph readJsonGraph(std::string_view input)
 
 std::string writeJsonGraph(const StrokeGraph& g) { return writeJsonGraph(g, -1); }
 
+namespace {
+
+// A streaming writer of the old nlohmann-built layout, byte for byte: numbers through nlohmann's own
+// shortest round-trip formatting (grisu2, "1.0" for integral doubles), strings through its escaping.
+// Building an ordered_json per stroke cost most of writing a 505-stroke frame (issue 14).
+class GraphWriter {
+public:
+    explicit GraphWriter(int decimals) : decimals_(decimals), scale_(decimals >= 0 ? std::pow(10.0, decimals) : 0.0) {}
+    std::string out;
+
+    void raw(const char* text) { out += text; }
+    void integer(long long v)
+    {
+        char buf[24];
+        const auto r = std::to_chars(buf, buf + sizeof buf, v);
+        out.append(buf, static_cast<size_t>(r.ptr - buf));
+    }
+    void real(double v)  // exact
+    {
+        if (!std::isfinite(v)) { out += "null"; return; }  // as nlohmann writes them
+        char buf[64];
+        out.append(buf, static_cast<size_t>(nlohmann::detail::to_chars(buf, buf + sizeof buf, v) - buf));
+    }
+    void rounded(double v)
+    {
+        if (scale_ <= 0) return real(v);
+        const double r = std::round(v * scale_);
+        // A value rounded to ≤ 4 decimals below 10¹⁵ has ≤ 15 significant digits, so its shortest form
+        // is those digits: printed from the integer, as nlohmann prints the double (0.5, 12.0, -0.0),
+        // at a fraction of grisu2's cost (most of a frame's numbers).
+        if (decimals_ > 4 || !(std::abs(r) < 1e15)) return real(r / scale_);
+        char buf[32];
+        char* p = buf + sizeof buf;  // written backwards: fraction, point, whole part, sign
+        unsigned long long whole = static_cast<unsigned long long>(std::abs(r));
+        int digits = decimals_;
+        while (digits > 0 && whole % 10 == 0) { whole /= 10; --digits; }  // trailing zeros of the fraction
+        if (digits == 0) *--p = '0';
+        for (int d = 0; d < digits; ++d) { *--p = static_cast<char>('0' + whole % 10); whole /= 10; }
+        *--p = '.';
+        do { *--p = static_cast<char>('0' + whole % 10); whole /= 10; } while (whole);
+        if (std::signbit(r)) *--p = '-';
+        out.append(p, static_cast<size_t>(buf + sizeof buf - p));
+    }
+    void string(const std::string& s) { out += ojson(s).dump(); }  // rare: labels, layers, colours
+    void reals(const std::vector<double>& v, bool round)
+    {
+        out += '[';
+        for (size_t i = 0; i < v.size(); ++i) {
+            if (i) out += ',';
+            round ? rounded(v[i]) : real(v[i]);
+        }
+        out += ']';
+    }
+
+private:
+    int decimals_;
+    double scale_;
+};
+
+}  // namespace
+
 std::string writeJsonGraph(const StrokeGraph& g, int decimals)
 {
-    const double scale = decimals >= 0 ? std::pow(10.0, decimals) : 0.0;
-    auto num = [scale](double v) { return scale > 0 ? std::round(v * scale) / scale : v; };
+    GraphWriter w(decimals);
+    size_t vertices = 0;
+    for (const Stroke& s : g.strokes()) vertices += s.points.size();
+    w.out.reserve(256 + 64 * static_cast<size_t>(g.nodeCount()) + 96 * static_cast<size_t>(g.strokeCount()) + 40 * vertices);
     // One node or stroke per line: diff-friendly and still compact.
-    std::string out = "{\"format\": \"toonalgo-graph\", \"version\": 1,\n";
-    ojson canvas;
-    canvas["width"] = g.canvasWidth;
-    canvas["height"] = g.canvasHeight;
-    out += " \"canvas\": " + canvas.dump() + ",\n \"nodes\": [";
+    w.raw("{\"format\": \"toonalgo-graph\", \"version\": 1,\n \"canvas\": {\"width\":");
+    w.real(g.canvasWidth);
+    w.raw(",\"height\":");
+    w.real(g.canvasHeight);
+    w.raw("},\n \"nodes\": [");
     for (int i = 0; i < g.nodeCount(); ++i) {
         const Node& n = g.node(i);
-        ojson jn;
-        jn["id"] = n.id;
-        jn["x"] = num(n.pos.x());
-        jn["y"] = num(n.pos.y());
-        if (n.salient) jn["salient"] = true;
-        out += (i ? ",\n  " : "\n  ") + jn.dump();
+        w.raw(i ? ",\n  {\"id\":" : "\n  {\"id\":");
+        w.integer(n.id);
+        w.raw(",\"x\":");
+        w.rounded(n.pos.x());
+        w.raw(",\"y\":");
+        w.rounded(n.pos.y());
+        w.raw(n.salient ? ",\"salient\":true}" : "}");
     }
-    out += g.nodeCount() ? "\n ],\n \"strokes\": [" : "],\n \"strokes\": [";
+    w.raw(g.nodeCount() ? "\n ],\n \"strokes\": [" : "],\n \"strokes\": [");
     for (int i = 0; i < g.strokeCount(); ++i) {
         const Stroke& s = g.stroke(i);
-        ojson js;
-        js["id"] = s.id;
-        js["from"] = g.node(s.from).id;
-        js["to"] = g.node(s.to).id;
-        js["closed"] = s.closed;
-        ojson pts = ojson::array();
-        for (const Vec2& p : s.points) pts.push_back({num(p.x()), num(p.y())});
-        js["points"] = std::move(pts);
-        if (scale > 0) {
-            ojson w = ojson::array();
-            for (double v : s.width) w.push_back(num(v));
-            js["width"] = std::move(w);
-        } else {
-            js["width"] = s.width;
+        w.raw(i ? ",\n  {\"id\":" : "\n  {\"id\":");
+        w.integer(s.id);
+        w.raw(",\"from\":");
+        w.integer(g.node(s.from).id);
+        w.raw(",\"to\":");
+        w.integer(g.node(s.to).id);
+        w.raw(s.closed ? ",\"closed\":true,\"points\":[" : ",\"closed\":false,\"points\":[");
+        for (size_t k = 0; k < s.points.size(); ++k) {
+            w.raw(k ? ",[" : "[");
+            w.rounded(s.points[k].x());
+            w.raw(",");
+            w.rounded(s.points[k].y());
+            w.raw("]");
         }
-        if (s.hasTime()) js["time"] = s.time;
-        if (s.hasPressure()) js["pressure"] = s.pressure;
-        if (!s.label.empty()) js["label"] = s.label;
-        if (!s.layer.empty()) js["layer"] = s.layer;
-        if (!s.color.empty()) js["color"] = s.color;
-        for (const auto& [key, value] : s.properties) js[key] = value;
-        out += (i ? ",\n  " : "\n  ") + js.dump();
+        w.raw("],\"width\":");
+        w.reals(s.width, true);
+        if (s.hasTime()) { w.raw(",\"time\":"); w.reals(s.time, false); }
+        if (s.hasPressure()) { w.raw(",\"pressure\":"); w.reals(s.pressure, false); }
+        if (!s.label.empty()) { w.raw(",\"label\":"); w.string(s.label); }
+        if (!s.layer.empty()) { w.raw(",\"layer\":"); w.string(s.layer); }
+        if (!s.color.empty()) { w.raw(",\"color\":"); w.string(s.color); }
+        for (const auto& [key, value] : s.properties) {
+            // A property named like a field would overwrite it (the reader never makes one).
+            if (isStrokeField(key)) continue;
+            w.raw(",");
+            w.string(key);
+            w.raw(":");
+            w.string(value);
+        }
+        w.raw("}");
     }
-    out += g.strokeCount() ? "\n ]}\n" : "]}\n";
-    return out;
+    w.raw(g.strokeCount() ? "\n ]}\n" : "]}\n");
+    return std::move(w.out);
 }
 
 }  // namespace toonalgo
