@@ -87,6 +87,8 @@ int runInbetween(const Argv& argv)
     a.option("--timing", "t1,t2,...", "explicit t values in (0, 1) (a timing chart), instead of --frames");
     a.option("--ease", "MODE", "linear, in, out or inout, applied to the t values", "linear");
     a.option("--edits", "EDITS.json", "the artist's tools as a list of operations (manuals/inbetweening.md)");
+    a.option("--guides", "GUIDES.json", "guide strokes (a toonalgo-graph; each stroke's \"mode\": correspondence, salient,\n"
+             "trajectory or occlusion), applied in drawing order after the edits; report.json says what each did");
     a.flag("--smooth-keys", "keep trajectories C1-continuous through the inner keys");
     a.option("--match", "order|auto", "with a .pli or .tnz: stroke i with stroke i where similar, then automatic (order; the default when the keys have as many strokes), or automatic only");
     a.option("--onion", "OUT.png", "onion skin of the first two keys and their inbetweens");
@@ -123,16 +125,18 @@ int runInbetween(const Argv& argv)
     nlohmann::ordered_json intervals = nlohmann::ordered_json::array(), frames = nlohmann::ordered_json::array();
     const nlohmann::json edits = a.has("--edits") ? readEdits(a.get("--edits")) : nlohmann::json::array();
     const fs::path editsBase = a.has("--edits") ? fs::path(a.get("--edits")).parent_path() : fs::path();
+    const StrokeGraph guides = a.has("--guides") ? loadGraph(a.get("--guides")) : StrokeGraph();
 
     // One session per pair of keys: matching, then the artist's edits.
     std::vector<std::unique_ptr<InbetweenSession>> sessions;
-    std::vector<nlohmann::ordered_json> editResults;
+    std::vector<nlohmann::ordered_json> editResults, guideResults;
     for (size_t k = 0; k + 1 < keys.size(); ++k) {
         stats.stage("match");
         sessions.push_back(std::make_unique<InbetweenSession>(keys[k], keys[k + 1], mp));
         sessions.back()->setTiming(times);
         stats.stage("edits");
         editResults.push_back(applyEdits(*sessions.back(), edits, editsBase, static_cast<int>(k)));
+        guideResults.push_back(applyGuides(*sessions.back(), guides, static_cast<int>(k)));
     }
     if (a.has("--smooth-keys") && sessions.size() > 1) {
         stats.stage("smooth-keys");
@@ -151,7 +155,7 @@ int runInbetween(const Argv& argv)
     };
     std::vector<Job> jobs;
     for (size_t k = 0; k < sessions.size(); ++k)
-        for (size_t i = 0; i < times.size(); ++i) {
+        for (size_t i = 0; i < sessions[k]->timing().size(); ++i) {
             char name[64];
             std::snprintf(name, sizeof name, "inbetween_%04d%s", static_cast<int>(jobs.size() + 1), ext.c_str());
             jobs.push_back({k, i, name, {}, {}});
@@ -165,7 +169,7 @@ int runInbetween(const Argv& argv)
         for (size_t j; (j = next++) < jobs.size();) {
             try {
                 Job& job = jobs[j];
-                StrokeGraph f = sessions[job.interval]->frame(times[job.index], nullptr, &job.guarded);
+                StrokeGraph f = sessions[job.interval]->frame(sessions[job.interval]->timing()[job.index], nullptr, &job.guarded);
                 const std::string path = (outDir / job.name).string();
                 if (ext == ".json") writeFileAtomically(path, writeJsonGraph(f, 3));
                 else saveGraph(path, f);
@@ -194,11 +198,12 @@ int runInbetween(const Argv& argv)
         const Matching m = session.matching();
         nlohmann::ordered_json interval = describe(session.key(Key::A), session.key(Key::B), m);
         interval["edits"] = editResults[k];
+        if (a.has("--guides")) interval["guides"] = guideResults[k];
         nlohmann::ordered_json fallbacks = nlohmann::ordered_json::array();
         if (k == 0) firstSequence.push_back(session.key(Key::A));
         for (Job& job : jobs) {
             if (job.interval != k) continue;
-            frames.push_back({{"file", job.name}, {"from_key", k}, {"t", times[job.index]}});
+            frames.push_back({{"file", job.name}, {"from_key", k}, {"t", session.timing()[job.index]}});
             for (const GuardedStroke& g : job.guarded)
                 fallbacks.push_back({{"file", job.name}, {"t", g.t}, {"a", g.strokeA}, {"b", g.strokeB}, {"reason", g.reason}, {"fallback", g.fallback}});
             if (k == 0 && keepFrames) firstSequence.push_back(std::move(job.frame));
@@ -225,7 +230,7 @@ int runInbetween(const Argv& argv)
                 std::vector<Vec2> path;
                 for (int s = 0; s <= 48; ++s) path.push_back(model.nodeAt(n, s / 48.0) * opt.scale);
                 r.drawStroke(path, std::vector<double>(path.size(), 1.0), false, {0.15, 0.3, 0.9, 1});
-                for (double t : times) r.drawDisc(model.nodeAt(n, t) * opt.scale, 2.5, {0.15, 0.3, 0.9, 1});
+                for (double t : session.timing()) r.drawDisc(model.nodeAt(n, t) * opt.scale, 2.5, {0.15, 0.3, 0.9, 1});
             }
             writePng(a.get("--trajectories"), r);
         }

@@ -20,7 +20,7 @@ if(TOONALGO_PYTHON)
         # (this directory's modules only).
         string(REPLACE "-Wl,--no-undefined" "" CMAKE_MODULE_LINKER_FLAGS "${CMAKE_MODULE_LINKER_FLAGS}")
         string(REPLACE "-Wl,--no-undefined" "" CMAKE_SHARED_LINKER_FLAGS "${CMAKE_SHARED_LINKER_FLAGS}")
-        pybind11_add_module(toonalgo_python MODULE python/toonalgo_module.cpp)
+        pybind11_add_module(toonalgo_python MODULE python/toonalgo_module.cpp python/session_bindings.cpp)
         set(TOONALGO_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE INTERNAL "the Python the module is built for")
         set_target_properties(toonalgo_python PROPERTIES OUTPUT_NAME toonalgo LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
         target_link_libraries(toonalgo_python PRIVATE toonalgo toonalgo_io toonalgo_krita)

@@ -35,6 +35,8 @@ add_library(toonalgo STATIC
     inbetween/composite_interpolation.cpp
     inbetween/coverage.cpp
     inbetween/global_motion.cpp
+    inbetween/guide_geometry.cpp
+    inbetween/guide_strokes.cpp
     inbetween/session.cpp
     inbetween/stroke_guard.cpp
     inbetween/stroke_matching.cpp

@@ -2,6 +2,7 @@
 add_library(toonalgo_io STATIC
     src/graph_file.cpp
     src/hybrid_file.cpp
+    src/inbetween_edits.cpp
     src/json_graph.cpp
     src/scap.cpp
     src/svg_css.cpp
@@ -11,4 +12,4 @@ add_library(toonalgo_io STATIC
 )
 add_library(ToonAlgo::io ALIAS toonalgo_io)
 target_include_directories(toonalgo_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(toonalgo_io PUBLIC toonalgo PRIVATE pugixml::pugixml nlohmann_json::nlohmann_json)
+target_link_libraries(toonalgo_io PUBLIC toonalgo PUBLIC nlohmann_json::nlohmann_json PRIVATE pugixml::pugixml)

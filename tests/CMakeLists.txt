@@ -31,6 +31,7 @@ ecm_add_tests(
     test_inbetween.cpp
     test_inbetween_tools.cpp
     test_inbetween_matching.cpp
+    test_guide_strokes.cpp
     test_denoise.cpp
     test_pli.cpp
     test_pli_fills.cpp
@@ -59,6 +60,8 @@ if(TARGET toonalgo_python)
     # The plugin's logic with the module, without Krita.
     add_test(NAME test_krita_logic COMMAND ${TOONALGO_PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/krita_plugin/tests/test_logic.py -v)
     set_tests_properties(test_krita_logic PROPERTIES ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:toonalgo_python>")
+    add_test(NAME test_krita_edit_session COMMAND ${TOONALGO_PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/krita_plugin/tests/test_edit_session.py -v)
+    set_tests_properties(test_krita_edit_session PROPERTIES ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:toonalgo_python>")
 endif()
 target_compile_definitions(test_krita_plugin PRIVATE TOONALGO_PYTHON_MODULE="${_toonalgo_module}" TOONALGO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                      TOONALGO_BINARY_DIR="${CMAKE_BINARY_DIR}")

@@ -220,6 +220,66 @@ private Q_SLOTS:
         QCOMPARE(run(cli, {"inbetween", samples + "/keys/arm_a.json", data + "/bad/nan.json", "-o", out}).exitCode, 1);
     }
 
+    void inbetweenGuides()
+    {
+        // Guide strokes by mode (a toonalgo-graph, drawing order): unmatch, seed, split, trajectory,
+        // occlusion, and a trajectory guide far from every node.
+        QTemporaryDir dir;
+        const QString out = dir.path() + "/g";
+        const auto r = run(cli, {"inbetween", samples + "/keys/arm_a.json", samples + "/keys/arm_b.json", "-o", out, "--guides", data + "/edits/arm_guides.json"});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QFile rep(out + "/report.json");
+        QVERIFY(rep.open(QIODevice::ReadOnly));
+        const QJsonObject first = QJsonDocument::fromJson(rep.readAll()).object()["intervals"].toArray()[0].toObject();
+        const QJsonArray guides = first["guides"].toArray();
+        QCOMPARE(guides.size(), 6);
+        const char* ops[] = {"unmatch", "seed", "split", "trajectory", "occlusion", "trajectory"};
+        for (int i = 0; i < 6; ++i) {
+            const QJsonObject g = guides[i].toObject();
+            QCOMPARE(g["guide"].toInt(), i);
+            QCOMPARE(g["op"].toString(), QString(ops[i]));
+            QCOMPARE(g["applied"].toBool(), i < 5);
+            QVERIFY(!g["detail"].toString().isEmpty());
+            QCOMPARE(g.contains("edit"), i < 5);
+        }
+        QCOMPARE(guides[0].toObject()["key"].toString(), QString("a"));
+        QCOMPARE(guides[1].toObject()["a"].toInt(), 2);
+        QCOMPARE(guides[1].toObject()["b"].toInt(), 11);
+        QCOMPARE(guides[4].toObject()["pieces"].toInt(), 2);
+        QVERIFY(guides[5].toObject()["detail"].toString().contains("no moving node"));
+        QCOMPARE(first["matched_pairs"].toArray().size(), 7);  // six, unmatched and seeded back, plus the split
+
+        // One format: the guides' "edit" entries as an edits file give the very same inbetweens.
+        QJsonArray edits;
+        for (const QJsonValue& g : guides)
+            if (g.toObject().contains("edit")) edits.append(g.toObject()["edit"]);
+        QFile ef(dir.path() + "/edits.json");
+        QVERIFY(ef.open(QIODevice::WriteOnly));
+        ef.write(QJsonDocument(QJsonObject{{"edits", edits}}).toJson());
+        ef.close();
+        const QString again = dir.path() + "/e";
+        const auto e = run(cli, {"inbetween", samples + "/keys/arm_a.json", samples + "/keys/arm_b.json", "-o", again, "--edits", dir.path() + "/edits.json"});
+        QVERIFY2(e.exitCode == 0, qPrintable(e.err));
+        for (const char* f : {"inbetween_0001.json", "inbetween_0002.json", "inbetween_0003.json"}) {
+            QFile x(out + "/" + f), y(again + "/" + f);
+            QVERIFY(x.open(QIODevice::ReadOnly) && y.open(QIODevice::ReadOnly));
+            QVERIFY2(x.readAll() == y.readAll(), f);
+        }
+        // Guides and edits combine: the edits first, then the guides (here the same seed again: nothing new).
+        const auto both = run(cli, {"inbetween", samples + "/keys/arm_a.json", samples + "/keys/arm_b.json", "-o", dir.path() + "/b", "--edits",
+                                    data + "/edits/arm_edits.json", "--guides", data + "/edits/arm_guides.json"});
+        QVERIFY2(both.exitCode == 0, qPrintable(both.err));
+
+        // A guide without a mode, or with an unknown one: a one-line error naming the stroke.
+        QFile bad(dir.path() + "/bad.json");
+        QVERIFY(bad.open(QIODevice::WriteOnly));
+        bad.write(R"({"format": "toonalgo-graph", "version": 1, "canvas": {"width": 600, "height": 420}, "strokes": [{"points": [[0, 0], [5, 5]], "mode": "lasso"}]})");
+        bad.close();
+        const auto b = run(cli, {"inbetween", samples + "/keys/arm_a.json", samples + "/keys/arm_b.json", "-o", dir.path() + "/x", "--guides", dir.path() + "/bad.json"});
+        QCOMPARE(b.exitCode, 1);
+        QVERIFY2(b.err.contains("guides: stroke 0 (id 0): unknown guide mode 'lasso'") && b.err.count('\n') == 1, qPrintable(b.err));
+    }
+
     void inbetweenEditsAndSmoothKeys()
     {
         QTemporaryDir dir;

@@ -16,6 +16,8 @@
 #include "toonalgo/segment/smart_scribbles.h"
 #include "toonalgo/vectorize/vectorize.h"
 
+#include "session_bindings.h"
+
 #include <pybind11/functional.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -301,4 +303,5 @@ PYBIND11_MODULE(toonalgo, m)
         },
         py::arg("frames"), py::arg("level") = 1.0, py::arg("window") = 7, py::arg("progress") = py::none(),
         "temporal noise control (seed ch. 7): frames at noise-reduction level 0..1");
+    bindSession(m);  // toonalgo.Session: guides, edits, breakdown, timing
 }

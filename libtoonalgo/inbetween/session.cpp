@@ -3,6 +3,8 @@
 
 #include "toonalgo/inbetween/coverage.h"
 
+#include "guide_geometry.h"
+
 #include "toonalgo/core/arc_length.h"
 #include "toonalgo/core/build_nodes.h"
 #include "toonalgo/core/error.h"
@@ -17,6 +19,9 @@
 #include <unordered_map>
 
 namespace toonalgo {
+using guide::closestOnStroke;
+using guide::nearestStroke;
+
 namespace {
 
 struct IdPair {
@@ -24,47 +29,6 @@ struct IdPair {
     bool reversed;
     int shift = 0;  // closed strokes: B's loop start (StrokeMatch::shift)
 };
-
-// Closest point of a stroke to p: distance and arc length.
-std::pair<double, double> closestOnStroke(const Stroke& s, const Vec2& p)
-{
-    const std::vector<double> cum = cumulativeArcLength(s.points, s.closed);
-    double best = std::numeric_limits<double>::infinity(), at = 0;
-    const int n = s.size(), segs = s.closed ? n : n - 1;
-    for (int i = 0; i < segs; ++i) {
-        const Vec2 a = s.points[i], ab = s.points[(i + 1) % n] - a;
-        const double len2 = ab.squaredNorm();
-        const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-        const double d = (p - (a + t * ab)).norm();
-        if (d < best) { best = d; at = cum[i] + t * std::sqrt(len2); }
-    }
-    return {best, at};
-}
-
-double distanceToPolyline(const Polyline& line, const Vec2& p)
-{
-    double best = std::numeric_limits<double>::infinity();
-    for (size_t i = 0; i + 1 < line.size(); ++i) {
-        const Vec2 a = line[i], ab = line[i + 1] - a;
-        const double len2 = ab.squaredNorm();
-        const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-        best = std::min(best, (p - (a + t * ab)).norm());
-    }
-    if (line.size() == 1) best = (p - line[0]).norm();
-    return best;
-}
-
-int nearestStroke(const StrokeGraph& g, const Vec2& p, double radius, int exclude = -1)
-{
-    int best = -1;
-    double bestD = radius;
-    for (int i = 0; i < g.strokeCount(); ++i) {
-        if (i == exclude) continue;
-        const double d = closestOnStroke(g.stroke(i), p).first;
-        if (d <= bestD) { bestD = d; best = i; }
-    }
-    return best;
-}
 
 bool insidePolygon(const Polyline& poly, const Vec2& p)
 {
@@ -307,10 +271,7 @@ int InbetweenSession::unmatchAlong(Key key, const Polyline& guide, double radius
     std::vector<int> ids;
     for (const Stroke& s : g.strokes()) {
         // Along the guide: most of the stroke lies within `radius` of it.
-        const Stroke r = resampleCount(s, 16);
-        int near = 0;
-        for (const Vec2& p : r.points) near += distanceToPolyline(guide, p) <= radius;
-        if (near * 2 > r.size()) ids.push_back(s.id);
+        if (guide::shareAlong(s, guide, radius) > 0.5) ids.push_back(s.id);
     }
     const size_t before = d_->pairs.size();
     d_->pairs.erase(std::remove_if(d_->pairs.begin(), d_->pairs.end(),
@@ -366,19 +327,19 @@ bool InbetweenSession::mergeAlong(Key key, const Polyline& guide, double radius)
                                    [&](const IdPair& p) { const int id = key == Key::A ? p.a : p.b; return id == id1 || id == id2; }),
                     d_->pairs.end());
     mergeStrokes(g, node, s1, s2);
-    autoMatch();  // the merged stroke looks for its partner (earlier matches stay)
+    // The merged stroke looks for its partner (earlier matches stay) — without the coverage splits of
+    // autoMatch, which would cut it again where the other key is still split: the artist just joined it.
+    Matching m = d_->toMatching();
+    extendMatching(d_->A, d_->B, d_->mp, m);
+    d_->fromMatching(m);
+    d_->rebuild();
     return true;
 }
 
 bool InbetweenSession::redrawTrajectory(const Polyline& guide, double radius)
 {
     if (guide.size() < 2) throw Error("trajectory: the guide stroke needs two points");
-    int best = -1;
-    double bestD = radius;
-    for (int n : d_->model->movingNodes()) {
-        const double dist = (d_->A.node(n).pos - guide.front()).norm();
-        if (dist <= bestD) { bestD = dist; best = n; }
-    }
+    const int best = trajectoryNodeNear(guide.front(), radius);
     if (best < 0) return false;
     const Vec2 a0 = d_->A.node(best).pos, a1 = d_->B.node(d_->model->partnerNode(best)).pos;
     // Retro-fit by the similarity taking the guide's ends onto the key positions.
@@ -397,6 +358,17 @@ bool InbetweenSession::redrawTrajectory(const Polyline& guide, double radius)
     d_->trajectories[d_->A.node(best).id] = [fitted, cum](double t) { return alongPolyline(fitted, cum, t); };
     d_->rebuild();
     return true;
+}
+
+int InbetweenSession::trajectoryNodeNear(const Vec2& p, double radius) const
+{
+    int best = -1;
+    double bestD = radius;
+    for (int n : d_->model->movingNodes()) {
+        const double dist = (d_->A.node(n).pos - p).norm();
+        if (dist <= bestD) { bestD = dist; best = n; }
+    }
+    return best;
 }
 
 void InbetweenSession::setTrajectory(int nodeId, std::function<Vec2(double)> trajectory)

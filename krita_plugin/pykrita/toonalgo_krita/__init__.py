@@ -18,3 +18,7 @@ if os.environ.get("TOONALGO_KRITA_SELFTEST"):
     from . import selftest  # noqa: E402
 
     selftest.arm(os.environ["TOONALGO_KRITA_SELFTEST"])
+if os.environ.get("TOONALGO_KRITA_EDIT_SELFTEST"):  # the inbetween-editing integration test
+    from . import selftest_editing  # noqa: E402
+
+    selftest_editing.arm(os.environ["TOONALGO_KRITA_EDIT_SELFTEST"])

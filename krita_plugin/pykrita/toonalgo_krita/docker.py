@@ -5,6 +5,7 @@ from PyQt5.QtWidgets import (QCheckBox, QComboBox, QDoubleSpinBox, QFormLayout, 
                              QVBoxLayout, QWidget)
 
 from . import host
+from .inbetween_editing import EditingPanel
 from .progress import run_with_progress
 
 SETTINGS = "toonalgo"
@@ -70,6 +71,8 @@ class ToonAlgoDocker(DockWidget):
         f.addRow("Noise reduction", self.level)
         f.addRow(self.denoise_button)
         box.addWidget(anim)
+        self.editing = EditingPanel(self)  # inbetween editing with guide strokes (inbetween_editing.py)
+        box.addWidget(self.editing)
 
         self.status = QLabel("")
         self.status.setWordWrap(True)
@@ -96,6 +99,7 @@ class ToonAlgoDocker(DockWidget):
         if doc is None:
             for c in (self.sketch, self.scribbles, self.ink, self.animated):
                 c.clear()
+            self.editing.refresh(None)
             return
         vectors = host.layer_names(doc, ("vectorlayer",))
         paints = host.layer_names(doc, ("paintlayer",))
@@ -103,6 +107,7 @@ class ToonAlgoDocker(DockWidget):
         self._fill(self.scribbles, vectors + paints, "scribbles")
         self._fill(self.ink, paints, "ink")
         self._fill(self.animated, [p for p in paints if host.find_node(doc, p).animated()], "animated")
+        self.editing.refresh(doc)
 
     def _doc(self):
         doc = Krita.instance().activeDocument()
@@ -148,3 +153,9 @@ class ToonAlgoDocker(DockWidget):
         return self._run("Denoise", (("animated", animated), ("level", level)),
                          lambda doc, p: host.run_denoise(doc, animated, level, p),
                          lambda n: "Denoise: %d frames." % n, refresh=False)
+
+    def edit_inbetweens(self):
+        return self.editing.start()
+
+    def apply_guide(self):
+        return self.editing.apply()

@@ -19,6 +19,8 @@ class ToonAlgoExtension(Extension):
         ("toonalgo_vectorize", "ToonAlgo: Vectorize Line Art", "vectorize"),
         ("toonalgo_inbetween", "ToonAlgo: Inbetween Keys", "inbetween"),
         ("toonalgo_denoise", "ToonAlgo: Denoise Animation", "denoise"),
+        ("toonalgo_edit_inbetweens", "ToonAlgo: Edit Inbetweens", "edit_inbetweens"),
+        ("toonalgo_apply_guide", "ToonAlgo: Apply Guide Stroke", "apply_guide"),
     )
 
     def setup(self):

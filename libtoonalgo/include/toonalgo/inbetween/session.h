@@ -45,6 +45,8 @@ public:
     // Trajectory redrawing: the node of key A nearest the guide's start follows the guide, retro-fitted by
     // a similarity so that it runs exactly from the node's position in key A to the one in key B.
     bool redrawTrajectory(const Polyline& guide, double radius = 6.0);
+    // The node redrawTrajectory would take: key A's moving node nearest p within `radius` (index), or −1.
+    int trajectoryNodeNear(const Vec2& p, double radius = 6.0) const;
     // Any trajectory for key A's node `nodeId` (f(0), f(1) should be its key positions); kept across edits.
     void setTrajectory(int nodeId, std::function<Vec2(double)> trajectory);
 
