@@ -10,6 +10,7 @@ add_library(toonalgo STATIC
     core/graph_edit.cpp
     core/image_file.cpp
     core/limits.cpp
+    core/polygon.cpp
     core/point_kdtree.cpp
     core/resample.cpp
     core/smooth.cpp

@@ -9,6 +9,7 @@
 #include "toonalgo/core/build_nodes.h"
 #include "toonalgo/core/error.h"
 #include "toonalgo/core/graph_edit.h"
+#include "toonalgo/core/polygon.h"
 #include "toonalgo/core/resample.h"
 
 #include <algorithm>
@@ -29,16 +30,6 @@ struct IdPair {
     bool reversed;
     int shift = 0;  // closed strokes: B's loop start (StrokeMatch::shift)
 };
-
-bool insidePolygon(const Polyline& poly, const Vec2& p)
-{
-    bool in = false;
-    for (size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
-        const Vec2 &a = poly[i], &b = poly[j];
-        if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x()) in = !in;
-    }
-    return in;
-}
 
 // Parameter u ∈ [0, 1] on segment p→q where it crosses a→b, if it does.
 bool segmentsCross(const Vec2& p, const Vec2& q, const Vec2& a, const Vec2& b, double& u)

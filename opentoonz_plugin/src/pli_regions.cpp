@@ -2,6 +2,8 @@
 #include "toonalgo/opentoonz/pli_regions.h"
 #include "stroke_w.h"
 
+#include "toonalgo/core/polygon.h"
+
 #include <algorithm>
 #include <limits>
 #include <map>
@@ -66,28 +68,6 @@ private:
     const PliFrame& f_;
     std::map<long, int> byLoad_;
 };
-
-bool insidePolygon(const std::vector<Vec2>& poly, const Vec2& p)
-{
-    bool in = false;
-    for (size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)
-        if ((poly[i].y() > p.y()) != (poly[j].y() > p.y()) &&
-            p.x() < (poly[j].x() - poly[i].x()) * (p.y() - poly[i].y()) / (poly[j].y() - poly[i].y()) + poly[i].x())
-            in = !in;
-    return in;
-}
-
-double distanceToPolygon(const std::vector<Vec2>& poly, const Vec2& p)
-{
-    double best = std::numeric_limits<double>::infinity();
-    for (size_t i = 0; i < poly.size(); ++i) {
-        const Vec2 a = poly[i], ab = poly[(i + 1) % poly.size()] - a;
-        const double len2 = ab.squaredNorm();
-        const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-        best = std::min(best, (p - (a + t * ab)).norm());
-    }
-    return best;
-}
 
 // Whether the whole of `inner` lies inside `outer`, clear of its boundary (a stroke of the boundary
 // itself lies on it).

@@ -2,6 +2,7 @@
 #include "toonalgo/opentoonz/pli_shape_fills.h"
 
 #include "toonalgo/core/arc_length.h"
+#include "toonalgo/core/polygon.h"
 #include "toonalgo/opentoonz/pli_fills.h"
 #include "toonalgo/opentoonz/pli_regions.h"
 
@@ -109,16 +110,6 @@ std::pair<double, double> closestOnPolyline(const Polyline& pts, bool closed, co
         }
     }
     return {best, at};
-}
-
-bool insidePolygon(const std::vector<Vec2>& poly, const Vec2& p)
-{
-    bool in = false;
-    for (size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)
-        if ((poly[i].y() > p.y()) != (poly[j].y() > p.y()) &&
-            p.x() < (poly[j].x() - poly[i].x()) * (p.y() - poly[i].y()) / (poly[j].y() - poly[i].y()) + poly[i].x())
-            in = !in;
-    return in;
 }
 
 }  // namespace
