@@ -40,6 +40,7 @@ ecm_add_tests(
     test_filled_areas.cpp
     test_kra.cpp
     test_krita_plugin.cpp
+    test_krita_inbetween_editing.cpp
     test_reliability.cpp
     test_batch.cpp
     test_hybrid.cpp
@@ -67,6 +68,13 @@ target_compile_definitions(test_krita_plugin PRIVATE TOONALGO_PYTHON_MODULE="${_
                                                      TOONALGO_BINARY_DIR="${CMAKE_BINARY_DIR}")
 # Alone: real Krita under Xvfb is heavy, and its windows should not race another test's display.
 set_tests_properties(test_krita_plugin PROPERTIES TIMEOUT 400 RUN_SERIAL TRUE)
+# Inbetween editing in real Krita (issue 20): the same module and environment.
+add_dependencies(test_krita_inbetween_editing toonalgo_cli)
+if(TARGET toonalgo_python)
+    add_dependencies(test_krita_inbetween_editing toonalgo_python)
+endif()
+target_compile_definitions(test_krita_inbetween_editing PRIVATE TOONALGO_PYTHON_MODULE="${_toonalgo_module}" TOONALGO_BINARY_DIR="${CMAKE_BINARY_DIR}")
+set_tests_properties(test_krita_inbetween_editing PROPERTIES TIMEOUT 500 RUN_SERIAL TRUE ENVIRONMENT "QTEST_FUNCTION_TIMEOUT=480000")
 # The Smart Scribbles tests score generated sketches (bench/segment_families: the bench's hard families).
 target_sources(test_smart_scribbles PRIVATE ${PROJECT_SOURCE_DIR}/bench/segment_families.cpp)
 target_include_directories(test_smart_scribbles PRIVATE ${PROJECT_SOURCE_DIR}/bench)
