@@ -77,9 +77,15 @@ private Q_SLOTS:
         if (!setup.skip.isEmpty()) QSKIP(qPrintable(setup.skip));
         QVERIFY2(setup.failure.isEmpty(), qPrintable(setup.failure));
 
-        // The document: the bundled arm keys, a line behind a wall (key A stops at the wall, key B goes on),
+        // The document: the bundled arm keys (at twice their size), a line behind a wall (key A stops at the wall, key B goes on),
         // and a crowd of 48 small arms (288 strokes a key) for the response time.
-        const StrokeGraph A = loadGraph(std::string(TOONALGO_SAMPLES) + "/keys/arm_a.json"), B = loadGraph(std::string(TOONALGO_SAMPLES) + "/keys/arm_b.json");
+        // The arm is drawn twice its size, so that Krita's fitted page shows it large in the screenshots.
+        const StrokeGraph A0 = loadGraph(std::string(TOONALGO_SAMPLES) + "/keys/arm_a.json"), B0 = loadGraph(std::string(TOONALGO_SAMPLES) + "/keys/arm_b.json");
+        auto twice = [](StrokeGraph g) {
+            transformGraph(g, Eigen::Affine2d(Eigen::Scaling(2.0)));
+            return g;
+        };
+        const StrokeGraph A = twice(A0), B = twice(B0);
         const StrokeGraph wallA = graphFromStrokes({makeStroke({Vec2(40, 300), Vec2(120, 300), Vec2(200, 300)}, 3), makeStroke({Vec2(240, 220), Vec2(240, 400)}, 3)}, 1200, 840, 1e-6);
         const StrokeGraph wallB = graphFromStrokes({makeStroke({Vec2(48, 300), Vec2(248, 300), Vec2(448, 300)}, 3), makeStroke({Vec2(248, 220), Vec2(248, 400)}, 3)}, 1200, 840, 1e-6);
         auto crowd = [](const StrokeGraph& key) {
@@ -97,28 +103,28 @@ private Q_SLOTS:
         doc.addVectorLayer("Arm B", B);
         doc.addVectorLayer("Wall A", wallA);
         doc.addVectorLayer("Wall B", wallB);
-        doc.addVectorLayer("Crowd A", crowd(A));
-        doc.addVectorLayer("Crowd B", crowd(B));
+        doc.addVectorLayer("Crowd A", crowd(A0));
+        doc.addVectorLayer("Crowd B", crowd(B0));
         const QString input = dir.path() + "/editing.kra";
         doc.write(input.toStdString());
 
         // The guides, in the keys' px.
         Polyline along;
         for (const Vec2& p : strokeById(A, 2).points) along.push_back(p + Vec2(1.5, -1.0));
-        const Polyline seed{strokeById(B, 11).points[6], Vec2(380, 200), strokeById(A, 2).points[6]};
+        const Polyline seed{strokeById(B, 11).points[6], Vec2(760, 400), strokeById(A, 2).points[6]};
         const Polyline split{strokeById(A, 0).points[6], strokeById(B, 12).points[6]};
-        Polyline trajectory;  // from the wrist (430, 220) to its place in key B, bulging out by 60 px
+        Polyline trajectory;  // from the wrist to its place in key B, bulging out by 120 px
         for (int k = 0; k <= 16; ++k) {
             const double u = k / 16.0;
-            const Vec2 a(430, 220), b(341.676, 110.299), side = Vec2(-(b - a).y(), (b - a).x()).normalized();
-            trajectory.push_back(a + u * (b - a) - 60 * 4 * u * (1 - u) * side);
+            const Vec2 a(860, 440), b(683.352, 220.598), side = Vec2(-(b - a).y(), (b - a).x()).normalized();
+            trajectory.push_back(a + u * (b - a) - 120 * 4 * u * (1 - u) * side);
         }
-        Polyline shoulder;  // the breakdown: key A's short shoulder stroke redrawn 40 px higher at frame 4
-        for (const Vec2& p : strokeById(A, 5).points) shoulder.push_back(p - Vec2(0, 40));
+        Polyline shoulder;  // the breakdown: key A's short shoulder stroke redrawn 80 px higher at frame 4
+        for (const Vec2& p : strokeById(A, 5).points) shoulder.push_back(p - Vec2(0, 80));
         const Polyline occluded{Vec2(200, 300), Vec2(300, 300), Vec2(440, 300)};
         const Polyline crowdAlong = [&] {
             Polyline l;
-            for (const Vec2& p : strokeById(A, 2).points) l.push_back(Vec2(20 + 145 * 3, 20 + 135 * 2) + 0.3 * (p - Vec2(160, 100)));
+            for (const Vec2& p : strokeById(A0, 2).points) l.push_back(Vec2(20 + 145 * 3, 20 + 135 * 2) + 0.3 * (p - Vec2(160, 100)));
             return l;
         }();
         const Polyline crowdTrajectory{Vec2(20 + 145 * 5, 20 + 135 * 4) + 0.3 * (Vec2(430, 220) - Vec2(160, 100)), Vec2(20 + 145 * 5, 20 + 135 * 4) + Vec2(110, 0),
