@@ -1,7 +1,8 @@
 // bench_segment — Smart Scribbles speed and accuracy (issue 4; figures in manuals/segmentation.md).
 //
-//   bench_segment speed
-//       scaling curve (segments vs precompute/solve/re-solve time) and a 1024×1024 LazyBrush mask
+//   bench_segment speed [--repeat R] [--lazybrush no] [--param …]
+//       scaling curve (segments vs precompute/solve/re-solve CPU time, median of R runs) and a 1024×1024
+//       LazyBrush mask
 //   bench_segment strokestrip DIR [--max N]
 //       StrokeStrip sketches (ground truth: cluster ids): the largest clusters are scribbled
 //   bench_segment families [--drawings N] [--half dev|test|all] [--sizes 512,1024,2048]
@@ -120,8 +121,11 @@ double accuracy(const std::vector<std::string>& got, const std::vector<std::stri
     return truth.empty() ? 1.0 : double(ok) / truth.size();
 }
 
-// Runs one labelling case: ground truth per stroke, scribbles (stroke, label). Ours is the calibrated
-// default; "background" is the share the seed's energy leaves to the background label.
+// Ours: the calibrated default with main's --param changes.
+ScribbleParams oursParams = ScribbleParams::calibrated();
+
+// Runs one labelling case: ground truth per stroke, scribbles (stroke, label). "background" is the share
+// the seed's energy leaves to the background label.
 void runCase(const StrokeGraph& g, const std::vector<std::string>& truth, const std::vector<std::pair<Stroke, std::string>>& scribbles,
              Locality locality, Score& score)
 {
@@ -133,11 +137,11 @@ void runCase(const StrokeGraph& g, const std::vector<std::string>& truth, const 
         for (int l : lab.strokeLabel) out.push_back(lab.labels[l]);
         return out;
     };
-    ScribbleParams noTime = ScribbleParams::calibrated();
+    ScribbleParams noTime = oursParams;
     noTime.useTime = false;
     const std::vector<std::string> seed = solve(ScribbleParams::seed());
     const double bg = static_cast<double>(std::count(seed.begin(), seed.end(), std::string())) / std::max<size_t>(1, seed.size());
-    score.add(accuracy(solve(ScribbleParams::calibrated()), truth), accuracy(solve(noTime), truth), accuracy(seed, truth),
+    score.add(accuracy(solve(oursParams), truth), accuracy(solve(noTime), truth), accuracy(seed, truth),
               accuracy(nearestBaseline(g, scribbles), truth), bg);
 }
 
@@ -169,24 +173,38 @@ StrokeGraph synthetic(int segmentsWanted, unsigned seed)
     return graphFromStrokes(std::move(strokes), 1200, 1200, 1e-6);
 }
 
-int speed()
+int speed(const ScribbleParams& params, int repeats, bool lazyBrush)
 {
-    std::printf("Smart Scribbles scaling (synthetic sketch, 1200 px artboard, 4 scribbles / 2 labels, single thread, CPU time)\n");
+    std::printf("Smart Scribbles scaling (synthetic sketch, 1200 px artboard, 4 scribbles / 2 labels, single thread, CPU time, median of %d "
+                "runs)\n", repeats);
     std::printf("%10s %10s %14s %12s %16s\n", "segments", "pairs", "precompute ms", "solve ms", "+1 scribble ms");
+    auto median = [](std::vector<double> v) {
+        std::sort(v.begin(), v.end());
+        return v[v.size() / 2];
+    };
     for (int n : {2000, 5000, 10000, 20000, 40000}) {
         const StrokeGraph g = synthetic(n, 7);
-        std::unique_ptr<SmartScribbles> solver;
-        const double pre = ms([&] { solver = std::make_unique<SmartScribbles>(g); });
-        std::mt19937 rng(3);
-        for (int k = 0; k < 4; ++k) solver->addScribble(simulatedScribble(g.stroke(k * 37 % g.strokeCount()), rng, true, 0), k % 2 ? "a" : "b");
-        Labeling l;
-        const double solve = ms([&] { l = solver->solve(); });
-        const double again = ms([&] {
-            solver->addScribble(simulatedScribble(g.stroke(11), rng, false, 0), "c");
-            l = solver->solve();
-        });
-        std::printf("%10zu %10zu %14.1f %12.1f %16.1f\n", solver->segments().size(), solver->neighbourPairs(), pre, solve, again);
+        std::vector<double> pre, solve, again;
+        size_t segments = 0, pairs = 0;
+        for (int run = 0; run < repeats; ++run) {
+            std::unique_ptr<SmartScribbles> solver;
+            pre.push_back(ms([&] { solver = std::make_unique<SmartScribbles>(g, params); }));
+            std::mt19937 rng(3);
+            for (int k = 0; k < 4; ++k) solver->addScribble(simulatedScribble(g.stroke(k * 37 % g.strokeCount()), rng, true, 0), k % 2 ? "a" : "b");
+            Labeling l;
+            solve.push_back(ms([&] { l = solver->solve(); }));
+            // One more scribble: its affinities and a new solve on the kept neighbour graph and max-flow structure.
+            again.push_back(ms([&] {
+                solver->addScribble(simulatedScribble(g.stroke(11), rng, false, 0), "c");
+                l = solver->solve();
+            }));
+            segments = solver->segments().size();
+            pairs = solver->neighbourPairs();
+        }
+        std::printf("%10zu %10zu %14.1f %12.1f %16.1f\n", segments, pairs, median(pre), median(solve), median(again));
+        std::fflush(stdout);
     }
+    if (!lazyBrush) return 0;
     // LazyBrush: a 1024×1024 mask of a large closed shape with an inner hole.
     std::vector<Stroke> shapes;
     for (int ring = 0; ring < 2; ++ring) {
@@ -351,6 +369,7 @@ int main(int argc, char** argv)
             if (eq == std::string::npos) { std::fprintf(stderr, "--param NAME=VALUE\n"); return 2; }
             ours.set(kv.substr(0, eq), std::stod(kv.substr(eq + 1)));
         }
+    oursParams = ours;
     if (mode == "families") {
         std::vector<double> sizes;
         const std::string list = option("--sizes", "512,1024,2048");
@@ -369,7 +388,7 @@ int main(int argc, char** argv)
         return 2;
     }
     if (mode == "sweep") return bench::sweep(std::stoi(option("--drawings", "8")), std::stoi(option("--rounds", "1")), option("--plot", ""), ours);
-    if (mode == "speed") return speed();
+    if (mode == "speed") return speed(ours, std::stoi(option("--repeat", "5")), option("--lazybrush", "yes") != "no");
     if (mode == "strokestrip" && argc > 2) return strokestrip(argv[2], maxItems);
     if (mode == "hanzi" && argc > 2) return hanzi(argv[2], maxItems);
     std::fprintf(stderr, "usage: bench_segment speed | families [--drawings N] [--half dev|test|all] [--sizes A,B] | sweep [--drawings N]\n"

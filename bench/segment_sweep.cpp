@@ -34,7 +34,14 @@ std::vector<std::string> solveLabels(const LabelledCase& c, const ScribbleParams
 struct Tally {
     double sum = 0, worst = 1;
     int n = 0;
-    void add(double a) { sum += a; worst = std::min(worst, a); ++n; }
+    unsigned worstSeed = 0;  // the drawing to look at: bench_segment picture FAMILY worstSeed OUT.png
+    void add(double a, unsigned seed = 0)
+    {
+        if (a < worst || n == 0) worstSeed = seed;
+        sum += a;
+        worst = std::min(worst, a);
+        ++n;
+    }
     double mean() const { return n ? sum / n : 0; }
 };
 
@@ -170,12 +177,12 @@ void printFamilies(const std::vector<double>& sizes, int drawings, const std::st
                 segmentsSeen += c.drawing.strokeCount();
                 const double b = lengthAccuracy(c.drawing, solveLabels(c, ScribbleParams::seed()), c.truth);
                 const double n = lengthAccuracy(c.drawing, nearestScribbleLabels(c.drawing, c.scribbles), c.truth);
-                t[0].add(a); t[1].add(b); t[2].add(n);
+                t[0].add(a, s); t[1].add(b, s); t[2].add(n, s);
                 overall[0][f].add(a); overall[1][f].add(b); overall[2][f].add(n);
             }
-            std::printf("%-13s %6.0f %5d | %.3f / %.3f   | %.3f / %.3f   | %.3f / %.3f   (%.0f ms CPU a drawing, %d strokes)\n", familyName(f).c_str(),
-                        size, t[0].n, t[0].mean(), t[0].worst, t[1].mean(), t[1].worst, t[2].mean(), t[2].worst, 1000 * cpu / std::max(1, t[0].n),
-                        segmentsSeen / std::max(1, t[0].n));
+            std::printf("%-13s %6.0f %5d | %.3f / %.3f   | %.3f / %.3f   | %.3f / %.3f   (%.0f ms CPU a drawing, %d strokes, ours' worst: seed %u)\n",
+                        familyName(f).c_str(), size, t[0].n, t[0].mean(), t[0].worst, t[1].mean(), t[1].worst, t[2].mean(), t[2].worst,
+                        1000 * cpu / std::max(1, t[0].n), segmentsSeen / std::max(1, t[0].n), t[0].worstSeed);
             std::fflush(stdout);
         }
     std::printf("all sizes:\n");

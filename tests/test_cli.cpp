@@ -175,12 +175,11 @@ private Q_SLOTS:
         }
         QVERIFY2(same >= nextStrokes.size() * 9 / 10, qPrintable(QString("%1 of %2").arg(same).arg(nextStrokes.size())));
 
-        // SVG scribbles: colour or data-label is the label; --split keeps the graph valid. The seed's energy:
-        // its local "hand" scribble lies 5–10 px off the strokes of this 283 px drawing, beyond the calibrated
-        // local reach (σ 10 px at 1200 px = 2.4 px here).
+        // SVG scribbles: colour or data-label is the label; --split keeps the graph valid. The local "hand"
+        // scribble lies 5–10 px off the strokes of this 283 px drawing (beyond σ_local = 2.4 px here): proximity
+        // counts from the scribble's own offset, so it still claims its part with the default energy.
         const QString svgOut = dir.path() + "/labelled.svg";
-        const auto s2 = run(cli, {"segment", samples + "/strokestrip/phone.scap", "--scribbles", data + "/svg/phone_scribbles.svg", "-o", svgOut, "--split",
-                                  "--preset", "seed"});
+        const auto s2 = run(cli, {"segment", samples + "/strokestrip/phone.scap", "--scribbles", data + "/svg/phone_scribbles.svg", "-o", svgOut, "--split"});
         QVERIFY2(s2.exitCode == 0, qPrintable(s2.err));
         const auto info = run(cli, {"info", svgOut, "--json"});
         const QJsonObject i = QJsonDocument::fromJson(info.out.toUtf8()).object();

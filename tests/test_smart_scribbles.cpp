@@ -5,6 +5,7 @@
 #include "toonalgo/core/validate.h"
 #include "toonalgo/io/graph_file.h"
 #include "toonalgo/core/color.h"
+#include "toonalgo/segment/binary_cut.h"
 #include "toonalgo/segment/smart_scribbles.h"
 
 #include "segment_families.h"
@@ -335,6 +336,84 @@ private Q_SLOTS:
         QCOMPARE(readableLabel("#000000"), std::string("black"));
         QCOMPARE(readableLabel("legs"), std::string("legs"));
         QCOMPARE(readableLabels({"#ff0000", "#e6194b", "red", "#0000ff"}), (std::vector<std::string>{"red 2", "red 3", "red", "blue"}));
+    }
+
+    void cutGraphIsTheExactMinimumOnItsActiveNodes()
+    {
+        // The reused max-flow structure: for random weights and random active subsets, the cut equals the
+        // minimum over all 2^k labellings of the active nodes (inactive ones and their edges left out), and
+        // the same graph cut again with other weights gives the same answer as a graph built fresh for them.
+        std::mt19937 rng(5);
+        std::uniform_real_distribution<double> u(0, 1);
+        const int n = 11;
+        std::vector<CutEdge> edges;
+        for (int a = 0; a < n; ++a)
+            for (int b = a + 1; b < n; ++b)
+                if (u(rng) < 0.4) edges.push_back({a, b, u(rng)});
+        const CutGraph graph(n, edges);
+        for (int round = 0; round < 6; ++round) {
+            std::vector<double> source(n), sink(n);
+            std::vector<char> active(n);
+            for (int i = 0; i < n; ++i) {
+                source[i] = u(rng) < 0.3 ? 0.0 : u(rng);
+                sink[i] = u(rng);
+                active[i] = round == 0 || u(rng) < 0.7;
+            }
+            auto energy = [&](unsigned mask) {  // bit i: node i on the source side
+                double e = 0;
+                for (int i = 0; i < n; ++i)
+                    if (active[i]) e += (mask >> i & 1) ? sink[i] : source[i];
+                for (const CutEdge& x : edges)
+                    if (active[x.a] && active[x.b] && ((mask >> x.a & 1) != (mask >> x.b & 1))) e += x.weight;
+                return e;
+            };
+            double best = 1e300;
+            for (unsigned mask = 0; mask < (1u << n); ++mask) {
+                bool ok = true;
+                for (int i = 0; i < n; ++i) ok = ok && (active[i] || !(mask >> i & 1));
+                if (ok) best = std::min(best, energy(mask));
+            }
+            double value = 0;
+            const std::vector<bool> side = graph.cut(source, sink, active, &value);
+            unsigned mask = 0;
+            for (int i = 0; i < n; ++i) {
+                if (!active[i]) QVERIFY(!side[i]);
+                if (side[i]) mask |= 1u << i;
+            }
+            QVERIFY2(std::abs(energy(mask) - best) < 1e-9, qPrintable(QString("%1 vs %2").arg(energy(mask)).arg(best)));
+            QVERIFY(std::abs(value - best) < 1e-9);
+            if (round == 0) QCOMPARE(side, minCut(source, sink, edges));
+        }
+    }
+
+    void localScribbleBesideTheStrokesOfASmallDrawing()
+    {
+        // A 280 px drawing (σ_local = 10 px at 1200 px is 2.3 px here): two bundles drawn far apart in time, a
+        // global scribble on one and a local scribble 7 px beside the other. Proximity counts from the
+        // scribble's own offset, so the local one claims its bundle; a stroke 40 px further stays out.
+        std::vector<Stroke> s;
+        auto line = [](double x, double t0) {
+            Stroke st;
+            for (int k = 0; k <= 40; ++k) {
+                st.points.emplace_back(x, 40 + 200.0 * k / 40);
+                st.time.push_back(t0 + 10.0 * k);
+            }
+            st.width.assign(st.points.size(), 1.0);
+            return st;
+        };
+        for (int k = 0; k < 3; ++k) s.push_back(line(40 + 2 * k, 1000.0 * k));
+        for (int k = 0; k < 3; ++k) s.push_back(line(150 + 2 * k, 20000 + 1000.0 * k));
+        s.push_back(line(194, 60000));
+        SmartScribbles solver(graphFromStrokes(std::move(s), 280, 280, 1e-6));
+        Stroke a = line(41, 0), h = line(145, 0);
+        a.time.clear();
+        h.time.clear();
+        solver.addScribble(a, "a");
+        solver.addScribble(h, "hand", Locality::Local);
+        const auto labels = strokeLabels(solver.solve());
+        for (int k = 0; k < 3; ++k) QCOMPARE(labels[k], std::string("a"));
+        for (int k = 3; k < 6; ++k) QCOMPARE(labels[k], std::string("hand"));
+        QVERIFY(labels[6] != "hand");
     }
 
     void incrementalEqualsFreshAndIsDeterministic()

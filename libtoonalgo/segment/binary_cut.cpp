@@ -11,96 +11,137 @@
 namespace toonalgo {
 namespace {
 
-struct ArcProps {
-    double capacity = 0;
-};
 // A compressed sparse row graph: built in one pass from an edge list, compact and cache-friendly
 // (an adjacency_list of vectors spends most of a million-pixel LazyBrush solve allocating).
-using Graph = boost::compressed_sparse_row_graph<boost::directedS, boost::no_property, ArcProps>;
+using Graph = boost::compressed_sparse_row_graph<boost::directedS>;
 using Arc = boost::graph_traits<Graph>::edge_descriptor;
 
 }  // namespace
 
-std::vector<bool> minCut(const std::vector<double>& source, const std::vector<double>& sink, const std::vector<CutEdge>& edges,
-                         double* cutValue)
-{
-    const int n = static_cast<int>(source.size());
-    if (sink.size() != source.size()) throw Error("minCut: source and sink weights differ in size");
-    const int s = n, t = n + 1;
+struct CutGraph::Impl {
+    int n = 0;
+    Graph g;
+    std::vector<double> weight;           // per CSR arc: the edge's weight (terminal arcs: 0, set per cut)
+    std::vector<int> from, to;            // per CSR arc
+    std::vector<size_t> sourceArc, sinkArc;  // per node: CSR index of s → i and of i → t
+    std::vector<Arc> reverse;
+    mutable std::vector<double> capacity, residual;
+    mutable std::vector<Arc> predecessor;
+    mutable std::vector<boost::default_color_type> color;
+    mutable std::vector<long> distance;
+};
 
-    // Directed arcs with their capacities; every arc has its reverse (capacity 0 for terminal links).
-    std::vector<std::pair<int, int>> arcs;
-    std::vector<double> caps;
-    arcs.reserve(2 * (edges.size() + source.size()));
-    caps.reserve(arcs.capacity());
-    auto addPair = [&](int a, int b, double c, double rc) {
-        arcs.emplace_back(a, b);
-        caps.push_back(c);
-        arcs.emplace_back(b, a);
-        caps.push_back(rc);
-    };
-    double constant = 0;
-    for (int i = 0; i < n; ++i) {
-        // Only the difference matters for the cut; the common part is a constant of the energy.
-        const double common = std::min(source[i], sink[i]);
-        constant += common;
-        if (source[i] - common > 0) addPair(s, i, source[i] - common, 0);
-        if (sink[i] - common > 0) addPair(i, t, sink[i] - common, 0);
-    }
+CutGraph::CutGraph(int n, const std::vector<CutEdge>& edges) : d_(std::make_unique<Impl>())
+{
+    d_->n = n;
+    const int s = n, t = n + 1;
     // Merge parallel edges so that every arc has exactly one reverse.
     std::vector<CutEdge> merged;
     merged.reserve(edges.size());
-    for (const CutEdge& e : edges)
+    for (const CutEdge& e : edges) {
+        if (e.a < 0 || e.b < 0 || e.a >= n || e.b >= n) throw Error("minCut: edge node out of range");
         if (e.weight > 0 && e.a != e.b) merged.push_back({std::min(e.a, e.b), std::max(e.a, e.b), e.weight});
-    if (!std::is_sorted(merged.begin(), merged.end(), [](const CutEdge& x, const CutEdge& y) { return x.a != y.a ? x.a < y.a : x.b < y.b; }))
-        std::sort(merged.begin(), merged.end(), [](const CutEdge& x, const CutEdge& y) { return x.a != y.a ? x.a < y.a : x.b < y.b; });
-    for (size_t k = 0; k < merged.size(); ++k) {
-        double w = merged[k].weight;
-        while (k + 1 < merged.size() && merged[k + 1].a == merged[k].a && merged[k + 1].b == merged[k].b) w += merged[++k].weight;
-        addPair(merged[k].a, merged[k].b, w, w);
     }
-
-    // CSR sorts the arcs by source; carry each arc's capacity along as its bundled property.
-    std::vector<ArcProps> props(caps.size());
-    for (size_t k = 0; k < caps.size(); ++k) props[k].capacity = caps[k];
-    Graph g(boost::edges_are_unsorted_multi_pass, arcs.begin(), arcs.end(), props.begin(), static_cast<size_t>(n + 2));
-    const auto edgeIndex = boost::get(boost::edge_index, g);
-    const size_t m = boost::num_edges(g);
-    std::vector<double> capacity(m), residual(m);
-    std::vector<Arc> reverse(m);
-    for (auto [e, end] = boost::edges(g); e != end; ++e) capacity[get(edgeIndex, *e)] = g[*e].capacity;
-    auto findArc = [&](int from, int to) {
-        for (auto [e, end] = boost::out_edges(static_cast<size_t>(from), g); e != end; ++e)
-            if (static_cast<int>(boost::target(*e, g)) == to) return *e;
-        throw Error("minCut: missing reverse arc");
+    auto less = [](const CutEdge& x, const CutEdge& y) { return x.a != y.a ? x.a < y.a : x.b < y.b; };
+    if (!std::is_sorted(merged.begin(), merged.end(), less)) std::sort(merged.begin(), merged.end(), less);
+    std::vector<std::pair<int, int>> arcs;
+    std::vector<double> w;
+    arcs.reserve(2 * merged.size() + 4 * static_cast<size_t>(n));
+    w.reserve(arcs.capacity());
+    auto addPair = [&](int a, int b, double c) {
+        arcs.emplace_back(a, b);
+        arcs.emplace_back(b, a);
+        w.push_back(c);
+        w.push_back(c);
     };
-    // Reverse arcs: search the short adjacency of the non-terminal end only.
-    for (int u = 0; u < n; ++u)
-        for (auto [e, end] = boost::out_edges(static_cast<size_t>(u), g); e != end; ++e) {
-            const int v = static_cast<int>(boost::target(*e, g));
-            if (v < n) reverse[get(edgeIndex, *e)] = findArc(v, u);
-        }
-    for (int term : {s, t})
-        for (auto [e, end] = boost::out_edges(static_cast<size_t>(term), g); e != end; ++e) {
-            const int u = static_cast<int>(boost::target(*e, g));
-            const Arc back = findArc(u, term);
-            reverse[get(edgeIndex, *e)] = back;
-            reverse[get(edgeIndex, back)] = *e;
-        }
+    for (int i = 0; i < n; ++i) {
+        addPair(s, i, 0);  // arcs 2k and 2k + 1 are each other's reverse
+        addPair(i, t, 0);
+    }
+    for (size_t k = 0; k < merged.size(); ++k) {
+        double sum = merged[k].weight;
+        while (k + 1 < merged.size() && merged[k + 1].a == merged[k].a && merged[k + 1].b == merged[k].b) sum += merged[++k].weight;
+        addPair(merged[k].a, merged[k].b, sum);
+    }
+    // Counting sort of the arcs by source (CSR's order), so the graph is built without a general sort.
+    const size_t m = arcs.size();
+    std::vector<size_t> offset(n + 3, 0), pos(m);
+    for (const auto& a : arcs) ++offset[a.first + 1];
+    for (int v = 0; v < n + 2; ++v) offset[v + 1] += offset[v];
+    for (size_t k = 0; k < m; ++k) pos[k] = offset[arcs[k].first]++;
+    std::vector<std::pair<int, int>> sorted(m);
+    d_->weight.resize(m);
+    d_->from.resize(m);
+    d_->to.resize(m);
+    for (size_t k = 0; k < m; ++k) {
+        sorted[pos[k]] = arcs[k];
+        d_->weight[pos[k]] = w[k];
+        d_->from[pos[k]] = arcs[k].first;
+        d_->to[pos[k]] = arcs[k].second;
+    }
+    d_->g = Graph(boost::edges_are_sorted, sorted.begin(), sorted.end(), static_cast<size_t>(n + 2));
+    const Graph& g = d_->g;
+    const auto edgeIndex = boost::get(boost::edge_index, g);
+    std::vector<Arc> byIndex(m);
+    for (auto [e, end] = boost::edges(g); e != end; ++e) byIndex[get(edgeIndex, *e)] = *e;
+    d_->reverse.resize(m);
+    for (size_t k = 0; k < m; ++k) d_->reverse[pos[k]] = byIndex[pos[k ^ 1]];
+    d_->sourceArc.resize(n);
+    d_->sinkArc.resize(n);
+    for (int i = 0; i < n; ++i) {
+        d_->sourceArc[i] = pos[4 * static_cast<size_t>(i)];  // arc tags 4i (s → i) and 4i + 2 (i → t)
+        d_->sinkArc[i] = pos[4 * static_cast<size_t>(i) + 2];
+    }
+    d_->capacity.resize(m);
+    d_->residual.resize(m);
+    d_->predecessor.resize(n + 2);
+    d_->color.resize(n + 2);
+    d_->distance.resize(n + 2);
+}
 
-    std::vector<Arc> predecessor(n + 2);
-    std::vector<boost::default_color_type> color(n + 2);
-    std::vector<long> distance(n + 2);
+CutGraph::~CutGraph() = default;
+CutGraph::CutGraph(CutGraph&&) noexcept = default;
+int CutGraph::nodes() const { return d_->n; }
+
+std::vector<bool> CutGraph::cut(const std::vector<double>& source, const std::vector<double>& sink, const std::vector<char>& active,
+                                double* cutValue) const
+{
+    const int n = d_->n, s = n, t = n + 1;
+    if (source.size() != static_cast<size_t>(n) || sink.size() != source.size()) throw Error("minCut: source and sink weights differ in size");
+    if (!active.empty() && active.size() != source.size()) throw Error("minCut: active mask differs in size");
+    auto on = [&](int i) { return i >= n || active.empty() || active[i]; };
+    // Terminal arcs are 0 except where set below; an edge takes part when both its ends do.
+    for (size_t k = 0; k < d_->weight.size(); ++k) d_->capacity[k] = on(d_->from[k]) && on(d_->to[k]) ? d_->weight[k] : 0.0;
+    double constant = 0;
+    for (int i = 0; i < n; ++i) {
+        if (!on(i)) continue;
+        // Only the difference matters for the cut; the common part is a constant of the energy.
+        const double common = std::min(source[i], sink[i]);
+        constant += common;
+        d_->capacity[d_->sourceArc[i]] = source[i] - common;
+        d_->capacity[d_->sinkArc[i]] = sink[i] - common;
+    }
+    const Graph& g = d_->g;
+    const auto edgeIndex = boost::get(boost::edge_index, g);
     const auto vertexIndex = boost::get(boost::vertex_index, g);
+    std::fill(d_->residual.begin(), d_->residual.end(), 0.0);
     const double flow = boost::boykov_kolmogorov_max_flow(
-        g, boost::make_iterator_property_map(capacity.begin(), edgeIndex), boost::make_iterator_property_map(residual.begin(), edgeIndex),
-        boost::make_iterator_property_map(reverse.begin(), edgeIndex), boost::make_iterator_property_map(predecessor.begin(), vertexIndex),
-        boost::make_iterator_property_map(color.begin(), vertexIndex), boost::make_iterator_property_map(distance.begin(), vertexIndex),
+        g, boost::make_iterator_property_map(d_->capacity.begin(), edgeIndex), boost::make_iterator_property_map(d_->residual.begin(), edgeIndex),
+        boost::make_iterator_property_map(d_->reverse.begin(), edgeIndex),
+        boost::make_iterator_property_map(d_->predecessor.begin(), vertexIndex),
+        boost::make_iterator_property_map(d_->color.begin(), vertexIndex), boost::make_iterator_property_map(d_->distance.begin(), vertexIndex),
         vertexIndex, s, t);
     if (cutValue) *cutValue = flow + constant;
     std::vector<bool> side(n);
-    for (int i = 0; i < n; ++i) side[i] = color[i] == color[s];
+    for (int i = 0; i < n; ++i) side[i] = on(i) && d_->color[i] == d_->color[s];
     return side;
+}
+
+std::vector<bool> minCut(const std::vector<double>& source, const std::vector<double>& sink, const std::vector<CutEdge>& edges,
+                         double* cutValue)
+{
+    if (sink.size() != source.size()) throw Error("minCut: source and sink weights differ in size");
+    return CutGraph(static_cast<int>(source.size()), edges).cut(source, sink, {}, cutValue);
 }
 
 }  // namespace toonalgo

@@ -26,7 +26,18 @@ ScribbleParams ScribbleParams::calibrated()
     p.sigmaDirData = 0.05;
     p.sigmaCurvData = 0.0625;
     p.timeFloor = 0;
+    // B: 1e-4 … 1e-3 let a local scribble spread over the parallel strokes beside it (Fig. 5.3, the locality
+    // tests); 0.05 keeps it local. A local scribble drawn beside its strokes reaches them through its offset.
     p.background = 0.05;
+    p.scribbleOffset = true;
+    // Stroke window ties (dev half, 1024 + 2048 px: simple 0.967 → 0.983, partial 0.969 → 1.000, several
+    // 0.851 → 0.882; StrokeStrip within 0.01 of no window). Weight 3 or σ 150 px gain clutter but lose 0.02–0.06
+    // on StrokeStrip's real sketches.
+    p.strokeWindow = 4;
+    p.windowWeight = 1;
+    p.sigmaCentroid = 80;
+    // Rough scribbles' directions over ±2 segments (dev half, 1024 + 2048 px: partial 0.964 → 1.000).
+    p.scribbleDirectionWindow = 2;
     return p;
 }
 
@@ -46,10 +57,14 @@ void ScribbleParams::set(const std::string& name, double v)
         {"sigma_dir_data", &sigmaDirData}, {"sigma_curv_data", &sigmaCurvData}, {"background", &background},
         {"segment_length", &segmentLength}, {"speed_alpha", &speedAlpha}, {"speed_beta", &speedBeta},
         {"min_weight", &minWeight}, {"reference_artboard", &referenceArtboard}, {"time_floor", &timeFloor},
-        {"fallback", &fallback}, {"sigma_time_data", &sigmaTimeData},
+        {"fallback", &fallback}, {"sigma_time_data", &sigmaTimeData}, {"window_weight", &windowWeight},
+        {"sigma_centroid", &sigmaCentroid}, {"sigma_window_time", &sigmaWindowTime},
     };
     if (!(v >= 0) || !std::isfinite(v)) throw Error("segmentation parameter '" + name + "' must be a non-negative number");
     if (name == "max_neighbours") { maxNeighbours = static_cast<int>(v); }
+    else if (name == "stroke_window") { strokeWindow = static_cast<int>(v); }
+    else if (name == "scribble_offset") { scribbleOffset = v != 0; }
+    else if (name == "scribble_direction_window") { scribbleDirectionWindow = static_cast<int>(v); }
     else if (name == "curvature_window") { curvatureWindow = static_cast<int>(v); }
     else if (name == "use_time") { useTime = v != 0; }
     else if (name == "normalised") { normalised = v != 0; }
@@ -68,7 +83,8 @@ std::vector<std::string> ScribbleParams::names()
     return {"lambda", "sigma_prox_smooth", "sigma_dir_smooth", "sigma_time_smooth", "sigma_curv_smooth", "sigma_prox_local",
             "sigma_prox_global", "sigma_dir_data", "sigma_curv_data", "background", "segment_length", "curvature_window",
             "speed_alpha", "speed_beta", "max_neighbours", "min_weight", "use_time", "reference_artboard", "normalised",
-            "time_floor", "always_background", "drawing_order_ties", "fallback", "sigma_time_data"};
+            "time_floor", "always_background", "drawing_order_ties", "fallback", "sigma_time_data", "stroke_window", "window_weight",
+            "sigma_centroid", "sigma_window_time", "scribble_direction_window", "scribble_offset"};
 }
 
 }  // namespace toonalgo

@@ -27,6 +27,7 @@ struct SmartScribbles::Impl {
     std::vector<Segment> segments;
     std::unique_ptr<PointKdTree> tree;  // over segment midpoints
     std::vector<CutEdge> edges;  // i < j, unique
+    std::unique_ptr<CutGraph> graph;  // the max-flow structure over `edges`, reused by every cut
 
     struct Scribble {
         std::string label;
@@ -59,7 +60,7 @@ SmartScribbles::SmartScribbles(const StrokeGraph& drawing, ScribbleParams params
 {
     if (artboard <= 0) artboard = std::max({drawing.canvasWidth, drawing.canvasHeight, 1.0});
     d_->scale = artboard / params.referenceArtboard;
-    for (double* px : {&params.sigmaProxSmooth, &params.sigmaProxLocal, &params.sigmaProxGlobal, &params.segmentLength})
+    for (double* px : {&params.sigmaProxSmooth, &params.sigmaProxLocal, &params.sigmaProxGlobal, &params.segmentLength, &params.sigmaCentroid})
         *px *= d_->scale;
     if (params.sigmaProxLocal > params.sigmaProxGlobal) std::swap(params.sigmaProxLocal, params.sigmaProxGlobal);
     d_->p = params;
@@ -101,7 +102,7 @@ SmartScribbles::SmartScribbles(const StrokeGraph& drawing, ScribbleParams params
     // segments of a dense, overdrawn area lie within a few px, so without this tie hatching drawn right after
     // its outline would not be connected to it at all (the seed's graph is dense: every pair is a neighbour).
     std::vector<std::pair<int, int>> order;  // (first, last) segment of each stroke, by start time
-    if (params.drawingOrderTies) {
+    if (params.drawingOrderTies || params.strokeWindow > 0) {
         for (size_t i = 0; i < n;) {
             size_t j = i;
             while (j + 1 < n && seg[j + 1].stroke == seg[i].stroke) ++j;
@@ -111,11 +112,24 @@ SmartScribbles::SmartScribbles(const StrokeGraph& drawing, ScribbleParams params
         std::stable_sort(order.begin(), order.end(), [&](const auto& x, const auto& y) { return seg[x.first].time < seg[y.first].time; });
     }
     std::vector<std::pair<int, int>> orderPairs;
-    for (size_t k = 0; k + 1 < order.size(); ++k)
+    for (size_t k = 0; params.drawingOrderTies && k + 1 < order.size(); ++k)
         orderPairs.emplace_back(std::min(order[k].second, order[k + 1].first), std::max(order[k].second, order[k + 1].first));
     std::sort(orderPairs.begin(), orderPairs.end());
-    std::sort(pairs.begin(), pairs.end());
-    pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+    {
+        // Sorted and unique by a counting sort on the first index (each row then holds a few dozen pairs).
+        std::vector<size_t> start(n + 1, 0);
+        for (const auto& pr : pairs) ++start[pr.first + 1];
+        for (size_t i = 0; i < n; ++i) start[i + 1] += start[i];
+        std::vector<std::pair<int, int>> sorted(pairs.size());
+        std::vector<size_t> fill(start.begin(), start.end() - 1);
+        for (const auto& pr : pairs) sorted[fill[pr.first]++] = pr;
+        pairs.clear();
+        for (size_t i = 0; i < n; ++i) {
+            const auto first = sorted.begin() + static_cast<std::ptrdiff_t>(start[i]), last = sorted.begin() + static_cast<std::ptrdiff_t>(start[i + 1]);
+            std::sort(first, last);
+            pairs.insert(pairs.end(), first, std::unique(first, last));
+        }
+    }
     for (const auto& [a, b] : pairs) {
         const bool consecutive = seg[a].stroke == seg[b].stroke && (b == a + 1 || drawing.stroke(seg[a].stroke).closed);
         const double w = d_->smoothness(seg[a], seg[b]);
@@ -136,6 +150,28 @@ SmartScribbles::SmartScribbles(const StrokeGraph& drawing, ScribbleParams params
         const double w = d_->orderTie(seg[a], seg[b]);
         if (w >= params.minWeight) d_->edges.push_back({a, b, w});
     }
+    // Stroke window: each stroke tied to the next few strokes drawn when they were drawn around the same place
+    // (centroids close): a part drawn completely before the next keeps its inner strokes with its outline.
+    if (params.strokeWindow > 0 && !order.empty()) {
+        struct Info { int first, last; Vec2 centroid; double start, end; };
+        std::vector<Info> info;
+        for (const auto& [a, b] : order) {
+            Vec2 c(0, 0);
+            for (int i = a; i <= b; ++i) c += seg[i].p;
+            info.push_back({a, b, c / (b - a + 1), seg[a].time, seg[b].time});
+        }
+        const double windowTime = params.sigmaWindowTime > 0 ? params.sigmaWindowTime : params.sigmaTimeSmooth;
+        for (size_t k = 0; k < info.size(); ++k)
+            for (size_t m = k + 1; m < std::min(info.size(), k + 1 + static_cast<size_t>(params.strokeWindow)); ++m) {
+                const Info &x = info[k], &y = info[m];
+                const double w = params.windowWeight * falloff(std::max(0.0, y.start - x.end), windowTime) *
+                                 falloff((x.centroid - y.centroid).norm(), params.sigmaCentroid) / 3;
+                if (w < params.minWeight) continue;
+                for (double f : {1.0 / 6, 0.5, 5.0 / 6})  // three ties along each stroke, so the whole stroke follows
+                    d_->edges.push_back({x.first + static_cast<int>(f * (x.last - x.first)), y.first + static_cast<int>(f * (y.last - y.first)), w});
+            }
+    }
+    d_->graph = std::make_unique<CutGraph>(static_cast<int>(n), d_->edges);
     reportProgress(progress, 1.0, "neighbourhood");
 }
 
@@ -172,7 +208,17 @@ int SmartScribbles::addScribble(const Stroke& scribble, const std::string& label
     so.length = p.segmentLength;
     so.curvatureWindow = p.curvatureWindow;
     so.radiusCap = p.referenceArtboard * d_->scale;
-    const std::vector<Segment> rs = makeStrokeSegments(scribble, 0, so);
+    std::vector<Segment> rs = makeStrokeSegments(scribble, 0, so);
+    if (p.scribbleDirectionWindow > 0) {
+        // A rough scribble's direction is its chord over ±w segments: the hand's jitter is not its direction.
+        const int w = p.scribbleDirectionWindow, m = static_cast<int>(rs.size());
+        std::vector<Vec2> chord(rs.size());
+        for (int k = 0; k < m; ++k) {
+            const Vec2 v = rs[std::min(m - 1, k + w)].p - rs[std::max(0, k - w)].p;
+            chord[k] = v.norm() > 1e-9 ? Vec2(v.normalized()) : rs[k].d;
+        }
+        for (int k = 0; k < m; ++k) rs[k].d = chord[k];
+    }
     Impl::Scribble s;
     s.label = label;
     s.affinity.assign(d_->segments.size(), 0.0);
@@ -182,15 +228,25 @@ int SmartScribbles::addScribble(const Stroke& scribble, const std::string& label
     // Beyond this distance even a perfect match cannot matter: A < B (seed), A < 1e-3 (normalised).
     const double cutoff = p.normalised ? 1e-3 : p.background;
     const double reach = peak > cutoff ? sigma * std::sqrt(std::log(peak / cutoff)) : 0.0;
+    // A scribble drawn beside its strokes (its median distance to the nearest stroke) claims them as if drawn
+    // on them: proximity counts from that offset, so a local scribble a few px off still reaches its part.
+    double offset = 0;
+    if (p.scribbleOffset && !rs.empty() && !d_->segments.empty()) {
+        std::vector<double> nearest;
+        for (const Segment& r : rs) nearest.push_back(std::sqrt(d_->tree->nearest(r.p, 1).front().second));
+        std::nth_element(nearest.begin(), nearest.begin() + static_cast<std::ptrdiff_t>(nearest.size() / 2), nearest.end());
+        offset = nearest[nearest.size() / 2];
+    }
     std::vector<std::pair<size_t, double>> found;
     std::vector<double> a;
     for (const Segment& r : rs) {
-        d_->tree->within(r.p, reach, found);
+        d_->tree->within(r.p, reach + offset, found);
         a.resize(found.size());
         size_t bestMatch = 0;
         for (size_t k = 0; k < found.size(); ++k) {
             const Segment& i = d_->segments[found[k].first];
-            a[k] = peak * std::exp(-found[k].second / (sigma * sigma)) * falloff(1.0 - std::abs(i.d.dot(r.d)), p.sigmaDirData) *
+            const double d = std::max(0.0, std::sqrt(found[k].second) - offset);
+            a[k] = peak * std::exp(-(d * d) / (sigma * sigma)) * falloff(1.0 - std::abs(i.d.dot(r.d)), p.sigmaDirData) *
                    falloff((i.curvature - r.curvature).norm(), p.sigmaCurvData);  // eq. 5.5, 5.6
             if (a[k] > a[bestMatch]) bestMatch = k;
         }
@@ -269,31 +325,23 @@ Labeling SmartScribbles::solve() const
     for (int l = 1; l < L; ++l) order.push_back(l);
     if (out.backgroundActive) order.push_back(0);
     out.segmentLabel.assign(n, order.back());
-    std::vector<int> active(n);
-    for (size_t i = 0; i < n; ++i) active[i] = static_cast<int>(i);
-    std::vector<int> local(n, -1);
-    for (size_t k = 0; k + 1 < order.size() && !active.empty(); ++k) {
+    std::vector<char> active(n, 1);  // segments not labelled yet
+    std::vector<double> source(n, 0.0), sink(n, 0.0);
+    for (size_t k = 0; k + 1 < order.size(); ++k) {
         const int label = order[k];
-        for (size_t m = 0; m < active.size(); ++m) local[active[m]] = static_cast<int>(m);
-        std::vector<double> source(active.size()), sink(active.size());
-        for (size_t m = 0; m < active.size(); ++m) {
-            const int i = active[m];
+        for (size_t i = 0; i < n; ++i) {
+            if (!active[i]) continue;
             double rest = 0;
             for (size_t r = k + 1; r < order.size(); ++r) rest = std::max(rest, A[order[r]][i]);
-            source[m] = p.lambda * A[label][i];  // w_il = λ(1 − D_i(l)) = λ·A_l(i)
-            sink[m] = p.lambda * rest;
+            source[i] = p.lambda * A[label][i];  // w_il = λ(1 − D_i(l)) = λ·A_l(i)
+            sink[i] = p.lambda * rest;
         }
-        std::vector<CutEdge> edges;
-        for (const CutEdge& e : d_->edges)
-            if (local[e.a] >= 0 && local[e.b] >= 0) edges.push_back({local[e.a], local[e.b], e.weight});
-        const std::vector<bool> side = minCut(source, sink, edges);
-        std::vector<int> remaining;
-        for (size_t m = 0; m < active.size(); ++m) {
-            if (side[m]) out.segmentLabel[active[m]] = label;
-            else remaining.push_back(active[m]);
-        }
-        for (int i : active) local[i] = -1;
-        active.swap(remaining);
+        const std::vector<bool> side = d_->graph->cut(source, sink, active);
+        for (size_t i = 0; i < n; ++i)
+            if (side[i]) {
+                out.segmentLabel[i] = label;
+                active[i] = 0;
+            }
     }
 
     // E(φ) (eq. 5.1) and the majority label of every stroke by arc length.

@@ -63,6 +63,12 @@ struct ScribbleParams {
     double sigmaTimeData = 0;  // ms; > 0: each scribble segment takes the time of its best-matching stroke
                                // segment, and its affinity falls off with δ(time − that time, σ) (0: off)
     bool drawingOrderTies = false;  // the end of each stroke tied to the start of the next one drawn (δ prox · δ time)
+    int strokeWindow = 0;      // > 0: each stroke is also tied to the next strokeWindow strokes drawn, with weight
+    double windowWeight = 1;   // windowWeight·δ(pause, σ_time smooth)·δ(|centroid_a − centroid_b|, sigmaCentroid):
+    double sigmaCentroid = 150;  // px; strokes drawn one after the other around the same place are one part
+    double sigmaWindowTime = 0;  // ms: the pause's σ in the window ties (0: σ_time smooth)
+    bool scribbleOffset = false;  // proximity to a scribble counts from its median distance to the nearest stroke
+    int scribbleDirectionWindow = 0;  // > 0: a scribble segment's direction is its chord over ± this many segments
     double fallback = 0;       // affinity floor f·σ_g/(σ_g + d) to each label's nearest scribble (d px):
                                // strokes no scribble reaches take the label of the nearest one
 
