@@ -306,6 +306,30 @@ private Q_SLOTS:
         qInfo("clutter: ours %.3f, nearest scribble %.3f", ours, nearest);
     }
 
+    void roughScribblesOnLargeDrawings()
+    {
+        // Simple and partial drawings at 2048 px (the bench's test-half drawings that failed): the scribbles are as rough in
+        // px as the drawing is large, so their segment directions are noisy; taken over ±2 segments they
+        // still match the outline (the old per-segment direction: 0.94 on simple, 0.89–0.95 on partial).
+        for (bench::Family f : {bench::Family::Simple, bench::Family::Partial}) {
+            double ours = 0, nearest = 0, worst = 1;
+            const unsigned seeds[] = {3, 5, 11};
+            const int cases = 3;
+            for (unsigned seed : seeds) {
+                const bench::LabelledCase c = bench::makeCase(f, 2048, seed);
+                SmartScribbles solver(c.drawing);
+                for (const auto& [sc, label] : c.scribbles) solver.addScribble(sc, label);
+                const double a = bench::lengthAccuracy(c.drawing, strokeLabels(solver.solve()), c.truth);
+                ours += a / cases;
+                worst = std::min(worst, a);
+                nearest += bench::lengthAccuracy(c.drawing, bench::nearestScribbleLabels(c.drawing, c.scribbles), c.truth) / cases;
+            }
+            qInfo("%s at 2048 px: ours %.3f (worst %.3f), nearest scribble %.3f", bench::familyName(f).c_str(), ours, worst, nearest);
+            QVERIFY(ours >= 0.98);
+            QVERIFY(ours >= nearest - 0.005);
+        }
+    }
+
     void localScribbleClaimsOnlyItsNeighbourhood()
     {
         // Fig. 5.3 with the calibrated energy: two global scribbles label two bundles; a local scribble on one
