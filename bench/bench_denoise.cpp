@@ -230,10 +230,12 @@ int main(int argc, char** argv)
         if (std::string(argv[i]) == "--split") split = argv[i + 1];
         if (std::string(argv[i]) == "--pictures") pictures = argv[i + 1];
     }
-    if (mode == "families" && argc > 2) return runDenoiseFamilies(argv[2], std::max(3, frames), split, pictures, max);
+    bool spiral = false;  // the spiral placement of before (NoiseParams::followRegisteredPath = false)
+    for (int i = 1; i < argc; ++i) spiral = spiral || std::string(argv[i]) == "--spiral";
+    if (mode == "families" && argc > 2) return runDenoiseFamilies(argv[2], std::max(3, frames), split, pictures, max, spiral);
     if (mode == "quality" && argc > 2) return quality(argv[2], max > 0 ? max : 5, std::max(3, frames));
     if (mode == "speed" && argc > 2) return speed(argv[2]);
     std::fprintf(stderr, "usage: bench_denoise quality ICON_DIR [--max N] [--frames F] | families ICON_DIR [--frames F] [--split dev|test|all]"
-                         " [--pictures DIR] | speed ICON_DIR\n");
+                         " [--pictures DIR] [--spiral] | speed ICON_DIR\n");
     return 2;
 }

@@ -111,8 +111,10 @@ std::vector<fs::path> familyIcons(const std::string& dir)
 
 }  // namespace
 
-int runDenoiseFamilies(const std::string& dir, int frameCount, const std::string& split, const std::string& pictures, int maxIcons)
+int runDenoiseFamilies(const std::string& dir, int frameCount, const std::string& split, const std::string& pictures, int maxIcons, bool spiralPlacement)
 {
+    NoiseParams oursParams;
+    oursParams.followRegisteredPath = !spiralPlacement;
     std::vector<fs::path> icons = familyIcons(dir);
     if (maxIcons > 0 && static_cast<int>(icons.size()) > maxIcons) icons.resize(maxIcons);
     const std::map<std::string, Rigid> motions = {{"turn", {0.6, Vec2(80, 30)}}, {"large", {1.2, Vec2(160, 60)}}};
@@ -149,7 +151,7 @@ int runDenoiseFamilies(const std::string& dir, int frameCount, const std::string
             const std::vector<StrokeGraph> nfLiteral = noiseFree(frames, literal);
             const Measure lit = score(nfLiteral);
             LevelParams lp;
-            const std::vector<StrokeGraph> nf = noiseFree(frames, NoiseParams{}, {}, &lp.jitter);
+            const std::vector<StrokeGraph> nf = noiseFree(frames, oursParams, {}, &lp.jitter);
             std::vector<Measure> ours;
             LevelReport report;
             std::vector<StrokeGraph> one;

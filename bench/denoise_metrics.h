@@ -33,4 +33,5 @@ inline Vec2 inverse(const Motion& m, const Vec2& q, double tau)
 }  // namespace toonalgo::bench
 
 // The issue-15 families mode (bench/denoise_families.cpp).
-int runDenoiseFamilies(const std::string& iconDir, int frames, const std::string& split, const std::string& picturesDir, int maxIcons);
+int runDenoiseFamilies(const std::string& iconDir, int frames, const std::string& split, const std::string& picturesDir, int maxIcons,
+                       bool spiralPlacement = false);

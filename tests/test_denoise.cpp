@@ -207,6 +207,39 @@ private Q_SLOTS:
         QCOMPARE(spiralBlend(a, b, 1.0), b);
     }
 
+    void bulgeFollowsTheRegisteredPath()
+    {
+        // A stroke that moves (60, 0) px, then (0, 60) px, over two frame steps (constant fields): the
+        // spiral between its ends runs straight, through (30, 30) at t = 0.5; the registered path passes
+        // (60, 0) there. The bulge t(1 − t)·D fit on that frame is D = (120, −120), so the frame at
+        // t = 0.5 lies on the path, and t = 0, 1 stay the ends exactly.
+        auto constant = [](const Vec2& d) {
+            MotionField m;
+            m.spacing = 1000;
+            m.cols = m.rows = 2;
+            m.displacement.assign(4, d);
+            m.active.assign(4, 1);
+            return m;
+        };
+        const std::vector<MotionField> steps = {constant(Vec2(60, 0)), constant(Vec2(0, 60))};
+        StrokeTracks tracks;
+        StrokeTrack tr;
+        tr.start = {Vec2(100, 100), Vec2(105, 102), Vec2(110, 100)};
+        for (const Vec2& p : tr.start) tr.end.push_back(p + Vec2(60, 60));
+        tr.widthStart = tr.widthEnd = {2, 2, 2};
+        tracks.tracks.push_back(tr);
+        const std::vector<Vec2> bulges = pathBulges(tracks, steps.data(), 2, {0.5});
+        QCOMPARE(bulges.size(), size_t(1));
+        QVERIFY2((bulges[0] - Vec2(120, -120)).norm() < 1e-9, qPrintable(QString("D = (%1, %2)").arg(bulges[0].x()).arg(bulges[0].y())));
+        const StrokeGraph mid = trackFrame(tracks, 0.5, 400, 400, &bulges);
+        QCOMPARE(mid.strokeCount(), 1);
+        for (size_t k = 0; k < tr.start.size(); ++k) QVERIFY((mid.stroke(0).points[k] - (tr.start[k] + Vec2(60, 0))).norm() < 1e-9);
+        const StrokeGraph straight = trackFrame(tracks, 0.5, 400, 400);
+        QVERIFY((straight.stroke(0).points[0] - Vec2(130, 130)).norm() < 1e-9);  // the spiral (here a line)
+        QCOMPARE(trackFrame(tracks, 0.0, 400, 400, &bulges).stroke(0).points, tr.start);
+        QCOMPARE(trackFrame(tracks, 1.0, 400, 400, &bulges).stroke(0).points, tr.end);
+    }
+
     void closedShapeDrawnInPassesThatChangeCount()
     {
         // A ring and a rounded box outline (closed strokes), turning and sliding over 15 frames, every

@@ -158,6 +158,71 @@ Polyline spiralBlend(const Polyline& a, const Polyline& b, double t)
     return out;
 }
 
+namespace {
+
+// The least-squares similarity z·p + c of a onto q (same count); a translation for a point-like a.
+void similarityOnto(const Polyline& a, const Polyline& q, Complex& z, Complex& c)
+{
+    const int n = static_cast<int>(a.size());
+    Complex ca(0, 0), cq(0, 0);
+    for (int k = 0; k < n; ++k) { ca += toComplex(a[k]); cq += toComplex(q[k]); }
+    ca /= n;
+    cq /= n;
+    Complex num(0, 0);
+    double den = 0;
+    for (int k = 0; k < n; ++k) {
+        const Complex A = toComplex(a[k]) - ca;
+        num += std::conj(A) * (toComplex(q[k]) - cq);
+        den += std::norm(A);
+    }
+    z = den > 1e-12 ? num / den : Complex(1, 0);
+    c = cq - z * ca;
+}
+
+}  // namespace
+
+Polyline pathBlend(const Polyline& a, const Polyline& b, double t, const MotionField* steps, int count, int at)
+{
+    if (!steps || at <= 0 || at >= count || a.empty()) return spiralBlend(a, b, t);
+    const int n = static_cast<int>(a.size());
+    Polyline q = a, atFrame;
+    for (int s = 0; s < count; ++s) {
+        for (Vec2& p : q) p += steps[s].at(p);
+        if (s + 1 == at) atFrame = q;
+    }
+    Complex z, c, z1, c1;
+    similarityOnto(a, atFrame, z, c);
+    similarityOnto(a, q, z1, c1);
+    Polyline out(n);
+    for (int k = 0; k < n; ++k) {
+        const Complex p = toComplex(a[k]);
+        out[k] = toVec(z * p + c + t * (toComplex(b[k]) - (z1 * p + c1)));
+    }
+    return out;
+}
+
+std::vector<Vec2> pathBulges(const StrokeTracks& tracks, const MotionField* steps, int count, const std::vector<double>& t)
+{
+    std::vector<Vec2> out(tracks.tracks.size(), Vec2(0, 0));
+    if (!steps || count < 2 || static_cast<int>(t.size()) < count - 1) return out;
+    for (size_t i = 0; i < tracks.tracks.size(); ++i) {
+        const StrokeTrack& tr = tracks.tracks[i];
+        if (tr.start.size() < 2) continue;
+        Vec2 num(0, 0);
+        double den = 0;
+        for (int k = 1; k < count; ++k) {
+            const double tk = std::clamp(t[k - 1], 0.0, 1.0), w = tk * (1 - tk);
+            const Polyline path = pathBlend(tr.start, tr.end, tk, steps, count, k), spiral = spiralBlend(tr.start, tr.end, tk);
+            Vec2 offset(0, 0);
+            for (size_t v = 0; v < path.size(); ++v) offset += path[v] - spiral[v];
+            num += w * offset / static_cast<double>(path.size());
+            den += w * w;
+        }
+        if (den > 1e-12) out[i] = num / den;
+    }
+    return out;
+}
+
 StrokeTracks buildTracks(const StrokeGraph& f1, const StrokeGraph& f2, const MotionField& motion, const TrackParams& params)
 {
     StrokeTracks out;
@@ -266,14 +331,17 @@ StrokeTracks buildTracks(const StrokeGraph& f1, const StrokeGraph& f2, const Mot
     return out;
 }
 
-StrokeGraph trackFrame(const StrokeTracks& tracks, double t, double canvasWidth, double canvasHeight)
+StrokeGraph trackFrame(const StrokeTracks& tracks, double t, double canvasWidth, double canvasHeight, const std::vector<Vec2>* bulges)
 {
     std::vector<Stroke> strokes;
-    for (const StrokeTrack& tr : tracks.tracks) {
+    for (size_t i = 0; i < tracks.tracks.size(); ++i) {
+        const StrokeTrack& tr = tracks.tracks[i];
         const bool shown = t >= tr.shownFrom && (t < tr.shownTo || (tr.shownTo >= 1 && t >= 1));
         if (!shown || tr.start.size() < 2) continue;
         Stroke s;
         s.points = spiralBlend(tr.start, tr.end, t);
+        if (bulges && i < bulges->size())
+            for (Vec2& p : s.points) p += t * (1 - t) * (*bulges)[i];
         s.width.resize(s.points.size());
         for (size_t k = 0; k < s.points.size(); ++k) s.width[k] = (1 - t) * tr.widthStart[k] + t * tr.widthEnd[k];
         s.closed = tr.closed;

@@ -171,7 +171,13 @@ std::vector<StrokeGraph> noiseFree(const std::vector<StrokeGraph>& frames, const
                 t[k - ra - 1] = u + c * u * (1 - u);
             }
         }
-        for (int k = ra + 1; k < rb; ++k) out[k] = createInbetween(pair, std::clamp(t[k - ra - 1], 0.0, 1.0));
+        const bool alongPath = chained(ra, rb) && p.followRegisteredPath;
+        const double W = std::max(pair.first.canvasWidth, pair.second.canvasWidth), H = std::max(pair.first.canvasHeight, pair.second.canvasHeight);
+        const std::vector<Vec2> bulges = alongPath ? pathBulges(pair.tracks, &step[ra], rb - ra, t) : std::vector<Vec2>{};
+        for (int k = ra + 1; k < rb; ++k) {
+            const double tk = std::clamp(t[k - ra - 1], 0.0, 1.0);
+            out[k] = alongPath ? trackFrame(pair.tracks, tk, W, H, &bulges) : createInbetween(pair, tk);
+        }
         pairNoise[r] = pair.literal ? 0.0 : pair.tracks.noise;
     });
     if (jitter) {

@@ -51,8 +51,17 @@ struct StrokeTracks {
 StrokeTracks buildTracks(const StrokeGraph& first, const StrokeGraph& second, const MotionField& motion,
                          const TrackParams& params = {});
 
-// The frame at t ∈ [0, 1]: the shown tracks, each along its spiral.
-StrokeGraph trackFrame(const StrokeTracks& tracks, double t, double canvasWidth, double canvasHeight);
+// The frame at t ∈ [0, 1]: the shown tracks, each along its spiral; with `bulges` (one per track, px),
+// track i moved by t(1 − t)·bulges[i] besides (pathBulges).
+StrokeGraph trackFrame(const StrokeTracks& tracks, double t, double canvasWidth, double canvasHeight,
+                       const std::vector<Vec2>* bulges = nullptr);
+
+// Where the spiral departs from the frames' own motion (issue 15). steps[0 … count) take F1 to F2 frame by
+// frame (consecutive registrations, each small); frame k (0 < k < count) is shown at t[k − 1]. Per track:
+// the mean offset, over the frames in between, of the registered placement (pathBlend) from the spiral's,
+// fit as one bulge t(1 − t)·D by least squares — smooth in t like the spiral, zero at its ends, and
+// averaged over frames and vertices, so the registrations' own noise does not become flicker.
+std::vector<Vec2> pathBulges(const StrokeTracks& tracks, const MotionField* steps, int count, const std::vector<double>& t);
 
 struct StrokeCorrespondence {
     int first = -1, second = -1;  // stroke indices in F1 and F2
@@ -68,5 +77,10 @@ std::vector<StrokeCorrespondence> pairEveryStroke(const StrokeGraph& deformedFir
 // Corresponding points a[k] → b[k] at t: the least-squares similarity of a onto b taken along its
 // logarithmic spiral (a^t), plus t times the residual. t = 0 gives a, t = 1 gives b, exactly.
 Polyline spiralBlend(const Polyline& a, const Polyline& b, double t);
+// The same with the placement read from the frames' own motion, at frame `at` of `count` steps:
+// G(a) + t·(b − G₁(a)), G the least-squares similarity of a onto where the first `at` steps take it, G₁
+// onto where all of them do (the spiral is S^t(a) + t·(b − S(a))). Between representative frames far
+// apart it follows the true path where the spiral departs from it, but carries each step's error.
+Polyline pathBlend(const Polyline& a, const Polyline& b, double t, const MotionField* steps, int count, int at);
 
 }  // namespace toonalgo

@@ -57,6 +57,10 @@ struct NoiseParams {
     // (each small) rather than registered in one step; pairs with pins, and the literal preset, register
     // directly.
     bool chainRegistration = true;
+    // Chained intervals: every track's spiral bent by its bulge toward where the consecutive
+    // registrations take it (pathBulges): the spiral between representative frames far apart departs
+    // from the true path (issue 15). false: the spiral alone (the earlier default).
+    bool followRegisteredPath = true;
     RegistrationParams registration;
     InbetweenOptions inbetween;
     std::map<int, std::vector<Pin>> pins;  // by the first frame of a registered pair
