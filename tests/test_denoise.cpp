@@ -292,6 +292,35 @@ private Q_SLOTS:
         for (int k = 0; k < n; ++k) QVERIFY(report.inkDistance[k] <= report.band);
     }
 
+    void jitterIsReadFromConsecutivePairs()
+    {
+        // The same drawing re-sketched (σ = 1.2 px) under a gentle and a large motion: the sketch jitter
+        // noiseFree reads comes from the consecutive registered pairs, so it is the sketches' and not the
+        // motion's — near 1.2 px and within 10 % of each other (the representative pairs, 7 frames
+        // apart, read more noise under the large motion: their registration error grows with it).
+        const Vec2 centre(150, 130);
+        const std::vector<Stroke> lines = {circle(Vec2(110, 130), 40), circle(Vec2(190, 130), 25, 48),
+                                           makeStroke({Vec2(70, 190), Vec2(230, 190)}, 2.5), makeStroke({Vec2(90, 70), Vec2(210, 80)}, 2.5)};
+        std::vector<double> jitter;
+        for (const auto& [angle, shift] : {std::pair<double, Vec2>(0.2, Vec2(20, 8)), std::pair<double, Vec2>(1.0, Vec2(120, 40))}) {
+            const int n = 15;
+            std::vector<StrokeGraph> frames;
+            for (int f = 0; f < n; ++f) {
+                const double tau = f / (n - 1.0);
+                std::vector<Stroke> moved = lines;
+                for (Stroke& s : moved)
+                    for (Vec2& p : s.points) p = centre + Eigen::Rotation2Dd(angle * tau) * (p - centre) + tau * shift;
+                frames.push_back(resketch(graphFromStrokes(moved, 420, 360, 1e-9), roughResketch(300 + f)));
+            }
+            double j = 0;
+            noiseFree(frames, NoiseParams{}, {}, &j);
+            jitter.push_back(j);
+        }
+        qInfo("jitter read: %.3f px (gentle), %.3f px (large); true 1.2 px", jitter[0], jitter[1]);
+        for (double j : jitter) QVERIFY2(j > 0.9 && j < 1.5, qPrintable(QString::number(j)));
+        QVERIFY2(std::abs(jitter[1] / jitter[0] - 1) < 0.1, qPrintable(QString("%1 vs %2").arg(jitter[0]).arg(jitter[1])));
+    }
+
     void strokesThatAppearAndDisappearAreHeldNotDoubled()
     {
         // Three lines in every frame; frames 0–2 have a short extra tick, frames 4–6 another one

@@ -25,6 +25,17 @@ double median(std::vector<double> v)
 
 }  // namespace
 
+double registeredNoise(const StrokeGraph& deformed, const StrokeGraph& target)
+{
+    if (target.strokeCount() == 0) return 0;
+    const StrokeIndex ink(target);
+    std::vector<double> d;
+    for (const Stroke& s : deformed.strokes())
+        for (const Vec2& p : s.points) d.push_back(ink.nearest(p).distance);
+    const double m = median(d);
+    return std::isfinite(m) ? m : 0.0;
+}
+
 double chamferDistance(const StrokeGraph& a, const StrokeGraph& b)
 {
     auto directedMean = [](const StrokeGraph& from, const StrokeGraph& to) {

@@ -136,7 +136,15 @@ std::vector<StrokeGraph> noiseFree(const std::vector<StrokeGraph>& frames, const
     for (size_t r = 0; r + 1 < reps.size(); ++r)
         if (chained(reps[r], reps[r + 1]))
             for (int k = reps[r]; k < reps[r + 1]; ++k) steps.push_back(k);
-    parallelFor(static_cast<int>(steps.size()), [&](int i) { step[steps[i]] = registerFrames(frames[steps[i]], frames[steps[i] + 1], p.registration); });
+    // Each step's registered noise too (the median distance of D(M, F_k)'s vertices to F_k+1's ink): the
+    // sketch jitter is read from these consecutive pairs, each moved little, rather than from the few
+    // representative pairs, whose registration error grows with the motion between them.
+    std::vector<double> stepNoise(steps.size(), 0.0);
+    parallelFor(static_cast<int>(steps.size()), [&](int i) {
+        const int k = steps[i];
+        step[k] = registerFrames(frames[k], frames[k + 1], p.registration);
+        if (jitter) stepNoise[i] = registeredNoise(deformFrame(step[k], frames[k]), frames[k + 1]);
+    });
     std::vector<double> pairNoise(reps.size(), 0.0);
     // The composed motion carries every step's registration error; registering the representative
     // frames once more, after it, leaves only one step's.
@@ -181,13 +189,19 @@ std::vector<StrokeGraph> noiseFree(const std::vector<StrokeGraph>& frames, const
         pairNoise[r] = pair.literal ? 0.0 : pair.tracks.noise;
     });
     if (jitter) {
-        // Registered representative frames differ by their sketches' noise alone (the motion removed).
-        std::vector<double> v;
-        for (double x : pairNoise)
-            if (x > 0) v.push_back(x);
-        std::sort(v.begin(), v.end());
+        // Registered frames differ by their sketches' noise alone (the motion removed): consecutive
+        // pairs where the intervals are chained, else the representative pairs.
+        auto medianOf = [](const std::vector<double>& values) {
+            std::vector<double> v;
+            for (double x : values)
+                if (x > 0) v.push_back(x);
+            std::sort(v.begin(), v.end());
+            return v.empty() ? 0.0 : v[v.size() / 2];
+        };
         constexpr double registeredMedianPerJitter = 0.41;  // fit on bench_denoise's development drawings
-        *jitter = v.empty() ? 0.0 : v[v.size() / 2] / registeredMedianPerJitter;
+        constexpr double stepMedianPerJitter = 0.36;        // the same for consecutive pairs (dev: 0.35–0.37)
+        const double fromSteps = medianOf(stepNoise);
+        *jitter = fromSteps > 0 ? fromSteps / stepMedianPerJitter : medianOf(pairNoise) / registeredMedianPerJitter;
     }
     reportProgress(progress, 1.0, "noise-free sequence");
     return out;

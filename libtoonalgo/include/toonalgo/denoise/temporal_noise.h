@@ -70,8 +70,9 @@ struct NoiseParams {
 std::vector<int> representativeFrames(int frameCount, const NoiseParams& params);
 
 // Phase 1. Representative frames are kept as they are. `progress` sees one step per frame.
-// `jitter`, when given, receives the sketch jitter (px) read from the representative pairs: the median
-// distance of D(M, F1)'s vertices to F2's ink ÷ 0.41, the ratio re-sketched lines give (0 without pairs).
+// `jitter`, when given, receives the sketch jitter (px) read from the registered pairs: the median over
+// consecutive pairs of registeredNoise ÷ 0.36 (chained intervals), else over the representative
+// pairs ÷ 0.41 — the ratios re-sketched lines give (0 without pairs).
 std::vector<StrokeGraph> noiseFree(const std::vector<StrokeGraph>& frames, const NoiseParams& params, const ProgressFn& progress = {},
                                    double* jitter = nullptr);
 
@@ -110,6 +111,9 @@ std::vector<StrokeGraph> reduceNoise(const std::vector<StrokeGraph>& frames, con
 // has to the jitter of re-sketched lines (fit on the benchmark's development drawings). 0 when no
 // frame was re-built.
 double estimateJitter(const std::vector<StrokeGraph>& frames, const std::vector<StrokeGraph>& noiseFree);
+// Median distance (px) of the vertices of `deformed` (a frame moved by its registration onto `target`)
+// to target's ink: the two sketches' noise, once the motion is removed (0 when target has no strokes).
+double registeredNoise(const StrokeGraph& deformed, const StrokeGraph& target);
 // Farthest vertex of `out` from the ink of `input` (px; 0 for an empty output).
 double farthestFromInk(const StrokeGraph& out, const StrokeGraph& input);
 
