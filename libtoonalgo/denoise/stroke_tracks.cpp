@@ -125,41 +125,6 @@ bool onInk(const StrokeIndex& ink, int stroke, const Vec2& p, double tol)
     return false;
 }
 
-}  // namespace
-
-Polyline spiralBlend(const Polyline& a, const Polyline& b, double t)
-{
-    if (t <= 0 || a.empty()) return a;
-    if (t >= 1) return b;
-    const int n = static_cast<int>(a.size());
-    Complex ca(0, 0), cb(0, 0);
-    for (int k = 0; k < n; ++k) { ca += toComplex(a[k]); cb += toComplex(b[k]); }
-    ca /= n;
-    cb /= n;
-    Complex num(0, 0);
-    double den = 0;
-    for (int k = 0; k < n; ++k) {
-        const Complex A = toComplex(a[k]) - ca, B = toComplex(b[k]) - cb;
-        num += std::conj(A) * B;
-        den += std::norm(A);
-    }
-    const Complex alpha = den > 1e-12 ? num / den : Complex(1, 0);  // scale·rotation of a onto b
-    const Complex beta = cb - alpha * ca;                            // S(z) = αz + β
-    const bool translation = std::abs(Complex(1, 0) - alpha) < 1e-9;
-    const Complex fixed = translation ? Complex(0, 0) : beta / (Complex(1, 0) - alpha);
-    const Complex alphaT = std::polar(std::pow(std::abs(alpha), t), t * std::arg(alpha));
-    Polyline out(n);
-    for (int k = 0; k < n; ++k) {
-        const Complex z = toComplex(a[k]);
-        const Complex moved = translation ? z + t * beta : fixed + alphaT * (z - fixed);  // S_t (eq. 6.3's spiral)
-        const Complex residual = toComplex(b[k]) - (alpha * z + beta);
-        out[k] = toVec(moved + t * residual);
-    }
-    return out;
-}
-
-namespace {
-
 // The least-squares similarity z·p + c of a onto q (same count); a translation for a point-like a.
 void similarityOnto(const Polyline& a, const Polyline& q, Complex& z, Complex& c)
 {
@@ -180,6 +145,27 @@ void similarityOnto(const Polyline& a, const Polyline& q, Complex& z, Complex& c
 }
 
 }  // namespace
+
+Polyline spiralBlend(const Polyline& a, const Polyline& b, double t)
+{
+    if (t <= 0 || a.empty()) return a;
+    if (t >= 1) return b;
+    const int n = static_cast<int>(a.size());
+    Complex alpha, beta;  // S(z) = αz + β, α the scale·rotation of a onto b
+    similarityOnto(a, b, alpha, beta);
+    const bool translation = std::abs(Complex(1, 0) - alpha) < 1e-9;
+    const Complex fixed = translation ? Complex(0, 0) : beta / (Complex(1, 0) - alpha);
+    const Complex alphaT = std::polar(std::pow(std::abs(alpha), t), t * std::arg(alpha));
+    Polyline out(n);
+    for (int k = 0; k < n; ++k) {
+        const Complex z = toComplex(a[k]);
+        const Complex moved = translation ? z + t * beta : fixed + alphaT * (z - fixed);  // S_t (eq. 6.3's spiral)
+        const Complex residual = toComplex(b[k]) - (alpha * z + beta);
+        out[k] = toVec(moved + t * residual);
+    }
+    return out;
+}
+
 
 Polyline pathBlend(const Polyline& a, const Polyline& b, double t, const MotionField* steps, int count, int at)
 {
