@@ -295,9 +295,10 @@ private Q_SLOTS:
     void jitterIsReadFromConsecutivePairs()
     {
         // The same drawing re-sketched (σ = 1.2 px) under a gentle and a large motion: the sketch jitter
-        // noiseFree reads comes from the consecutive registered pairs, so it is the sketches' and not the
-        // motion's — near 1.2 px and within 10 % of each other (the representative pairs, 7 frames
-        // apart, read more noise under the large motion: their registration error grows with it).
+        // noiseFree reads comes from the 14 consecutive registered pairs, and is within 6 % of the true
+        // σ under both (1.22 and 1.23 px). Read from the two representative pairs, 7 frames apart, as
+        // before, it came out 1.09 and 1.04 px here (and 2–22 % larger under the benchmark's large motion
+        // than under its turn): a band too narrow here and too wide there.
         const Vec2 centre(150, 130);
         const std::vector<Stroke> lines = {circle(Vec2(110, 130), 40), circle(Vec2(190, 130), 25, 48),
                                            makeStroke({Vec2(70, 190), Vec2(230, 190)}, 2.5), makeStroke({Vec2(90, 70), Vec2(210, 80)}, 2.5)};
@@ -317,8 +318,8 @@ private Q_SLOTS:
             jitter.push_back(j);
         }
         qInfo("jitter read: %.3f px (gentle), %.3f px (large); true 1.2 px", jitter[0], jitter[1]);
-        for (double j : jitter) QVERIFY2(j > 0.9 && j < 1.5, qPrintable(QString::number(j)));
-        QVERIFY2(std::abs(jitter[1] / jitter[0] - 1) < 0.1, qPrintable(QString("%1 vs %2").arg(jitter[0]).arg(jitter[1])));
+        for (double j : jitter) QVERIFY2(std::abs(j / 1.2 - 1) < 0.06, qPrintable(QString::number(j)));
+        QVERIFY2(std::abs(jitter[1] / jitter[0] - 1) < 0.05, qPrintable(QString("%1 vs %2").arg(jitter[0]).arg(jitter[1])));
     }
 
     void strokesThatAppearAndDisappearAreHeldNotDoubled()
