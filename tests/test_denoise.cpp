@@ -207,6 +207,39 @@ private Q_SLOTS:
         QCOMPARE(spiralBlend(a, b, 1.0), b);
     }
 
+    void bulgeFollowsTheRegisteredPath()
+    {
+        // A stroke that moves (60, 0) px, then (0, 60) px, over two frame steps (constant fields): the
+        // spiral between its ends runs straight, through (30, 30) at t = 0.5; the registered path passes
+        // (60, 0) there. The bulge t(1 − t)·D fit on that frame is D = (120, −120), so the frame at
+        // t = 0.5 lies on the path, and t = 0, 1 stay the ends exactly.
+        auto constant = [](const Vec2& d) {
+            MotionField m;
+            m.spacing = 1000;
+            m.cols = m.rows = 2;
+            m.displacement.assign(4, d);
+            m.active.assign(4, 1);
+            return m;
+        };
+        const std::vector<MotionField> steps = {constant(Vec2(60, 0)), constant(Vec2(0, 60))};
+        StrokeTracks tracks;
+        StrokeTrack tr;
+        tr.start = {Vec2(100, 100), Vec2(105, 102), Vec2(110, 100)};
+        for (const Vec2& p : tr.start) tr.end.push_back(p + Vec2(60, 60));
+        tr.widthStart = tr.widthEnd = {2, 2, 2};
+        tracks.tracks.push_back(tr);
+        const std::vector<Vec2> bulges = pathBulges(tracks, steps.data(), 2, {0.5});
+        QCOMPARE(bulges.size(), size_t(1));
+        QVERIFY2((bulges[0] - Vec2(120, -120)).norm() < 1e-9, qPrintable(QString("D = (%1, %2)").arg(bulges[0].x()).arg(bulges[0].y())));
+        const StrokeGraph mid = trackFrame(tracks, 0.5, 400, 400, &bulges);
+        QCOMPARE(mid.strokeCount(), 1);
+        for (size_t k = 0; k < tr.start.size(); ++k) QVERIFY((mid.stroke(0).points[k] - (tr.start[k] + Vec2(60, 0))).norm() < 1e-9);
+        const StrokeGraph straight = trackFrame(tracks, 0.5, 400, 400);
+        QVERIFY((straight.stroke(0).points[0] - Vec2(130, 130)).norm() < 1e-9);  // the spiral (here a line)
+        QCOMPARE(trackFrame(tracks, 0.0, 400, 400, &bulges).stroke(0).points, tr.start);
+        QCOMPARE(trackFrame(tracks, 1.0, 400, 400, &bulges).stroke(0).points, tr.end);
+    }
+
     void closedShapeDrawnInPassesThatChangeCount()
     {
         // A ring and a rounded box outline (closed strokes), turning and sliding over 15 frames, every
@@ -257,6 +290,36 @@ private Q_SLOTS:
         // The jitter is 1.2 px: the band the guard keeps is about 3× that, and every frame is inside it.
         QVERIFY2(report.band > 2.0 && report.band < 6.0, qPrintable(QString::number(report.band)));
         for (int k = 0; k < n; ++k) QVERIFY(report.inkDistance[k] <= report.band);
+    }
+
+    void jitterIsReadFromConsecutivePairs()
+    {
+        // The same drawing re-sketched (σ = 1.2 px) under a gentle and a large motion: the sketch jitter
+        // noiseFree reads comes from the 14 consecutive registered pairs, and is within 6 % of the true
+        // σ under both (1.22 and 1.23 px). Read from the two representative pairs, 7 frames apart, as
+        // before, it came out 1.09 and 1.04 px here (and 2–22 % larger under the benchmark's large motion
+        // than under its turn): a band too narrow here and too wide there.
+        const Vec2 centre(150, 130);
+        const std::vector<Stroke> lines = {circle(Vec2(110, 130), 40), circle(Vec2(190, 130), 25, 48),
+                                           makeStroke({Vec2(70, 190), Vec2(230, 190)}, 2.5), makeStroke({Vec2(90, 70), Vec2(210, 80)}, 2.5)};
+        std::vector<double> jitter;
+        for (const auto& [angle, shift] : {std::pair<double, Vec2>(0.2, Vec2(20, 8)), std::pair<double, Vec2>(1.0, Vec2(120, 40))}) {
+            const int n = 15;
+            std::vector<StrokeGraph> frames;
+            for (int f = 0; f < n; ++f) {
+                const double tau = f / (n - 1.0);
+                std::vector<Stroke> moved = lines;
+                for (Stroke& s : moved)
+                    for (Vec2& p : s.points) p = centre + Eigen::Rotation2Dd(angle * tau) * (p - centre) + tau * shift;
+                frames.push_back(resketch(graphFromStrokes(moved, 420, 360, 1e-9), roughResketch(300 + f)));
+            }
+            double j = 0;
+            noiseFree(frames, NoiseParams{}, {}, &j);
+            jitter.push_back(j);
+        }
+        qInfo("jitter read: %.3f px (gentle), %.3f px (large); true 1.2 px", jitter[0], jitter[1]);
+        for (double j : jitter) QVERIFY2(std::abs(j / 1.2 - 1) < 0.06, qPrintable(QString::number(j)));
+        QVERIFY2(std::abs(jitter[1] / jitter[0] - 1) < 0.05, qPrintable(QString("%1 vs %2").arg(jitter[0]).arg(jitter[1])));
     }
 
     void strokesThatAppearAndDisappearAreHeldNotDoubled()
