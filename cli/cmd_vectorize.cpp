@@ -42,6 +42,8 @@ int runVectorize(const Argv& argv)
     a.option("--turn-threshold", "DEG", "stroke-curvature t above which a candidate is a sharp turn (calibrated; the seed's value is 50)", "20");
     a.option("--junctions", "OUT.json", "list the ambiguous junctions, their entry points and each entry's options");
     a.option("--edits", "EDITS.json", "junction choices: {\"edits\": [{\"junction\", \"entry\", \"option\"}]} (see --junctions)");
+    a.option("--guides", "GUIDES", "junction choices by guide strokes: a drawing (.json, .svg) whose strokes, in order, each run through\n"
+             "junctions from one line into the line it should continue (or stop inside one to end a line there)");
     a.option("--preview", "OUT.png", "the result over the image: centerlines in red, nodes by valence");
     declareFitTolerance(a);
     a.option("--stats", "FILE", "write counts and stage timings as JSON");
@@ -76,7 +78,7 @@ int runVectorize(const Argv& argv)
     if (!(params.clustering.gradientThreshold > 0 && params.clustering.gradientThreshold < 1)) throw Error("--epsilon: expected a value in (0, 1)");
     params.reverse.turnThreshold = a.number("--turn-threshold");
     if (!(params.reverse.turnThreshold >= 0 && params.reverse.turnThreshold <= 180)) throw Error("--turn-threshold: expected degrees in [0, 180]");
-    if (params.reverseDrawing == false && (a.has("--edits") || a.has("--junctions"))) throw Error("--edits and --junctions need reverse drawing (drop --base)");
+    if (params.reverseDrawing == false && (a.has("--edits") || a.has("--junctions") || a.has("--guides"))) throw Error("--edits, --guides and --junctions need reverse drawing (drop --base)");
     stats.stage("vectorize");
     VectorizeResult res = vectorizeImage(gray, params, bar.callback());
     for (const auto& [stage, seconds] : res.stageSeconds) stats.count("seconds_" + stage, seconds);
@@ -91,12 +93,19 @@ int runVectorize(const Argv& argv)
         stats.stage("edits");
         const nlohmann::ordered_json applied = applyJunctionEdits(res.junctions, a.get("--edits"));
         stats.count("junction_edits", static_cast<double>(applied.size()));
-        res.graph = assembleCenterlines(res.junctions);
-        addAreaStrokes(res.graph, res.areas);
+        reassembleCenterlines(res);
+    }
+    nlohmann::ordered_json guided;
+    if (a.has("--guides")) {
+        stats.stage("guides");
+        guided = applyJunctionGuides(res, a.get("--guides"));
+        stats.count("junction_guides", static_cast<double>(guided.size()));
     }
     if (a.has("--junctions")) {
         refuseOverwrite(a.get("--junctions"), a.inputs());
-        writeFileAtomically(a.get("--junctions"), listJunctions(res.junctions).dump(1) + "\n");
+        nlohmann::ordered_json listing = listJunctions(res.junctions);
+        if (!guided.is_null()) listing["guides"] = guided;
+        writeFileAtomically(a.get("--junctions"), listing.dump(1) + "\n");
     }
     const StrokeGraph& g = res.graph;
     stats.graphCounts("output", g);

@@ -2,10 +2,13 @@
 #include "json_file.h"
 
 #include "toonalgo/core/error.h"
+#include "toonalgo/io/graph_file.h"
 #include "toonalgo/vectorize/junction_editing.h"
+#include "toonalgo/vectorize/junction_guides.h"
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 
 namespace toonalgo::cli {
 namespace {
@@ -65,6 +68,24 @@ nlohmann::ordered_json applyJunctionEdits(ReverseDrawing& d, const std::string& 
     } catch (const nlohmann::json::exception& e) {  // a value of the wrong type: the edit's own error
         fail(path, i, jsonErrorText(e));
     }
+}
+
+nlohmann::ordered_json applyJunctionGuides(VectorizeResult& result, const std::string& path)
+{
+    const StrokeGraph guides = loadGraph(path);
+    if (guides.strokeCount() == 0) throw Error(path + ": no guide strokes");
+    nlohmann::ordered_json out = nlohmann::ordered_json::array();
+    for (int i = 0; i < guides.strokeCount(); ++i) {
+        const JunctionGuideResult r = applyJunctionGuide(result.junctions, guides.stroke(i).points);
+        nlohmann::ordered_json choices = nlohmann::ordered_json::array();
+        for (const JunctionGuideChoice& c : r.choices)
+            choices.push_back({{"junction", c.junction}, {"from", c.from}, {"to", c.to}, {"candidate", c.candidate},
+                               {"strokeCurvature", std::round(c.strokeCurvature * 10) / 10}, {"sharp", c.sharp}, {"changed", c.changed}});
+        if (r.choices.empty()) std::cerr << "note: " << path << ": guide " << i << " chose nothing: " << r.reason << "\n";
+        out.push_back({{"guide", i}, {"choices", choices}, {"reason", r.reason}});
+    }
+    reassembleCenterlines(result);
+    return out;
 }
 
 nlohmann::ordered_json listJunctions(const ReverseDrawing& d)

@@ -49,6 +49,7 @@ add_library(toonalgo STATIC
     vectorize/filled_areas.cpp
     vectorize/gradient_clustering.cpp
     vectorize/junction_editing.cpp
+    vectorize/junction_guides.cpp
     vectorize/reverse_drawing.cpp
     vectorize/topology.cpp
     vectorize/vectorize.cpp

@@ -50,6 +50,9 @@ add_dependencies(test_batch toonalgo_cli)
 add_dependencies(test_hybrid toonalgo_cli)
 # Dozens of real commands per case (and a Slurm cluster's queue): longer than QtTest's 5-minute watchdog.
 set_tests_properties(test_batch PROPERTIES TIMEOUT 1800 ENVIRONMENT "QTEST_FUNCTION_TIMEOUT=1800000")
+# Junction choices by guide stroke (core and `vectorize --guides`).
+ecm_add_tests(test_junction_guides.cpp LINK_LIBRARIES toonalgo_testsupport)
+add_dependencies(test_junction_guides toonalgo_cli)
 
 # The plugin test needs the Python module's path (empty when it is not built).
 set(_toonalgo_module "")
@@ -59,11 +62,21 @@ if(TARGET toonalgo_python)
     # The plugin's logic with the module, without Krita.
     add_test(NAME test_krita_logic COMMAND ${TOONALGO_PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/krita_plugin/tests/test_logic.py -v)
     set_tests_properties(test_krita_logic PROPERTIES ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:toonalgo_python>")
+    # Junction choices, live scribbles and named labels with the module, without Krita.
+    add_test(NAME test_krita_interactive_logic COMMAND ${TOONALGO_PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/krita_plugin/tests/test_interactive.py -v)
+    set_tests_properties(test_krita_interactive_logic PROPERTIES ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:toonalgo_python>")
 endif()
 target_compile_definitions(test_krita_plugin PRIVATE TOONALGO_PYTHON_MODULE="${_toonalgo_module}" TOONALGO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                      TOONALGO_BINARY_DIR="${CMAKE_BINARY_DIR}")
 # Alone: real Krita under Xvfb is heavy, and its windows should not race another test's display.
 set_tests_properties(test_krita_plugin PROPERTIES TIMEOUT 400 RUN_SERIAL TRUE)
+# Junction choices, named and live scribbles in real Krita (the same set-up: tests/krita_run.h).
+ecm_add_tests(test_krita_interactive.cpp LINK_LIBRARIES toonalgo_testsupport)
+target_compile_definitions(test_krita_interactive PRIVATE TOONALGO_PYTHON_MODULE="${_toonalgo_module}" TOONALGO_BINARY_DIR="${CMAKE_BINARY_DIR}")
+if(TARGET toonalgo_python)
+    add_dependencies(test_krita_interactive toonalgo_python)
+endif()
+set_tests_properties(test_krita_interactive PROPERTIES TIMEOUT 400 RUN_SERIAL TRUE)
 # The Smart Scribbles tests score generated sketches (bench/segment_families: the bench's hard families).
 target_sources(test_smart_scribbles PRIVATE ${PROJECT_SOURCE_DIR}/bench/segment_families.cpp)
 target_include_directories(test_smart_scribbles PRIVATE ${PROJECT_SOURCE_DIR}/bench)

@@ -2,23 +2,13 @@
 // krita_plugin/install.sh, start Krita under Xvfb, let the plugin's self-test drive the docker (Smart
 // Scribbles, then Vectorize) on a document, save; reopen the result and check the layers and shapes.
 // Skipped when Krita, Xvfb or the Python module is missing; .ci/run installs them.
+#include "krita_run.h"
 #include "test_support.h"
 
 #include "toonalgo/krita/kra.h"
 
-#include <QDir>
-#include <QFile>
-#include <QJsonDocument>
-#include <QJsonObject>
-#include <QProcess>
-#include <QStandardPaths>
 #include <QTemporaryDir>
-#include <QCoreApplication>
 #include <QTest>
-
-#include <csignal>
-#include <sys/types.h>
-
 
 using namespace toonalgo;
 
@@ -27,35 +17,9 @@ class TestKritaPlugin : public QObject {
 private Q_SLOTS:
     void smartScribblesAndVectorizeThroughTheDocker()
     {
-        const QString krita = QStandardPaths::findExecutable("krita"), xvfb = QStandardPaths::findExecutable("xvfb-run");
-        if (krita.isEmpty() || xvfb.isEmpty()) QSKIP("needs krita and xvfb-run (apt-get install krita python3-pyqt5 xvfb xauth)");
-        const QString module = QStringLiteral(TOONALGO_PYTHON_MODULE);
-        if (module.isEmpty() || !QFile::exists(module)) QSKIP("the toonalgo Python module was not built (python3-dev, pybind11-dev)");
+        const QString missing = test::kritaMissing();
+        if (!missing.isEmpty()) QSKIP(qPrintable(missing));
         QTemporaryDir dir;
-        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-        for (const char* k : {"HOME", "XDG_CONFIG_HOME", "XDG_DATA_HOME", "XDG_CACHE_HOME", "TMPDIR", "XDG_RUNTIME_DIR"}) {
-            QDir().mkpath(dir.path() + "/env/" + k);
-            env.insert(k, dir.path() + "/env/" + k);
-        }
-        // Install exactly as a user would.
-        QProcess install;
-        install.setProcessEnvironment(env);
-        install.start("bash", {QStringLiteral(TOONALGO_SOURCE_DIR) + "/krita_plugin/install.sh", "--module", module});
-        QVERIFY(install.waitForFinished(60000));
-        QVERIFY2(install.exitCode() == 0, install.readAllStandardError().constData());
-        const QString data = dir.path() + "/env/XDG_DATA_HOME/krita";
-        QVERIFY(QFile::exists(data + "/pykrita/toonalgo_krita/__init__.py"));
-        QVERIFY(QFile::exists(data + "/pykrita/toonalgo_krita.desktop"));
-        QVERIFY(QFile::exists(data + "/actions/toonalgo_krita.action"));
-        QFile rc(dir.path() + "/env/XDG_CONFIG_HOME/kritarc");
-        QVERIFY(rc.open(QIODevice::ReadOnly));
-        QVERIFY(rc.readAll().contains("[python]\nenable_toonalgo_krita=true"));
-        rc.close();
-        QFile display(dir.path() + "/env/XDG_CONFIG_HOME/kritadisplayrc");  // the OpenGL canvas crashes under Xvfb
-        QVERIFY(display.open(QIODevice::WriteOnly));
-        display.write("[General]\nOpenGLRenderer=none\n");
-        display.close();
-
         // The document: Krita's own tee.kra plus a sketch of two groups of strokes and two scribbles.
         KraDocument doc = KraDocument::read(std::string(TOONALGO_TEST_DATA) + "/krita/tee.kra");
         const test::LabelledSketch scene = test::labelledSketch();
@@ -67,58 +31,11 @@ private Q_SLOTS:
         doc.write((dir.path() + "/in.kra").toStdString());
 
         const QString shots = QStringLiteral(TOONALGO_BINARY_DIR) + "/krita-screenshots";
-        QDir().mkpath(shots);
-        QJsonObject job{{"document", dir.path() + "/in.kra"}, {"output", dir.path() + "/out.kra"}, {"sketch", "Pencil"}, {"scribbles", "Scribbles"},
-                        {"ink", "Ink"}, {"animated", "Anim"}, {"docker_screenshot", shots + "/docker.png"}, {"window_screenshot", shots + "/window.png"},
-                        {"result", dir.path() + "/result.json"}, {"trace", shots + "/trace.txt"}};
-        QFile::remove(shots + "/trace.txt");
-        QFile jf(dir.path() + "/job.json");
-        QVERIFY(jf.open(QIODevice::WriteOnly));
-        jf.write(QJsonDocument(job).toJson());
-        jf.close();
-        env.insert("TOONALGO_KRITA_SELFTEST", dir.path() + "/job.json");
-        env.insert("TOONALGO_KRITA_TRACE", shots + "/trace.txt");
-        env.insert("QT_QPA_PLATFORM", "xcb");
-        // Krita and its Xvfb run in a session of their own, so a timeout kills all of them. xvfb-run -a
-        // can race another X server starting at the same moment (a parallel test run): one retry on a
-        // different display when Krita could not even connect.
-        QProcess k;
-        k.setProcessEnvironment(env);
-        k.setStandardOutputFile(shots + "/krita.log");  // a full pipe would block Krita; kept for a look
-        k.setStandardErrorFile(shots + "/krita.log", QIODevice::Append);
-        for (int attempt = 0; attempt < 2; ++attempt) {
-            const QString display = QString::number(200 + (QCoreApplication::applicationPid() * 7 + attempt * 13) % 700);
-            k.start("setsid", {"-w", xvfb, "-n", display, "-s", "-screen 0 1600x1000x24", krita, "--nosplash"});
-            QVERIFY(k.waitForStarted());
-            if (!k.waitForFinished(180000)) {
-                ::kill(-static_cast<pid_t>(k.processId()), SIGKILL);
-                k.waitForFinished(5000);
-                QFile trace(shots + "/trace.txt");
-                trace.open(QIODevice::ReadOnly);
-                QFAIL(qPrintable("Krita did not finish within 3 minutes; the plugin got to: " + QString::fromUtf8(trace.readAll()).simplified()));
-            }
-            if (QFile::exists(dir.path() + "/result.json")) break;
-            // No result: Krita could not reach the X server (another one starting on the same display),
-            // or crashed; one more try on another display tells a flake from a failure.
-            QFile log(shots + "/krita.log");
-            log.open(QIODevice::ReadOnly);
-            const QList<QByteArray> lines = log.readAll().trimmed().split('\n');
-            QFile failedTrace(shots + "/trace.txt");
-            failedTrace.open(QIODevice::ReadOnly);
-            qInfo("no result from Krita on :%s (%s) after: %s; trying once more", qPrintable(display), lines.isEmpty() ? "" : lines.last().constData(),
-                  qPrintable(QString::fromUtf8(failedTrace.readAll()).simplified().right(300)));
-            failedTrace.close();
-            QFile::remove(shots + "/trace.txt");
-        }
-        QFile rf(dir.path() + "/result.json");
-        QFile log(shots + "/krita.log");
-        log.open(QIODevice::ReadOnly);
-        QVERIFY2(rf.open(QIODevice::ReadOnly), qPrintable("no result from the plugin; Krita said: " + QString::fromUtf8(log.readAll().right(3000))));
-        const QJsonObject result = QJsonDocument::fromJson(rf.readAll()).object();
-        QFile trace(shots + "/trace.txt");
-        trace.open(QIODevice::ReadOnly);
-        QVERIFY2(result["ok"].toBool(), qPrintable(result["error"].toString() + result["status"].toString() + " | trace: " + QString::fromUtf8(trace.readAll()).simplified()));
-        QCOMPARE(k.exitCode(), 0);
+        const QJsonObject job{{"document", dir.path() + "/in.kra"}, {"output", dir.path() + "/out.kra"}, {"sketch", "Pencil"}, {"scribbles", "Scribbles"},
+                              {"ink", "Ink"}, {"animated", "Anim"}, {"docker_screenshot", shots + "/docker.png"}, {"window_screenshot", shots + "/window.png"}};
+        QJsonObject result;
+        test::runKritaSelftest(dir, job, shots, &result);
+        if (QTest::currentTestFailed()) return;
 
         // Krita saved it: our reader finds the plugin's layers with the right shapes.
         const KraDocument out = KraDocument::read((dir.path() + "/out.kra").toStdString());

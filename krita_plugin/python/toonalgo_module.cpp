@@ -14,6 +14,7 @@
 #include "toonalgo/render/render.h"
 #include "toonalgo/segment/lazybrush.h"
 #include "toonalgo/segment/smart_scribbles.h"
+#include "toonalgo/vectorize/junction_guides.h"
 #include "toonalgo/vectorize/vectorize.h"
 
 #include <pybind11/functional.h>
@@ -24,6 +25,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <cstring>
 
 namespace py = pybind11;
@@ -64,6 +66,79 @@ std::vector<std::pair<double, double>> pointsOf(const Stroke& s)
     for (const Vec2& p : s.points) out.emplace_back(p.x(), p.y());
     return out;
 }
+
+VectorizeResult vectorizeBytes(const py::bytes& bgra, int width, int height, bool base, double turnThreshold, int supersample, double epsilon, const py::object& progress)
+{
+    const cv::Mat gray = lineArtOnWhite(bgraOf(bgra, width, height));
+    if (!(epsilon > 0 && epsilon < 1)) throw Error("vectorize: epsilon must be in (0, 1)");
+    if (supersample != 0 && supersample != 1 && supersample != 2 && supersample != 4) throw Error("vectorize: supersample must be 0 (auto), 1, 2 or 4");
+    VectorizeParams p;
+    p.clustering.gradientThreshold = epsilon;
+    p.reverseDrawing = !base;
+    p.reverse.turnThreshold = turnThreshold;
+    p.supersample = supersample;
+    const ProgressFn fn = progressOf(progress);
+    py::gil_scoped_release release;
+    return vectorizeImage(gray, p, fn);
+}
+
+py::tuple xyOf(const Vec2& p) { return py::make_tuple(p.x(), p.y()); }
+
+py::list junctionsOf(const VectorizeResult& r)
+{
+    py::list out;
+    for (size_t j = 0; j < r.junctions.regions.size(); ++j) {
+        const AmbiguousRegion& reg = r.junctions.regions[j];
+        py::list entries, pairs;
+        for (size_t k = 0; k < reg.entries.size(); ++k)
+            entries.append(py::dict(py::arg("point") = xyOf(reg.entries[k].point), py::arg("inward") = xyOf(reg.entries[k].inward),
+                                    py::arg("width") = 2 * reg.entries[k].radius,
+                                    py::arg("prolonged") = std::count(reg.chosen.extended.begin(), reg.chosen.extended.end(), static_cast<int>(k)) > 0));
+        for (int c : reg.chosen.centerlines) pairs.append(py::make_tuple(reg.candidates[c].a, reg.candidates[c].b));
+        out.append(py::dict(py::arg("index") = j, py::arg("centre") = xyOf(reg.centre), py::arg("radius") = reg.radius,
+                            py::arg("edited") = !(reg.chosen == reg.automatic), py::arg("entries") = entries, py::arg("pairs") = pairs));
+    }
+    return out;
+}
+
+// A scribble's label as SmartScribbles::addScribbles reads it: its label, else its colour; its "locality"
+// property overrides the default.
+Locality localityOf(const std::string& name)
+{
+    if (name == "local") return Locality::Local;
+    if (name == "speed") return Locality::Speed;
+    if (name != "global") throw Error("locality must be 'global', 'local' or 'speed'");
+    return Locality::Global;
+}
+
+ScribbleParams scribbleParamsOf(const std::string& preset, const std::map<std::string, double>& parameters, bool keepUnlabelled)
+{
+    ScribbleParams params = ScribbleParams::preset(preset);
+    if (keepUnlabelled) params.alwaysBackground = true;
+    for (const auto& [name, value] : parameters) params.set(name, value);  // Error for unknown names
+    return params;
+}
+
+py::tuple labelledOf(const StrokeGraph& drawing, const SmartScribbles& solver, bool split)
+{
+    StrokeGraph out = drawing;
+    std::vector<std::string> labels;
+    {
+        py::gil_scoped_release release;
+        const Labeling l = solver.solve();
+        applyLabels(out, solver, l, split);
+        labels.assign(l.labels.begin() + 1, l.labels.end());
+    }
+    return py::make_tuple(out, labels);
+}
+
+// Smart Scribbles kept across solves (the live docker): the drawing's segments and smoothness graph are
+// built once; scribbles come and go by handle.
+struct Scribbler {
+    StrokeGraph drawing;
+    SmartScribbles solver;
+    Scribbler(const StrokeGraph& d, const ScribbleParams& p) : drawing(d), solver(drawing, p) {}
+};
 
 }  // namespace
 
@@ -159,50 +234,90 @@ PYBIND11_MODULE(toonalgo, m)
     m.def(
         "vectorize",
         [](const py::bytes& bgra, int width, int height, bool base, double turnThreshold, int supersample, double epsilon, const py::object& progress) {
-            const cv::Mat gray = lineArtOnWhite(bgraOf(bgra, width, height));
-            if (!(epsilon > 0 && epsilon < 1)) throw Error("vectorize: epsilon must be in (0, 1)");
-            if (supersample != 0 && supersample != 1 && supersample != 2 && supersample != 4) throw Error("vectorize: supersample must be 0 (auto), 1, 2 or 4");
-            VectorizeParams p;
-            p.clustering.gradientThreshold = epsilon;
-            p.reverseDrawing = !base;
-            p.reverse.turnThreshold = turnThreshold;
-            p.supersample = supersample;
-            const ProgressFn fn = progressOf(progress);
-            py::gil_scoped_release release;
-            return vectorizeImage(gray, p, fn).graph;
+            return vectorizeBytes(bgra, width, height, base, turnThreshold, supersample, epsilon, progress).graph;
         },
         py::arg("pixels"), py::arg("width"), py::arg("height"), py::arg("base") = false, py::arg("turn_threshold") = ReverseDrawingParams{}.turnThreshold, py::arg("supersample") = 0,
         py::arg("epsilon") = 0.1, py::arg("progress") = py::none(), "line art (BGRA bytes; dark on light, transparency is paper) → centerline graph (seed ch. 4)");
+
+    // The vectorization kept with its junctions, for junction choices by guide stroke (Fig. 4.20).
+    py::class_<VectorizeResult>(m, "Vectorization")
+        .def_readonly("graph", &VectorizeResult::graph, "the centerlines (px), as re-assembled after the last guide")
+        .def("junctions", &junctionsOf, "ambiguous junctions: [{index, centre, radius, edited, entries: [{point, inward, width, prolonged}], pairs: [(a, b)]}] (px)")
+        .def(
+            "apply_guide",
+            [](VectorizeResult& r, const std::vector<std::pair<double, double>>& points, double margin) {
+                Polyline guide;
+                for (const auto& [x, y] : points) guide.emplace_back(x, y);
+                JunctionGuideParams p;
+                p.margin = margin;
+                JunctionGuideResult g;
+                {
+                    py::gil_scoped_release release;
+                    g = applyJunctionGuide(r, guide, p);
+                }
+                py::list choices;
+                for (const JunctionGuideChoice& c : g.choices)
+                    choices.append(py::dict(py::arg("junction") = c.junction, py::arg("from") = c.from, py::arg("to") = c.to, py::arg("candidate") = c.candidate,
+                                            py::arg("stroke_curvature") = c.strokeCurvature, py::arg("sharp") = c.sharp, py::arg("changed") = c.changed));
+                return py::dict(py::arg("choices") = choices, py::arg("reason") = g.reason);
+            },
+            py::arg("points"), py::arg("margin") = JunctionGuideParams{}.margin,
+            "a guide stroke [(x, y), …] px through junctions: the entries it enters and leaves by continue each other; it stopping inside one\n"
+            "ends that line. Returns {choices: [{junction, from, to, candidate, stroke_curvature, sharp, changed}], reason}; `graph` is re-assembled")
+        .def("reset", [](VectorizeResult& r) {
+            for (AmbiguousRegion& reg : r.junctions.regions) reg.chosen = reg.automatic;
+            reassembleCenterlines(r);
+        }, "every junction back to Algorithm 1's choice");
+    m.def(
+        "vectorize_editable",
+        [](const py::bytes& bgra, int width, int height, double turnThreshold, int supersample, double epsilon, const py::object& progress) {
+            return vectorizeBytes(bgra, width, height, false, turnThreshold, supersample, epsilon, progress);
+        },
+        py::arg("pixels"), py::arg("width"), py::arg("height"), py::arg("turn_threshold") = ReverseDrawingParams{}.turnThreshold, py::arg("supersample") = 0,
+        py::arg("epsilon") = 0.1, py::arg("progress") = py::none(), "as vectorize (with reverse drawing), kept as a Vectorization whose junctions guides can re-configure");
 
     m.def(
         "segment",
         [](const StrokeGraph& drawing, const StrokeGraph& scribbles, const std::string& locality, bool split, const py::object& progress,
            const std::map<std::string, double>& parameters, const std::string& preset, bool keepUnlabelled) {
-            ScribbleParams params = ScribbleParams::preset(preset);
-            if (keepUnlabelled) params.alwaysBackground = true;
-            for (const auto& [name, value] : parameters) params.set(name, value);  // Error for unknown names
-            Locality loc = Locality::Global;
-            if (locality == "local") loc = Locality::Local;
-            else if (locality == "speed") loc = Locality::Speed;
-            else if (locality != "global") throw Error("locality must be 'global', 'local' or 'speed'");
+            const ScribbleParams params = scribbleParamsOf(preset, parameters, keepUnlabelled);
+            const Locality loc = localityOf(locality);
             const ProgressFn fn = progressOf(progress);
-            StrokeGraph out = drawing;
-            std::vector<std::string> labels;
+            std::unique_ptr<SmartScribbles> solver;
             {
                 py::gil_scoped_release release;
-                SmartScribbles solver(drawing, params, fn);
-                solver.addScribbles(scribbles, loc);
-                const Labeling l = solver.solve();
-                applyLabels(out, solver, l, split);
-                labels.assign(l.labels.begin() + 1, l.labels.end());
+                solver = std::make_unique<SmartScribbles>(drawing, params, fn);
+                solver->addScribbles(scribbles, loc);
             }
-            return py::make_tuple(out, labels);
+            return labelledOf(drawing, *solver, split);
         },
         py::arg("drawing"), py::arg("scribbles"), py::arg("locality") = "global", py::arg("split") = false, py::arg("progress") = py::none(),
         py::arg("parameters") = std::map<std::string, double>{}, py::arg("preset") = "calibrated", py::arg("keep_unlabelled") = false,
         "Smart Scribbles (seed ch. 5): (labelled drawing, labels); a scribble's label is its label, else its colour.\n"
         "preset: 'calibrated' (default) or 'seed' (Table 5.1 literally); parameters: energy parameters by name\n"
         "(lambda, sigma_prox_smooth, …, background) on top of the preset; keep_unlabelled: the background may keep far strokes");
+    py::class_<Scribbler>(m, "Scribbler", "Smart Scribbles with the precompute kept: segments and smoothness graph built once, scribbles added and\n"
+                                          "removed by handle, each solve only the cuts (the live docker re-solves this way)")
+        .def(py::init([](const StrokeGraph& drawing, const std::string& preset, const std::map<std::string, double>& parameters, bool keepUnlabelled) {
+                 const ScribbleParams p = scribbleParamsOf(preset, parameters, keepUnlabelled);
+                 py::gil_scoped_release release;
+                 return std::make_unique<Scribbler>(drawing, p);
+             }),
+             py::arg("drawing"), py::arg("preset") = "calibrated", py::arg("parameters") = std::map<std::string, double>{}, py::arg("keep_unlabelled") = false)
+        .def(
+            "add_scribble",
+            [](Scribbler& s, const Stroke& scribble, const std::string& locality) {
+                const auto it = scribble.properties.find("locality");
+                const Locality loc = localityOf(it != scribble.properties.end() ? it->second : locality);
+                py::gil_scoped_release release;
+                return s.solver.addScribble(scribble, scribble.label.empty() ? scribble.color : scribble.label, loc);
+            },
+            py::arg("scribble"), py::arg("locality") = "global", "a scribble stroke (label: its label, else its colour) → its handle")
+        .def("remove_scribble", [](Scribbler& s, int handle) { s.solver.removeScribble(handle); }, py::arg("handle"))
+        .def("clear", [](Scribbler& s) { s.solver.clearScribbles(); })
+        .def("solve", [](const Scribbler& s, bool split) { return labelledOf(s.drawing, s.solver, split); }, py::arg("split") = false,
+             "(labelled drawing, labels), as segment()")
+        .def_property_readonly("segment_count", [](const Scribbler& s) { return s.solver.segments().size(); });
     m.def("scribble_parameters", &ScribbleParams::names, "the names `segment(parameters=…)` accepts");
     m.def("readable_labels", &readableLabels, py::arg("labels"),
           "labels as layer names: hex colours become their common names ('#e6194b' → 'red'), made unique");

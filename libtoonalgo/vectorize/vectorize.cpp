@@ -56,6 +56,19 @@ int chooseSupersampling(const cv::Mat& gray)
     return width < 1.5 ? 4 : width < 3.0 ? 2 : 1;
 }
 
+namespace {
+
+StrokeGraph finishCenterlines(const VectorizeResult& res, StrokeGraph g)
+{
+    if (!res.inkDistance.empty()) widthsFromInk(g, res.inkDistance, res.supersample);
+    addAreaStrokes(g, res.areas);
+    return g;
+}
+
+}  // namespace
+
+void reassembleCenterlines(VectorizeResult& res) { res.graph = finishCenterlines(res, assembleCenterlines(res.junctions)); }
+
 VectorizeResult vectorizeImage(const cv::Mat& gray, const VectorizeParams& p, const ProgressFn& progress)
 {
     using Clock = std::chrono::steady_clock;
@@ -100,23 +113,19 @@ VectorizeResult vectorizeImage(const cv::Mat& gray, const VectorizeParams& p, co
     lap("centerlines");
     // The output's widths from the ink (CenterlineParams::inkWidths); the stages keep the clustering's
     // conservative radius, which sizes the ambiguous regions better (bench_vectorize widths).
-    auto finish = [&](StrokeGraph g) {
-        if (p.centerlines.inkWidths) {
-            cv::Mat ink, dist;
-            cv::threshold(work, ink, 127, 255, cv::THRESH_BINARY_INV);
-            cv::distanceTransform(ink, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
-            widthsFromInk(g, dist, res.supersample);
-        }
-        addAreaStrokes(g, res.areas);
-        return g;
-    };
+    if (p.centerlines.inkWidths) {
+        cv::Mat ink;
+        cv::threshold(work, ink, 127, 255, cv::THRESH_BINARY_INV);
+        cv::distanceTransform(ink, res.inkDistance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+    }
     if (!p.reverseDrawing) {
-        res.graph = finish(std::move(base));
+        res.graph = finishCenterlines(res, std::move(base));
+        res.inkDistance.release();  // no junctions to edit
         return res;
     }
     reportProgress(progress, 0.9, "reverse drawing");
     res.junctions = analyseJunctions(base, p.reverse);
-    res.graph = finish(assembleCenterlines(res.junctions));
+    reassembleCenterlines(res);
     lap("reverse drawing");
     reportProgress(progress, 1.0, "reverse drawing");
     return res;

@@ -5,6 +5,7 @@ from PyQt5.QtWidgets import (QCheckBox, QComboBox, QDoubleSpinBox, QFormLayout, 
                              QVBoxLayout, QWidget)
 
 from . import host
+from .interactive import JunctionEditor, LiveScribbles
 from .progress import run_with_progress
 
 SETTINGS = "toonalgo"
@@ -40,6 +41,7 @@ class ToonAlgoDocker(DockWidget):
         f.addRow(self.local)
         f.addRow(self.masks)
         f.addRow(self.segment_button)
+        self.live_scribbles = LiveScribbles(self, f)
         box.addWidget(seg)
 
         vec = QGroupBox("Vectorize line art")
@@ -52,6 +54,7 @@ class ToonAlgoDocker(DockWidget):
         f.addRow("Line art (paint)", self.ink)
         f.addRow(self.base)
         f.addRow(self.vectorize_button)
+        self.junction_editor = JunctionEditor(self, f)
         box.addWidget(vec)
 
         anim = QGroupBox("Animation")
@@ -100,7 +103,7 @@ class ToonAlgoDocker(DockWidget):
         vectors = host.layer_names(doc, ("vectorlayer",))
         paints = host.layer_names(doc, ("paintlayer",))
         self._fill(self.sketch, vectors, "sketch")
-        self._fill(self.scribbles, vectors + paints, "scribbles")
+        self._fill(self.scribbles, vectors + paints + host.layer_names(doc, ("grouplayer",)), "scribbles")  # a group: one label per named layer
         self._fill(self.ink, paints, "ink")
         self._fill(self.animated, [p for p in paints if host.find_node(doc, p).animated()], "animated")
 
@@ -133,9 +136,18 @@ class ToonAlgoDocker(DockWidget):
 
     def vectorize(self):
         ink, base = self.ink.currentText(), self.base.isChecked()
-        return self._run("Vectorize", (("ink", ink), ("base", str(base).lower())),
-                         lambda doc, p: host.run_vectorize(doc, ink, base, p),
-                         lambda n: "Vectorize: %d strokes in a new vector layer." % n)
+        count = self._run("Vectorize", (("ink", ink), ("base", str(base).lower())),
+                          lambda doc, p: host.run_vectorize(doc, ink, base, p),
+                          lambda n: "Vectorize: %d strokes in a new vector layer." % n)
+        if count is not None and not base and self.junction_editor.show_markers(self._doc()) is not None:
+            self.status.setText(self.status.text() + " Draw guides through junctions on the junctions layer to change them.")
+        return count
+
+    def apply_junction_guides(self):
+        return self.junction_editor.apply()
+
+    def toggle_live_scribbles(self):
+        self.live_scribbles.check.toggle()
 
     def inbetween(self):
         animated = self.animated.currentText()

@@ -19,6 +19,8 @@ class ToonAlgoExtension(Extension):
         ("toonalgo_vectorize", "ToonAlgo: Vectorize Line Art", "vectorize"),
         ("toonalgo_inbetween", "ToonAlgo: Inbetween Keys", "inbetween"),
         ("toonalgo_denoise", "ToonAlgo: Denoise Animation", "denoise"),
+        ("toonalgo_junction_guides", "ToonAlgo: Apply Junction Guides", "apply_junction_guides"),
+        ("toonalgo_live_scribbles", "ToonAlgo: Live Smart Scribbles", "toggle_live_scribbles"),
     )
 
     def setup(self):

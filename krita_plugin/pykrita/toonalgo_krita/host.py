@@ -6,6 +6,7 @@ from krita import Krita
 import toonalgo
 
 from . import logic
+from .junction_choices import JunctionSession, shape_document
 
 
 def trace(stage):
@@ -51,8 +52,10 @@ def pixels(doc, node, time=None):
     return logic.to_bgra8(data, node.colorDepth())
 
 
-def unique_name(doc, base):
-    names = {node.name() for _, node in all_nodes(doc)}
+def unique_name(doc, base, within=None):
+    """`base`, or "base 2", … : unique in the document, or among the children of `within` (a label group's
+    layers keep the scribble layers' own names)."""
+    names = {node.name() for node in within.childNodes()} if within is not None else {node.name() for _, node in all_nodes(doc)}
     if base not in names:
         return base
     k = 2
@@ -67,29 +70,48 @@ def add_group_above(doc, source, name):
     return group
 
 
-def add_vector_layer(doc, parent, name, svg, above=None):
-    layer = doc.createVectorLayer(unique_name(doc, name))
+def add_vector_layer(doc, parent, name, svg, above=None, sibling_unique=False):
+    layer = doc.createVectorLayer(unique_name(doc, name, parent if sibling_unique else None))
     parent.addChildNode(layer, above)
     layer.addShapesFromSvg(svg)
     return layer
 
 
-def add_paint_layer(doc, parent, name, bgra, above=None):
-    layer = doc.createNode(unique_name(doc, name), "paintlayer")
+def add_paint_layer(doc, parent, name, bgra, above=None, sibling_unique=False):
+    layer = doc.createNode(unique_name(doc, name, parent if sibling_unique else None), "paintlayer")
     parent.addChildNode(layer, above)
     layer.setPixelData(logic.from_bgra8(bgra, layer.colorDepth()), 0, 0, doc.width(), doc.height())
     return layer
 
 
+def shapes_of(doc, node):
+    """A vector layer's shapes as (name, graph in px), in drawing order."""
+    out = []
+    for shape in node.shapes():
+        g = toonalgo.Graph.from_svg(shape_document(shape.toSvg(), doc.width(), doc.height(), doc.xRes()), doc.xRes())
+        out.append((shape.name(), g))
+    return out
+
+
 def scribbles_of(doc, node):
-    """A vector layer's strokes (their colours are labels) or a paint layer's painted colours."""
+    """Scribbles: a vector layer's strokes or a paint layer's painted colours, or a group of such layers.
+    Colours are labels; a name the artist gave (a child layer of the group, a shape) names its label."""
+    w, h = doc.width(), doc.height()
     if node.type() == "vectorlayer":
-        g = toonalgo.Graph.from_svg(node.toSvg(), doc.xRes())
-        g.width, g.height = doc.width(), doc.height()
-        return g
+        return logic.named_scribbles(shapes_of(doc, node), w, h)
     if node.type() == "paintlayer":
-        return logic.scribbles_from_pixels(pixels(doc, node), doc.width(), doc.height())
-    raise ValueError("scribbles come from a vector or a paint layer, not a %s" % node.type())
+        return logic.scribbles_from_pixels(pixels(doc, node), w, h)
+    if node.type() == "grouplayer":
+        parts = [(child.name(), scribbles_of(doc, child)) for child in node.childNodes() if child.type() in ("vectorlayer", "paintlayer")]
+        return logic.named_scribbles(parts, w, h)
+    raise ValueError("scribbles come from a vector or a paint layer (or a group of them), not a %s" % node.type())
+
+
+def replace_shapes(layer, svg):
+    """A vector layer's shapes replaced by `svg` (needs a view, as addShapesFromSvg)."""
+    for shape in layer.shapes():
+        shape.remove()
+    layer.addShapesFromSvg(svg)
 
 
 def run_smart_scribbles(doc, sketch_name, scribbles_name, local, masks, progress):
@@ -101,9 +123,9 @@ def run_smart_scribbles(doc, sketch_name, scribbles_name, local, masks, progress
                                    "local" if local else "global", masks, progress)
     group = add_group_above(doc, sketch, sketch.name() + " labels")
     for layer in result.layers:  # the original layer is never changed
-        add_vector_layer(doc, group, layer.name or layer.label, layer.svg)
+        add_vector_layer(doc, group, layer.name or layer.label, layer.svg, sibling_unique=True)
         if layer.mask is not None:
-            add_paint_layer(doc, group, (layer.name or layer.label) + " area", layer.mask)
+            add_paint_layer(doc, group, (layer.name or layer.label) + " area", layer.mask, sibling_unique=True)
     doc.refreshProjection()
     return result
 
@@ -112,10 +134,29 @@ def run_vectorize(doc, layer_name, base, progress):
     node = find_node(doc, layer_name)
     if node.type() != "paintlayer":
         raise ValueError("'%s' is not a paint layer: Vectorize reads line-art pixels" % layer_name)
-    svg, count = logic.vectorize_pixels(pixels(doc, node), doc.width(), doc.height(), doc.xRes(), base, progress)
-    add_vector_layer(doc, node.parentNode(), node.name() + " centerlines", svg, node)
+    bgra = pixels(doc, node)
+    if base:
+        svg, count = logic.vectorize_pixels(bgra, doc.width(), doc.height(), doc.xRes(), base, progress)
+        add_vector_layer(doc, node.parentNode(), node.name() + " centerlines", svg, node)
+        doc.refreshProjection()
+        return count
+    # Reverse drawing: the vectorization is kept, so junction guides can re-configure it (junction_choices).
+    session = JunctionSession.from_pixels(bgra, doc.width(), doc.height(), doc.xRes(), progress)
+    session.layer = add_vector_layer(doc, node.parentNode(), node.name() + " centerlines", session.centerlines_svg(), node)
+    session.source, session.doc = node, doc
+    sessions.append(session)
     doc.refreshProjection()
-    return count
+    return session.stroke_count()
+
+
+sessions = []  # JunctionSessions of Vectorize runs (reverse drawing), newest last; junction guides use them
+
+
+def last_session(doc):
+    for session in reversed(sessions):
+        if session.doc == doc:
+            return session
+    return None
 
 
 def keyframes_of(doc, node):

@@ -4,6 +4,7 @@ Everything here runs on the `toonalgo` module (the C++ core); no algorithm is wr
 Krita side (docker.py) only reads layers, shows progress and creates the result layers, so this file
 is tested with the module alone (krita_plugin/tests/test_logic.py).
 """
+import re
 from dataclasses import dataclass, field
 from typing import Callable, Dict, List, Optional
 
@@ -63,6 +64,29 @@ def scribbles_from_pixels(bgra: bytes, width: int, height: int, min_pixels: int 
     return scribbles
 
 
+# Names Krita (or our own writer) gives shapes by itself: not names an artist chose for a part.
+_GENERATED_NAME = re.compile(r"^(shape|path|ellipse|rect|circle|line|polyline|polygon|group)?[-_ ]?\d*$", re.IGNORECASE)
+
+
+def given_name(name: str) -> str:
+    """A layer's or shape's name as a label, or "" when it is one Krita made up ("shape3", "path12")."""
+    name = (name or "").strip()
+    return "" if _GENERATED_NAME.match(name) else name
+
+
+def named_scribbles(parts, width: int, height: int) -> "toonalgo.Graph":
+    """Scribbles from named parts [(name, scribble graph)] — a scribble group's child layers, or a vector
+    layer's shapes: every stroke of a part takes the part's name as its label when the name is one the
+    artist gave (else it keeps its colour, whose common name then names the layer)."""
+    out = toonalgo.Graph(width, height)
+    for name, graph in parts:
+        label = given_name(name)
+        for s in graph.strokes:
+            if len(s.points) >= 2:
+                out.add_stroke(s.points, max(1.0, sum(s.width) / len(s.width)), s.color or "#000000", label or s.label, s.closed)
+    return out
+
+
 def smart_scribbles(sketch_svg: str, scribbles: "toonalgo.Graph", width: int, height: int, dpi: float,
                     locality: str = "global", masks: bool = False, progress: Progress = None) -> SegmentResult:
     """Smart Scribbles on a vector layer: one LabelLayer per label (strokes in the label's colour),
@@ -74,6 +98,13 @@ def smart_scribbles(sketch_svg: str, scribbles: "toonalgo.Graph", width: int, he
     if len(scribbles) == 0:
         raise ValueError("the scribble layer has no scribbles")
     labelled, labels = toonalgo.segment(drawing, scribbles, locality, False, progress)
+    return label_layers(labelled, labels, scribbles, width, height, dpi, masks)
+
+
+def label_layers(labelled: "toonalgo.Graph", labels: List[str], scribbles: "toonalgo.Graph", width: int, height: int, dpi: float,
+                 masks: bool = False) -> SegmentResult:
+    """A labelled drawing as one LabelLayer per label, named after the label (a scribble layer's or
+    shape's name) or the colour's common name."""
     colours = {}
     for s in scribbles.strokes:
         colours.setdefault(s.label or s.color, s.color or "#000000")

@@ -13,6 +13,10 @@ from PyQt5.QtWidgets import QApplication
 _job = None
 
 
+class _Finished(Exception):
+    """A scenario ran to its end (the result is filled in)."""
+
+
 def arm(path):
     global _job
     _job = path
@@ -53,6 +57,15 @@ def _run():
         docker = next(d for d in app.dockers() if d.objectName() == "toonalgo_docker")
         docker.show()
         docker.refresh()
+        if job.get("scenario") == "interactive":  # junction choices, named and live scribbles
+            from . import selftest_interactive
+
+            ok = selftest_interactive.run(job, app, window, doc, docker, result, _wait, _trace)
+            doc.setBatchmode(True)
+            result["saved"] = bool(doc.saveAs(job["output"]))
+            doc.waitForDone()
+            result["ok"] = ok and result["saved"]
+            raise _Finished()
         docker.sketch.setCurrentText(job["sketch"])
         docker.scribbles.setCurrentText(job["scribbles"])
         docker.masks.setChecked(True)
@@ -85,6 +98,8 @@ def _run():
         result["saved"] = bool(doc.saveAs(job["output"]))
         doc.waitForDone()
         result["ok"] = segmented is not None and vectorized is not None and result["saved"] and (not job.get("animated") or (inbetweens is not None and result.get("denoised") is not None))
+    except _Finished:
+        pass
     except Exception:
         result["error"] = traceback.format_exc()
     with open(job.get("result", _job + ".result.json"), "w") as f:

@@ -34,6 +34,8 @@ struct VectorizeResult {
     std::vector<FilledArea> areas;  // the filled areas, px
     ReverseDrawing junctions;     // the base graph and its ambiguous regions (empty with the base method)
     int supersample = 1;          // the factor used
+    cv::Mat inkDistance;          // CV_32F distance transform of the (super-sampled) ink, kept so that a
+                                  // re-assembly after junction edits measures the same widths (may be empty)
     int movingPixels = 0, clusteredPixels = 0, endpoints = 0, junctionCount = 0;
     std::vector<std::pair<std::string, double>> stageSeconds;     // wall time per stage
     std::vector<std::pair<std::string, double>> stageCpuSeconds;  // CPU time of the process per stage (all threads)
@@ -50,5 +52,9 @@ cv::Mat lineArtOnWhite(const cv::Mat& image);
 
 // `gray`: CV_8U, dark lines on light paper. An empty page gives an empty graph.
 VectorizeResult vectorizeImage(const cv::Mat& gray, const VectorizeParams& params = {}, const ProgressFn& progress = {});
+
+// The output graph again from result.junctions' current choices (after junction edits): the assembly,
+// the ink widths and the filled areas exactly as vectorizeImage finishes them. Stores it in result.graph.
+void reassembleCenterlines(VectorizeResult& result);
 
 }  // namespace toonalgo

@@ -1,0 +1,225 @@
+"""The docker's interactive tools in Krita (issue 20): junction choices after Vectorize, and live Smart
+Scribbles. Both watch a layer with a QTimer (Krita 5.1's Python API has no shape-added signal) and act
+when its content changed: a guide drawn on the junctions layer re-configures the junctions it runs
+through; a scribble drawn (or erased) on the scribble layer re-solves the labels."""
+import time
+
+from krita import Krita
+from PyQt5.QtCore import QTimer
+from PyQt5.QtWidgets import QCheckBox, QHBoxLayout, QPushButton, QWidget
+
+import toonalgo
+
+from . import host
+from .junction_choices import describe, guides_from_shapes, is_marker
+from .live_scribbles import LiveSegmentation
+
+POLL_MS = 250  # how often a watched layer is read (a change shows within this plus the update)
+
+
+def _elapsed(start):
+    wall, cpu = start
+    return 1000.0 * (time.perf_counter() - wall), 1000.0 * (time.process_time() - cpu)
+
+
+def _now():
+    return time.perf_counter(), time.process_time()
+
+
+class JunctionEditor:
+    """After Vectorize: "⟨layer⟩ junctions", a temporary vector layer of markers (a circle per ambiguous
+    junction, orange when Algorithm 1 chose, black once a guide did; a yellow dot per entry, Fig. 4.20).
+    A stroke drawn on it is a guide: it is applied as soon as it appears (or with Apply junction guides),
+    the centerlines are rebuilt and the markers redrawn without the guide."""
+
+    def __init__(self, docker, form):
+        self.docker, self.session, self.layer = docker, None, None
+        self.timings = []  # (wall ms, CPU ms) per applied guide: guide → updated centerlines
+        row = QWidget()
+        box = QHBoxLayout(row)
+        box.setContentsMargins(0, 0, 0, 0)
+        self.apply_button = QPushButton("Apply junction guides")
+        self.apply_button.clicked.connect(self.apply)
+        self.done_button = QPushButton("Done")
+        self.done_button.setToolTip("Remove the junction markers layer")
+        self.done_button.clicked.connect(self.finish)
+        box.addWidget(self.apply_button)
+        box.addWidget(self.done_button)
+        form.addRow(row)
+        self.timer = QTimer(docker)
+        self.timer.setInterval(POLL_MS)
+        self.timer.timeout.connect(self._poll)
+        self._enable(False)
+
+    def _enable(self, on):
+        self.apply_button.setEnabled(on)
+        self.done_button.setEnabled(on)
+
+    def show_markers(self, doc):
+        """Called after Vectorize: the markers layer above the new centerlines (none without junctions)."""
+        self.finish()
+        session = host.last_session(doc)
+        if session is None or not session.junctions():
+            return None
+        self.session = session
+        self.layer = host.add_vector_layer(doc, session.layer.parentNode(), session.source.name() + " junctions", session.markers_svg(), session.layer)
+        self._enable(True)
+        self.timer.start()
+        return self.layer
+
+    def _guides(self):
+        doc = self.session.doc
+        shapes = [(s.name(), s.toSvg()) for s in self.layer.shapes()]
+        return guides_from_shapes(shapes, doc.width(), doc.height(), doc.xRes())
+
+    def _poll(self):
+        try:
+            if self.layer is not None and any(not is_marker(s.name()) for s in self.layer.shapes()):
+                self.apply()
+        except Exception as e:  # a timer must not raise into Krita
+            self.timer.stop()
+            self.docker.status.setText("Junction guides stopped: %s" % e)
+            host.trace("junction guides stopped: %s" % e)
+
+    def apply(self):
+        """Applies the guides drawn on the markers layer; returns their results (None when there is no
+        markers layer)."""
+        if self.session is None or self.layer is None:
+            self.docker.status.setText("Vectorize a layer first: its junctions get a markers layer to draw guides on.")
+            return None
+        start = _now()
+        guides = self._guides()
+        if not guides:
+            self.docker.status.setText("Draw a guide stroke through a junction on '%s' first." % self.layer.name())
+            return []
+        results = self.session.apply(guides)
+        doc = self.session.doc
+        host.replace_shapes(self.session.layer, self.session.centerlines_svg())
+        host.replace_shapes(self.layer, self.session.markers_svg())  # the guides go, the markers show the choice
+        doc.refreshProjection()
+        wall, cpu = _elapsed(start)
+        self.timings.append((wall, cpu))
+        self.docker.status.setText("%s (%.0f ms)" % (describe(results), wall))
+        host.trace("junction guides %d -> %d strokes in %.1f ms (CPU %.1f ms)" % (len(guides), self.session.stroke_count(), wall, cpu))
+        return results
+
+    def finish(self):
+        self.timer.stop()
+        if self.layer is not None:
+            try:
+                self.layer.remove()
+            except RuntimeError:  # the document was closed
+                pass
+            if self.session is not None:
+                self.session.doc.refreshProjection()
+        self.layer = None
+        self._enable(False)
+
+
+class LiveScribbles:
+    """While "Live" is on, the scribble layer is read every POLL_MS; when it changed, the labels re-solve on
+    the sketch's kept precompute (toonalgo.Scribbler) and the group "⟨sketch⟩ labels" is rebuilt."""
+
+    def __init__(self, docker, form):
+        self.docker, self.live, self.group = docker, None, None
+        self.timings = []  # (wall ms, CPU ms, solve CPU ms) per update: scribble read → label layers replaced
+        self.check = QCheckBox("Live (re-solve while you scribble)")
+        self.check.toggled.connect(self._toggled)
+        form.addRow(self.check)
+        self.timer = QTimer(docker)
+        self.timer.setInterval(POLL_MS)
+        self.timer.timeout.connect(self.poll)
+
+    def _toggled(self, on):
+        if on:
+            self.start()
+        else:
+            self.stop()
+
+    def start(self):
+        doc = Krita.instance().activeDocument()
+        d = self.docker
+        try:
+            if doc is None:
+                raise ValueError("open a document first")
+            self.doc = doc
+            self.sketch = host.find_node(doc, d.sketch.currentText())
+            if self.sketch.type() != "vectorlayer":
+                raise ValueError("'%s' is not a vector layer" % self.sketch.name())
+            self.scribbles = host.find_node(doc, d.scribbles.currentText())
+            self.live = LiveSegmentation(self.sketch.toSvg(), doc.width(), doc.height(), doc.xRes(), "local" if d.local.isChecked() else "global")
+        except (ValueError, toonalgo.Error) as e:
+            d.status.setText("Live Smart Scribbles: %s." % e)
+            host.trace("live scribbles: %s" % e)
+            self.check.setChecked(False)
+            return
+        self.signature, self.group = None, None
+        self.timer.start()
+        self.poll()
+
+    def stop(self):
+        self.timer.stop()
+        self.live = None
+
+    def _signature(self, node):
+        if node.type() == "vectorlayer":
+            return node.toSvg()
+        if node.type() == "grouplayer":
+            return tuple(self._signature(c) for c in node.childNodes())
+        if node.type() == "paintlayer":
+            return hash(bytes(node.pixelData(0, 0, self.doc.width(), self.doc.height())))
+        return None
+
+    def poll(self):
+        """One look at the scribble layer; returns True when the labels were updated."""
+        if self.live is None:
+            return False
+        try:
+            sketch_svg = self.sketch.toSvg()
+            signature = (sketch_svg, self._signature(self.scribbles))
+            if signature == self.signature:
+                return False
+            start = _now()
+            if self.signature is not None and sketch_svg != self.signature[0]:  # the sketch itself was edited: a new precompute
+                self.live = LiveSegmentation(sketch_svg, self.doc.width(), self.doc.height(), self.doc.xRes(), self.live.locality)
+            self.signature = signature
+            result = self.live.update(host.scribbles_of(self.doc, self.scribbles))
+            if result is None:
+                return False
+            self._replace_group(result)
+            self.doc.refreshProjection()
+            wall, cpu = _elapsed(start)
+            self.timings.append((wall, cpu, self.live.last_solve_ms))
+            labelled = sum(layer.strokes for layer in result.layers)
+            self.docker.status.setText("Live Smart Scribbles: %d labels, %d strokes labelled (%.0f ms)." % (len(result.layers), labelled, wall))
+            host.trace("live update: %d labels in %.1f ms (CPU %.1f ms, solve %.1f ms)" % (len(result.layers), wall, cpu, self.live.last_solve_ms))
+            return True
+        except Exception as e:  # a timer must not raise into Krita
+            self.check.setChecked(False)
+            self.docker.status.setText("Live Smart Scribbles stopped: %s" % e)
+            host.trace("live scribbles stopped: %s" % e)
+            return False
+
+    def _replace_group(self, result):
+        active = self.doc.activeNode()
+        if self.group is not None:
+            try:
+                self.group.remove()
+            except RuntimeError:  # the artist deleted it
+                pass
+            self.group = None
+        if result.layers:
+            self.group = host.add_group_above(self.doc, self.sketch, self.sketch.name() + " labels")
+            for layer in result.layers:
+                host.add_vector_layer(self.doc, self.group, layer.name or layer.label, layer.svg, sibling_unique=True)
+        if active is not None:
+            # Krita makes a layer added by the API the active one once its events run: set the artist's
+            # layer back after them, so the next scribble still goes onto the scribble layer.
+            QTimer.singleShot(POLL_MS // 5, lambda: self._reactivate(active))
+
+    def _reactivate(self, node):
+        try:
+            if self.doc.activeNode() is None or self.doc.activeNode().name() != node.name():
+                self.doc.setActiveNode(node)
+        except RuntimeError:  # the document or the layer went away
+            pass

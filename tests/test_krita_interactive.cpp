@@ -1,0 +1,173 @@
+// The docker's interactive tools inside real Krita 5 under Xvfb (issue 20; issue 13's Krita side), driven
+// by the plugin's self-test (selftest_interactive.py) on one document:
+//   - a junction choice: Vectorize the Tabler building-bridge icon (samples/tabler, MIT), a guide drawn on
+//     the junctions layer down the left tower and along the deck; the centerlines then turn that corner;
+//   - Smart Scribbles on a 12-stroke sketch whose scribbles are a group of named layers, all in the same
+//     colour: one label layer per name, every sketch stroke in one;
+//   - live Smart Scribbles: three scribbles added one by one while Live is on, the labels following.
+// Screenshots go to build/<preset>/krita-screenshots/ (the manual's come from there).
+#include "krita_run.h"
+#include "stroke_checks.h"
+#include "test_support.h"
+
+#include "toonalgo/core/transform.h"
+#include "toonalgo/io/graph_file.h"
+#include "toonalgo/krita/kra.h"
+#include "toonalgo/render/render.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace toonalgo;
+
+namespace {
+
+// The bridge icon ×6 as 5 px black line art on transparent paper, its top-left corner at (28, 8).
+cv::Mat bridgeLayer(int width, int height)
+{
+    StrokeGraph g = loadGraph(std::string(TOONALGO_SAMPLES) + "/tabler/building-bridge.svg");
+    transformGraph(g, Eigen::Affine2d(Eigen::Translation2d(28, 8) * Eigen::Scaling(6.0)), false);
+    g.canvasWidth = width;
+    g.canvasHeight = height;
+    for (int i = 0; i < g.strokeCount(); ++i)
+        for (double& w : g.stroke(i).width) w = 5;
+    RenderOptions o;
+    o.background = {0, 0, 0, 0};
+    o.ink = {0, 0, 0, 1};
+    return renderGraph(g, o).toBgra8();
+}
+
+QJsonArray xy(const std::vector<Vec2>& pts)
+{
+    QJsonArray a;
+    for (const Vec2& p : pts) a.append(QJsonArray{p.x(), p.y()});
+    return a;
+}
+
+}  // namespace
+
+class TestKritaInteractive : public QObject {
+    Q_OBJECT
+private Q_SLOTS:
+    void junctionChoiceNamedAndLiveScribbles()
+    {
+        const QString missing = test::kritaMissing();
+        if (!missing.isEmpty()) QSKIP(qPrintable(missing));
+        QTemporaryDir dir;
+        KraDocument doc = KraDocument::read(std::string(TOONALGO_TEST_DATA) + "/krita/tee.kra");
+        doc.addPaintLayer("Bridge", bridgeLayer(doc.width(), doc.height()));
+        // Twelve strokes in three parts: four verticals on the left, four horizontals in the middle, four
+        // verticals on the right.
+        StrokeGraph sketch;
+        sketch.canvasWidth = doc.width();
+        sketch.canvasHeight = doc.height();
+        for (int k = 0; k < 4; ++k) {
+            sketch.addStrokeWithNodes(test::makeStroke({Vec2(12 + 4 * k, 20), Vec2(14 + 4 * k, 140)}, 2));
+            sketch.addStrokeWithNodes(test::makeStroke({Vec2(70, 130 + 5 * k), Vec2(130, 132 + 5 * k)}, 2));
+            sketch.addStrokeWithNodes(test::makeStroke({Vec2(172 + 4 * k, 20), Vec2(170 + 4 * k, 140)}, 2));
+        }
+        doc.addVectorLayer("Drawing", sketch);  // tee.kra has an empty "Sketch" already
+        // The named scribbles: one red scribble per part, each in a layer of the group "Parts".
+        const std::vector<std::pair<std::string, std::vector<Vec2>>> parts = {
+            {"Hat", {Vec2(19, 30), Vec2(21, 130)}}, {"Coat", {Vec2(75, 138), Vec2(125, 140)}}, {"Boots", {Vec2(179, 30), Vec2(177, 130)}}};
+        for (const auto& [name, pts] : parts) {
+            StrokeGraph s;
+            s.canvasWidth = doc.width();
+            s.canvasHeight = doc.height();
+            Stroke st = test::makeStroke(pts, 3);
+            st.color = "#ff0000";
+            s.addStrokeWithNodes(st);
+            doc.addVectorLayer(name, s, "Parts");
+        }
+        StrokeGraph empty;
+        empty.canvasWidth = doc.width();
+        empty.canvasHeight = doc.height();
+        doc.addVectorLayer("Live", empty);
+        doc.write((dir.path() + "/in.kra").toStdString());
+
+        const QString shots = QStringLiteral(TOONALGO_BINARY_DIR) + "/krita-screenshots";
+        QJsonArray live;
+        const char* colours[] = {"#ff0000", "#0000ff", "#008000"};
+        for (int i = 0; i < 3; ++i) live.append(QJsonObject{{"color", colours[i]}, {"points", xy(parts[i].second)}});
+        const QJsonObject job{{"scenario", "interactive"},
+                              {"document", dir.path() + "/in.kra"},
+                              {"output", dir.path() + "/out.kra"},
+                              {"ink", "Bridge"},
+                              // down the left tower turning right along the deck, then along the deck from the left turning down
+                              {"guides", QJsonArray{xy({Vec2(65, 68), Vec2(65, 97), Vec2(88, 99)}), xy({Vec2(42, 97), Vec2(63, 99), Vec2(64, 118)})}},
+                              {"sketch", "Drawing"},
+                              {"named_scribbles", "Parts"},
+                              {"live_scribbles", "Live"},
+                              {"scribbles", live},
+                              {"junctions_before_screenshot", shots + "/junctions-before.png"},
+                              {"junctions_screenshot", shots + "/junctions-after.png"},
+                              {"live_screenshot", shots + "/live-scribbles.png"}};
+        QJsonObject result;
+        test::runKritaSelftest(dir, job, shots, &result);
+        if (QTest::currentTestFailed()) return;
+        const KraDocument out = KraDocument::read((dir.path() + "/out.kra").toStdString());
+
+        // Junction choice: the markers kept their names (so guides are told apart), the guide was applied
+        // by the docker's poll and is gone from the layer, the centerlines turn at the crossing.
+        QCOMPARE(result["markers_layer"].toString(), QString("Bridge junctions"));
+        const QJsonArray names = result["marker_names"].toArray(), after = result["marker_names_after"].toArray();
+        QVERIFY(names.size() >= 5);
+        for (const QJsonValue& n : names) QVERIFY2(n.toString().startsWith("toonalgo-junction"), qPrintable(n.toString()));
+        QCOMPARE(after.size(), names.size());
+        QVERIFY(result["guide_applied"].toBool());
+        const QJsonArray applied = result["guide_results"].toArray();
+        QCOMPARE(applied.size(), 2);
+        for (const QJsonValue& g : applied) {
+            const QJsonArray choices = g.toObject()["choices"].toArray();
+            QVERIFY2(choices.size() == 1, qPrintable(result["guide_status"].toString()));
+            QVERIFY(choices[0].toObject()["sharp"].toBool());
+        }
+        const StrokeGraph centerlines = out.vectorLayer("Bridge centerlines");
+        QVERIFY(!test::oneStrokeThrough(centerlines, {Vec2(64, 75), Vec2(64, 115)}, 2.0));  // the tower no longer runs through the deck …
+        QVERIFY(test::oneStrokeThrough(centerlines, {Vec2(64, 75), Vec2(85, 98)}, 2.0));    // … two corners instead
+        QVERIFY(test::oneStrokeThrough(centerlines, {Vec2(45, 98), Vec2(64, 115)}, 2.0));
+        for (const QJsonValue& t : result["guide_ms"].toArray())
+            qInfo("guide → updated centerlines: %.1f ms wall, %.1f ms CPU", t.toArray()[0].toDouble(), t.toArray()[1].toDouble());
+
+        // Named scribbles: one label layer per scribble layer name (all scribbles are red), every stroke in one.
+        QString layers;
+        for (const KraLayer& l : out.layers()) layers += QString::fromStdString(l.path) + "; ";
+        qInfo("layers: %s; named labels: %s", qPrintable(layers), QJsonDocument(result["named_labels"].toArray()).toJson(QJsonDocument::Compact).constData());
+        QCOMPARE(result["named_unlabelled"].toInt(), 0);
+        int labelled = 0;
+        for (const char* name : {"Hat", "Coat", "Boots"}) {
+            const StrokeGraph part = out.vectorLayer(std::string("Drawing labels/") + name);
+            QCOMPARE(part.strokeCount(), 4);
+            labelled += part.strokeCount();
+        }
+        QCOMPARE(labelled, 12);
+        QCOMPARE(out.vectorLayer("Drawing labels/Coat").stroke(0).points.front().y() > 125, true);
+
+        // Live scribbles: no labels before the first scribble, then one label with every stroke, then the
+        // parts split as scribbles arrive; the saved group holds the last update.
+        const QJsonArray updates = result["live_updates"].toArray();
+        QCOMPARE(updates.size(), 4);
+        QCOMPARE(updates[0].toArray().size(), 0);
+        QCOMPARE(updates[1].toArray().size(), 1);
+        QCOMPARE(updates[1].toArray()[0].toArray()[1].toInt(), 12);
+        QCOMPARE(updates[2].toArray().size(), 2);
+        QCOMPARE(updates[3].toArray().size(), 3);
+        for (const QJsonValue& layer : updates[3].toArray()) QCOMPARE(layer.toArray()[1].toInt(), 4);
+        for (const QJsonValue& name : result["live_active"].toArray()) QCOMPARE(name.toString(), QString("Live"));  // the artist's layer stays active
+        const QString group = result["live_group"].toString();
+        QCOMPARE(group, QString("Drawing labels 2"));
+        int live3 = 0;
+        for (const KraLayer& l : out.layers())
+            if (l.path.rfind(group.toStdString() + "/", 0) == 0) live3 += out.vectorLayer(l.path).strokeCount();
+        QCOMPARE(live3, 12);
+        for (const QJsonValue& t : result["live_ms"].toArray())
+            qInfo("scribble → updated labels: %.1f ms wall, %.1f ms CPU (solve %.2f ms CPU)", t.toArray()[0].toDouble(), t.toArray()[1].toDouble(),
+                  t.toArray()[2].toDouble());
+        for (const char* png : {"/junctions-before.png", "/junctions-after.png", "/live-scribbles.png"}) QVERIFY(QFile::exists(shots + png));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestKritaInteractive)
+#include "test_krita_interactive.moc"
