@@ -10,7 +10,7 @@ add_executable(bench_denoise bench_denoise.cpp denoise_families.cpp)
 target_link_libraries(bench_denoise PRIVATE toonalgo toonalgo_io)
 add_executable(bench_pli bench_pli.cpp)
 target_link_libraries(bench_pli PRIVATE toonalgo toonalgo_opentoonz)
-add_executable(bench_vectorize bench_vectorize.cpp vectorize_selection.cpp vectorize_metrics.cpp vectorize_widths.cpp vectorize_brush.cpp)
+add_executable(bench_vectorize bench_vectorize.cpp vectorize_selection.cpp vectorize_metrics.cpp vectorize_widths.cpp vectorize_brush.cpp vectorize_guides.cpp)
 target_link_libraries(bench_vectorize PRIVATE toonalgo toonalgo_io nlohmann_json::nlohmann_json)
 # The thinning baseline needs OpenCV's ximgproc (libopencv-contrib-dev, 148 MB: not a build dependency).
 find_path(TOONALGO_XIMGPROC_INCLUDE opencv2/ximgproc.hpp PATHS /usr/include/opencv4)

@@ -94,6 +94,7 @@ using namespace toonalgo::bench;
 namespace toonalgo {
 int selectionMode(const std::string& dir, int max);  // vectorize_selection.cpp
 int widthsMode(const std::string& dir, int max, const std::string& half, const VectorizeParams& ours);  // vectorize_widths.cpp
+int guidesMode(const std::string& dir, int max, const std::string& half, double width, double offsetShare, double jitterPx);  // vectorize_guides.cpp
 int brushMode(int count, const VectorizeParams& ours);  // vectorize_brush.cpp
 }
 
@@ -263,12 +264,12 @@ int speedMode(const std::string& dir, int threads, const std::vector<int>& sizes
 int main(int argc, char** argv)
 {
     if (argc < 3) {
-        std::fprintf(stderr, "usage: bench_vectorize icons|hanzi|speed|selection|widths|brush DIR [--max N] [--half fit|test|all]\n");
+        std::fprintf(stderr, "usage: bench_vectorize icons|hanzi|speed|selection|widths|brush|guides DIR [--max N] [--half fit|test|all]\n");
         return 2;
     }
     const std::string mode = argv[1], dir = argv[2];
     int max = 60, threads = 2;
-    double lineWidth = 4;
+    double lineWidth = 4, guideWidth = 6, guideOffset = 0.5, guideJitter = 1.0;
     std::vector<int> sizes = {1024, 2048};
     std::string half = "all";
     for (int i = 3; i + 1 < argc; ++i)
@@ -280,8 +281,10 @@ int main(int argc, char** argv)
         else if (std::string(argv[i]) == "--ray-rounds") oursParams.clustering.rayRounds = std::stoi(argv[i + 1]);
         else if (std::string(argv[i]) == "--merge-cell") oursParams.clustering.mergeCell = std::stod(argv[i + 1]);
         else if (std::string(argv[i]) == "--clustering") oursParams.clustering.method = std::string(argv[i + 1]) == "simulated" ? ClusteringMethod::Simulated : ClusteringMethod::Rays;
-        else if (std::string(argv[i]) == "--width") lineWidth = std::stod(argv[i + 1]);
+        else if (std::string(argv[i]) == "--width") lineWidth = guideWidth = std::stod(argv[i + 1]);
         else if (std::string(argv[i]) == "--size") sizes = {std::stoi(argv[i + 1])};
+        else if (std::string(argv[i]) == "--offset") guideOffset = std::stod(argv[i + 1]);
+        else if (std::string(argv[i]) == "--jitter") guideJitter = std::stod(argv[i + 1]);
         else if (std::string(argv[i]) == "--turn-threshold") oursParams.reverse.turnThreshold = std::stod(argv[i + 1]);
     try {
         if (mode == "icons") return iconsMode(dir, max);
@@ -290,6 +293,7 @@ int main(int argc, char** argv)
         if (mode == "selection") return selectionMode(dir, max);
         if (mode == "widths") return widthsMode(dir, max, half, oursParams);
         if (mode == "brush") return brushMode(max, oursParams);
+        if (mode == "guides") return guidesMode(dir, max, half, guideWidth, guideOffset, guideJitter);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return 1;

@@ -45,19 +45,21 @@ double influenceMargin(const AmbiguousRegion& r, const JunctionGuideParams& p)
 {
     double widest = 0;
     for (const JunctionEntry& e : r.entries) widest = std::max(widest, 2 * e.radius);
-    return std::max(p.margin, 2 * widest);
+    return std::max(p.margin, p.widthFactor * widest);
 }
 
-// The entry whose base centerline crosses the circle (centre, radius + margin) nearest to `q`; the
-// centerline is taken as straight from the entry point outwards. -1 when none is within `margin`.
+// The entry whose base centerline passes nearest to `q` (a guide point outside the region, at most
+// `margin` beyond its circle); the centerline is taken as straight from the entry point outwards. -1 when
+// none is within `margin`.
 int entryAt(const AmbiguousRegion& r, const Vec2& q, double margin)
 {
     int best = -1;
     double bestD = std::max(margin, r.radius);
+    const double beyond = std::max(0.0, (q - r.centre).norm() - r.radius);
     for (int k = 0; k < static_cast<int>(r.entries.size()); ++k) {
         const JunctionEntry& e = r.entries[k];
-        if (e.tip) continue;  // a twig wholly inside: no centerline crosses the outer circle
-        const double d = (q - (e.point - e.inward * margin)).norm();
+        if (e.tip) continue;  // a twig wholly inside: no centerline leaves the region
+        const double d = (q - (e.point - e.inward * beyond)).norm();
         if (d < bestD) {
             best = k;
             bestD = d;
@@ -142,7 +144,9 @@ JunctionGuideResult applyJunctionGuide(ReverseDrawing& d, const Polyline& guide,
             i = i1;
             --i1;
             if (closest > r.radius + 0.5 * margin) continue;  // grazes the outer circle only
-            const bool enters = i0 > 0, leaves = i1 + 1 < g.size();
+            // A guide starting (ending) in the margin, outside the region itself, still comes in (goes out)
+            // along a line: short branches between close junctions leave no room to start farther out.
+            const bool enters = i0 > 0 || (g[i0] - r.centre).norm() > r.radius, leaves = i1 + 1 < g.size() || (g[i1] - r.centre).norm() > r.radius;
             const int from = enters ? entryAt(r, g[i0], margin) : -1, to = leaves ? entryAt(r, g[i1], margin) : -1;
             if (enters && leaves) {
                 if (from < 0 || to < 0) why = "junction " + std::to_string(j) + ": the guide crosses it away from its lines";
@@ -156,6 +160,10 @@ JunctionGuideResult applyJunctionGuide(ReverseDrawing& d, const Polyline& guide,
             }
         }
     }
+    // Ending a line is the meaning of a guide that pairs nothing; a guide that pairs entries somewhere and
+    // merely starts or stops in another junction leaves that one alone.
+    if (std::any_of(passes.begin(), passes.end(), [](const Pass& x) { return x.to >= 0; }))
+        passes.erase(std::remove_if(passes.begin(), passes.end(), [](const Pass& x) { return x.to < 0; }), passes.end());
     std::stable_sort(passes.begin(), passes.end(), [](const Pass& x, const Pass& y) { return x.at < y.at; });
     for (const Pass& ps : passes) {
         AmbiguousRegion& r = d.regions[ps.junction];

@@ -110,11 +110,14 @@ def label_layers(labelled: "toonalgo.Graph", labels: List[str], scribbles: "toon
         colours.setdefault(s.label or s.color, s.color or "#000000")
     out = SegmentResult()
     names = toonalgo.readable_labels(labels)
+    strokes = labelled.strokes  # one copy out of the module, grouped by label in one pass
+    by_label = {}
+    for s in strokes:
+        by_label.setdefault(s.label, []).append(s)
     for label, name in zip(labels, names):
         part = toonalgo.Graph(width, height)
-        for s in labelled.strokes:
-            if s.label == label:
-                part.add_stroke(s.points, sum(s.width) / len(s.width), colours.get(label, "#000000"), label, s.closed)
+        for s in by_label.get(label, []):
+            part.add_stroke(s.points, sum(s.width) / len(s.width), colours.get(label, "#000000"), label, s.closed)
         layer = LabelLayer(label, colours.get(label, "#000000"), part.to_krita_svg(width, height, dpi), len(part), name=name)
         if masks:
             alpha = toonalgo.area_mask(labelled, label, width, height)
@@ -126,7 +129,7 @@ def label_layers(labelled: "toonalgo.Graph", labels: List[str], scribbles: "toon
                     pixels[4 * i:4 * i + 4] = bytes((b, g, r, a))
             layer.mask = bytes(pixels)
         out.layers.append(layer)
-    out.unlabelled = sum(1 for s in labelled.strokes if not s.label)
+    out.unlabelled = len(by_label.get("", []))
     return out
 
 

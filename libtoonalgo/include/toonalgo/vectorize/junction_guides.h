@@ -22,8 +22,8 @@ namespace toonalgo {
 struct JunctionGuideParams {
     // px added to a region's radius: the guide counts as passing the junction inside this circle, and
     // entries are matched where their centerline crosses it (hand-drawn guides miss by a few px).
-    // The margin is at least twice the widest entry's width.
     double margin = 8.0;
+    double widthFactor = 2.0;  // … and at least this × the widest entry's width (thick lines, big junctions)
 };
 
 struct JunctionGuideChoice {
