@@ -85,6 +85,19 @@ private Q_SLOTS:
         empty.canvasWidth = doc.width();
         empty.canvasHeight = doc.height();
         doc.addVectorLayer("Live", empty);
+        // A dense sketch for the response time: 830 hatching strokes of 20 px in three blocks like the parts
+        // above (segments are 5 px per 1200 px of artboard: 0.83 px here, so about 20,000 segments).
+        StrokeGraph big;
+        big.canvasWidth = doc.width();
+        big.canvasHeight = doc.height();
+        for (int n = 0; n < 830; ++n) {
+            const int part = n % 3, k = n / 3;
+            const double x = part == 0 ? 10 + (k % 10) * 2.0 : part == 1 ? 70 + (k % 40) * 1.5 : 170 + (k % 10) * 2.0;
+            const double y = part == 1 ? 125 + (k / 40) * 1.7 : 20 + (k / 10) * 4.3;
+            big.addStrokeWithNodes(part == 1 ? test::makeStroke({Vec2(x, y), Vec2(x + 20, y + 1)}, 1) : test::makeStroke({Vec2(x, y), Vec2(x + 1, y + 20)}, 1));
+        }
+        doc.addVectorLayer("Dense", big);
+        doc.addVectorLayer("Dense scribbles", empty);
         doc.write((dir.path() + "/in.kra").toStdString());
 
         const QString shots = QStringLiteral(TOONALGO_BINARY_DIR) + "/krita-screenshots";
@@ -101,6 +114,8 @@ private Q_SLOTS:
                               {"named_scribbles", "Parts"},
                               {"live_scribbles", "Live"},
                               {"scribbles", live},
+                              {"big_sketch", "Dense"},
+                              {"big_scribbles", "Dense scribbles"},
                               {"junctions_before_screenshot", shots + "/junctions-before.png"},
                               {"junctions_screenshot", shots + "/junctions-after.png"},
                               {"live_screenshot", shots + "/live-scribbles.png"}};
@@ -164,6 +179,20 @@ private Q_SLOTS:
         QCOMPARE(live3, 12);
         for (const QJsonValue& t : result["live_ms"].toArray())
             qInfo("scribble → updated labels: %.1f ms wall, %.1f ms CPU (solve %.2f ms CPU)", t.toArray()[0].toDouble(), t.toArray()[1].toDouble(),
+                  t.toArray()[2].toDouble());
+        // The dense sketch: every update labels all 830 strokes; its response times.
+        qInfo("dense sketch: %d segments", result["big_segments"].toInt());
+        QVERIFY(result["big_segments"].toInt() > 15000);
+        const QJsonArray bigUpdates = result["big_updates"].toArray();
+        QCOMPARE(bigUpdates.size(), 3);
+        for (int u = 0; u < 3; ++u) {
+            int n = 0;
+            for (const QJsonValue& layer : bigUpdates[u].toArray()) n += layer.toArray()[1].toInt();
+            QCOMPARE(bigUpdates[u].toArray().size(), u + 1);
+            QCOMPARE(n, 830);
+        }
+        for (const QJsonValue& t : result["big_ms"].toArray())
+            qInfo("dense: scribble → updated labels: %.1f ms wall, %.1f ms CPU (solve %.2f ms CPU)", t.toArray()[0].toDouble(), t.toArray()[1].toDouble(),
                   t.toArray()[2].toDouble());
         for (const char* png : {"/junctions-before.png", "/junctions-after.png", "/live-scribbles.png"}) QVERIFY(QFile::exists(shots + png));
     }

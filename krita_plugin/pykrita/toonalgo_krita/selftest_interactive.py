@@ -117,6 +117,28 @@ def run(job, app, window, doc, docker, result, wait, trace):
     wait(1200)
     _shot(window, job["live_screenshot"])
     docker.live_scribbles.check.setChecked(False)
+
+    # 4. Live on a dense sketch (about 20,000 segments): the response time with Krita's layers.
+    if job.get("big_sketch"):
+        docker.refresh()
+        docker.sketch.setCurrentText(job["big_sketch"])
+        docker.scribbles.setCurrentText(job["big_scribbles"])
+        big_layer = host.find_node(doc, job["big_scribbles"])
+        trace(job, "big live on")
+        docker.live_scribbles.timings = []
+        docker.live_scribbles.check.setChecked(True)
+        result["big_segments"] = docker.live_scribbles.live.solver.segment_count if docker.live_scribbles.live else 0
+        big_updates = []
+        for n, scribble in enumerate(job["scribbles"]):
+            before = len(docker.live_scribbles.timings)
+            k_pts = " ".join("%s%.3f %.3f" % ("M" if i == 0 else "L", x * k, y * k) for i, (x, y) in enumerate(scribble["points"]))
+            big_layer.addShapesFromSvg('<svg xmlns="http://www.w3.org/2000/svg" width="%gpt" height="%gpt" viewBox="0 0 %g %g"><path fill="none" '
+                                       'stroke="%s" stroke-width="%.3f" d="%s"/></svg>' % (w * k, h * k, w * k, h * k, scribble["color"], 3 * k, k_pts))
+            _wait_for(wait, lambda: len(docker.live_scribbles.timings) > before, ms=20000)
+            big_updates.append(group_counts())
+        result["big_updates"] = big_updates
+        result["big_ms"] = docker.live_scribbles.timings
+        docker.live_scribbles.check.setChecked(False)
     result["ok_interactive"] = bool(applied and segmented is not None and len(updates) == len(job["scribbles"]) + 1)
     trace(job, "interactive done " + json.dumps(result["guide_ms"]) + " " + json.dumps(result["live_ms"]))
     return result["ok_interactive"]
