@@ -192,8 +192,9 @@ private Q_SLOTS:
             QCOMPARE(n, 830);
         }
         for (const QJsonValue& t : result["big_ms"].toArray())
-            qInfo("dense: scribble → updated labels: %.1f ms wall, %.1f ms CPU (solve %.2f ms CPU)", t.toArray()[0].toDouble(), t.toArray()[1].toDouble(),
-                  t.toArray()[2].toDouble());
+            qInfo("dense: scribble → updated labels: %.1f ms wall, %.1f ms CPU (solve %.2f ms CPU; read by %.1f ms, solved by %.1f ms wall)", t.toArray()[0].toDouble(),
+                  t.toArray()[1].toDouble(), t.toArray()[2].toDouble(), t.toArray()[3].toDouble(), t.toArray()[4].toDouble());
+        for (const QJsonValue& t : result["big_idle_poll_ms"].toArray()) qInfo("dense: a poll with nothing changed: %.1f ms wall", t.toDouble());
         for (const char* png : {"/junctions-before.png", "/junctions-after.png", "/live-scribbles.png"}) QVERIFY(QFile::exists(shots + png));
     }
 };

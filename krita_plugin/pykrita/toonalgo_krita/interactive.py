@@ -15,6 +15,7 @@ from .junction_choices import describe, guides_from_shapes, is_marker
 from .live_scribbles import LiveSegmentation
 
 POLL_MS = 250  # how often a watched layer is read (a change shows within this plus the update)
+SKETCH_EVERY = 8  # live scribbles: the sketch layer (large, rarely edited) is read every 8th poll, 2 s
 
 
 def _elapsed(start):
@@ -153,7 +154,7 @@ class LiveScribbles:
             host.trace("live scribbles: %s" % e)
             self.check.setChecked(False)
             return
-        self.signature, self.group = None, None
+        self.signature, self.group, self.last_look_ms, self.polls = None, None, 0.0, 0
         self.timer.start()
         self.poll()
 
@@ -175,21 +176,30 @@ class LiveScribbles:
         if self.live is None:
             return False
         try:
-            sketch_svg = self.sketch.toSvg()
+            start = _now()
+            self.polls += 1
+            if self.signature is None or self.polls % SKETCH_EVERY == 0:  # the sketch changes rarely: looked at less often
+                self.sketch_svg = self.sketch.toSvg()
+            sketch_svg = self.sketch_svg
             signature = (sketch_svg, self._signature(self.scribbles))
+            self.last_look_ms = _elapsed(start)[0]  # what a poll costs when nothing changed
             if signature == self.signature:
                 return False
-            start = _now()
             if self.signature is not None and sketch_svg != self.signature[0]:  # the sketch itself was edited: a new precompute
                 self.live = LiveSegmentation(sketch_svg, self.doc.width(), self.doc.height(), self.doc.xRes(), self.live.locality)
             self.signature = signature
-            result = self.live.update(host.scribbles_of(self.doc, self.scribbles))
+            scribbles = host.scribbles_of(self.doc, self.scribbles)
+            read = _elapsed(start)[0]
+            result = self.live.update(scribbles)
             if result is None:
                 return False
+            solved = _elapsed(start)[0]
             self._replace_group(result)
             self.doc.refreshProjection()
             wall, cpu = _elapsed(start)
-            self.timings.append((wall, cpu, self.live.last_solve_ms))
+            # wall ms, CPU ms, solve CPU ms, then the wall ms by which the layers were read and the labels
+            # solved (the rest is Krita rebuilding the label layers)
+            self.timings.append((wall, cpu, self.live.last_solve_ms, read, solved))
             labelled = sum(layer.strokes for layer in result.layers)
             self.docker.status.setText("Live Smart Scribbles: %d labels, %d strokes labelled (%.0f ms)." % (len(result.layers), labelled, wall))
             host.trace("live update: %d labels in %.1f ms (CPU %.1f ms, solve %.1f ms)" % (len(result.layers), wall, cpu, self.live.last_solve_ms))

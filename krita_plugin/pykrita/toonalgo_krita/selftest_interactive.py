@@ -138,6 +138,11 @@ def run(job, app, window, doc, docker, result, wait, trace):
             big_updates.append(group_counts())
         result["big_updates"] = big_updates
         result["big_ms"] = docker.live_scribbles.timings
+        looks = []
+        for _ in range(5):  # polls with nothing changed
+            docker.live_scribbles.poll()
+            looks.append(docker.live_scribbles.last_look_ms)
+        result["big_idle_poll_ms"] = looks
         docker.live_scribbles.check.setChecked(False)
     result["ok_interactive"] = bool(applied and segmented is not None and len(updates) == len(job["scribbles"]) + 1)
     trace(job, "interactive done " + json.dumps(result["guide_ms"]) + " " + json.dumps(result["live_ms"]))
