@@ -6,7 +6,7 @@
 //     colour: one label layer per name, every sketch stroke in one;
 //   - live Smart Scribbles: three scribbles added one by one while Live is on, the labels following.
 // Screenshots go to build/<preset>/krita-screenshots/ (the manual's come from there).
-#include "krita_run.h"
+#include "krita_selftest_job.h"
 #include "stroke_checks.h"
 #include "test_support.h"
 
@@ -53,8 +53,6 @@ class TestKritaInteractive : public QObject {
 private Q_SLOTS:
     void junctionChoiceNamedAndLiveScribbles()
     {
-        const QString missing = test::kritaMissing();
-        if (!missing.isEmpty()) QSKIP(qPrintable(missing));
         QTemporaryDir dir;
         KraDocument doc = KraDocument::read(std::string(TOONALGO_TEST_DATA) + "/krita/tee.kra");
         doc.addPaintLayer("Bridge", bridgeLayer(doc.width(), doc.height()));
@@ -119,9 +117,10 @@ private Q_SLOTS:
                               {"junctions_before_screenshot", shots + "/junctions-before.png"},
                               {"junctions_screenshot", shots + "/junctions-after.png"},
                               {"live_screenshot", shots + "/live-scribbles.png"}};
-        QJsonObject result;
-        test::runKritaSelftest(dir, job, shots, &result);
-        if (QTest::currentTestFailed()) return;
+        const test::KritaRun run = test::runDockerSelftest(dir.path(), job, shots);
+        if (!run.skip.isEmpty()) QSKIP(qPrintable(run.skip));
+        QVERIFY2(run.failure.isEmpty(), qPrintable(run.failure));
+        const QJsonObject& result = run.result;
         const KraDocument out = KraDocument::read((dir.path() + "/out.kra").toStdString());
 
         // Junction choice: the markers kept their names (so guides are told apart), the guide was applied

@@ -2,7 +2,7 @@
 // krita_plugin/install.sh, start Krita under Xvfb, let the plugin's self-test drive the docker (Smart
 // Scribbles, then Vectorize) on a document, save; reopen the result and check the layers and shapes.
 // Skipped when Krita, Xvfb or the Python module is missing; .ci/run installs them.
-#include "krita_run.h"
+#include "krita_selftest_job.h"
 #include "test_support.h"
 
 #include "toonalgo/krita/kra.h"
@@ -17,8 +17,6 @@ class TestKritaPlugin : public QObject {
 private Q_SLOTS:
     void smartScribblesAndVectorizeThroughTheDocker()
     {
-        const QString missing = test::kritaMissing();
-        if (!missing.isEmpty()) QSKIP(qPrintable(missing));
         QTemporaryDir dir;
         // The document: Krita's own tee.kra plus a sketch of two groups of strokes and two scribbles.
         KraDocument doc = KraDocument::read(std::string(TOONALGO_TEST_DATA) + "/krita/tee.kra");
@@ -33,9 +31,18 @@ private Q_SLOTS:
         const QString shots = QStringLiteral(TOONALGO_BINARY_DIR) + "/krita-screenshots";
         const QJsonObject job{{"document", dir.path() + "/in.kra"}, {"output", dir.path() + "/out.kra"}, {"sketch", "Pencil"}, {"scribbles", "Scribbles"},
                               {"ink", "Ink"}, {"animated", "Anim"}, {"docker_screenshot", shots + "/docker.png"}, {"window_screenshot", shots + "/window.png"}};
-        QJsonObject result;
-        test::runKritaSelftest(dir, job, shots, &result);
-        if (QTest::currentTestFailed()) return;
+        const test::KritaRun run = test::runDockerSelftest(dir.path(), job, shots);
+        if (!run.skip.isEmpty()) QSKIP(qPrintable(run.skip));
+        QVERIFY2(run.failure.isEmpty(), qPrintable(run.failure));
+        const QJsonObject& result = run.result;
+        // Installed exactly as a user would: the plugin, its .desktop and .action files, enabled in kritarc.
+        const QString data = dir.path() + "/env/XDG_DATA_HOME/krita";
+        QVERIFY(QFile::exists(data + "/pykrita/toonalgo_krita/__init__.py"));
+        QVERIFY(QFile::exists(data + "/pykrita/toonalgo_krita.desktop"));
+        QVERIFY(QFile::exists(data + "/actions/toonalgo_krita.action"));
+        QFile rc(dir.path() + "/env/XDG_CONFIG_HOME/kritarc");
+        QVERIFY(rc.open(QIODevice::ReadOnly));
+        QVERIFY(rc.readAll().contains("[python]\nenable_toonalgo_krita=true"));
 
         // Krita saved it: our reader finds the plugin's layers with the right shapes.
         const KraDocument out = KraDocument::read((dir.path() + "/out.kra").toStdString());
