@@ -37,25 +37,33 @@ def _trace(job, stage):
             f.write(stage + "\n")
 
 
+def open_job_document(job, size=None):
+    """The job's document in a shown main window, message boxes traced instead of waiting on a click
+    (a failure must end the test), and the ToonAlgo docker shown. Returns (app, window, doc, docker)."""
+    app = Krita.instance()
+    window = app.activeWindow()
+    doc = app.openDocument(job["document"])
+    window.addView(doc)
+    app.setActiveDocument(doc)
+    window.qwindow().show()
+    if size:
+        window.qwindow().resize(*size)
+    _wait(1000)
+    from PyQt5.QtWidgets import QMessageBox
+
+    QMessageBox.warning = lambda parent, title, text, *rest: _trace(job, "message: " + text)
+    docker = next(d for d in app.dockers() if d.objectName() == "toonalgo_docker")
+    docker.show()
+    return app, window, doc, docker
+
+
 def _run():
     result = {"ok": False}
     job = {}
     try:
         with open(_job) as f:
             job = json.load(f)
-        app = Krita.instance()
-        window = app.activeWindow()
-        doc = app.openDocument(job["document"])
-        window.addView(doc)
-        app.setActiveDocument(doc)
-        window.qwindow().show()
-        _wait(1000)
-        # A failure must end the test, not wait on a message box nobody will close.
-        from PyQt5.QtWidgets import QMessageBox
-
-        QMessageBox.warning = lambda parent, title, text, *rest: _trace(job, "message: " + text)
-        docker = next(d for d in app.dockers() if d.objectName() == "toonalgo_docker")
-        docker.show()
+        app, window, doc, docker = open_job_document(job)
         docker.refresh()
         if job.get("scenario") == "interactive":  # junction choices, named and live scribbles
             from . import selftest_interactive

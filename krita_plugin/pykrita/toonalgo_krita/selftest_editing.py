@@ -17,7 +17,7 @@ from PyQt5.QtWidgets import QApplication
 import toonalgo
 
 from . import host
-from .selftest import _trace, _wait
+from .selftest import _trace, _wait, open_job_document
 
 _job = None
 
@@ -107,19 +107,7 @@ def _run():
     try:
         with open(_job) as f:
             job = json.load(f)
-        app = Krita.instance()
-        window = app.activeWindow()
-        doc = app.openDocument(job["document"])
-        window.addView(doc)
-        app.setActiveDocument(doc)
-        window.qwindow().show()
-        window.qwindow().resize(1400, 900)
-        _wait(1000)
-        from PyQt5.QtWidgets import QMessageBox
-
-        QMessageBox.warning = lambda parent, title, text, *rest: _trace(job, "message: " + text)
-        docker = next(d for d in app.dockers() if d.objectName() == "toonalgo_docker")
-        docker.show()
+        app, window, doc, docker = open_job_document(job, (1400, 900))
         for scene in job["scenes"]:
             _scene(app, window, doc, docker, scene, result, job)
         docker.grab().save(os.path.join(job["shots"], "editing_docker.png"))
