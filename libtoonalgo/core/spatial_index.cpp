@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace toonalgo {
 
@@ -67,29 +68,32 @@ StrokeIndex::StrokeIndex(const StrokeGraph& graph, double cellSize)
     }
 }
 
-NearestHit StrokeIndex::closestOnSegment(int seg, const Vec2& p) const
+bool StrokeIndex::closerOnSegment(int seg, const Vec2& p, double limit, NearestHit& hit) const
 {
     const Vec2& a = segA_[seg];
     const Vec2 ab = segB_[seg] - a;
     const double len2 = ab.squaredNorm();
     const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-    NearestHit hit;
+    const Vec2 point = a + t * ab;
+    const double d2 = (p - point).squaredNorm();
+    // Squared distances reject most segments without a sqrt (with slack for the rounding of limit²); the
+    // kept ones compare by the same norm as before, so results are unchanged.
+    if (d2 > limit * limit * (1 + 1e-9)) return false;
+    const double distance = std::sqrt(d2);
+    if (!(distance < limit)) return false;
     hit.stroke = refs_[seg].stroke;
     hit.segment = refs_[seg].segment;
     hit.t = t;
-    hit.point = a + t * ab;
-    hit.distance = (p - hit.point).norm();
-    return hit;
+    hit.point = point;
+    hit.distance = distance;
+    return true;
 }
 
 void StrokeIndex::visitCell(int cx, int cy, const Vec2& p, NearestHit& best) const
 {
     if (cx < 0 || cy < 0 || cx >= cols_ || cy >= rows_) return;
     const size_t c = static_cast<size_t>(cy) * cols_ + cx;
-    for (int i = cellStart_[c]; i < cellStart_[c + 1]; ++i) {
-        const NearestHit h = closestOnSegment(cellItems_[i], p);
-        if (h.distance < best.distance) best = h;
-    }
+    for (int i = cellStart_[c]; i < cellStart_[c + 1]; ++i) closerOnSegment(cellItems_[i], p, best.distance, best);
 }
 
 NearestHit StrokeIndex::nearest(const Vec2& p, double maxDistance) const
@@ -123,21 +127,30 @@ NearestHit StrokeIndex::nearest(const Vec2& p, double maxDistance) const
 
 std::vector<NearestHit> StrokeIndex::within(const Vec2& p, double radius) const
 {
-    // Few strokes come near one point: a flat list searched linearly beats a map (no allocation per hit).
     std::vector<NearestHit> out;
-    if (segA_.empty()) return out;
+    within(p, radius, out);
+    return out;
+}
+
+void StrokeIndex::within(const Vec2& p, double radius, std::vector<NearestHit>& out) const
+{
+    // Few strokes come near one point: a flat list searched linearly beats a map (no allocation per hit).
+    out.clear();
+    if (segA_.empty()) return;
     const Vec2 lo = (p - origin_).array() - radius;
     const Vec2 hi = (p - origin_).array() + radius;
     const int x0 = std::max(0, static_cast<int>(std::floor(lo.x() / cell_)));
     const int y0 = std::max(0, static_cast<int>(std::floor(lo.y() / cell_)));
     const int x1 = std::min(cols_ - 1, static_cast<int>(std::floor(hi.x() / cell_)));
     const int y1 = std::min(rows_ - 1, static_cast<int>(std::floor(hi.y() / cell_)));
+    // Kept: distance ≤ radius, i.e. < the next double above it.
+    const double limit = std::nextafter(radius, std::numeric_limits<double>::infinity());
+    NearestHit h;
     for (int y = y0; y <= y1; ++y)
         for (int x = x0; x <= x1; ++x) {
             const size_t c = static_cast<size_t>(y) * cols_ + x;
             for (int i = cellStart_[c]; i < cellStart_[c + 1]; ++i) {
-                const NearestHit h = closestOnSegment(cellItems_[i], p);
-                if (h.distance > radius) continue;
+                if (!closerOnSegment(cellItems_[i], p, limit, h)) continue;
                 auto it = std::find_if(out.begin(), out.end(), [&](const NearestHit& o) { return o.stroke == h.stroke; });
                 if (it == out.end()) out.push_back(h);
                 else if (h.distance < it->distance) *it = h;
@@ -147,7 +160,6 @@ std::vector<NearestHit> StrokeIndex::within(const Vec2& p, double radius) const
     std::sort(out.begin(), out.end(), [](const NearestHit& a, const NearestHit& b) {
         return a.distance != b.distance ? a.distance < b.distance : a.stroke < b.stroke;
     });
-    return out;
 }
 
 }  // namespace toonalgo

@@ -41,6 +41,12 @@ CenterlineFrame::CenterlineFrame(const Stroke& stroke) : points_(stroke.points),
 
 CenterlineFrame::Sample CenterlineFrame::at(double s) const
 {
+    int segment = -1;
+    return at(s, segment);
+}
+
+CenterlineFrame::Sample CenterlineFrame::at(double s, int& segment) const
+{
     Sample out;
     const int n = static_cast<int>(points_.size());
     if (n == 0) return out;
@@ -51,8 +57,18 @@ CenterlineFrame::Sample CenterlineFrame::at(double s) const
     }
     if (closed_) s = s - length_ * std::floor(s / length_);
     else s = std::clamp(s, 0.0, length_);
-    const auto it = std::upper_bound(cumulative_.begin(), cumulative_.end(), s);
-    const int seg = std::clamp(static_cast<int>(it - cumulative_.begin()) - 1, 0, static_cast<int>(cumulative_.size()) - 2);
+    // The segment with cumulative[seg] <= s < cumulative[seg + 1] (the last one at the end): walked from the
+    // hint, since a splat's queries stay on or next to its closest point's segment; else binary search.
+    const int last = static_cast<int>(cumulative_.size()) - 2;
+    int seg = segment;
+    if (seg < 0 || seg > last) {
+        const auto it = std::upper_bound(cumulative_.begin(), cumulative_.end(), s);
+        seg = std::clamp(static_cast<int>(it - cumulative_.begin()) - 1, 0, last);
+    } else {
+        while (seg < last && cumulative_[seg + 1] <= s) ++seg;
+        while (seg > 0 && cumulative_[seg] > s) --seg;
+    }
+    segment = seg;
     const double segLen = cumulative_[seg + 1] - cumulative_[seg];
     const double u = segLen > 0 ? std::clamp((s - cumulative_[seg]) / segLen, 0.0, 1.0) : 0.0;
     const int a = seg, b = (seg + 1) % n;
@@ -74,9 +90,9 @@ Vec2 CenterlineFrame::position(double u, double n, double normalScale) const
     return f.point + tau * f.tangent + n * normalScale * f.normal();
 }
 
-CenterlineFrame::Local CenterlineFrame::local(const Vec2& p, double s) const
+CenterlineFrame::Local CenterlineFrame::local(const Vec2& p, double s, int segment) const
 {
-    const Sample f = at(s);
+    const Sample f = at(s, segment);
     const Vec2 d = p - f.point;
     Local l;
     l.s = closed_ ? s - length_ * std::floor(s / std::max(length_, 1e-12)) : std::clamp(s, 0.0, length_);
@@ -88,7 +104,7 @@ CenterlineFrame::Local CenterlineFrame::local(const Vec2& p, double s) const
     for (int it = 0; it < 2 && !pastEnd; ++it) {
         l.s += l.tau;
         if (!closed_) l.s = std::clamp(l.s, 0.0, length_);
-        const Sample g = at(l.s);
+        const Sample g = at(l.s, segment);
         l.n = (p - g.point).dot(g.normal());
         l.tau = (p - g.point).dot(g.tangent);
     }

@@ -68,13 +68,15 @@ cv::Mat identityKernel(const SplatKernel& k)
     return kernel;
 }
 
-// The Gaussian restricted to the splats, as a sparse symmetric matrix: for each splat, its neighbours
-// within the kernel's support (itself included) and the kernel value there. The splats sit on pixels, so
-// one table of offsets serves every row; ≤ 13 entries per row for the default kernel.
+// The Gaussian restricted to the splats, as a sparse symmetric matrix. The splats sit on pixels, so one
+// table of offsets (≤ 13 for the default kernel) and a splat index per pixel of the bounding box (padded by
+// the kernel radius, −1 where there is no splat) give every row: 4 bytes per pixel instead of 8 per entry,
+// the same entries in the same order.
 struct SplatNeighbourhoods {
-    std::vector<int> start;   // n + 1 row starts into `index` / `weight`
-    std::vector<int> index;   // neighbour splat
-    std::vector<float> weight;
+    std::vector<int> at;       // splat index per pixel of the padded box, or −1
+    std::vector<int> pixel;    // n: each splat's position in `at`
+    std::vector<int> delta;    // offset → step in `at`
+    std::vector<float> weight; // offset → kernel value
 };
 
 SplatNeighbourhoods neighbourhoods(const SplatSet& s, const cv::Mat& kernel)
@@ -85,30 +87,21 @@ SplatNeighbourhoods neighbourhoods(const SplatSet& s, const cv::Mat& kernel)
         x0 = std::min<int>(x0, s.px[i]), x1 = std::max<int>(x1, s.px[i]);
         y0 = std::min<int>(y0, s.py[i]), y1 = std::max<int>(y1, s.py[i]);
     }
-    const int w = x1 - x0 + 1, h = y1 - y0 + 1;
-    std::vector<int> at(static_cast<size_t>(w) * h, -1);  // splat index per pixel of the bounding box
-    for (int i = 0; i < n; ++i) at[static_cast<size_t>(s.py[i] - y0) * w + (s.px[i] - x0)] = i;
-    std::vector<std::array<int, 3>> offsets;  // dx, dy, kernel entry
-    for (int dy = -radius; dy <= radius; ++dy)
-        for (int dx = -radius; dx <= radius; ++dx)
-            if (kernel.at<float>(dy + radius, dx + radius) != 0.0f) offsets.push_back({dx, dy, (dy + radius) * kernel.cols + dx + radius});
+    const int w = x1 - x0 + 1 + 2 * radius, h = y1 - y0 + 1 + 2 * radius;
     SplatNeighbourhoods g;
-    g.start.assign(n + 1, 0);
-    g.index.reserve(static_cast<size_t>(n) * offsets.size());
-    g.weight.reserve(static_cast<size_t>(n) * offsets.size());
-    const float* k = kernel.ptr<float>();
+    g.at.assign(static_cast<size_t>(w) * h, -1);
+    g.pixel.resize(n);
     for (int i = 0; i < n; ++i) {
-        const int x = s.px[i] - x0, y = s.py[i] - y0;
-        for (const auto& [dx, dy, e] : offsets) {
-            const int xx = x + dx, yy = y + dy;
-            if (xx < 0 || yy < 0 || xx >= w || yy >= h) continue;
-            const int j = at[static_cast<size_t>(yy) * w + xx];
-            if (j < 0) continue;
-            g.index.push_back(j);
-            g.weight.push_back(k[e]);
-        }
-        g.start[i + 1] = static_cast<int>(g.index.size());
+        g.pixel[i] = (s.py[i] - y0 + radius) * w + (s.px[i] - x0 + radius);
+        g.at[g.pixel[i]] = i;
     }
+    for (int dy = -radius; dy <= radius; ++dy)
+        for (int dx = -radius; dx <= radius; ++dx) {
+            const float k = kernel.at<float>(dy + radius, dx + radius);
+            if (k == 0.0f) continue;
+            g.delta.push_back(dy * w + dx);
+            g.weight.push_back(k);
+        }
     return g;
 }
 
@@ -117,13 +110,16 @@ using Values = std::vector<std::array<float, 4>>;
 // out = G v, with G the restricted Gaussian.
 void applyKernel(const SplatNeighbourhoods& g, const Values& v, Values& out)
 {
-    const int n = static_cast<int>(v.size());
+    const int n = static_cast<int>(v.size()), offsets = static_cast<int>(g.delta.size());
     out.resize(v.size());
     for (int i = 0; i < n; ++i) {
         std::array<float, 4> sum{0, 0, 0, 0};
-        for (int e = g.start[i]; e < g.start[i + 1]; ++e) {
-            const std::array<float, 4>& u = v[g.index[e]];
-            const float w = g.weight[e];
+        const int* row = g.at.data() + g.pixel[i];
+        for (int o = 0; o < offsets; ++o) {
+            const int j = row[g.delta[o]];
+            if (j < 0) continue;
+            const std::array<float, 4>& u = v[j];
+            const float w = g.weight[o];
             for (int c = 0; c < 4; ++c) sum[c] += w * u[c];
         }
         out[i] = sum;
@@ -160,7 +156,8 @@ void SplatSet::computeValues()
     Values b(n), c(value.begin(), value.end()), r(n), p, gp;
     for (int i = 0; i < n; ++i) {
         float w = 0;  // W_i = amp Σ_j ρ_ij over splats
-        for (int e = g.start[i]; e < g.start[i + 1]; ++e) w += g.weight[e];
+        for (size_t o = 0; o < g.delta.size(); ++o)
+            if (g.at[g.pixel[i] + g.delta[o]] >= 0) w += g.weight[o];
         const double d = std::max<double>(w * amp, kernel.coverageFloor);
         for (int k = 0; k < 4; ++k) b[i][k] = static_cast<float>(value[i][k] * d / amp);
     }

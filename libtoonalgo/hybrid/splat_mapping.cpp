@@ -26,7 +26,8 @@ std::vector<SplatAnchor> mapSplats(const SplatSet& splats, const StrokeGraph& gr
     std::vector<std::vector<SplatAnchor>> parts(hybridThreads());
     parallelChunks(n, [&](int part, int begin, int end) {
         std::vector<SplatAnchor>& out = parts[part];
-        out.reserve(static_cast<size_t>((end - begin) * 1.1));
+        out.reserve(static_cast<size_t>((end - begin) * 1.25));  // clutter has ~1.2 anchors per splat
+        std::vector<NearestHit> near;  // one buffer for every splat's clone query
         for (int i = begin; i < end; ++i) {
             const Vec2 p(splats.x(i), splats.y(i));
             const NearestHit best = index.nearest(p);
@@ -35,7 +36,7 @@ std::vector<SplatAnchor> mapSplats(const SplatSet& splats, const StrokeGraph& gr
             const size_t first = out.size();
             auto anchor = [&](const NearestHit& h) {
                 const CenterlineFrame& f = frames[h.stroke];
-                const CenterlineFrame::Local l = f.local(p, arcLengthAt(cumulative[h.stroke], h.segment, h.t));
+                const CenterlineFrame::Local l = f.local(p, arcLengthAt(cumulative[h.stroke], h.segment, h.t), h.segment);
                 SplatAnchor a;
                 a.splat = static_cast<std::uint32_t>(i);
                 a.stroke = h.stroke;
@@ -43,11 +44,13 @@ std::vector<SplatAnchor> mapSplats(const SplatSet& splats, const StrokeGraph& gr
                 out.push_back(a);
             };
             anchor(best);
-            for (const NearestHit& h : index.within(p, best.distance + params.cloneBandPx)) {
+            index.within(p, best.distance + params.cloneBandPx, near);
+            for (const NearestHit& h : near) {
                 if (h.stroke == best.stroke) continue;
                 if (params.perLayer && graph.stroke(h.stroke).layer != layer) continue;
                 const double s = arcLengthAt(cumulative[h.stroke], h.segment, h.t);
-                if (h.distance > 0.5 * frames[h.stroke].at(s).width + params.cloneMarginPx) continue;
+                int segment = h.segment;
+                if (h.distance > 0.5 * frames[h.stroke].at(s, segment).width + params.cloneMarginPx) continue;
                 anchor(h);
             }
             const float w = 1.0f / static_cast<float>(out.size() - first);

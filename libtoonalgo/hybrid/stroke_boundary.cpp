@@ -35,7 +35,7 @@ std::vector<std::vector<BoundaryPoint>> mapBoundary(const cv::Mat& rgba, const S
             const Vec2 p(q.x + 0.5, q.y + 0.5);
             const NearestHit h = index.nearest(p);
             if (h.stroke < 0) continue;
-            const CenterlineFrame::Local l = frames[h.stroke].local(p, arcLengthAt(cumulative[h.stroke], h.segment, h.t));
+            const CenterlineFrame::Local l = frames[h.stroke].local(p, arcLengthAt(cumulative[h.stroke], h.segment, h.t), h.segment);
             ring.push_back({p, h.stroke, l.s, l.n, l.tau});
         }
         if (!ring.empty()) out.push_back(std::move(ring));

@@ -29,6 +29,8 @@ public:
     NearestHit nearest(const Vec2& p, double maxDistance = std::numeric_limits<double>::infinity()) const;
     // The closest point of every stroke that comes within `radius` px of p, nearest first.
     std::vector<NearestHit> within(const Vec2& p, double radius) const;
+    // The same into `out` (cleared first), so a loop over many points reuses one buffer.
+    void within(const Vec2& p, double radius, std::vector<NearestHit>& out) const;
 
     double cellSize() const { return cell_; }
     int segmentCount() const { return static_cast<int>(segA_.size()); }
@@ -36,7 +38,8 @@ public:
 private:
     struct SegmentRef { int stroke; int segment; };
     void visitCell(int cx, int cy, const Vec2& p, NearestHit& best) const;
-    NearestHit closestOnSegment(int seg, const Vec2& p) const;
+    // Writes segment seg's closest point to p into `hit` when it is closer than `limit` px.
+    bool closerOnSegment(int seg, const Vec2& p, double limit, NearestHit& hit) const;
 
     std::vector<Vec2> segA_, segB_;
     std::vector<SegmentRef> refs_;

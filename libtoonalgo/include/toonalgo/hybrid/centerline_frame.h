@@ -26,6 +26,9 @@ public:
         Vec2 normal() const { return Vec2(-tangent.y(), tangent.x()); }
     };
     Sample at(double s) const;
+    // The same with `segment` a hint (in) and the segment of s (out): O(1) when s is on or near the hinted
+    // segment, a binary search when the hint is −1. Results equal at(s).
+    Sample at(double s, int& segment) const;
     // The point of local coordinates (u, n) where u = s + τ: for an open stroke, u beyond [0, length] runs
     // along the end tangent. `normalScale` multiplies n (a thickness edit).
     Vec2 position(double u, double n, double normalScale = 1.0) const;
@@ -34,7 +37,8 @@ public:
     struct Local {
         double s = 0, n = 0, tau = 0;
     };
-    Local local(const Vec2& p, double s) const;
+    // `segment`: the hit's segment, a hint that saves the searches (−1: none).
+    Local local(const Vec2& p, double s, int segment = -1) const;
     // C(s) + τ T(s) + n·normalScale N(s).
     Vec2 place(const Local& l, double normalScale = 1.0) const;
 
