@@ -105,9 +105,12 @@ NearestHit StrokeIndex::nearest(const Vec2& p, double maxDistance) const
     const int cx = std::clamp(static_cast<int>(std::floor(q.x())), 0, cols_ - 1);
     const int cy = std::clamp(static_cast<int>(std::floor(q.y())), 0, rows_ - 1);
     const int maxRing = std::max(cols_, rows_);
+    // p's distance to the centre cell's border (0 when p lies beyond the grid), less a little for rounding.
+    const double border = std::max(0.0, std::min({q.x() - cx, cx + 1 - q.x(), q.y() - cy, cy + 1 - q.y()}) * cell_ - 1e-9 * cell_);
     for (int ring = 0; ring <= maxRing; ++ring) {
-        // Any cell of ring r+1 is at least r cells away from p (p lies in, or beyond, the centre cell).
-        if (ring > 0 && best.distance <= (ring - 1) * cell_) break;
+        // Any cell of ring r ≥ 1 is at least (r − 1) cells plus p's distance to its cell's border away, and a
+        // segment found there also lies in every nearer cell it crosses: nothing closer is left.
+        if (ring > 0 && best.distance <= (ring - 1) * cell_ + border) break;
         if (ring == 0) {
             visitCell(cx, cy, p, best);
             continue;
