@@ -9,7 +9,5 @@ foreach(name ${TOONALGO_FUZZ_TARGETS})
     set_target_properties(fuzz_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
     add_dependencies(fuzz_all fuzz_${name})
 endforeach()
-# The edits target drives the CLI's edits reader on a real session.
-target_sources(fuzz_edits PRIVATE ${PROJECT_SOURCE_DIR}/cli/inbetween_edits.cpp ${PROJECT_SOURCE_DIR}/cli/json_file.cpp)
-target_include_directories(fuzz_edits PRIVATE ${PROJECT_SOURCE_DIR}/cli)
+# The edits target drives the edits reader the CLI and Python share (toonalgo_io) on a real session.
 target_link_libraries(fuzz_edits PRIVATE nlohmann_json::nlohmann_json)

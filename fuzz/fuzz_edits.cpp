@@ -1,8 +1,8 @@
-// The edits file of `toonalgo inbetween --edits` (cli/inbetween_edits): any JSON document applied to a
+// The edits file of `toonalgo inbetween --edits` (toonalgo/io/inbetween_edits.h): any JSON document applied to a
 // session of two small keys, a bent arm (the artist's tools of seed 6.4).
 #include "fuzz_support.h"
-#include "inbetween_edits.h"
 #include "toonalgo/inbetween/session.h"
+#include "toonalgo/io/inbetween_edits.h"
 
 #include <nlohmann/json.hpp>
 
@@ -28,7 +28,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     return fuzz::refusedOrRead([&] {
         InbetweenSession session(arm(0), arm(25));
         const nlohmann::json edits = doc.is_object() && doc.contains("edits") ? doc["edits"] : doc;
-        (void)cli::applyEdits(session, edits, std::filesystem::temp_directory_path(), 0);
+        (void)applyEdits(session, edits, std::filesystem::temp_directory_path(), 0);
         (void)session.frame(0.5);
     });
 }

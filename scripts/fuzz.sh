@@ -54,12 +54,18 @@ esac | while read -r f; do
     if [ "$target" = kra_tiles ]; then  # the layer entries inside the documents, behind a shape byte
         python3 - "$f" "$seeds" <<'PY'
 import hashlib, sys, zipfile
-with zipfile.ZipFile(sys.argv[1]) as z:
-    for n in z.namelist():
-        b = z.read(n)
-        if b.startswith(b"VERSION 2"):
-            data = bytes([0x2a]) + b
-            open(f"{sys.argv[2]}/{hashlib.sha1(data).hexdigest()}", "wb").write(data)
+try:  # the bad documents among the test data (damaged on purpose) give what they can
+    with zipfile.ZipFile(sys.argv[1]) as z:
+        for n in z.namelist():
+            try:
+                b = z.read(n)
+            except Exception:  # a damaged entry (bad header, deflate error): skip it
+                continue
+            if b.startswith(b"VERSION 2"):
+                data = bytes([0x2a]) + b
+                open(f"{sys.argv[2]}/{hashlib.sha1(data).hexdigest()}", "wb").write(data)
+except Exception:
+    pass
 PY
     else
         cp "$f" "$seeds/$(sha1sum "$f" | cut -c1-40)"
