@@ -74,14 +74,8 @@ int inbetweenKra(const Args& a)
         // the session's keys, whose strokes the matching may have split.
         const HybridDrawing hybridA = buildHybrid(pixels.at(ta), session.key(Key::A));
         const HybridDrawing hybridB = buildHybrid(pixels.at(tb), session.key(Key::B));
-        for (int t = ta + 1; t < tb; ++t, ++made) {
-            const double u = applyEase(static_cast<double>(t - ta) / (tb - ta), ease);
-            std::vector<StrokeOrigin> origins;
-            const StrokeGraph frame = session.frame(u, &origins);
-            EwaImage img;
-            img.premultiplied = crossFadedSplats(hybridA, hybridB, frame, origins, u);
-            frames[t] = overPaper(img, {1, 1, 1, 0});  // BGRA, straight alpha: a paint layer's pixels
-        }
+        for (int t = ta + 1; t < tb; ++t, ++made)
+            frames[t] = texturedLayerFrame(session, hybridA, hybridB, applyEase(static_cast<double>(t - ta) / (tb - ta), ease));
     }
     frames[keys.back()] = pixels.at(keys.back());
     stats.count("keys", static_cast<double>(keys.size()));

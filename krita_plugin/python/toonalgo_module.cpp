@@ -407,14 +407,7 @@ PYBIND11_MODULE(toonalgo, m)
                 const InbetweenSession s(a, b, mp);
                 // The keys' pixels as splats on the session's keys (seed 3.4.1), as `inbetween DOC.kra` does.
                 const HybridDrawing ha = buildHybrid(imageA, s.key(Key::A)), hb = buildHybrid(imageB, s.key(Key::B));
-                for (int k = 1; k <= count; ++k) {
-                    const double t = static_cast<double>(k) / (count + 1);
-                    std::vector<StrokeOrigin> origins;
-                    const StrokeGraph frame = s.frame(t, &origins);
-                    EwaImage img;
-                    img.premultiplied = crossFadedSplats(ha, hb, frame, origins, t);
-                    frames.push_back(overPaper(img, {1, 1, 1, 0}));
-                }
+                for (int k = 1; k <= count; ++k) frames.push_back(texturedLayerFrame(s, ha, hb, static_cast<double>(k) / (count + 1)));
             }
             std::vector<py::bytes> out;
             for (const cv::Mat& f : frames) out.push_back(bytesOf(f));

@@ -61,6 +61,15 @@ cv::Mat crossFadedSplats(const HybridDrawing& a, const HybridDrawing& b, const S
     return out;
 }
 
+cv::Mat texturedLayerFrame(const InbetweenSession& session, const HybridDrawing& a, const HybridDrawing& b, double t)
+{
+    std::vector<StrokeOrigin> origins;
+    const StrokeGraph frame = session.frame(t, &origins);
+    EwaImage img;
+    img.premultiplied = crossFadedSplats(a, b, frame, origins, t);
+    return overPaper(img, {1, 1, 1, 0});
+}
+
 cv::Mat HybridInbetween::premultiplied(double t, double scale) const
 {
     std::vector<StrokeOrigin> origins;

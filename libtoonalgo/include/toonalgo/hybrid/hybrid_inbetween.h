@@ -10,6 +10,7 @@
 #include "toonalgo/core/color.h"
 #include "toonalgo/hybrid/ewa_render.h"
 #include "toonalgo/inbetween/composite_interpolation.h"
+#include "toonalgo/inbetween/session.h"
 
 #include <opencv2/core.hpp>
 
@@ -27,6 +28,10 @@ StrokeGraph keyStrokesAt(const StrokeGraph& keyGraph, const StrokeGraph& frame, 
 // its eased t).
 cv::Mat crossFadedSplats(const HybridDrawing& a, const HybridDrawing& b, const StrokeGraph& frame, const std::vector<StrokeOrigin>& origins,
                          double t, double scale = 1.0);
+
+// The frame of `session` at t drawn with its keys' splats (a, b built on session.key(A), session.key(B),
+// whose strokes the matching may have split), as a paint layer's pixels: 8-bit BGRA, straight alpha.
+cv::Mat texturedLayerFrame(const InbetweenSession& session, const HybridDrawing& a, const HybridDrawing& b, double t);
 
 class HybridInbetween {
 public:
