@@ -72,6 +72,7 @@ private Q_SLOTS:
     void guideStrokesOfEachModeUpdateTheInbetweenLayer()
     {
         QTemporaryDir dir;
+        dir.setAutoRemove(!qEnvironmentVariableIsSet("TOONALGO_KEEP_KRITA_JOB"));  // keep the job to re-run Krita by hand
         QProcessEnvironment env;
         const test::KritaRun setup = test::installKritaPlugin(dir.path(), QStringLiteral(TOONALGO_PYTHON_MODULE), QStringLiteral(TOONALGO_SOURCE_DIR), env);
         if (!setup.skip.isEmpty()) QSKIP(qPrintable(setup.skip));
@@ -220,8 +221,8 @@ private Q_SLOTS:
         QCOMPARE(crowdSteps[0].toObject()["results"].toArray()[0].toObject()["op"].toString(), QString("unmatch"));
         QVERIFY(crowdSteps[1].toObject()["results"].toArray()[0].toObject()["applied"].toBool());
         for (const QJsonValue& s : crowdSteps)
-            qInfo("crowd %s: %.0f ms wall, %.0f ms CPU (guide → 24 frames updated)", qPrintable(s.toObject()["mode"].toString()), 1000 * s.toObject()["wall"].toDouble(),
-                  1000 * s.toObject()["cpu"].toDouble());
+            qInfo("crowd %s: frame on screen after %.0f ms wall; all 24 frames after %.0f ms wall, %.0f ms CPU", qPrintable(s.toObject()["mode"].toString()),
+                  1000 * s.toObject()["visible"].toDouble(), 1000 * s.toObject()["wall"].toDouble(), 1000 * s.toObject()["cpu"].toDouble());
         for (const QJsonValue& s : r["arm"].toArray())
             qInfo("arm %s: %.0f ms wall, %.0f ms CPU (7 frames)", qPrintable(s.toObject()["mode"].toString()), 1000 * s.toObject()["wall"].toDouble(),
                   1000 * s.toObject()["cpu"].toDouble());

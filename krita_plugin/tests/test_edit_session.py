@@ -1,5 +1,6 @@
 """Inbetween editing without Krita (run by ctest: test_krita_edit_session): the docker's editor on the
 bundled arm keys — guides by mode, breakdown, timing, the edits file and its replay."""
+import json
 import os
 import sys
 import tempfile
@@ -102,6 +103,44 @@ class EditSessionTest(unittest.TestCase):
             other = edit_session.InbetweenEditor({0: arm("a"), 4: arm("b")}, 600, 420)
             with self.assertRaises(ValueError):
                 other.replay(saved)
+
+    def test_undo_takes_back_one_apply_of_several_guides(self):
+        e = self.editor
+        A, B = arm("a"), arm("b")
+        start = [e.frame(t).to_json() for t in range(9)]
+        e.begin_step()  # one apply: unmatch the forearm
+        e.apply_guide("correspondence", stroke(A, 2).points, 3)
+        e.shapes_applied += 1
+        e.end_step()
+        after_one = [e.frame(t).to_json() for t in range(9)]
+        self.assertNotEqual(after_one[3], start[3])
+        e.begin_step()  # a second apply of two guides: a seed and an ease
+        e.apply_guide("correspondence", [stroke(B, 11).points[6], (380, 200), stroke(A, 2).points[6]], 3)
+        e.set_ease(0, "out")
+        e.shapes_applied += 2
+        e.end_step()
+        e.begin_step()  # an apply that did nothing is no step
+        e.end_step()
+        self.assertEqual(len(e.steps), 2)
+        step = e.undo()  # both guides of the second apply go, the first stays
+        self.assertEqual((step["edits"], step["shapes"], step["intervals"]), (1, 1, [0]))
+        self.assertEqual(len(e.edits), 1)
+        self.assertEqual(e.shapes_applied, 1)
+        self.assertEqual(e.sessions[0].timing, [k / 8 for k in range(1, 8)])
+        self.assertEqual([e.frame(t).to_json() for t in range(9)], after_one)
+        self.assertTrue(e.undo())
+        self.assertEqual([e.frame(t).to_json() for t in range(9)], start)
+        self.assertEqual(e.edits, [])
+        self.assertEqual(e.undo(), {})  # nothing left to undo
+        # The steps are kept in the edits file: a reload can still undo.
+        e.begin_step()
+        e.apply_guide("correspondence", stroke(A, 2).points, 3)
+        e.end_step()
+        again = edit_session.InbetweenEditor({0: arm("a"), 8: arm("b")}, 600, 420, source="arm")
+        again.replay(json.loads(json.dumps(e.document())))
+        self.assertEqual(len(again.steps), 1)
+        again.undo()
+        self.assertEqual([again.frame(t).to_json() for t in range(9)], start)
 
     def test_onion_skin(self):
         e = self.editor

@@ -2,6 +2,7 @@
 by guide stroke on a vectorized cross, live Smart Scribbles re-solving on a kept precompute, and label
 layers named after the scribbles' names."""
 import os
+import re
 import sys
 import unittest
 
@@ -88,6 +89,40 @@ class JunctionChoicesTest(unittest.TestCase):
         self.assertEqual(len(session.vectorization.graph), len(before))
 
 
+class JunctionChoicesFileTest(unittest.TestCase):
+    def test_choices_saved_beside_the_document_come_back_on_the_same_line_art(self):
+        import tempfile
+
+        with tempfile.TemporaryDirectory() as tmp:
+            path = junction_choices.junctions_path(os.path.join(tmp, "doc.kra"), "Line/art")
+            self.assertEqual(os.path.basename(path), "doc.kra.Line_art.toonalgo-junctions.json")
+            session = junction_choices.JunctionSession.from_pixels(cross_pixels(), W, H, DPI)
+            session.apply([[(101, 40), (101, 79), (140, 81)]])
+            session.save(path)
+            self.assertEqual([f for f in os.listdir(tmp)], [os.path.basename(path)])  # no temporary file left
+            chosen = [s.points for s in session.vectorization.graph.strokes]
+            # A reload: the same pixels vectorized again, the saved guide replayed, the same centerlines.
+            again = junction_choices.JunctionSession.from_pixels(cross_pixels(), W, H, DPI)
+            self.assertNotEqual([s.points for s in again.vectorization.graph.strokes], chosen)
+            self.assertEqual(again.restore(path), 1)
+            self.assertEqual([s.points for s in again.vectorization.graph.strokes], chosen)
+            self.assertTrue(again.junctions()[0]["edited"])
+            # Other line art (one pixel changed): its old choices do not apply.
+            other = bytearray(cross_pixels())
+            other[4 * (5 * W + 5) + 3] = 255
+            changed = junction_choices.JunctionSession.from_pixels(bytes(other), W, H, DPI)
+            self.assertEqual(changed.restore(path), 0)
+            self.assertFalse(changed.junctions()[0]["edited"])
+            self.assertEqual(changed.restore(os.path.join(tmp, "none.json")), 0)
+            # A damaged file: a clear error, the file left as it was.
+            with open(path, "w") as f:
+                f.write("{not json")
+            with self.assertRaises(ValueError):
+                again.restore(path)
+            with open(path) as f:
+                self.assertEqual(f.read(), "{not json")
+
+
 class LiveScribblesTest(unittest.TestCase):
     def test_updates_follow_the_scribbles_on_one_precompute(self):
         live = live_scribbles.LiveSegmentation(sketch_svg(), W, H, DPI)
@@ -96,14 +131,32 @@ class LiveScribblesTest(unittest.TestCase):
         scribbles.add_stroke([(27, 30), (29, 130)], 3, "#ff0000")
         first = live.update(scribbles)
         self.assertEqual([(layer.name, layer.strokes) for layer in first.layers], [("red", 8)])  # one scribble: every stroke is red
+        # The changes a host applies to its layers: all 8 strokes join "red", as shapes named by stroke id.
+        red = first.layers[0]
+        self.assertEqual((red.added, red.removed, first.gone), (8, [], []))
+        names = re.findall(r'id="([^"]+)"', red.added_svg)
+        self.assertEqual(len(set(names)), 8)
+        self.assertTrue(all(n.startswith(live_scribbles.SHAPE_PREFIX) for n in names))
         self.assertIsNone(live.update(scribbles))  # nothing changed: no re-solve
         scribbles.add_stroke([(166, 30), (164, 130)], 3, "#0000ff")
         second = live.update(scribbles)
         self.assertEqual(sorted((layer.name, layer.strokes) for layer in second.layers), [("blue", 4), ("red", 4)])
+        # Four strokes move from red to blue: red loses those four shapes, blue gains them, nothing else.
+        changes = {layer.name: layer for layer in second.layers}
+        moved = re.findall(r'id="([^"]+)"', changes["blue"].added_svg)
+        self.assertEqual(sorted(changes["red"].removed), sorted(moved))
+        self.assertEqual((changes["red"].added, changes["red"].added_svg, changes["blue"].removed), (0, "", []))
+        self.assertEqual(len(moved), 4)
+        self.assertTrue(set(moved) <= set(names))
+        self.assertIn('stroke="#0000ff"', changes["blue"].added_svg)
         erased = toonalgo.Graph(W, H)  # the red scribble erased
         erased.add_stroke([(166, 30), (164, 130)], 3, "#0000ff")
         third = live.update(erased)
         self.assertEqual([(layer.name, layer.strokes) for layer in third.layers], [("blue", 8)])
+        self.assertEqual(third.gone, ["#ff0000"])  # the red layer goes
+        self.assertEqual(sorted(re.findall(r'id="([^"]+)"', third.layers[0].added_svg)), sorted(set(names) - set(moved)))
+        # Every layer's shapes as a host holds them after applying the changes: each stroke in one layer.
+        self.assertEqual(sorted(live.members["#0000ff"]), sorted(names))
         self.assertIs(live.solver, solver)  # the precompute was kept
         self.assertGreater(live.solver.segment_count, 8)
         self.assertEqual(live.update(toonalgo.Graph(W, H)).layers, [])

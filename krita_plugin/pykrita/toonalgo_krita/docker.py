@@ -171,3 +171,6 @@ class ToonAlgoDocker(DockWidget):
 
     def apply_guide(self):
         return self.editing.apply()
+
+    def undo_guide(self):
+        return self.editing.undo()

@@ -63,11 +63,40 @@ class InbetweenEditor:
         self.edits: List[dict] = []
         self.guides: List[dict] = []
         self.shapes_applied = 0  # a host's count of guide shapes already applied (kept in the file)
-        self.sessions = []
+        self.steps: List[dict] = []  # per apply, the counts before it: what one undo goes back to
+        self.sessions = self._fresh_sessions()
+
+    def _fresh_sessions(self) -> list:
+        sessions = []
         for a, b in zip(self.times, self.times[1:]):
-            s = toonalgo.Session(keys[a], keys[b])
+            s = toonalgo.Session(self.keys[a], self.keys[b])
             s.set_timing(self.uniform(a, b))
-            self.sessions.append(s)
+            sessions.append(s)
+        return sessions
+
+    # Undo, one step per apply ------------------------------------------------------------------------
+    def begin_step(self) -> None:
+        """Marks the start of one apply (any number of guides): undo() goes back to here."""
+        self.steps.append({"edits": len(self.edits), "guides": len(self.guides), "shapes": self.shapes_applied})
+
+    def end_step(self) -> None:
+        """Ends the step begun last; a step that changed nothing is dropped (undo skips it)."""
+        if self.steps and self.steps[-1]["edits"] == len(self.edits) and self.steps[-1]["guides"] == len(self.guides):
+            self.steps.pop()
+
+    def undo(self) -> dict:
+        """The last step's edits taken back: the sessions rebuilt from the keys and the edits before it
+        replayed (the core has no inverse of a CTA round). Returns that step ({} when there is none) and
+        the intervals it touched under "intervals"."""
+        if not self.steps:
+            return {}
+        step = self.steps.pop()
+        undone = self.edits[step["edits"]:]
+        self.edits, self.guides, self.shapes_applied = self.edits[:step["edits"]], self.guides[:step["guides"]], step["shapes"]
+        self.sessions = self._fresh_sessions()
+        for k, session in enumerate(self.sessions):
+            session.apply_edits(self.edits, "", k)
+        return dict(step, intervals=sorted({int(e.get("interval", 0)) for e in undone}))
 
     @staticmethod
     def uniform(a: int, b: int) -> List[float]:
@@ -155,6 +184,22 @@ class InbetweenEditor:
         frames = self.sessions[interval].render_frames(self.sessions[interval].timing[:len(times)], self.width, self.height)
         return dict(zip(times, frames))
 
+    def render_times(self, times: Sequence[int]) -> Dict[int, bytes]:
+        """The frames at `times` as BGRA bytes (time → pixels): keys one by one, each interval's
+        inbetweens in one call on two threads."""
+        out: Dict[int, bytes] = {}
+        by_interval: Dict[int, List[int]] = {}
+        for t in times:
+            if t in self.keys:
+                out[t] = self.render(t)
+            else:
+                by_interval.setdefault(self.interval_at(t), []).append(t)
+        for k, ts in by_interval.items():
+            timing, a = self.sessions[k].timing, self.times[k]
+            ts_t = [timing[t - a - 1] if 0 <= t - a - 1 < len(timing) else self.t_of(t)[1] for t in ts]
+            out.update(zip(ts, self.sessions[k].render_frames(ts_t, self.width, self.height)))
+        return out
+
     def onion(self, time: int) -> "toonalgo.Graph":
         """Key A in red, key B in green and the frame at `time` in ink, for the interval holding it."""
         k = self.interval_at(time)
@@ -172,7 +217,7 @@ class InbetweenEditor:
         guides drawn, and how many guide shapes the host applied."""
         return {"format": FORMAT, "version": 1, "source": self.source, "keys": self.times,
                 "key_graphs": {str(t): json.loads(self.keys[t].to_json()) for t in self.times},
-                "edits": self.edits, "guides": self.guides, "shapes_applied": self.shapes_applied}
+                "edits": self.edits, "guides": self.guides, "shapes_applied": self.shapes_applied, "steps": self.steps}
 
     def save(self, path: str) -> None:
         write_atomically(path, json.dumps(self.document(), indent=1) + "\n")
@@ -190,6 +235,7 @@ class InbetweenEditor:
         self.edits = list(edits)
         self.guides = list(saved.get("guides", []))
         self.shapes_applied = int(saved.get("shapes_applied", 0))
+        self.steps = [dict(step) for step in saved.get("steps", [])]
         return results
 
     @staticmethod

@@ -21,6 +21,7 @@ class ToonAlgoExtension(Extension):
         ("toonalgo_denoise", "ToonAlgo: Denoise Animation", "denoise"),
         ("toonalgo_edit_inbetweens", "ToonAlgo: Edit Inbetweens", "edit_inbetweens"),
         ("toonalgo_apply_guide", "ToonAlgo: Apply Guide Stroke", "apply_guide"),
+        ("toonalgo_undo_guide", "ToonAlgo: Undo Last Guide Apply", "undo_guide"),
         ("toonalgo_junction_guides", "ToonAlgo: Apply Junction Guides", "apply_junction_guides"),
         ("toonalgo_live_scribbles", "ToonAlgo: Live Smart Scribbles", "toggle_live_scribbles"),
     )

@@ -6,7 +6,7 @@ from krita import Krita
 import toonalgo
 
 from . import logic
-from .junction_choices import JunctionSession, shape_document
+from .junction_choices import JunctionSession, junctions_path, shape_document
 
 
 def trace(stage):
@@ -142,8 +142,20 @@ def run_vectorize(doc, layer_name, base, progress):
         return count
     # Reverse drawing: the vectorization is kept, so junction guides can re-configure it (junction_choices).
     session = JunctionSession.from_pixels(bgra, doc.width(), doc.height(), doc.xRes(), progress)
-    session.layer = add_vector_layer(doc, node.parentNode(), node.name() + " centerlines", session.centerlines_svg(), node)
-    session.source, session.doc = node, doc
+    session.path = junctions_path(doc.fileName(), node.name()) if doc.fileName() else ""
+    # Choices saved beside the document for this line art come back (a reload, or Vectorize again), into
+    # the centerlines layer they were made on when it is still there.
+    session.restored = session.restore(session.path) if session.path else 0
+    existing = None
+    if session.restored:
+        existing = next((n for _, n in all_nodes(doc) if n.name() == node.name() + " centerlines" and n.type() == "vectorlayer"), None)
+    if existing is not None:
+        replace_shapes(existing, session.centerlines_svg())
+        session.layer = existing
+    else:
+        session.layer = add_vector_layer(doc, node.parentNode(), node.name() + " centerlines", session.centerlines_svg(), node)
+    session.source_node, session.doc = node, doc
+    trace("vectorize: %d junction guide(s) restored from %s" % (session.restored, session.path or "(unsaved document)"))
     sessions.append(session)
     doc.refreshProjection()
     return session.stroke_count()
@@ -174,7 +186,9 @@ def write_animated_layer(doc, source, name, frames):
     opened without a view and its layer cloned into `doc` — one node insertion, as when the user
     duplicates an animated layer."""
     import tempfile
+    import time as _t
 
+    t0 = _t.perf_counter()
     app = Krita.instance()
     layer_name = unique_name(doc, name)
     with tempfile.TemporaryDirectory(prefix="toonalgo-") as tmp:
@@ -186,12 +200,15 @@ def write_animated_layer(doc, source, name, frames):
         if not saved:
             raise ValueError("Krita could not save a temporary document in %s" % tmp)
         trace("build %d frames" % len(frames))
+        t1 = _t.perf_counter()
         toonalgo.add_animated_layer(blank_path, built_path, layer_name, frames)
+        t2 = _t.perf_counter()
         built = app.openDocument(built_path)
         if built is None:
             raise ValueError("Krita could not open the frames it was given (%s)" % built_path)
         try:
             built.waitForDone()
+            t3 = _t.perf_counter()
             made = built.nodeByName(layer_name)
             if made is None:
                 raise ValueError("the frames document has no layer '%s'" % layer_name)
@@ -203,8 +220,10 @@ def write_animated_layer(doc, source, name, frames):
     last = max(frames)
     if doc.fullClipRangeEndTime() < last:
         doc.setFullClipRangeEndTime(last)
+    t4 = _t.perf_counter()
     doc.waitForDone()
     doc.refreshProjection()
+    trace("animated layer built off-screen: blank document %.3f s, keyframes written %.3f s, opened %.3f s, cloned in %.3f s, shown %.3f s" % (t1 - t0, t2 - t1, t3 - t2, t4 - t3, _t.perf_counter() - t4))
     trace("layer %s" % layer.name())
     return layer
 

@@ -20,12 +20,13 @@ import toonalgo
 
 from . import host, logic
 from .edit_session import EASES, GUIDE_MODES, KEY_A_COLOUR, KEY_B_COLOUR, MODES, InbetweenEditor, edits_path
-from .progress import run_with_progress
+from .progress import Progress, run_with_progress
 
 MODE_LABELS = {"correspondence": "Correspondence", "salient": "Salient points", "trajectory": "Trajectory",
                "occlusion": "Occluded line", "breakdown": "Breakdown", "timing": "Timing"}
 NO_KEY_B = "(the layer's keyframes)"
 APPLIED = "applied guide"  # the name a guide shape gets once applied (kept in the .kra)
+GUIDE = "guide"  # an applied guide's name again once its apply is undone (applied by the next apply)
 
 
 def _svg_page(doc):
@@ -73,8 +74,16 @@ class EditState:
             if saved.get("source") == self.editor.source:
                 self.restored = self.editor.replay(saved)
         # The layers: inbetweens (every frame, keys included), the onion skin, the guides on top.
-        frames_now = {t: self.editor.render(t) for t in self.editor.all_times()}
-        self.inbetweens = self._existing(self.name + " inbetweens", "paintlayer") or host.write_animated_layer(doc, self.source, self.name + " inbetweens", frames_now)
+        self.written = {}  # time → row hashes of the pixels the inbetween layer holds there (update_frames)
+        self.inbetweens = self._existing(self.name + " inbetweens", "paintlayer")
+        if self.inbetweens is None:
+            frames_now = self.editor.render_times(self.editor.all_times())
+            self.inbetweens = host.write_animated_layer(doc, self.source, self.name + " inbetweens", frames_now)
+            self.written = {t: self._row_hashes(px) for t, px in frames_now.items()}
+        else:  # saved with the document: what it holds is read back (no time switch), so a replay writes only what differs
+            for t in self.editor.all_times():
+                if self.inbetweens.hasKeyframeAtTime(t):
+                    self.written[t] = self._row_hashes(host.pixels(doc, self.inbetweens, t))
         # The onion skin is pixels: a few hundred strokes as vector shapes take seconds to replace.
         self.onion = self._existing(self.name + " onion", "paintlayer") or host.add_paint_layer(
             doc, self.source.parentNode(), self.name + " onion", self.editor.onion(self.current_time()).render(w, h), self.inbetweens)
@@ -117,23 +126,73 @@ class EditState:
     def current_time(self):
         return self.doc.currentTime()
 
-    def update_frames(self, times, interval=None):
-        """Each frame's pixels written into the inbetween layer's keyframe at that time (an interval's
-        inbetweens are rendered in one call, on two threads)."""
+    def update_frames(self, times, progress=None):
+        """The inbetween layer's keyframes at `times` set to the editor's frames. Krita 5.1's API writes
+        pixels only into the frame on screen, and switching the time costs a projection of the whole
+        image, so: the frame on screen is rendered and written first (no switch) and shown; then the
+        others, rendered together on two threads, each written only where its rows changed and skipped
+        when none did (row hashes of what was written last, `self.written`). Returns the seconds to the
+        visible frame and to all frames (wall)."""
         start = time.perf_counter()
-        back = self.doc.currentTime()
-        w, h = self.doc.width(), self.doc.height()
-        depth = self.inbetweens.colorDepth()
-        pixels = self.editor.render_interval(interval) if interval is not None else {t: self.editor.render(t) for t in times}
-        rendered = {t: logic.from_bgra8(pixels[t], depth) for t in times}
-        host.trace("%d frames rendered in %.3f s" % (len(times), time.perf_counter() - start))
-        for t in times:
-            self.doc.setCurrentTime(t)
-            self.doc.waitForDone()
-            self.inbetweens.setPixelData(rendered[t], 0, 0, w, h)
-        self.doc.setCurrentTime(back)
-        self.doc.waitForDone()
-        self.doc.refreshProjection()
+        now = self.doc.currentTime()
+        visible = time.perf_counter() - start
+        if now in times:
+            self._write_rows(now, self.editor.render(now))
+            self.doc.refreshProjection()
+            visible = time.perf_counter() - start
+            host.trace("visible frame %d written in %.3f s" % (now, visible))
+        rest = [t for t in times if t != now]
+        if not rest:
+            return visible, visible
+        pixels = self.editor.render_times(rest)
+        host.trace("%d frames rendered in %.3f s" % (len(rest), time.perf_counter() - start))
+        switched = skipped = 0
+        try:
+            for n, t in enumerate(rest):
+                if progress is not None and progress(n / len(rest), "frame %d" % t) is False:
+                    for late in rest[n:]:  # written at the next apply
+                        self.written.pop(late, None)
+                    break
+                band = self._changed_rows(t, pixels[t])
+                if band is None:
+                    skipped += 1
+                    continue
+                self.doc.setCurrentTime(t)
+                self.doc.waitForDone()
+                self._write_rows(t, pixels[t], band)
+                switched += 1
+        finally:
+            if self.doc.currentTime() != now:
+                self.doc.setCurrentTime(now)
+                self.doc.waitForDone()
+            self.doc.refreshProjection()
+        total = time.perf_counter() - start
+        host.trace("frames: %d written, %d unchanged; visible after %.3f s, all after %.3f s" % (switched, skipped, visible, total))
+        return visible, total
+
+    def _row_hashes(self, bgra):
+        stride = 4 * self.doc.width()
+        return [hash(bgra[y:y + stride]) for y in range(0, len(bgra), stride)]
+
+    def _changed_rows(self, t, bgra):
+        """(first row, end row) of `bgra` that differ from what frame t holds, None when none do."""
+        old = self.written.get(t)
+        new = self._row_hashes(bgra)
+        if old is None or len(old) != len(new):
+            return 0, len(new)
+        changed = [y for y, (a, b) in enumerate(zip(old, new)) if a != b]
+        return (changed[0], changed[-1] + 1) if changed else None
+
+    def _write_rows(self, t, bgra, band=None):
+        """The rows of `bgra` that changed (or band = (first, end row)) written into the frame on
+        screen, time t; what it holds now remembered."""
+        band = band or self._changed_rows(t, bgra)
+        if band is None:
+            return
+        y0, y1 = band
+        w, stride = self.doc.width(), 4 * self.doc.width()
+        self.inbetweens.setPixelData(logic.from_bgra8(bgra[y0 * stride:y1 * stride], self.inbetweens.colorDepth()), 0, y0, w, y1 - y0)
+        self.written[t] = self._row_hashes(bgra)
 
     def update_onion(self):
         bgra = self.editor.onion(self.current_time()).render(self.doc.width(), self.doc.height())
@@ -145,14 +204,17 @@ class EditState:
         new shapes go on top, so by z-index)."""
         return sorted((s for s in self.guides.shapes() if not s.name().startswith(APPLIED)), key=lambda s: s.zIndex())
 
-    def apply(self, mode, ease="linear"):
+    def apply(self, mode, ease="linear", progress=None):
         """The guides drawn since the last apply, by `mode`: [result dicts], and the seconds it took
-        (wall, CPU of this process) from reading the guides to the frames updated."""
+        (wall, CPU of this process) from reading the guides to the frames updated; the wall seconds to
+        the frame on screen updated are in `visible_after`. progress(fraction, stage) → False cancels
+        the writing of the other frames (they are written at the next apply)."""
         wall, cpu = time.perf_counter(), time.process_time()
         now = self.current_time()
         k = self.editor.interval_at(now)
         results = []
         shapes = self.new_guides()
+        self.editor.begin_step()
         host.trace("guides read: " + "; ".join("%s -> %s" % (tuple(round(v) for v in pts[0]), tuple(round(v) for v in pts[-1]))
                                               for shape in shapes for pts, _ in shape_strokes(self.doc, shape)))
         if mode == "timing":
@@ -167,14 +229,41 @@ class EditState:
         for shape in shapes:
             self.editor.shapes_applied += 1
             shape.setName("%s %d" % (APPLIED, self.editor.shapes_applied))
+        self.editor.end_step()
+        self.visible_after = None
         if any(r.get("applied") for r in results):
-            written = time.perf_counter()
-            self.update_frames(self.editor.inbetween_times(k), k)
-            host.trace("frames of interval %d written in %.3f s" % (k, time.perf_counter() - written))
+            frames = self.editor.inbetween_times(k)
+            # What the artist looks at first: the frame on screen and the onion skin, then the others.
+            self.update_frames([t for t in frames if t == now])
+            self.update_onion()
+            self.visible_after = time.perf_counter() - wall
+            self.update_frames([t for t in frames if t != now], progress)
             if self.path:
                 self.editor.save(self.path)
-            self.update_onion()
+            host.trace("interval %d: visible frame after %.3f s, all %d frames after %.3f s" % (k, self.visible_after, len(frames), time.perf_counter() - wall))
         return results, time.perf_counter() - wall, time.process_time() - cpu
+
+
+    def undo(self, progress=None):
+        """The last apply taken back (Krita 5.1's Python API puts no pixel or layer change of a plugin on
+        Krita's undo stack, so the docker keeps its own, one step per apply): its guide shapes are drawn
+        guides again, the frames of the intervals it touched and the onion skin updated. Returns the
+        step ({} when there was none to undo)."""
+        step = self.editor.undo()
+        if not step:
+            return {}
+        for shape in self.guides.shapes():
+            name = shape.name()
+            if name.startswith(APPLIED) and name[len(APPLIED):].strip().isdigit() and int(name[len(APPLIED):]) > step["shapes"]:
+                shape.setName(GUIDE)
+        frames = [t for k in step["intervals"] or [self.editor.interval_at(self.current_time())] for t in self.editor.inbetween_times(k)]
+        now = self.current_time()
+        self.update_frames([t for t in frames if t == now])
+        self.update_onion()
+        self.update_frames([t for t in frames if t != now], progress)
+        if self.path:
+            self.editor.save(self.path)
+        return step
 
 
 class EditingPanel(QGroupBox):
@@ -200,6 +289,8 @@ class EditingPanel(QGroupBox):
         self.ease.addItems(EASES)
         self.apply_button = QPushButton("Apply guide (Ctrl+Alt+Shift+G)")
         self.apply_button.clicked.connect(self.apply)
+        self.undo_button = QPushButton("Undo last apply (Ctrl+Alt+Shift+U)")
+        self.undo_button.clicked.connect(self.undo)
         self.chart = QLabel()
         self.status = QLabel("")
         self.status.setWordWrap(True)
@@ -210,6 +301,7 @@ class EditingPanel(QGroupBox):
         f.addRow("Guide mode", self.mode)
         f.addRow("Ease (timing)", self.ease)
         f.addRow(self.apply_button)
+        f.addRow(self.undo_button)
         f.addRow("Timing", self.chart)
         f.addRow(self.status)
 
@@ -252,17 +344,36 @@ class EditingPanel(QGroupBox):
             self.status.setText("Press 'Edit inbetweens' first.")
             return None
         mode = self.mode.currentData()
+        progress = Progress(self.docker, "Updating the inbetween frames")  # shown when it takes over 0.3 s
         try:
-            results, wall, cpu = self.state.apply(mode, self.ease.currentText())
+            results, wall, cpu = self.state.apply(mode, self.ease.currentText(), progress)
         except Exception as e:  # a message, never a traceback, for the artist
             self.status.setText("Guide not applied: %s" % e)
             return None
+        finally:
+            progress.close()
         lines = ["%s: %s" % (r.get("op") or mode, r.get("detail", "")) for r in results] or ["no new guide strokes on '%s'" % self.state.guides.name()]
         self.status.setText("\n".join(lines) + "\n(%.0f ms)" % (1000 * wall))
         host.trace("guide %s: %d result(s), %.3f s wall, %.3f s cpu" % (mode, len(results), wall, cpu))
         self.draw_chart()
         self.last = results, wall, cpu
         return self.last
+
+    def undo(self):
+        if self.state is None:
+            self.status.setText("Press 'Edit inbetweens' first.")
+            return None
+        progress = Progress(self.docker, "Updating the inbetween frames")
+        try:
+            step = self.state.undo(progress)
+        except Exception as e:  # a message, never a traceback, for the artist
+            self.status.setText("Undo failed: %s" % e)
+            return None
+        finally:
+            progress.close()
+        self.status.setText("Took back the last apply." if step else "Nothing to undo.")
+        self.draw_chart()
+        return step
 
     def draw_chart(self):
         """The interval's spacing: a tick per frame on a line from key A (left) to key B (right)."""

@@ -11,8 +11,8 @@ from PyQt5.QtWidgets import QCheckBox, QHBoxLayout, QPushButton, QWidget
 import toonalgo
 
 from . import host
-from .junction_choices import describe, guides_from_shapes, is_marker
-from .live_scribbles import LiveSegmentation
+from .junction_choices import describe, guides_from_shapes, is_marker, junctions_path
+from .live_scribbles import LiveSegmentation, name_shapes
 
 POLL_MS = 250  # how often a watched layer is read (a change shows within this plus the update)
 SKETCH_EVERY = 8  # live scribbles: the sketch layer (large, rarely edited) is read every 8th poll, 2 s
@@ -51,6 +51,17 @@ class JunctionEditor:
         self.timer.setInterval(POLL_MS)
         self.timer.timeout.connect(self._poll)
         self._enable(False)
+        Krita.instance().notifier().imageSaved.connect(self._saved)
+
+    def _saved(self, filename):
+        """A document saved (perhaps under a new name): the choices of its junction sessions go beside it."""
+        for session in host.sessions:
+            try:
+                if session.guides and session.doc.fileName() == filename:
+                    session.path = junctions_path(filename, session.source_node.name())
+                    session.save(session.path)
+            except RuntimeError:  # that document was closed
+                pass
 
     def _enable(self, on):
         self.apply_button.setEnabled(on)
@@ -63,7 +74,13 @@ class JunctionEditor:
         if session is None or not session.junctions():
             return None
         self.session = session
-        self.layer = host.add_vector_layer(doc, session.layer.parentNode(), session.source.name() + " junctions", session.markers_svg(), session.layer)
+        name = session.source_node.name() + " junctions"
+        kept = next((n for _, n in host.all_nodes(doc) if n.name() == name and n.type() == "vectorlayer"), None)
+        if kept is not None:  # saved with the document: its markers redrawn (the guides on it were applied)
+            host.replace_shapes(kept, session.markers_svg())
+            self.layer = kept
+        else:
+            self.layer = host.add_vector_layer(doc, session.layer.parentNode(), name, session.markers_svg(), session.layer)
         self._enable(True)
         self.timer.start()
         return self.layer
@@ -95,6 +112,8 @@ class JunctionEditor:
             return []
         results = self.session.apply(guides)
         doc = self.session.doc
+        if self.session.path:  # the choices survive a save and reload (junction_choices.py)
+            self.session.save(self.session.path)
         host.replace_shapes(self.session.layer, self.session.centerlines_svg())
         host.replace_shapes(self.layer, self.session.markers_svg())  # the guides go, the markers show the choice
         doc.refreshProjection()
@@ -154,7 +173,7 @@ class LiveScribbles:
             host.trace("live scribbles: %s" % e)
             self.check.setChecked(False)
             return
-        self.signature, self.group, self.last_look_ms, self.polls = None, None, 0.0, 0
+        self.signature, self.group, self.layers, self.last_look_ms, self.polls = None, None, {}, 0.0, 0
         self.timer.start()
         self.poll()
 
@@ -211,21 +230,54 @@ class LiveScribbles:
             return False
 
     def _replace_group(self, result):
+        """The label layers brought to `result`: in each kept layer only the strokes whose label changed are
+        removed or added (result's `removed`/`added_svg`), a layer per new label, none for a label gone;
+        the whole group is rebuilt only the first time or when the artist deleted a layer of it."""
         active = self.doc.activeNode()
+        try:
+            kept = self.group is not None and all(layer.label in self.layers or not layer.removed for layer in result.layers) and \
+                {c.name() for c in self.group.childNodes()} >= {n.name() for n in self.layers.values()}
+        except RuntimeError:  # the artist deleted the group
+            kept = False
+        if not kept:
+            self._rebuild_group(result)
+        else:
+            for label in result.gone:
+                gone = self.layers.pop(label, None)
+                if gone is not None:
+                    gone.remove()
+            for layer in result.layers:
+                node = self.layers.get(layer.label)
+                if node is None:
+                    self.layers[layer.label] = host.add_vector_layer(self.doc, self.group, layer.name or layer.label, layer.added_svg or layer.svg, sibling_unique=True)
+                    continue
+                if layer.removed:
+                    gone = set(layer.removed)
+                    for shape in node.shapes():
+                        if shape.name() in gone:
+                            shape.remove()
+                if layer.added_svg:
+                    node.addShapesFromSvg(layer.added_svg)
+            if not result.layers and self.group is not None:
+                self.group.remove()
+                self.group, self.layers = None, {}
+        if active is not None:
+            # Krita makes a layer added by the API the active one once its events run: set the artist's
+            # layer back after them, so the next scribble still goes onto the scribble layer.
+            QTimer.singleShot(POLL_MS // 5, lambda: self._reactivate(active))
+
+    def _rebuild_group(self, result):
         if self.group is not None:
             try:
                 self.group.remove()
             except RuntimeError:  # the artist deleted it
                 pass
-            self.group = None
+        self.group, self.layers = None, {}
         if result.layers:
             self.group = host.add_group_above(self.doc, self.sketch, self.sketch.name() + " labels")
-            for layer in result.layers:
-                host.add_vector_layer(self.doc, self.group, layer.name or layer.label, layer.svg, sibling_unique=True)
-        if active is not None:
-            # Krita makes a layer added by the API the active one once its events run: set the artist's
-            # layer back after them, so the next scribble still goes onto the scribble layer.
-            QTimer.singleShot(POLL_MS // 5, lambda: self._reactivate(active))
+            for layer in result.layers:  # every shape named after its stroke, for the next updates' changes
+                svg = name_shapes(layer.svg, list(self.live.members.get(layer.label, {})))
+                self.layers[layer.label] = host.add_vector_layer(self.doc, self.group, layer.name or layer.label, svg, sibling_unique=True)
 
     def _reactivate(self, node):
         try:

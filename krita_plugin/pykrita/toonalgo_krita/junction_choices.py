@@ -1,10 +1,22 @@
 """Junction choices for Vectorize (seed Fig. 4.20, by guide strokes), without Krita: the markers layer's
 SVG, the guides read back from that layer's shapes, and the re-configured centerlines. The work is the
-toonalgo module's (Vectorization.apply_guide); tested by krita_plugin/tests/test_interactive.py."""
+toonalgo module's (Vectorization.apply_guide); tested by krita_plugin/tests/test_interactive.py.
+
+The guides applied are kept beside the document (DOC.kra.⟨layer⟩.toonalgo-junctions.json, written
+atomically as the inbetween edits file is) with a fingerprint of the line art they were drawn on; when
+the same line art is vectorized again (after a reload) they are replayed, so the choices come back."""
+import hashlib
+import json
+import os
 import re
 from typing import List, Sequence, Tuple
 
 import toonalgo
+
+try:
+    from .edit_session import write_atomically
+except ImportError:  # imported on its own (the tests put this folder on sys.path)
+    from edit_session import write_atomically
 
 MARKER_PREFIX = "toonalgo-junction"  # marker shapes' ids (Krita keeps them as the shapes' names)
 AUTO_COLOUR, EDITED_COLOUR, ENTRY_COLOUR = "#ff8c00", "#000000", "#ffd700"  # Fig. 4.20: yellow entry dots, choices in black
@@ -55,16 +67,34 @@ def guides_from_shapes(shapes: Sequence[Tuple[str, str]], width: int, height: in
     return guides
 
 
+JUNCTIONS_FORMAT = "toonalgo-junctions"
+
+
+def junctions_path(document_path: str, layer: str) -> str:
+    """Where a document's junction choices for a line-art layer live: DOC.kra.⟨layer⟩.toonalgo-junctions.json
+    (the layer name made file-safe, as the inbetween edits file's)."""
+    safe = "".join(c if c.isalnum() or c in "-_ " else "_" for c in layer).strip()
+    return document_path + "." + safe + ".toonalgo-junctions.json"
+
+
+def fingerprint(bgra: bytes, width: int, height: int) -> str:
+    """The line art the guides were drawn on: its size and a SHA-1 of its pixels."""
+    return "%dx%d:%s" % (width, height, hashlib.sha1(bgra).hexdigest())
+
+
 class JunctionSession:
     """One vectorized layer whose junctions guides re-configure."""
 
-    def __init__(self, vectorization: "toonalgo.Vectorization", width: int, height: int, dpi: float):
+    def __init__(self, vectorization: "toonalgo.Vectorization", width: int, height: int, dpi: float, source: str = ""):
         self.vectorization, self.width, self.height, self.dpi = vectorization, width, height, dpi
+        self.source = source  # fingerprint() of the line art
         self.history = []  # every guide's result, in order
+        self.guides = []  # every guide applied, in order ([[x, y], …] px): what the choices file keeps
 
     @classmethod
     def from_pixels(cls, bgra: bytes, width: int, height: int, dpi: float, progress=None) -> "JunctionSession":
-        return cls(toonalgo.vectorize_editable(bgra, width, height, progress=progress), width, height, dpi)
+        return cls(toonalgo.vectorize_editable(bgra, width, height, progress=progress), width, height, dpi,
+                   fingerprint(bgra, width, height))
 
     def junctions(self):
         return self.vectorization.junctions()
@@ -82,7 +112,33 @@ class JunctionSession:
         """Applies guides in order; returns each one's result ({choices, reason})."""
         results = [self.vectorization.apply_guide(list(g)) for g in guides]
         self.history.extend(results)
+        self.guides.extend([[float(x), float(y)] for x, y in g] for g in guides)
         return results
+
+    # The choices file ------------------------------------------------------------------------------
+    def document(self) -> dict:
+        return {"format": JUNCTIONS_FORMAT, "version": 1, "source": self.source, "guides": self.guides}
+
+    def save(self, path: str) -> None:
+        write_atomically(path, json.dumps(self.document(), indent=1) + "\n")
+
+    def restore(self, path: str) -> int:
+        """The guides saved at `path` applied again when they were drawn on this line art: how many (0
+        when there is no file, or it belongs to other pixels). A damaged file raises ValueError."""
+        if not os.path.exists(path):
+            return 0
+        try:
+            with open(path, encoding="utf-8") as f:
+                saved = json.load(f)
+        except (OSError, ValueError) as e:
+            raise ValueError("cannot read the junction choices %s: %s" % (path, e))
+        if not isinstance(saved, dict) or saved.get("format") != JUNCTIONS_FORMAT:
+            raise ValueError("%s is not a %s file" % (path, JUNCTIONS_FORMAT))
+        if saved.get("source") != self.source:
+            return 0  # the line art changed since: its old choices do not apply
+        guides = [[(float(x), float(y)) for x, y in g] for g in saved.get("guides", []) if len(g) >= 2]
+        self.apply(guides)
+        return len(guides)
 
 
 def describe(results: Sequence[dict]) -> str:

@@ -2,6 +2,7 @@
 in a toonalgo.Scribbler; each update adds the scribbles that are new and removes the ones that are gone
 (matched by their points, colour and label), then re-solves only the cuts. Tested by
 krita_plugin/tests/test_interactive.py; the Krita side polls the scribble layer (interactive.py)."""
+import re
 import time
 from typing import Dict, Optional, Tuple
 
@@ -44,4 +45,44 @@ class LiveSegmentation:
         start = time.process_time()
         labelled, labels = self.solver.solve()
         self.last_solve_ms = 1000.0 * (time.process_time() - start)
-        return logic.label_layers(labelled, labels, scribbles, self.width, self.height, self.dpi)
+        result = logic.label_layers(labelled, labels, scribbles, self.width, self.height, self.dpi)
+        self._changes(result, labelled)
+        return result
+
+    def forget_layers(self) -> None:
+        """The label layers are gone (deleted by the artist): the next update describes all of them anew."""
+        self.members = {}
+
+    def _changes(self, result: logic.SegmentResult, labelled: "toonalgo.Graph") -> None:
+        """What each label layer must change since the last update, so a host moves only the strokes whose
+        label changed instead of rebuilding every layer (on a dense sketch most strokes keep their label):
+        per layer `added_svg` (the strokes that joined it, each shape named SHAPE_PREFIX + stroke id) and
+        `removed` (the shape names that left it); `result.gone`, the labels with no layer any more."""
+        members = getattr(self, "members", {})
+        colours = {layer.label: layer.color for layer in result.layers}
+        by_label: Dict[str, Dict[str, object]] = {}
+        for st in labelled.strokes:
+            if st.label:
+                by_label.setdefault(st.label, {})[SHAPE_PREFIX + str(st.id)] = st
+        for layer in result.layers:
+            now, before = by_label.get(layer.label, {}), members.get(layer.label, {})
+            joined = [name for name in now if name not in before]
+            layer.removed = [name for name in before if name not in now]
+            part = toonalgo.Graph(self.width, self.height)
+            for name in joined:
+                st = now[name]
+                part.add_stroke(st.points, sum(st.width) / len(st.width), colours[layer.label], layer.label, st.closed)
+            layer.added = len(joined)
+            layer.added_svg = name_shapes(part.to_krita_svg(self.width, self.height, self.dpi), joined) if joined else ""
+        result.gone = [label for label in members if label not in by_label]
+        self.members = {label: dict.fromkeys(names) for label, names in by_label.items()}
+
+
+SHAPE_PREFIX = "toonalgo-s"  # a label layer's shape names: the sketch stroke's id after it
+_SHAPE_ID = re.compile(r'id="shape(\d+)"')
+
+
+def name_shapes(svg: str, names) -> str:
+    """The core's SVG with its shapes' ids (shape0, shape1, … in stroke order) replaced by `names`:
+    Krita keeps an id as the shape's name."""
+    return _SHAPE_ID.sub(lambda m: 'id="%s"' % names[int(m.group(1))], svg)

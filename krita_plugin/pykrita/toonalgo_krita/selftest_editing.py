@@ -95,7 +95,7 @@ def _scene(app, window, doc, docker, scene, out, job):
             _frame_png(doc, state.inbetweens, t, "%s_%d_%s_f%d.png" % (stem, n, step["mode"], t))
         if step.get("screenshot"):
             _screenshot(window, os.path.join(job["shots"], step["screenshot"]))
-        steps.append({"mode": step["mode"], "results": results, "wall": wall, "cpu": cpu, "status": panel.status.text()})
+        steps.append({"mode": step["mode"], "results": results, "wall": wall, "cpu": cpu, "visible": state.visible_after, "status": panel.status.text()})
     out[scene["name"]] = steps
     out["edits_file_" + scene["name"]] = state.path
     return state
