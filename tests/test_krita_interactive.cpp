@@ -114,6 +114,7 @@ private Q_SLOTS:
                               {"scribbles", live},
                               {"big_sketch", "Dense"},
                               {"big_scribbles", "Dense scribbles"},
+                              {"reload_junctions", true},
                               {"junctions_before_screenshot", shots + "/junctions-before.png"},
                               {"junctions_screenshot", shots + "/junctions-after.png"},
                               {"live_screenshot", shots + "/live-scribbles.png"}};
@@ -142,6 +143,22 @@ private Q_SLOTS:
         QVERIFY(!test::oneStrokeThrough(centerlines, {Vec2(64, 75), Vec2(64, 115)}, 2.0));  // the tower no longer runs through the deck …
         QVERIFY(test::oneStrokeThrough(centerlines, {Vec2(64, 75), Vec2(85, 98)}, 2.0));    // … two corners instead
         QVERIFY(test::oneStrokeThrough(centerlines, {Vec2(45, 98), Vec2(64, 115)}, 2.0));
+        // Saved beside the document (and beside its new name on Save As), replayed after a reload: Vectorize on
+        // the same line art turns at the crossing again, in the centerlines layer saved with the document.
+        QVERIFY(result["junctions_file_saved"].toBool());
+        QFile choices(result["junctions_file"].toString());
+        QVERIFY(choices.open(QIODevice::ReadOnly));
+        const QJsonObject choicesDoc = QJsonDocument::fromJson(choices.readAll()).object();
+        QCOMPARE(choicesDoc["format"].toString(), QString("toonalgo-junctions"));
+        QCOMPARE(choicesDoc["guides"].toArray().size(), 2);
+        QVERIFY(QFile::exists(dir.path() + "/in.kra.Bridge.toonalgo-junctions.json"));
+        QCOMPARE(result["reload_restored"].toInt(), 2);
+        QCOMPARE(result["reload_centerlines"].toString(), result["centerlines_after"].toString());
+        QCOMPARE(result["reload_layers"].toVariant().toStringList().count("Bridge centerlines"), 1);  // the saved layer, not a second one
+        QCOMPARE(result["reload_layers"].toVariant().toStringList().count("Bridge junctions"), 1);
+        QCOMPARE(result["reload_marker_names"].toArray().size(), names.size());
+        QVERIFY(!result["edited_after"].toArray().isEmpty());
+        QCOMPARE(result["reload_edited"].toArray(), result["edited_after"].toArray());  // the same junctions shown as chosen by a guide
         for (const QJsonValue& t : result["guide_ms"].toArray())
             qInfo("guide → updated centerlines: %.1f ms wall, %.1f ms CPU", t.toArray()[0].toDouble(), t.toArray()[1].toDouble());
 
@@ -191,8 +208,10 @@ private Q_SLOTS:
             QCOMPARE(n, 830);
         }
         for (const QJsonValue& t : result["big_ms"].toArray())
-            qInfo("dense: scribble → updated labels: %.1f ms wall, %.1f ms CPU (solve %.2f ms CPU; read by %.1f ms, solved by %.1f ms wall)", t.toArray()[0].toDouble(),
-                  t.toArray()[1].toDouble(), t.toArray()[2].toDouble(), t.toArray()[3].toDouble(), t.toArray()[4].toDouble());
+            qInfo("dense: scribble → updated labels: %.1f ms wall, %.1f ms CPU (solve %.2f ms CPU; read by %.1f ms, solved by %.1f ms wall; %d shapes removed in %.1f ms, "
+                  "%d added in %.1f ms)",
+                  t.toArray()[0].toDouble(), t.toArray()[1].toDouble(), t.toArray()[2].toDouble(), t.toArray()[3].toDouble(), t.toArray()[4].toDouble(),
+                  t.toArray()[5].toInt(), t.toArray()[7].toDouble(), t.toArray()[6].toInt(), t.toArray()[8].toDouble());
         for (const QJsonValue& t : result["big_idle_poll_ms"].toArray()) qInfo("dense: a poll with nothing changed: %.1f ms wall", t.toDouble());
         for (const char* png : {"/junctions-before.png", "/junctions-after.png", "/live-scribbles.png"}) QVERIFY(QFile::exists(shots + png));
     }

@@ -217,8 +217,9 @@ class LiveScribbles:
             self.doc.refreshProjection()
             wall, cpu = _elapsed(start)
             # wall ms, CPU ms, solve CPU ms, then the wall ms by which the layers were read and the labels
-            # solved (the rest is Krita rebuilding the label layers)
-            self.timings.append((wall, cpu, self.live.last_solve_ms, read, solved))
+            # solved (the rest is Krita changing the label layers), then the shapes removed and added and the
+            # wall ms removing and adding them
+            self.timings.append((wall, cpu, self.live.last_solve_ms, read, solved) + tuple(self.layer_ops))
             labelled = sum(layer.strokes for layer in result.layers)
             self.docker.status.setText("Live Smart Scribbles: %d labels, %d strokes labelled (%.0f ms)." % (len(result.layers), labelled, wall))
             host.trace("live update: %d labels in %.1f ms (CPU %.1f ms, solve %.1f ms)" % (len(result.layers), wall, cpu, self.live.last_solve_ms))
@@ -234,6 +235,7 @@ class LiveScribbles:
         removed or added (result's `removed`/`added_svg`), a layer per new label, none for a label gone;
         the whole group is rebuilt only the first time or when the artist deleted a layer of it."""
         active = self.doc.activeNode()
+        ops = self.layer_ops = [0, 0, 0.0, 0.0]  # shapes removed, added; ms removing, adding
         try:
             kept = self.group is not None and all(layer.label in self.layers or not layer.removed for layer in result.layers) and \
                 {c.name() for c in self.group.childNodes()} >= {n.name() for n in self.layers.values()}
@@ -251,13 +253,19 @@ class LiveScribbles:
                 if node is None:
                     self.layers[layer.label] = host.add_vector_layer(self.doc, self.group, layer.name or layer.label, layer.added_svg or layer.svg, sibling_unique=True)
                     continue
+                a = time.perf_counter()
                 if layer.removed:
                     gone = set(layer.removed)
                     for shape in node.shapes():
                         if shape.name() in gone:
                             shape.remove()
+                b = time.perf_counter()
                 if layer.added_svg:
                     node.addShapesFromSvg(layer.added_svg)
+                ops[0] += len(layer.removed)
+                ops[1] += layer.added
+                ops[2] += 1000.0 * (b - a)
+                ops[3] += 1000.0 * (time.perf_counter() - b)
             if not result.layers and self.group is not None:
                 self.group.remove()
                 self.group, self.layers = None, {}
@@ -275,9 +283,12 @@ class LiveScribbles:
         self.group, self.layers = None, {}
         if result.layers:
             self.group = host.add_group_above(self.doc, self.sketch, self.sketch.name() + " labels")
+            start = time.perf_counter()
             for layer in result.layers:  # every shape named after its stroke, for the next updates' changes
                 svg = name_shapes(layer.svg, list(self.live.members.get(layer.label, {})))
                 self.layers[layer.label] = host.add_vector_layer(self.doc, self.group, layer.name or layer.label, svg, sibling_unique=True)
+                self.layer_ops[1] += layer.strokes
+            self.layer_ops[3] += 1000.0 * (time.perf_counter() - start)
 
     def _reactivate(self, node):
         try:

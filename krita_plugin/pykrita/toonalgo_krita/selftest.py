@@ -72,6 +72,8 @@ def _run():
             doc.setBatchmode(True)
             result["saved"] = bool(doc.saveAs(job["output"]))
             doc.waitForDone()
+            if job.get("reload_junctions"):
+                ok = selftest_interactive.reload_junctions(job, app, window, doc, docker, result, _wait, _trace) and ok
             result["ok"] = ok and result["saved"]
             raise _Finished()
         docker.sketch.setCurrentText(job["sketch"])

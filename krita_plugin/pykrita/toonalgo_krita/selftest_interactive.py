@@ -68,6 +68,7 @@ def run(job, app, window, doc, docker, result, wait, trace):
     result["guide_ms"] = docker.junction_editor.timings
     result["marker_names_after"] = [s.name() for s in markers.shapes()]
     result["centerlines_after"] = centerlines.toSvg()
+    result["edited_after"] = [j["index"] for j in docker.junction_editor.session.junctions() if j["edited"]]
     wait(1200)  # vector layers rasterize asynchronously
     _shot(window, job["junctions_screenshot"])
 
@@ -147,3 +148,35 @@ def run(job, app, window, doc, docker, result, wait, trace):
     result["ok_interactive"] = bool(applied and segmented is not None and len(updates) == len(job["scribbles"]) + 1)
     trace(job, "interactive done " + json.dumps(result["guide_ms"]) + " " + json.dumps(result["live_ms"]))
     return result["ok_interactive"]
+
+
+def reload_junctions(job, app, window, doc, docker, result, wait, trace):
+    """The saved document closed and opened again; Vectorize on the same line art brings the junction
+    choices back from the file beside it, into the centerlines layer saved with the document."""
+    import os
+
+    from . import host
+
+    path = doc.fileName()
+    result["junctions_file"] = path + "." + job["ink"] + ".toonalgo-junctions.json"
+    result["junctions_file_saved"] = os.path.exists(result["junctions_file"])
+    docker.junction_editor.finish()
+    doc.close()
+    wait(500)
+    again = app.openDocument(path)
+    window.addView(again)
+    app.setActiveDocument(again)
+    wait(1000)
+    docker.refresh()
+    docker.base.setChecked(False)
+    docker.ink.setCurrentText(job["ink"])
+    trace(job, "vectorize after reload")
+    docker.vectorize()
+    session = host.last_session(again)
+    result["reload_restored"] = session.restored if session else -1
+    result["reload_centerlines"] = host.find_node(again, job["ink"] + " centerlines").toSvg()
+    result["reload_layers"] = [p for p, _ in host.all_nodes(again)]
+    markers = docker.junction_editor.layer
+    result["reload_marker_names"] = [s.name() for s in markers.shapes()] if markers else []
+    result["reload_edited"] = [j["index"] for j in session.junctions() if j["edited"]] if session else []
+    return session is not None
