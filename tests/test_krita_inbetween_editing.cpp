@@ -152,7 +152,8 @@ private Q_SLOTS:
                         {"steps", QJsonArray{step("occlusion", {occluded}, "krita-edit-occlusion.png")}}},
             QJsonObject{{"name", "crowd"}, {"key_a", "Crowd A"}, {"key_b", "Crowd B"}, {"frames", 24}, {"show", 12}, {"frames_out", QJsonArray{12}},
                         {"steps", QJsonArray{step("correspondence", {crowdAlong}), step("trajectory", {crowdTrajectory}),
-                                             step("correspondence", {crowdAlong})}}}};
+                                             step("correspondence", {crowdAlong})}},
+                        {"undo", true}}};
         QFile::remove(shots + "/editing-trace.txt");
         QFile jf(dir.path() + "/job.json");
         QVERIFY(jf.open(QIODevice::WriteOnly));
@@ -223,6 +224,16 @@ private Q_SLOTS:
         for (const QJsonValue& s : crowdSteps)
             qInfo("crowd %s: frame on screen after %.0f ms wall; all 24 frames after %.0f ms wall, %.0f ms CPU", qPrintable(s.toObject()["mode"].toString()),
                   1000 * s.toObject()["visible"].toDouble(), 1000 * s.toObject()["wall"].toDouble(), 1000 * s.toObject()["cpu"].toDouble());
+        // Undo (the plugin's action, one step per apply): the trajectory goes, the unmatch stays, frame 12 is as
+        // it was after the unmatch, pixel for pixel; the guide comes back as a guide not yet applied. The third
+        // guide did nothing, so it was no step.
+        const QJsonObject undo = r["undo_crowd"].toObject();
+        QCOMPARE(undo["steps_left"].toInt(), 1);
+        QCOMPARE(undo["edits_left"].toInt(), 1);
+        QVERIFY(undo["guide_names"].toVariant().toStringList().contains("guide"));
+        QCOMPARE(differingPixels(frame("crowd_undo_f12.png"), frame("crowd_0_correspondence_f12.png")), 0);
+        QVERIFY(differingPixels(frame("crowd_1_trajectory_f12.png"), frame("crowd_0_correspondence_f12.png")) > 20);
+        qInfo("crowd undo: %.0f ms wall (24 frames)", 1000 * undo["wall"].toDouble());
         for (const QJsonValue& s : r["arm"].toArray())
             qInfo("arm %s: %.0f ms wall, %.0f ms CPU (7 frames)", qPrintable(s.toObject()["mode"].toString()), 1000 * s.toObject()["wall"].toDouble(),
                   1000 * s.toObject()["cpu"].toDouble());

@@ -123,7 +123,7 @@ class EditSessionTest(unittest.TestCase):
         e.end_step()
         self.assertEqual(len(e.steps), 2)
         step = e.undo()  # both guides of the second apply go, the first stays
-        self.assertEqual((step["edits"], step["shapes"], step["intervals"]), (1, 1, [0]))
+        self.assertEqual((step["edits"], step["shapes"], step["shapes_end"], step["intervals"]), (1, 1, 3, [0]))
         self.assertEqual(len(e.edits), 1)
         self.assertEqual(e.shapes_applied, 1)
         self.assertEqual(e.sessions[0].timing, [k / 8 for k in range(1, 8)])

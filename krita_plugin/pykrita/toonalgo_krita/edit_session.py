@@ -80,9 +80,11 @@ class InbetweenEditor:
         self.steps.append({"edits": len(self.edits), "guides": len(self.guides), "shapes": self.shapes_applied})
 
     def end_step(self) -> None:
-        """Ends the step begun last; a step that changed nothing is dropped (undo skips it)."""
-        if self.steps and self.steps[-1]["edits"] == len(self.edits) and self.steps[-1]["guides"] == len(self.guides):
+        """Ends the step begun last; a step that made no edit is dropped (undo skips it)."""
+        if self.steps and self.steps[-1]["edits"] == len(self.edits):
             self.steps.pop()
+        elif self.steps:
+            self.steps[-1]["shapes_end"] = self.shapes_applied  # the host's guide shapes this step applied
 
     def undo(self) -> dict:
         """The last step's edits taken back: the sessions rebuilt from the keys and the edits before it

@@ -9,6 +9,7 @@ same layer.
 Keys: an animated paint layer's keyframes (vectorized), or two vector layers (key A, key B) with the
 number of frames between them."""
 import os
+import threading
 import time
 
 from krita import Krita
@@ -26,6 +27,8 @@ MODE_LABELS = {"correspondence": "Correspondence", "salient": "Salient points", 
                "occlusion": "Occluded line", "breakdown": "Breakdown", "timing": "Timing"}
 NO_KEY_B = "(the layer's keyframes)"
 APPLIED = "applied guide"  # the name a guide shape gets once applied (kept in the .kra)
+# Hide the document's layers while the frames off screen are written (TOONALGO_KRITA_HIDE_WHILE_WRITING=0: not).
+HIDE_WHILE_WRITING = os.environ.get("TOONALGO_KRITA_HIDE_WHILE_WRITING", "1") != "0"
 GUIDE = "guide"  # an applied guide's name again once its apply is undone (applied by the next apply)
 
 
@@ -39,6 +42,44 @@ def shape_strokes(doc, shape):
     """A shape of a vector layer as [(points in px, width px)]."""
     g = toonalgo.Graph.from_svg(_svg_page(doc) + shape.toSvg() + "</svg>", doc.xRes())
     return [(s.points, max(1.0, sum(s.width) / len(s.width))) for s in g.strokes if len(s.points) >= 2]
+
+
+class RenderAhead:
+    """The editor's frames at `times` rendered in order on a worker thread (the module releases the GIL),
+    two at a time on its two render threads, while the GUI thread writes the ones done into Krita."""
+
+    def __init__(self, editor, times, chunk=2):
+        self.frames, self.error, self.stopped = {}, None, False
+        self.ready = threading.Condition()
+        self.thread = threading.Thread(target=self._work, args=(editor, list(times), chunk), daemon=True)
+        self.thread.start()
+
+    def _work(self, editor, times, chunk):
+        try:
+            for i in range(0, len(times), chunk):
+                if self.stopped:
+                    return
+                done = editor.render_times(times[i:i + chunk])
+                with self.ready:
+                    self.frames.update(done)
+                    self.ready.notify_all()
+        except BaseException as e:  # given to the GUI thread
+            with self.ready:
+                self.error = e
+                self.ready.notify_all()
+
+    def get(self, t):
+        with self.ready:
+            while t not in self.frames and self.error is None:
+                self.ready.wait()
+            if self.error is not None:
+                raise self.error
+            return self.frames.pop(t)
+
+    def stop(self):
+        """No more frames wanted; returns once the worker let go of the editor (at most one chunk)."""
+        self.stopped = True
+        self.thread.join()
 
 
 class EditState:
@@ -130,9 +171,9 @@ class EditState:
         """The inbetween layer's keyframes at `times` set to the editor's frames. Krita 5.1's API writes
         pixels only into the frame on screen, and switching the time costs a projection of the whole
         image, so: the frame on screen is rendered and written first (no switch) and shown; then the
-        others, rendered together on two threads, each written only where its rows changed and skipped
-        when none did (row hashes of what was written last, `self.written`). Returns the seconds to the
-        visible frame and to all frames (wall)."""
+        others, rendered ahead on a worker thread while this one writes, each written only where its
+        rows changed and skipped when none did (row hashes of what was written last, `self.written`).
+        Returns the seconds to the visible frame and to all frames (wall)."""
         start = time.perf_counter()
         now = self.doc.currentTime()
         visible = time.perf_counter() - start
@@ -144,30 +185,53 @@ class EditState:
         rest = [t for t in times if t != now]
         if not rest:
             return visible, visible
-        pixels = self.editor.render_times(rest)
-        host.trace("%d frames rendered in %.3f s" % (len(rest), time.perf_counter() - start))
         switched = skipped = 0
+        spent = [0.0, 0.0, 0.0, 0.0]  # wall s waiting for frames, in setCurrentTime, waitForDone (Krita's time switch), writing rows
+        frames = RenderAhead(self.editor, rest)  # rendered on another thread while Krita switches and writes
+        # A time switch makes Krita recomposite every visible layer at that frame (waitForDone: most of the
+        # cost); with the layers hidden meanwhile it composites nothing. Pixels still go into the frame.
+        shown = [node for node in self.doc.rootNode().childNodes() if node.visible()] if HIDE_WHILE_WRITING else []
+        for node in shown:
+            node.setVisible(False)
         try:
+            told = 0.0
             for n, t in enumerate(rest):
-                if progress is not None and progress(n / len(rest), "frame %d" % t) is False:
-                    for late in rest[n:]:  # written at the next apply
-                        self.written.pop(late, None)
-                    break
-                band = self._changed_rows(t, pixels[t])
+                # The dialog (and its Cancel) every 0.1 s: each call runs Qt's events, a repaint of the window.
+                if progress is not None and time.perf_counter() - told > 0.1:
+                    told = time.perf_counter()
+                    if progress(n / len(rest), "frame %d" % t) is False:
+                        for late in rest[n:]:  # written at the next apply
+                            self.written.pop(late, None)
+                        break
+                a = time.perf_counter()
+                bgra = frames.get(t)
+                b = time.perf_counter()
+                spent[0] += b - a
+                band = self._changed_rows(t, bgra)
                 if band is None:
                     skipped += 1
                     continue
+                b = time.perf_counter()
                 self.doc.setCurrentTime(t)
+                c = time.perf_counter()
                 self.doc.waitForDone()
-                self._write_rows(t, pixels[t], band)
+                d = time.perf_counter()
+                self._write_rows(t, bgra, band)
+                spent[1] += c - b
+                spent[2] += d - c
+                spent[3] += time.perf_counter() - d
                 switched += 1
         finally:
+            frames.stop()
             if self.doc.currentTime() != now:
                 self.doc.setCurrentTime(now)
                 self.doc.waitForDone()
+            for node in shown:
+                node.setVisible(True)
             self.doc.refreshProjection()
         total = time.perf_counter() - start
-        host.trace("frames: %d written, %d unchanged; visible after %.3f s, all after %.3f s" % (switched, skipped, visible, total))
+        host.trace("frames: %d written, %d unchanged; visible after %.3f s, all after %.3f s; waiting for renders %.3f s, setCurrentTime %.3f s, "
+                   "waitForDone %.3f s, rows written %.3f s" % (switched, skipped, visible, total, *spent))
         return visible, total
 
     def _row_hashes(self, bgra):
@@ -217,15 +281,19 @@ class EditState:
         self.editor.begin_step()
         host.trace("guides read: " + "; ".join("%s -> %s" % (tuple(round(v) for v in pts[0]), tuple(round(v) for v in pts[-1]))
                                               for shape in shapes for pts, _ in shape_strokes(self.doc, shape)))
-        if mode == "timing":
-            results.append(self.editor.set_ease(k, ease))
-        elif mode == "breakdown":
-            strokes = [s for shape in shapes for s in shape_strokes(self.doc, shape)]
-            results.append(self.editor.add_breakdown(strokes, now))
-        else:
-            for shape in shapes:
-                for points, _ in shape_strokes(self.doc, shape):
-                    results.append(self.editor.apply_guide(mode, points, now))
+        try:
+            if mode == "timing":
+                results.append(self.editor.set_ease(k, ease))
+            elif mode == "breakdown":
+                strokes = [s for shape in shapes for s in shape_strokes(self.doc, shape)]
+                results.append(self.editor.add_breakdown(strokes, now))
+            else:
+                for shape in shapes:
+                    for points, _ in shape_strokes(self.doc, shape):
+                        results.append(self.editor.apply_guide(mode, points, now))
+        except Exception:
+            self.editor.end_step()  # what was applied before the failure stays one step
+            raise
         for shape in shapes:
             self.editor.shapes_applied += 1
             shape.setName("%s %d" % (APPLIED, self.editor.shapes_applied))
@@ -254,7 +322,8 @@ class EditState:
             return {}
         for shape in self.guides.shapes():
             name = shape.name()
-            if name.startswith(APPLIED) and name[len(APPLIED):].strip().isdigit() and int(name[len(APPLIED):]) > step["shapes"]:
+            number = name[len(APPLIED):].strip()
+            if name.startswith(APPLIED) and number.isdigit() and step["shapes"] < int(number) <= step.get("shapes_end", step["shapes"]):
                 shape.setName(GUIDE)
         frames = [t for k in step["intervals"] or [self.editor.interval_at(self.current_time())] for t in self.editor.inbetween_times(k)]
         now = self.current_time()

@@ -96,6 +96,20 @@ def _scene(app, window, doc, docker, scene, out, job):
         if step.get("screenshot"):
             _screenshot(window, os.path.join(job["shots"], step["screenshot"]))
         steps.append({"mode": step["mode"], "results": results, "wall": wall, "cpu": cpu, "visible": state.visible_after, "status": panel.status.text()})
+    if scene.get("undo"):  # the last apply taken back through the plugin's undo action
+        import time
+
+        doc.setCurrentTime(scene["show"])
+        doc.waitForDone()
+        _trace(job, "undo")
+        start = time.perf_counter()
+        Krita.instance().action("toonalgo_undo_guide").trigger()
+        out["undo_" + scene["name"]] = {"status": panel.status.text(), "wall": time.perf_counter() - start,
+                                        "steps_left": len(state.editor.steps), "edits_left": len(state.editor.edits),
+                                        "guide_names": sorted(s.name() for s in state.guides.shapes())}
+        _wait(800)
+        for t in scene["frames_out"]:
+            _frame_png(doc, state.inbetweens, t, "%s_undo_f%d.png" % (stem, t))
     out[scene["name"]] = steps
     out["edits_file_" + scene["name"]] = state.path
     return state
