@@ -125,6 +125,8 @@ def _run():
         for scene in job["scenes"]:
             _scene(app, window, doc, docker, scene, result, job)
         docker.grab().save(os.path.join(job["shots"], "editing_docker.png"))
+        # The editing section alone, in few colours: a small picture for the manual.
+        docker.editing.grab().toImage().convertToFormat(QImage.Format_Indexed8, Qt.ThresholdDither).save(os.path.join(job["shots"], "krita-edit-docker.png"))
         _trace(job, "save")
         doc.setBatchmode(True)
         result["saved"] = bool(doc.save())
