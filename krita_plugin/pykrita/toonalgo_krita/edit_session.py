@@ -23,11 +23,17 @@ FORMAT = "toonalgo-edits"
 Points = Sequence[Tuple[float, float]]
 
 
+def sidecar_path(document_path: str, layer: str, kind: str) -> str:
+    """A plugin file beside the document: DOC.kra.⟨layer⟩.toonalgo-⟨kind⟩.json (the layer name made
+    file-safe), DOC.kra.toonalgo-⟨kind⟩.json without a layer."""
+    safe = "".join(c if c.isalnum() or c in "-_ " else "_" for c in layer).strip()
+    return document_path + ("." + safe if safe else "") + ".toonalgo-%s.json" % kind
+
+
 def edits_path(document_path: str, layer: str = "") -> str:
     """Where the edits of a document's layer live: beside it, DOC.kra.toonalgo-edits.json for the
     first layer edited, DOC.kra.⟨layer⟩.toonalgo-edits.json (name made file-safe) when given one."""
-    safe = "".join(c if c.isalnum() or c in "-_ " else "_" for c in layer).strip()
-    return document_path + ("." + safe if safe else "") + ".toonalgo-edits.json"
+    return sidecar_path(document_path, layer, "edits")
 
 
 def write_atomically(path: str, text: str) -> None:

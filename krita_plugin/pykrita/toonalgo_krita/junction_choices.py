@@ -14,9 +14,9 @@ from typing import List, Sequence, Tuple
 import toonalgo
 
 try:
-    from .edit_session import write_atomically
+    from .edit_session import sidecar_path, write_atomically
 except ImportError:  # imported on its own (the tests put this folder on sys.path)
-    from edit_session import write_atomically
+    from edit_session import sidecar_path, write_atomically
 
 MARKER_PREFIX = "toonalgo-junction"  # marker shapes' ids (Krita keeps them as the shapes' names)
 AUTO_COLOUR, EDITED_COLOUR, ENTRY_COLOUR = "#ff8c00", "#000000", "#ffd700"  # Fig. 4.20: yellow entry dots, choices in black
@@ -73,8 +73,7 @@ JUNCTIONS_FORMAT = "toonalgo-junctions"
 def junctions_path(document_path: str, layer: str) -> str:
     """Where a document's junction choices for a line-art layer live: DOC.kra.⟨layer⟩.toonalgo-junctions.json
     (the layer name made file-safe, as the inbetween edits file's)."""
-    safe = "".join(c if c.isalnum() or c in "-_ " else "_" for c in layer).strip()
-    return document_path + "." + safe + ".toonalgo-junctions.json"
+    return sidecar_path(document_path, layer, "junctions")
 
 
 def fingerprint(bgra: bytes, width: int, height: int) -> str:
