@@ -15,6 +15,9 @@ from .junction_choices import describe, guides_from_shapes, is_marker, junctions
 from .live_scribbles import LiveSegmentation, name_shapes
 
 POLL_MS = 250  # how often a watched layer is read (a change shows within this plus the update)
+# Krita 5.1.5 takes about 3× as long to remove a shape (Shape.remove) as to add one in addShapesFromSvg
+# (dense test: 3–5 ms against 1.2 ms at load 15), so a label layer losing over a quarter of its shapes is made again.
+REMOVE_COST = 3.0
 SKETCH_EVERY = 8  # live scribbles: the sketch layer (large, rarely edited) is read every 8th poll, 2 s
 
 
@@ -254,16 +257,24 @@ class LiveScribbles:
                     self.layers[layer.label] = host.add_vector_layer(self.doc, self.group, layer.name or layer.label, layer.added_svg or layer.svg, sibling_unique=True)
                     continue
                 a = time.perf_counter()
-                if layer.removed:
-                    gone = set(layer.removed)
-                    for shape in node.shapes():
-                        if shape.name() in gone:
-                            shape.remove()
-                b = time.perf_counter()
-                if layer.added_svg:
-                    node.addShapesFromSvg(layer.added_svg)
+                if REMOVE_COST * len(layer.removed) > layer.strokes:
+                    # Cheaper to make the layer again with the strokes that stay than to remove these one by one.
+                    node.remove()
+                    b = time.perf_counter()
+                    svg = name_shapes(layer.svg, list(self.live.members.get(layer.label, {})))
+                    self.layers[layer.label] = host.add_vector_layer(self.doc, self.group, layer.name or layer.label, svg, sibling_unique=True)
+                    ops[1] += layer.strokes
+                else:
+                    if layer.removed:
+                        gone = set(layer.removed)
+                        for shape in node.shapes():
+                            if shape.name() in gone:
+                                shape.remove()
+                    b = time.perf_counter()
+                    if layer.added_svg:
+                        node.addShapesFromSvg(layer.added_svg)
+                    ops[1] += layer.added
                 ops[0] += len(layer.removed)
-                ops[1] += layer.added
                 ops[2] += 1000.0 * (b - a)
                 ops[3] += 1000.0 * (time.perf_counter() - b)
             if not result.layers and self.group is not None:
