@@ -60,47 +60,112 @@ private:
 
 // The seed's motion (4.4.1): every step, pixels move δt along their direction unless a pixel of the
 // opposing band within the neighbourhood has travelled past them. Returns the steps taken.
-int simulate(std::vector<Vec2>& pos, const std::vector<Vec2>& dir, std::vector<double>& travelled, std::vector<char>& wandered, Grid& grid,
+//
+// Four things make it cheap without changing a single stop (bench_vectorize speed; the contracted points
+// are bit-identical to the plain loop's):
+// - The points sit in per-cell lists over the image, resting ones (which never move again) apart from
+//   moving ones; only the moving lists are rebuilt each step, from the points, not from the cells.
+// - Only moving pixels are visited, from a shrinking list; a point's position and direction are adjacent.
+// - A pixel i is tested only when an opposing pixel can be within the neighbourhood. A test also finds the
+//   nearest opposing pixels among the cells around i's (all points closer than `cover`, i's distance to
+//   the block's edge, are there); a moving pair closes by at most 2δt per step and a resting one by δt,
+//   so i sleeps until the first step at which one of them could be within reach.
+int simulate(std::vector<Vec2>& pos, const std::vector<Vec2>& dir, std::vector<double>& travelled, std::vector<char>& wandered, int width, int height,
              double maxTravel, const ClusteringParams& p, const ProgressFn& progress)
 {
     const int n = static_cast<int>(pos.size());
-    const double r2 = p.neighbourhood * p.neighbourhood;
-    std::vector<char> moving(n, 1);
-    int stillMoving = n;
+    const double r = p.neighbourhood, r2 = r * r, cell = std::max(p.neighbourhood, 1e-3);
+    const int nx = std::max(1, static_cast<int>(std::ceil(width / cell))), ny = std::max(1, static_cast<int>(std::ceil(height / cell)));
+    const size_t cells = static_cast<size_t>(nx) * ny;
+    std::vector<int> headMoving(cells, -1), headResting(cells, -1), next(n, -1), cellOf(n, 0);
+    auto cellIndex = [&](const Vec2& q) {
+        const int cx = std::clamp(static_cast<int>(std::floor(q.x() / cell)), 0, nx - 1), cy = std::clamp(static_cast<int>(std::floor(q.y() / cell)), 0, ny - 1);
+        return cy * nx + cx;
+    };
+    std::vector<int> moving(n), still;  // indices of the moving pixels, ascending
+    for (int i = 0; i < n; ++i) moving[i] = i;
+    // Position and direction side by side (one cache line per visited point), written back at the end.
+    struct Moving {
+        Vec2 p, d;
+    };
+    std::vector<Moving> pt(n);
+    for (int i = 0; i < n; ++i) pt[i] = {pos[i], dir[i]};
+    std::vector<int> wake(n, 0);  // the first step at which i may stop
+    std::vector<char> stop(n, 0);
+    const double closing = 2 * p.step * (1 + 1e-6), resting = p.step * (1 + 1e-6), slack = 1e-9;
     int it = 0;
-    for (; it < p.maxIterations && stillMoving >= std::max(1.0, p.stopFraction * n); ++it) {
-        grid.build(pos);
+    for (; it < p.maxIterations && static_cast<double>(moving.size()) >= std::max(1.0, p.stopFraction * n); ++it) {
+        for (int i : moving) {  // the moving lists, in the cells the points are in now
+            const int c = cellOf[i] = cellIndex(pt[i].p);
+            next[i] = headMoving[c];
+            headMoving[c] = i;
+        }
         // Stop where a pixel of the opposing band (∇_i·∇_j < 0) has travelled past p_i ((p_j − p_i)·∇_i < 0).
-        std::vector<char> stop(n, 0);
-        auto test = [&](int begin, int end) {  // independent per pixel: split over the threads
-            for (int i = begin; i < end; ++i) {
-                if (!moving[i]) continue;
-                stop[i] = grid.any(pos[i], [&](int j) {
-                    const Vec2 d = pos[j] - pos[i];
-                    return j != i && d.squaredNorm() <= r2 && dir[i].dot(dir[j]) < 0 && d.dot(dir[i]) < 0;
-                });
+        auto test = [&](size_t begin, size_t end) {  // independent per pixel: split over the threads
+            for (size_t k = begin; k < end; ++k) {
+                const int i = moving[k];
+                stop[i] = 0;
+                if (wake[i] > it) continue;
+                const Vec2 pi = pt[i].p, di = pt[i].d;
+                const double fx = pi.x() / cell, fy = pi.y() / cell;
+                const int cx = static_cast<int>(std::floor(fx)), cy = static_cast<int>(std::floor(fy));
+                const bool inside = cx >= 0 && cy >= 0 && cx < nx && cy < ny;
+                const int x0 = std::clamp(cx, 0, nx - 1), y0 = std::clamp(cy, 0, ny - 1);
+                double nearMoving2 = std::numeric_limits<double>::infinity(), nearResting2 = nearMoving2;
+                // Whether an opposing point of the list from `j` stops i; the nearest one otherwise.
+                auto visit = [&](int j, double& nearest) {
+                    for (; j >= 0; j = next[j]) {
+                        if (pt[j].d.dot(di) >= 0) continue;  // j == i too
+                        const Vec2 d = pt[j].p - pi;
+                        const double dd = d.squaredNorm();
+                        if (dd <= r2 && d.dot(di) < 0) return true;
+                        nearest = std::min(nearest, dd);
+                    }
+                    return false;
+                };
+                auto scan = [&] {  // the 3×3 cells around i's
+                    for (int y = std::max(0, y0 - 1); y <= std::min(ny - 1, y0 + 1); ++y)
+                        for (int x = std::max(0, x0 - 1); x <= std::min(nx - 1, x0 + 1); ++x) {
+                            const size_t c = static_cast<size_t>(y) * nx + x;
+                            if (visit(headMoving[c], nearMoving2) || visit(headResting[c], nearResting2)) return true;
+                        }
+                    return false;
+                };
+                if ((stop[i] = scan()) || !inside) continue;
+                // Points outside the 3×3 cells are at least `cover` away (only for i inside the image: the
+                // border cells also hold the points beyond it). (Looking further, at 5×5 cells, costs more
+                // than the longer sleeps save.)
+                const double cover = cell * (1 + std::min({fx - cx, cx + 1 - fx, fy - cy, cy + 1 - fy}));
+                const double movingGap = std::min(cover, std::sqrt(nearMoving2)) - r - slack, restingGap = std::sqrt(nearResting2) - r - slack;
+                // Safe for the steps m with gap − m·speed > 0.
+                const double m = std::min(movingGap / closing, restingGap / resting);
+                if (m > 1) wake[i] = it + static_cast<int>(std::ceil(std::min(m, 1e6)));  // the first step that may not be safe
             }
         };
-        const int threads = stillMoving < 20000 ? 1 : std::clamp(p.threads, 1, 8);
+        const size_t count = moving.size();
+        const int threads = count < 20000 ? 1 : std::clamp(p.threads, 1, 8);
         std::vector<std::thread> pool;
-        for (int t = 1; t < threads; ++t) pool.emplace_back(test, static_cast<int>(static_cast<long>(n) * t / threads), static_cast<int>(static_cast<long>(n) * (t + 1) / threads));
-        test(0, n / threads);
+        for (int t = 1; t < threads; ++t) pool.emplace_back(test, count * t / threads, count * (t + 1) / threads);
+        test(0, count / threads);
         for (std::thread& th : pool) th.join();
-        stillMoving = 0;
-        for (int i = 0; i < n; ++i) {
-            if (!moving[i]) continue;
-            if (stop[i]) { moving[i] = 0; continue; }
-            if (travelled[i] + p.step > maxTravel) {
-                moving[i] = 0;
-                wandered[i] = 1;
+        for (int i : moving) headMoving[cellOf[i]] = -1;
+        still.clear();
+        for (int i : moving) {
+            bool rests = stop[i];
+            if (!rests && travelled[i] + p.step > maxTravel) rests = (wandered[i] = 1) != 0;
+            if (rests) {  // into the resting list of its cell, for good
+                next[i] = headResting[cellOf[i]];
+                headResting[cellOf[i]] = i;
                 continue;
             }
-            pos[i] += p.step * dir[i];
+            pt[i].p += p.step * pt[i].d;
             travelled[i] += p.step;
-            ++stillMoving;
+            still.push_back(i);
         }
-        if ((it & 15) == 0) reportProgress(progress, 1.0 - static_cast<double>(stillMoving) / std::max(1, n), "clustering");
+        moving.swap(still);
+        if ((it & 15) == 0) reportProgress(progress, 1.0 - static_cast<double>(moving.size()) / std::max(1, n), "clustering");
     }
+    for (int i = 0; i < n; ++i) pos[i] = pt[i].p;
     return it;
 }
 
@@ -213,7 +278,7 @@ PixelCluster clusterPixels(const cv::Mat& input, const ClusteringParams& p, cons
         for (int i = 0; i < n; ++i) pos[i] += travelled[i] * dir[i];
         reportProgress(progress, 1.0, "clustering");
     } else {
-        out.iterations = simulate(pos, dir, travelled, wandered, grid, maxTravel, p, progress);
+        out.iterations = simulate(pos, dir, travelled, wandered, gray.cols, gray.rows, maxTravel, p, progress);
     }
     // Outliers: pixels that never moved, or with fewer than two neighbours within the neighbourhood.
     grid.build(pos);
@@ -230,35 +295,42 @@ PixelCluster clusterPixels(const cv::Mat& input, const ClusteringParams& p, cons
     std::vector<int> kept;
     for (int i = 0; i < n; ++i)
         if (travelled[i] > 0 && !wandered[i] && neighbours[i] >= 2) kept.push_back(i);
+    // Each kept pixel's line axis (its gradient direction, signed to agree within a merged point).
+    std::vector<Vec2> axes;
     if (p.mergeCell <= 0) {
         for (int i : kept) {
             out.points.push_back(pos[i]);
             out.radius.push_back(conservative[i]);
+            axes.push_back(dir[i]);
         }
-        return out;
-    }
-    // Pixels ending in the same cell become one point: ordered by cell (row-major), then merged.
-    const long cols = static_cast<long>(std::ceil(gray.cols / p.mergeCell)) + 2;
-    std::vector<std::pair<long, int>> byCell;
-    byCell.reserve(kept.size());
-    for (int i : kept) {
-        const long cx = std::clamp(static_cast<long>(std::floor(pos[i].x() / p.mergeCell)), -1L, cols - 2) + 1;
-        const long cy = static_cast<long>(std::floor(pos[i].y() / p.mergeCell)) + 1;
-        byCell.emplace_back(cy * cols + cx, i);
-    }
-    std::sort(byCell.begin(), byCell.end());
-    for (size_t a = 0; a < byCell.size();) {
-        size_t b = a;
-        Vec2 sum(0, 0);
-        double r = 0;
-        for (; b < byCell.size() && byCell[b].first == byCell[a].first; ++b) {
-            sum += pos[byCell[b].second];
-            r = std::max(r, conservative[byCell[b].second]);
+    } else {
+        // Pixels ending in the same cell become one point: ordered by cell (row-major), then merged.
+        const long cols = static_cast<long>(std::ceil(gray.cols / p.mergeCell)) + 2;
+        std::vector<std::pair<long, int>> byCell;
+        byCell.reserve(kept.size());
+        for (int i : kept) {
+            const long cx = std::clamp(static_cast<long>(std::floor(pos[i].x() / p.mergeCell)), -1L, cols - 2) + 1;
+            const long cy = static_cast<long>(std::floor(pos[i].y() / p.mergeCell)) + 1;
+            byCell.emplace_back(cy * cols + cx, i);
         }
-        out.points.push_back(sum / static_cast<double>(b - a));
-        out.radius.push_back(r);
-        out.weight.push_back(static_cast<int>(b - a));
-        a = b;
+        std::sort(byCell.begin(), byCell.end());
+        for (size_t a = 0; a < byCell.size();) {
+            size_t b = a;
+            Vec2 sum(0, 0), axis(0, 0);
+            double r = 0;
+            const Vec2 first = dir[byCell[a].second];
+            for (; b < byCell.size() && byCell[b].first == byCell[a].first; ++b) {
+                const int i = byCell[b].second;
+                sum += pos[i];
+                axis += dir[i].dot(first) < 0 ? Vec2(-dir[i]) : dir[i];
+                r = std::max(r, conservative[i]);
+            }
+            out.points.push_back(sum / static_cast<double>(b - a));
+            out.radius.push_back(r);
+            out.weight.push_back(static_cast<int>(b - a));
+            axes.push_back(axis.norm() > 1e-9 ? Vec2(axis.normalized()) : first);
+            a = b;
+        }
     }
     return out;
 }
