@@ -280,6 +280,7 @@ int main(int argc, char** argv)
         else if (std::string(argv[i]) == "--step") oursParams.clustering.step = std::stod(argv[i + 1]);
         else if (std::string(argv[i]) == "--ray-rounds") oursParams.clustering.rayRounds = std::stoi(argv[i + 1]);
         else if (std::string(argv[i]) == "--merge-cell") oursParams.clustering.mergeCell = std::stod(argv[i + 1]);
+        else if (std::string(argv[i]) == "--centre-refinement") oursParams.clustering.centreRefinement = std::stod(argv[i + 1]);
         else if (std::string(argv[i]) == "--clustering") oursParams.clustering.method = std::string(argv[i + 1]) == "simulated" ? ClusteringMethod::Simulated : ClusteringMethod::Rays;
         else if (std::string(argv[i]) == "--width") lineWidth = guideWidth = std::stod(argv[i + 1]);
         else if (std::string(argv[i]) == "--size") sizes = {std::stoi(argv[i + 1])};

@@ -54,6 +54,28 @@ private Q_SLOTS:
         QVERIFY(c.iterations < 200);
     }
 
+    void clusterCentresAreSubPixel()
+    {
+        // Horizontal lines 3–6 px wide, a quarter pixel off the pixel lattice: the seed's contracted pixels
+        // stop on a half-pixel lattice, 0.25 px off the true centre; refined across the line, within 0.05 px.
+        for (const double width : {3.0, 4.0, 5.0, 6.0}) {
+            const StrokeGraph g = graphFromStrokes({makeStroke({Vec2(20, 40.25), Vec2(180, 40.25)}, width)}, 200, 80, 1e-9);
+            const cv::Mat gray = grayOf(g);
+            auto meanOffset = [&](const PixelCluster& c) {
+                double sum = 0;
+                int n = 0;
+                for (const Vec2& p : c.points)
+                    if (p.x() > 40 && p.x() < 160) sum += std::abs(p.y() - 40.25), ++n;
+                return n > 100 ? sum / n : 1e9;
+            };
+            ClusteringParams seed;
+            seed.centreRefinement = 0;
+            const double literal = meanOffset(clusterPixels(gray, seed)), refined = meanOffset(clusterPixels(gray));
+            QVERIFY2(std::abs(literal - 0.25) < 0.02, qPrintable(QString::number(literal)));
+            QVERIFY2(refined < 0.05, qPrintable(QString("%1 px wide: %2").arg(width).arg(refined)));
+        }
+    }
+
     void parallelLinesStaySeparate()
     {
         // Two lines 6 px wide, 20 px apart: two clusters, each on its own centerline.

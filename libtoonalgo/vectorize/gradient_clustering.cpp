@@ -169,6 +169,35 @@ int simulate(std::vector<Vec2>& pos, const std::vector<Vec2>& dir, std::vector<d
     return it;
 }
 
+// The centre of the ink across the line through `p` along `axis` (unit): the darkness-weighted mean of
+// bilinear samples every half pixel over ±(radius + 2) px. The contracted pixels of an axis-aligned line
+// stop on a half-pixel lattice (both bands start on pixel centres and move in lockstep), up to 0.25 px
+// off its centre; the darkness of an area-sampled line is symmetric about its centre, so its mean is the
+// centre. Returns the shift along `axis`, or 0 when the profile is not one line's (ink at the window's
+// ends: a junction, a neighbouring line) or the shift exceeds `limit`.
+double centreShift(const cv::Mat& dark, const Vec2& p, const Vec2& axis, double radius, double limit)
+{
+    const int half = static_cast<int>(std::ceil(2 * (radius + 2)));
+    double sum = 0, moment = 0, peak = 0, ends = 0;
+    for (int k = -half; k <= half; ++k) {
+        const double s = 0.5 * k;
+        const double x = p.x() + s * axis.x() - 0.5, y = p.y() + s * axis.y() - 0.5;  // pixel centres at +0.5
+        const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
+        if (x0 < 0 || y0 < 0 || x0 + 1 >= dark.cols || y0 + 1 >= dark.rows) return 0;
+        const double fx = x - x0, fy = y - y0;
+        const float* r0 = dark.ptr<float>(y0);
+        const float* r1 = dark.ptr<float>(y0 + 1);
+        const double v = (1 - fy) * ((1 - fx) * r0[x0] + fx * r0[x0 + 1]) + fy * ((1 - fx) * r1[x0] + fx * r1[x0 + 1]);
+        sum += v;
+        moment += s * v;
+        peak = std::max(peak, v);
+        if (std::abs(k) >= half - 1) ends = std::max(ends, v);
+    }
+    if (sum <= 0 || ends > 0.05 * peak) return 0;
+    const double shift = moment / sum;
+    return std::abs(shift) <= limit ? shift : 0;
+}
+
 }  // namespace
 
 PixelCluster clusterPixels(const cv::Mat& input, const ClusteringParams& p, const ProgressFn& progress)
@@ -331,6 +360,11 @@ PixelCluster clusterPixels(const cv::Mat& input, const ClusteringParams& p, cons
             axes.push_back(axis.norm() > 1e-9 ? Vec2(axis.normalized()) : first);
             a = b;
         }
+    }
+    if (p.centreRefinement > 0) {
+        cv::Mat dark;
+        gray.convertTo(dark, CV_32F, -1.0, 1.0);
+        for (size_t k = 0; k < out.points.size(); ++k) out.points[k] += centreShift(dark, out.points[k], axes[k], out.radius[k], p.centreRefinement) * axes[k];
     }
     return out;
 }

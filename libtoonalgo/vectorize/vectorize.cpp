@@ -1,6 +1,7 @@
 // The vectorization pipeline (seed chapter 4) with super-sampling (4.5) and stage timings.
 #include "toonalgo/vectorize/vectorize.h"
 
+#include "toonalgo/core/arc_length.h"
 #include "toonalgo/core/transform.h"
 #include "toonalgo/vectorize/topology.h"
 
@@ -60,6 +61,12 @@ namespace {
 
 StrokeGraph finishCenterlines(const VectorizeResult& res, StrokeGraph g)
 {
+    // A leg can shrink to a point (a guide ending a line right at its crossing, the centres moved onto
+    // the ink's): no stroke of zero length leaves the vectorization.
+    std::vector<int> empty;
+    for (int i = 0; i < g.strokeCount(); ++i)
+        if (strokeLength(g.stroke(i).points, g.stroke(i).closed) <= 0) empty.push_back(i);
+    if (!empty.empty()) g.removeStrokes(std::move(empty));
     if (!res.inkDistance.empty()) widthsFromInk(g, res.inkDistance, res.supersample);
     addAreaStrokes(g, res.areas);
     return g;

@@ -32,6 +32,10 @@ struct ClusteringParams {
     // largest radius, their count as its weight). The bands pile several pixels onto each spot of a
     // centerline; merging them halves the points and quarters the cluster graph's edges. 0: no merging.
     double mergeCell = 0.5;
+    // px: each point is moved across its line onto the centre of the ink's darkness profile, by at most
+    // this much (our addition: the seed's contracted pixels of an axis-aligned line sit on a half-pixel
+    // lattice, up to 0.25 px off). 0: the seed's positions.
+    double centreRefinement = 0.5;
 };
 
 struct PixelCluster {
