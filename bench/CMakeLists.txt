@@ -1,4 +1,5 @@
 # Benchmarks: built with the project, run on demand (figures in bench/README.md). No test runs them.
+link_libraries(OpenCV::imgcodecs)  # benchmarks read and write their pictures with OpenCV's codecs
 add_executable(bench_foundation bench_foundation.cpp)
 target_compile_definitions(bench_foundation PRIVATE TOONALGO_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
 target_link_libraries(bench_foundation PRIVATE toonalgo toonalgo_io)

@@ -15,7 +15,6 @@
 #include "toonalgo/render/render.h"
 #include "toonalgo/vectorize/vectorize.h"
 
-#include <opencv2/imgcodecs.hpp>
 
 #include <cstdio>
 #include <filesystem>

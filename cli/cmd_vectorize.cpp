@@ -19,7 +19,6 @@
 #include "kra_output.h"
 #include "json_file.h"
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <filesystem>

@@ -3,11 +3,11 @@
 #include "commands.h"
 #include "demo_sections.h"
 
+#include "toonalgo/core/image_file.h"
 #include "toonalgo/hybrid/textured_drawings.h"
 #include "toonalgo/io/graph_file.h"
 #include "toonalgo/render/render.h"
 
-#include <opencv2/imgcodecs.hpp>
 
 #include <cmath>
 
@@ -18,12 +18,13 @@ namespace {
 // A close-up: `scale`× the drawing px around `centre`, cut from a picture rendered at that scale.
 bool writeCloseUp(const std::filesystem::path& from, const Vec2& centre, int scale, int halfSize, const std::filesystem::path& to)
 {
-    const cv::Mat big = cv::imread(from.string(), cv::IMREAD_COLOR);
-    if (big.empty()) return false;
+    const cv::Mat big = readImageFile(from.string(), 1 /* cv::IMREAD_COLOR */);
     const cv::Rect box = cv::Rect(static_cast<int>(std::lround(centre.x() * scale)) - halfSize * scale,
                                   static_cast<int>(std::lround(centre.y() * scale)) - halfSize * scale, 2 * halfSize * scale, 2 * halfSize * scale) &
                          cv::Rect(0, 0, big.cols, big.rows);
-    return !box.empty() && cv::imwrite(to.string(), big(box));
+    if (box.empty()) return false;
+    writePng(to.string(), big(box));
+    return true;
 }
 
 }  // namespace

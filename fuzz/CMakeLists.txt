@@ -1,6 +1,6 @@
 # fuzz — libFuzzer targets, one per reader (manuals/reliability.md). Built by the `fuzz` preset (clang,
 # ASan + UBSan, coverage instrumentation on the whole project); run with scripts/fuzz.sh TARGET SECONDS.
-set(TOONALGO_FUZZ_TARGETS json_graph svg scap pli tpl tnz kra kra_tiles edits hybrid)
+set(TOONALGO_FUZZ_TARGETS json_graph svg scap pli tpl tnz kra kra_tiles edits hybrid png)
 add_custom_target(fuzz_all)
 foreach(name ${TOONALGO_FUZZ_TARGETS})
     add_executable(fuzz_${name} fuzz_${name}.cpp)

@@ -51,6 +51,9 @@ fi
 mkdir -p "$data/pykrita/toonalgo_krita" "$data/actions"
 cp "$here"/pykrita/toonalgo_krita/*.py "$data/pykrita/toonalgo_krita/"
 cp "$module" "$data/pykrita/toonalgo_krita/"
+# OpenCV's codecs for images other than PNG, loaded on demand from beside the module.
+codecs="$(dirname "$module")/../lib/toonalgo/libtoonalgo_opencv_codecs.so"
+[ -f "$codecs" ] && cp "$codecs" "$data/pykrita/toonalgo_krita/"
 cp "$here/pykrita/toonalgo_krita.desktop" "$data/pykrita/"
 cp "$here/pykrita/toonalgo_krita.action" "$data/actions/"
 set_enabled true

@@ -8,7 +8,9 @@ add_library(toonalgo STATIC
     core/color.cpp
     core/components.cpp
     core/graph_edit.cpp
+    core/codecs_module.cpp
     core/image_file.cpp
+    core/png_codec.cpp
     core/limits.cpp
     core/polygon.cpp
     core/point_kdtree.cpp
@@ -64,5 +66,18 @@ target_include_directories(toonalgo PUBLIC
 # Never Qt: Krita 5 and OpenToonz load this through Qt5 processes.
 target_include_directories(toonalgo SYSTEM PRIVATE ${NANOFLANN_INCLUDE_DIR})
 find_package(Threads REQUIRED)
-target_link_libraries(toonalgo PUBLIC Threads::Threads Eigen3::Eigen OpenCV::core OpenCV::imgproc OpenCV::imgcodecs Boost::boost)
+find_package(PNG REQUIRED)  # PNG through libpng (core/png_codec.h); other formats via the module below
+target_link_libraries(toonalgo PUBLIC Threads::Threads Eigen3::Eigen OpenCV::core OpenCV::imgproc Boost::boost
+                               PRIVATE PNG::PNG ${CMAKE_DL_LIBS})
+
+# OpenCV's image codecs as a module the core loads only for formats other than PNG: Debian's
+# libopencv_imgcodecs links GDAL and ~130 libraries, which cost every `toonalgo` run 0.2 s to load.
+# Built beside the command in the build tree (<build>/lib/toonalgo/), installed in <libdir>/toonalgo/.
+add_library(toonalgo_opencv_codecs MODULE codecs/opencv_codecs_module.cpp)
+target_link_libraries(toonalgo_opencv_codecs PRIVATE OpenCV::imgcodecs)
+set_target_properties(toonalgo_opencv_codecs PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/toonalgo)
+install(TARGETS toonalgo_opencv_codecs LIBRARY DESTINATION ${KDE_INSTALL_LIBDIR}/toonalgo)
+target_compile_definitions(toonalgo PRIVATE
+    TOONALGO_INSTALL_MODULE_DIR="${CMAKE_INSTALL_PREFIX}/${KDE_INSTALL_LIBDIR}/toonalgo")
+add_dependencies(toonalgo toonalgo_opencv_codecs)  # whatever links the core can read every format
 target_precompile_headers(toonalgo PRIVATE <Eigen/Core> <Eigen/Geometry> <opencv2/core.hpp> <vector> <string> <algorithm>)

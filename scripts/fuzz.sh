@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # Fuzzes one reader (or all) with libFuzzer under ASan + UBSan (manuals/reliability.md).
-#   bash scripts/fuzz.sh TARGET SECONDS [-- libFuzzer options]     TARGET: json_graph svg scap pli tpl tnz kra kra_tiles edits hybrid, or all
+#   bash scripts/fuzz.sh TARGET SECONDS [-- libFuzzer options]     TARGET: json_graph svg scap pli tpl tnz kra kra_tiles edits hybrid png, or all
 # Builds the `fuzz` preset (clang) if needed, seeds the corpus from tests/data/, samples/ and ../shared/data/,
 # keeps the grown corpus in build/fuzz/corpus/TARGET/ between runs, and puts any crashing input in
 # build/fuzz/artifacts/TARGET/. Prints libFuzzer's final stats; exits non-zero when a crash, leak, timeout
 # or out-of-memory was found.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-targets=(json_graph svg scap pli tpl tnz kra kra_tiles edits hybrid)
+targets=(json_graph svg scap pli tpl tnz kra kra_tiles edits hybrid png)
 [ $# -ge 2 ] || { echo "usage: bash scripts/fuzz.sh TARGET|all SECONDS [-- libFuzzer options]" >&2; exit 2; }
 target=$1 seconds=$2
 shift 2
@@ -50,6 +50,7 @@ case $target in
     kra)        find_seeds -name '*.kra' ;;
     kra_tiles)  find_seeds -name '*.kra' ;;
     hybrid)     find_seeds -name '*.hybrid' ;;
+    png)        find_seeds -name "*.png" -size -200k ;;
 esac | while read -r f; do
     if [ "$target" = kra_tiles ]; then  # the layer entries inside the documents, behind a shape byte
         python3 - "$f" "$seeds" <<'PY'

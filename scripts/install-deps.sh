@@ -6,7 +6,7 @@ packages=(
     cmake ninja-build g++ make pkg-config git
     extra-cmake-modules qt6-base-dev
     libeigen3-dev libboost-graph-dev
-    libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
+    libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libpng-dev
     libpugixml-dev nlohmann-json3-dev libnanoflann-dev
     libgif-dev librsvg2-bin inkscape
     libzip-dev python3-dev pybind11-dev

@@ -14,7 +14,8 @@ target_compile_definitions(toonalgo_testsupport INTERFACE
     TOONALGO_CLI="$<TARGET_FILE:toonalgo_cli>"
     RSVG_CONVERT="${RSVG_CONVERT}"
     INKSCAPE="${INKSCAPE}")
-target_link_libraries(toonalgo_testsupport INTERFACE toonalgo toonalgo_io toonalgo_opentoonz toonalgo_krita Qt6::Test)
+# Tests read pictures back with OpenCV's own codecs: the reference for what the core's PNG code gives.
+target_link_libraries(toonalgo_testsupport INTERFACE toonalgo toonalgo_io toonalgo_opentoonz toonalgo_krita Qt6::Test OpenCV::imgcodecs)
 
 ecm_add_tests(
     test_stroke_graph.cpp
@@ -55,6 +56,10 @@ set_tests_properties(test_batch PROPERTIES TIMEOUT 1800 ENVIRONMENT "QTEST_FUNCT
 # Junction choices by guide stroke (core and `vectorize --guides`).
 ecm_add_tests(test_junction_guides.cpp LINK_LIBRARIES toonalgo_testsupport)
 add_dependencies(test_junction_guides toonalgo_cli)
+# PNG through libpng against OpenCV's reader; other formats through the codecs module.
+find_package(PNG REQUIRED)
+ecm_add_tests(test_image_file.cpp LINK_LIBRARIES toonalgo_testsupport PNG::PNG)
+add_dependencies(test_image_file toonalgo_cli)
 
 # The plugin test needs the Python module's path (empty when it is not built).
 set(_toonalgo_module "")

@@ -3,8 +3,8 @@
 #include "toonalgo/core/atomic_file.h"
 #include "toonalgo/core/bounds.h"
 #include "toonalgo/core/error.h"
+#include "toonalgo/core/png_codec.h"
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -136,9 +136,13 @@ void writePng(const std::string& path, const Raster& raster) { writePng(path, ra
 
 void writePng(const std::string& path, const cv::Mat& image)
 {
-    std::vector<uchar> bytes;
-    if (!cv::imencode(".png", image, bytes)) throw Error("cannot encode PNG for " + path);
-    writeFileAtomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+    std::string bytes;
+    try {
+        bytes = encodePng(image);
+    } catch (const Error& e) {
+        throw Error(path + ": " + e.what());
+    }
+    writeFileAtomically(path, bytes);
 }
 
 }  // namespace toonalgo
