@@ -73,6 +73,11 @@ target_link_libraries(toonalgo PUBLIC Threads::Threads Eigen3::Eigen OpenCV::cor
 # OpenCV's image codecs as a module the core loads only for formats other than PNG: Debian's
 # libopencv_imgcodecs links GDAL and ~130 libraries, which cost every `toonalgo` run 0.2 s to load.
 # Built beside the command in the build tree (<build>/lib/toonalgo/), installed in <libdir>/toonalgo/.
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
+    # Sanitizer builds: the runtime comes with the executable that loads the module, so its symbols stay
+    # undefined here (KDE's --no-undefined would refuse them). This directory's modules only.
+    string(REPLACE "-Wl,--no-undefined" "" CMAKE_MODULE_LINKER_FLAGS "${CMAKE_MODULE_LINKER_FLAGS}")
+endif()
 add_library(toonalgo_opencv_codecs MODULE codecs/opencv_codecs_module.cpp)
 target_link_libraries(toonalgo_opencv_codecs PRIVATE OpenCV::imgcodecs)
 set_target_properties(toonalgo_opencv_codecs PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/toonalgo)
