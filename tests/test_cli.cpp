@@ -739,21 +739,25 @@ private Q_SLOTS:
         const toonalgo::PliLevel calm = toonalgo::readPli(toonalgo::readFile((dir.path() + "/calm.pli").toStdString()));
         QCOMPARE(calm.frames.size(), in.frames.size());
         int filled = 0, kept = 0;
+        double worst = 0;  // the largest relative change of a frame's filled area
         for (size_t f = 0; f < in.frames.size(); ++f) {
             std::set<unsigned> before, after;
+            double areaBefore = 0, areaAfter = 0;
             for (const auto& reg : toonalgo::fillRegions(in.frames[f]))
-                if (reg.style) before.insert(reg.style);
+                if (reg.style) before.insert(reg.style), areaBefore += reg.area;
             for (const auto& reg : toonalgo::fillRegions(calm.frames[f]))
-                if (reg.style) after.insert(reg.style);
+                if (reg.style) after.insert(reg.style), areaAfter += reg.area;
             if (before.empty()) continue;
             ++filled;
             kept += std::includes(after.begin(), after.end(), before.begin(), before.end());
+            worst = std::max(worst, std::abs(areaAfter - areaBefore) / areaBefore);
         }
-        qInfo("bubb2.pli denoised: %d of %d filled frames keep every fill style", kept, filled);
-        // Measured 8 of 10: frames 5 and 6 come out of the denoiser without the bubble's outline (the
-        // noise-free inbetween of frames 4 and 7 loses it), so there is no area to fill.
+        qInfo("bubb2.pli denoised: %d of %d filled frames keep every fill style, filled area within %.1f %%", kept, filled, 100 * worst);
+        // Frames 5 and 6 (which once came out of the denoiser without the bubble's outline) are filled
+        // too since the denoiser keeps it; the bubble's area moves with its smoothed outline only.
         QCOMPARE(filled, 10);
-        QVERIFY2(kept >= 8, qPrintable(QString("%1 of %2").arg(kept).arg(filled)));
+        QCOMPARE(kept, filled);
+        QVERIFY2(worst < 0.1, qPrintable(QString::number(worst)));
     }
 
     void inbetweenAnOpenToonzScene()

@@ -8,6 +8,7 @@
 #include "toonalgo/core/bounds.h"
 #include "toonalgo/core/build_nodes.h"
 #include "toonalgo/core/error.h"
+#include "toonalgo/core/polygon.h"
 #include "toonalgo/core/transform.h"
 #include "toonalgo/core/validate.h"
 #include "toonalgo/inbetween/session.h"
@@ -21,6 +22,8 @@
 #include <complex>
 #include <functional>
 #include <filesystem>
+#include <set>
+#include <tuple>
 
 using namespace toonalgo;
 
@@ -163,6 +166,71 @@ private Q_SLOTS:
         QVERIFY(filled >= frames);
         QVERIFY(checked >= 50);
         QVERIFY2(agree >= 0.9 * checked, qPrintable(QString("%1 of %2").arg(agree).arg(checked)));
+    }
+
+    // Holes that are no closed stroke (OpenToonz's sub-regions, addRegion in tcomputeregions.cpp): in
+    // medium_brush1.pli, written by OpenToonz, the filled brush mark has unfilled areas whose outlines
+    // run along two strokes each, and in buttonhole.pli the button's hole runs along a stroke that
+    // crosses itself. The old rule (a hole is a closed stroke) missed both, and painted them over.
+    // Across the stock levels every hole is the outline of another traced region, direct sub-regions
+    // only (otlogo.pli nests three deep: a hole's own holes are not the outer region's).
+    void holesMadeOfSeveralStrokes()
+    {
+        auto strokesAlong = [](const PliFrame& f, const std::vector<Vec2>& outline) {
+            std::set<int> along;  // the strokes whose vertices the outline passes through
+            for (const Vec2& p : outline)
+                for (const Stroke& s : f.drawing.strokes())
+                    for (const Vec2& q : s.points)
+                        if ((p - q).norm() < 1e-9) along.insert(s.id);
+            return along.size();
+        };
+        auto oneClosedStroke = [](const PliFrame& f, const std::vector<Vec2>& outline) {
+            for (const Stroke& s : f.drawing.strokes())
+                if (s.closed && std::vector<Vec2>(s.points.begin(), s.points.end()) == outline) return true;
+            return false;
+        };
+        auto deepest = [](const std::vector<Vec2>& poly) {
+            std::vector<cv::Point2f> v;
+            for (const Vec2& p : poly) v.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()));
+            const cv::Point2f c = insidePoint(v);
+            return Vec2(c.x, c.y);
+        };
+        for (const auto& [name, holesOfTwo, strokes] : {std::tuple<const char*, size_t, size_t>{"medium_brush1.pli", 2, 2}, {"buttonhole.pli", 1, 1}}) {
+            const PliLevel l = level(name);
+            const PliFrame& f = l.frames.at(0);
+            const std::vector<PliRegion> regions = fillRegions(f);
+            const PliRegion& mark = regions.front();
+            QCOMPARE(mark.style, 1u);
+            size_t found = 0;
+            for (const std::vector<Vec2>& hole : mark.holes) {
+                const auto sub = std::find_if(regions.begin(), regions.end(), [&](const PliRegion& r) { return r.polygon == hole; });
+                QVERIFY(sub != regions.end());
+                if (sub->style != 0 || oneClosedStroke(f, hole) || strokesAlong(f, hole) != strokes) continue;
+                QVERIFY(insidePolygon(mark.polygon, deepest(hole)));  // without the hole, painted over
+                ++found;
+            }
+            QVERIFY2(found == holesOfTwo, name);
+        }
+
+        int holes = 0, ofSeveral = 0;
+        for (const std::string& path : stockLevels()) {
+            const PliLevel lv = readPli(readFile(path));
+            for (const PliFrame& fr : lv.frames) {
+                const std::vector<PliRegion> rs = fillRegions(fr);
+                for (const PliRegion& r : rs)
+                    for (const std::vector<Vec2>& h : r.holes) {
+                        ++holes;
+                        QVERIFY(std::any_of(rs.begin(), rs.end(), [&](const PliRegion& x) { return x.polygon == h; }));
+                        // Direct sub-regions only: no hole lies inside another of the same region.
+                        for (const std::vector<Vec2>& g : r.holes)
+                            if (&g != &h && h.size() >= 3 && insidePolygon(g, h.front()) && !insidePolygon(h, g.front()))
+                                QVERIFY2(!insidePolygon(g, deepest(h)), qPrintable(QString::fromStdString(path)));
+                        ofSeveral += !oneClosedStroke(fr, h) && strokesAlong(fr, h) >= 2;
+                    }
+            }
+        }
+        qInfo("stock levels: %d holes, %d of them along several strokes", holes, ofSeveral);
+        QVERIFY(ofSeveral > 0);
     }
 
     void fillsSurviveReencodingFromTheGraph()

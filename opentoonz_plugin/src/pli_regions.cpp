@@ -81,26 +81,64 @@ bool strictlyInside(const std::vector<Vec2>& outer, const Box2& outerBox, const 
     return true;
 }
 
-// The closed strokes inside each region, the outermost of nested ones, as its holes.
-void findHoles(const PliFrame& frame, std::vector<PliRegion>& regions)
+// A piece of a region's boundary: stroke `stroke` (load index; < 0: autoclose) from w0 to w1.
+struct Edge {
+    long stroke = 0;
+    double w0 = 0, w1 = 0;
+    bool operator==(const Edge& e) const
+    {
+        return stroke == e.stroke && ((w0 == e.w0 && w1 == e.w1) || (w0 == e.w1 && w1 == e.w0));
+    }
+};
+
+// A region while the nesting is built: its outline, edges, box and direct sub-regions.
+struct Traced {
+    int output = -1;  // index in the regions returned (−1: a loop stroke outside the fill data)
+    std::vector<Vec2> polygon;
+    std::vector<Edge> edges;
+    Vec2 probe = Vec2(0, 0);  // the middle of its first edge
+    Box2 box;
+    std::vector<int> children;
+};
+
+// TRegion::Imp::contains(const TRegion::Imp&) (tregion.cpp): `outer` contains `inner` when its box holds
+// inner's box, they share no edge, and the middle of inner's first edge lies inside outer.
+bool regionContains(const Traced& outer, const Traced& inner)
 {
-    std::vector<const Stroke*> loops;
-    for (const Stroke& s : frame.drawing.strokes())
-        if (s.closed && s.points.size() >= 3) loops.push_back(&s);
-    if (loops.empty()) return;
-    for (PliRegion& r : regions) {
-        Box2 box;
-        for (const Vec2& p : r.polygon) box.add(p);
-        std::vector<const Stroke*> inside;
-        for (const Stroke* s : loops)
-            if (strictlyInside(r.polygon, box, s->points)) inside.push_back(s);
-        for (const Stroke* s : inside) {
-            const bool nested = std::any_of(inside.begin(), inside.end(), [&](const Stroke* t) {
-                return t != s && insidePolygon(t->points, s->points.front()) && !insidePolygon(s->points, t->points.front());
-            });
-            if (!nested) r.holes.push_back(s->points);
+    if (!outer.box.contains(inner.box.min) || !outer.box.contains(inner.box.max)) return false;
+    for (const Edge& e : inner.edges)
+        if (std::find(outer.edges.begin(), outer.edges.end(), e) != outer.edges.end()) return false;
+    if (!insidePolygon(outer.polygon, inner.probe)) return false;
+    // A loop outside the fill data may still cross the other's lines (OpenToonz would split both there).
+    return (outer.output >= 0 && inner.output >= 0) || strictlyInside(outer.polygon, outer.box, inner.polygon);
+}
+
+// TVectorImage::Imp::addRegion and TRegion::Imp::addSubregion (tcomputeregions.cpp, tregion.cpp): a new
+// region that contains earlier siblings adopts all of them that it contains; one that an earlier sibling
+// contains goes down into it; otherwise it is a sibling.
+void addRegion(std::vector<Traced>& all, std::vector<int>& siblings, int region)
+{
+    for (size_t k = 0; k < siblings.size(); ++k) {
+        const int other = siblings[k];
+        if (regionContains(all[static_cast<size_t>(region)], all[static_cast<size_t>(other)])) {
+            std::vector<int> kept(siblings.begin(), siblings.begin() + static_cast<long>(k));
+            for (size_t j = k; j < siblings.size(); ++j) {
+                const int s = siblings[j];
+                if (regionContains(all[static_cast<size_t>(region)], all[static_cast<size_t>(s)]))
+                    addRegion(all, all[static_cast<size_t>(region)].children, s);
+                else
+                    kept.push_back(s);
+            }
+            kept.push_back(region);
+            siblings = std::move(kept);
+            return;
+        }
+        if (regionContains(all[static_cast<size_t>(other)], all[static_cast<size_t>(region)])) {
+            addRegion(all, all[static_cast<size_t>(other)].children, region);
+            return;
         }
     }
+    siblings.push_back(region);
 }
 
 }  // namespace
@@ -150,11 +188,18 @@ std::vector<PliRegion> fillRegions(const PliFrame& frame)
             b[found].next = static_cast<int>(i);
         }
     }
+    auto pointOn = [&](const Branch& from, double w) -> Vec2 {
+        if (from.stroke >= 0) return geometry.point(from.stroke, w);
+        const auto& ends = autoclose[from.stroke];
+        return (1 - w) * ends.first + w * ends.second;
+    };
     // Walks (findRegion).
+    std::vector<Traced> traced;
     for (size_t k = 0; k < inters.size(); ++k)
         for (size_t start = inters[k].first; start < inters[k].second; ++start) {
             if (b[start].next < 0 || b[start].visited) continue;
             PliRegion r;
+            Traced t;
             unsigned style = 0;
             size_t p = start, at = k;
             bool closed = false;
@@ -168,6 +213,8 @@ std::vector<PliRegion> fillRegions(const PliFrame& frame)
                 const Branch& to = b[static_cast<size_t>(b[q].next)];
                 if (b[q].stroke >= 0 && !geometry.has(b[q].stroke)) break;
                 const std::vector<Vec2> run = edgePoints(b[q], to);
+                if (t.edges.empty()) t.probe = pointOn(b[q], 0.5 * (b[q].w + to.w));
+                t.edges.push_back({b[q].stroke, b[q].w, to.w});
                 r.polygon.insert(r.polygon.end(), run.begin(), run.end());
                 p = static_cast<size_t>(b[q].next);
                 at = static_cast<size_t>(b[p].intersection);
@@ -184,10 +231,35 @@ std::vector<PliRegion> fillRegions(const PliFrame& frame)
             r.area = -0.5 * twice;
             if (r.area <= 0.25) continue;  // OpenToonz's 0.1 (stage units², doubled) is ≈ 0.25 px²
             r.style = style;
+            t.output = static_cast<int>(regions.size());
+            t.polygon = r.polygon;
+            for (const Vec2& v : r.polygon) t.box.add(v);
             regions.push_back(std::move(r));
+            traced.push_back(std::move(t));
         }
+    // Loops the fill data leaves out (a level ToonAlgo wrote, with fill data only for filled shapes):
+    // OpenToonz's computeRegions on load makes each a region of its own (an intersection of the stroke
+    // with itself), nested like the others.
+    std::vector<bool> inGraph(static_cast<size_t>(frame.drawing.strokeCount()), false);
+    for (size_t i = 0; i < frame.loadIndex.size() && i < inGraph.size(); ++i)
+        inGraph[i] = std::any_of(b.begin(), b.end(), [&](const Branch& x) { return x.stroke == frame.loadIndex[i]; });
+    for (int i = 0; i < frame.drawing.strokeCount() && i < static_cast<int>(frame.loadIndex.size()); ++i) {
+        const Stroke& s = frame.drawing.stroke(i);
+        if (!s.closed || s.points.size() < 3 || inGraph[static_cast<size_t>(i)]) continue;
+        Traced t;
+        t.polygon.assign(s.points.begin(), s.points.end());
+        for (const Vec2& v : t.polygon) t.box.add(v);
+        t.edges.push_back({frame.loadIndex[static_cast<size_t>(i)], 0.0, 1.0});
+        t.probe = geometry.point(t.edges[0].stroke, 0.5);
+        traced.push_back(std::move(t));
+    }
+    std::vector<int> top;
+    for (size_t i = 0; i < traced.size(); ++i) addRegion(traced, top, static_cast<int>(i));
+    // A region's fill leaves out its direct sub-regions (TRegionOutline's interior boundaries).
+    for (const Traced& t : traced)
+        if (t.output >= 0)
+            for (const int c : t.children) regions[static_cast<size_t>(t.output)].holes.push_back(traced[static_cast<size_t>(c)].polygon);
     std::sort(regions.begin(), regions.end(), [](const PliRegion& x, const PliRegion& y) { return x.area > y.area; });
-    findHoles(frame, regions);
     return regions;
 }
 

@@ -15,9 +15,11 @@ namespace toonalgo {
 // Autoclose strokes are the straight segments between their two end intersections.
 // Out: the regions, largest first (so that painting them in order leaves inner ones on top), each a
 //      closed polygon in px (the frame's strokes, flattened) with its fill style id (0: unfilled),
-//      and its holes: the closed strokes that lie inside it without touching it, as OpenToonz makes them
-//      sub-regions and leaves them out of the region's fill (TRegionOutline's interior boundaries);
-//      only the outermost of nested ones. A hole of several strokes is not found.
+//      and its holes, which OpenToonz leaves out of the region's fill (TRegionOutline's interior
+//      boundaries): regions are nested as OpenToonz nests them (addRegion) — a region holds every
+//      region inside it, of one stroke or of several, that shares no edge with it — and a region's
+//      holes are the outlines of its direct sub-regions, closed strokes inside it that the fill data
+//      leaves out included (OpenToonz makes them regions on load).
 struct PliRegion {
     unsigned style = 0;
     std::vector<Vec2> polygon;
