@@ -708,8 +708,12 @@ private Q_SLOTS:
         const toonalgo::PliLevel lv = toonalgo::readPli(toonalgo::readFile((d + "/ring.pli").toStdString()));
         QCOMPARE(lv.frames.size(), size_t(1));
         const std::vector<toonalgo::PliRegion> regions = toonalgo::fillRegions(lv.frames[0]);
-        QCOMPARE(regions.size(), size_t(1));
+        // The ring and its hole, written as an unfilled loop so that OpenToonz nests it (it finds regions
+        // in the fill data only).
+        QCOMPARE(regions.size(), size_t(2));
+        QVERIFY(regions[0].style != 0 && regions[1].style == 0);
         QCOMPARE(regions[0].holes.size(), size_t(1));
+        QCOMPARE(regions[0].holes[0], regions[1].polygon);
         const double ring = M_PI * (60.0 * 60.0 - 16.0 * 16.0);
         QVERIFY2(std::abs(regions[0].area - M_PI * 60 * 60) < 0.04 * ring, qPrintable(QString::number(regions[0].area)));
         QCOMPARE(run(cli, {"render", d + "/ring.pli", "-o", d + "/level.png"}).exitCode, 0);

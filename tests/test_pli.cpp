@@ -425,6 +425,42 @@ private Q_SLOTS:
                  qPrintable(QString("%1 regions").arg(regions.size())));
     }
 
+    void holesOfFilledShapesAreWrittenAsUnfilledLoops()
+    {
+        // OpenToonz finds a loaded frame's regions in its fill data only, so an unfilled loop inside a
+        // filled one is written as a loop of its own, unfilled: read back, it is the outer region's
+        // hole (a sub-region). An unfilled loop inside nothing filled gets nothing.
+        auto square = [](double x, double y, double side) {
+            Stroke s = test::makeStroke({Vec2(x, y), Vec2(x + side, y), Vec2(x + side, y + side), Vec2(x, y + side)}, 3);
+            s.closed = true;
+            return s;
+        };
+        StrokeGraph g = graphFromStrokes({square(100, 100, 200), square(175, 175, 50), square(600, 100, 80)}, 1920, 1080, 1e-6);
+        const ShapeFills made = closedShapeFills(g, {2, 0, 0});
+        QVERIFY(made.notFilled.empty());
+        QCOMPARE(made.fills.size(), size_t(4));  // the filled square's loop and its hole's
+        PliLevel level;
+        PliFrame f;
+        f.number = 1;
+        f.drawing = g;
+        f.fills = made.fills;
+        level.frames.push_back(f);
+        PliStyle st;
+        st.id = 2;
+        st.color = *parseColor("#ff0000");
+        st.hasColor = true;
+        level.styles = {st, st};
+        level.styles[0].id = 1;
+        const std::vector<PliRegion> regions = fillRegions(readPli(writePli(level)).frames[0]);
+        QCOMPARE(regions.size(), size_t(2));
+        QCOMPARE(regions[0].style, 2u);
+        QVERIFY(std::abs(regions[0].area - 4e4) < 1);
+        QCOMPARE(regions[0].holes.size(), size_t(1));
+        QCOMPARE(regions[1].style, 0u);
+        QVERIFY(std::abs(regions[1].area - 2500) < 1);
+        QCOMPARE(regions[0].holes[0], regions[1].polygon);
+    }
+
     void redrawnFramesKeepTheirFills()
     {
         // Every frame with fills of the stock levels, its strokes moved by a small smooth warp and

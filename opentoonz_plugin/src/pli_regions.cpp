@@ -69,18 +69,6 @@ private:
     std::map<long, int> byLoad_;
 };
 
-// Whether the whole of `inner` lies inside `outer`, clear of its boundary (a stroke of the boundary
-// itself lies on it).
-bool strictlyInside(const std::vector<Vec2>& outer, const Box2& outerBox, const std::vector<Vec2>& inner)
-{
-    constexpr double clearance = 1e-3;  // px
-    for (const Vec2& p : inner)
-        if (!outerBox.contains(p) || !insidePolygon(outer, p)) return false;
-    for (const Vec2& p : inner)
-        if (distanceToPolygon(outer, p) < clearance) return false;
-    return true;
-}
-
 // A piece of a region's boundary: stroke `stroke` (load index; < 0: autoclose) from w0 to w1.
 struct Edge {
     long stroke = 0;
@@ -93,7 +81,7 @@ struct Edge {
 
 // A region while the nesting is built: its outline, edges, box and direct sub-regions.
 struct Traced {
-    int output = -1;  // index in the regions returned (−1: a loop stroke outside the fill data)
+    int output = -1;  // index in the regions returned
     std::vector<Vec2> polygon;
     std::vector<Edge> edges;
     Vec2 probe = Vec2(0, 0);  // the middle of its first edge
@@ -108,9 +96,7 @@ bool regionContains(const Traced& outer, const Traced& inner)
     if (!outer.box.contains(inner.box.min) || !outer.box.contains(inner.box.max)) return false;
     for (const Edge& e : inner.edges)
         if (std::find(outer.edges.begin(), outer.edges.end(), e) != outer.edges.end()) return false;
-    if (!insidePolygon(outer.polygon, inner.probe)) return false;
-    // A loop outside the fill data may still cross the other's lines (OpenToonz would split both there).
-    return (outer.output >= 0 && inner.output >= 0) || strictlyInside(outer.polygon, outer.box, inner.polygon);
+    return insidePolygon(outer.polygon, inner.probe);
 }
 
 // TVectorImage::Imp::addRegion and TRegion::Imp::addSubregion (tcomputeregions.cpp, tregion.cpp): a new
@@ -237,22 +223,6 @@ std::vector<PliRegion> fillRegions(const PliFrame& frame)
             regions.push_back(std::move(r));
             traced.push_back(std::move(t));
         }
-    // Loops the fill data leaves out (a level ToonAlgo wrote, with fill data only for filled shapes):
-    // OpenToonz's computeRegions on load makes each a region of its own (an intersection of the stroke
-    // with itself), nested like the others.
-    std::vector<bool> inGraph(static_cast<size_t>(frame.drawing.strokeCount()), false);
-    for (size_t i = 0; i < frame.loadIndex.size() && i < inGraph.size(); ++i)
-        inGraph[i] = std::any_of(b.begin(), b.end(), [&](const Branch& x) { return x.stroke == frame.loadIndex[i]; });
-    for (int i = 0; i < frame.drawing.strokeCount() && i < static_cast<int>(frame.loadIndex.size()); ++i) {
-        const Stroke& s = frame.drawing.stroke(i);
-        if (!s.closed || s.points.size() < 3 || inGraph[static_cast<size_t>(i)]) continue;
-        Traced t;
-        t.polygon.assign(s.points.begin(), s.points.end());
-        for (const Vec2& v : t.polygon) t.box.add(v);
-        t.edges.push_back({frame.loadIndex[static_cast<size_t>(i)], 0.0, 1.0});
-        t.probe = geometry.point(t.edges[0].stroke, 0.5);
-        traced.push_back(std::move(t));
-    }
     std::vector<int> top;
     for (size_t i = 0; i < traced.size(); ++i) addRegion(traced, top, static_cast<int>(i));
     // A region's fill leaves out its direct sub-regions (TRegionOutline's interior boundaries).

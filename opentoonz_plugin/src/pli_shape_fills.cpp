@@ -61,13 +61,31 @@ ShapeFills closedShapeFills(StrokeGraph& g, const std::vector<unsigned>& fillSty
         for (const Vec2& p : s.points) b.add(p);
         boxes.push_back(b);
     }
-    for (int i = 0; i < g.strokeCount() && i < static_cast<int>(fillStyle.size()); ++i) {
-        if (fillStyle[static_cast<size_t>(i)] == 0) continue;
+    const int n = g.strokeCount();
+    auto styleOf = [&](int i) { return i < static_cast<int>(fillStyle.size()) ? fillStyle[static_cast<size_t>(i)] : 0u; };
+    std::vector<bool> alone(static_cast<size_t>(n), false);
+    for (int i = 0; i < n; ++i) {
+        const Stroke& s = g.stroke(i);
+        bool a = s.closed && s.points.size() >= 3;
+        for (int j = 0; a && j < n; ++j)
+            if (j != i && boxesMeet(boxes[static_cast<size_t>(i)], boxes[static_cast<size_t>(j)]) && strokesMeet(s, g.stroke(j))) a = false;
+        alone[static_cast<size_t>(i)] = a;
+    }
+    // An unfilled loop inside a filled one is its hole. OpenToonz computes a loaded frame's regions from
+    // its fill data alone (every stroke loaded is old for fill, so tcomputeregions.cpp's
+    // computeIntersections adds nothing), so the hole's loop is written too, unfilled: OpenToonz then
+    // nests it as a sub-region (addRegion) and leaves it out of the outer fill.
+    auto isHole = [&](int i) {
+        if (styleOf(i) != 0 || !alone[static_cast<size_t>(i)]) return false;
+        const Vec2& p = g.stroke(i).points.front();
+        for (int j = 0; j < n; ++j)
+            if (j != i && styleOf(j) != 0 && alone[static_cast<size_t>(j)] && boxes[static_cast<size_t>(j)].contains(p) && insidePolygon(g.stroke(j).points, p)) return true;
+        return false;
+    };
+    for (int i = 0; i < n; ++i) {
+        if (styleOf(i) == 0 && !isHole(i)) continue;
         Stroke& s = g.stroke(i);
-        bool alone = s.closed && s.points.size() >= 3;
-        for (int j = 0; alone && j < g.strokeCount(); ++j)
-            if (j != i && boxesMeet(boxes[static_cast<size_t>(i)], boxes[static_cast<size_t>(j)]) && strokesMeet(s, g.stroke(j))) alone = false;
-        if (!alone) {
+        if (!alone[static_cast<size_t>(i)]) {
             out.notFilled.push_back(i);
             continue;
         }
@@ -78,7 +96,7 @@ ShapeFills closedShapeFills(StrokeGraph& g, const std::vector<unsigned>& fillSty
             if (s.pressure.size() == s.points.size()) std::reverse(s.pressure.begin() + 1, s.pressure.end());
         }
         const unsigned long first = out.fills.size();
-        const unsigned style = fillStyle[static_cast<size_t>(i)];
+        const unsigned style = styleOf(i);
         // One intersection per loop (indices counted from 1, the sign telling in or out).
         const long intersection = static_cast<long>(first / 2 + 1);
         out.fills.push_back({i, intersection, first + 1, style, 0.0});

@@ -18,8 +18,9 @@ namespace toonalgo {
 //      and its holes, which OpenToonz leaves out of the region's fill (TRegionOutline's interior
 //      boundaries): regions are nested as OpenToonz nests them (addRegion) — a region holds every
 //      region inside it, of one stroke or of several, that shares no edge with it — and a region's
-//      holes are the outlines of its direct sub-regions, closed strokes inside it that the fill data
-//      leaves out included (OpenToonz makes them regions on load).
+//      holes are the outlines of its direct sub-regions. Only the fill data makes regions: OpenToonz
+//      computes none from the strokes of a frame it loads (every loaded stroke is old for fill), so a
+//      closed stroke the fill data leaves out is no hole in OpenToonz either.
 struct PliRegion {
     unsigned style = 0;
     std::vector<Vec2> polygon;

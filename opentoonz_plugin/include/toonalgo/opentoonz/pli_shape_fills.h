@@ -9,6 +9,8 @@
 // Out: the fill branches naming strokes by their index (load order as writePli writes them), w in
 //      polyline parameters (0 and 1); filled loops that run the other way are reversed in `drawing`;
 //      the strokes whose fill was not made, because they are open or cross or touch another stroke.
+//      An unfilled loop standing alone inside a filled one gets its loop too, unfilled (style 0): its
+//      hole, which OpenToonz finds only in the fill data (it computes no regions of its own on load).
 #pragma once
 
 #include "toonalgo/opentoonz/pli.h"

@@ -1,0 +1,90 @@
+// ot_load_pli — loads .pli levels with OpenToonz's own code (tnzcore and the image library's
+// TLevelReaderPli, built from OpenToonz's source by scripts/opentoonz-check.sh) and prints, per level,
+// what OpenToonz reads: its styles, and per frame its strokes, control points, the regions it computes
+// on load (top-level, sub-regions, filled ones) — one JSON object per level, to be compared with
+// `toonalgo info LEVEL --json`. A manual check, never built by CI or CTest.
+// In: level paths. Out: one JSON line per level on stdout; exit 1 when a level fails to load.
+#include "tiio_pli.h"
+#include "tlevel.h"
+#include "tpalette.h"
+#include "tcolorstyles.h"
+#include "tregion.h"
+#include "tstroke.h"
+#include "tvectorimage.h"
+#include "tfilepath.h"
+#include "texception.h"
+
+#include <cstdio>
+#include <string>
+
+namespace {
+
+struct RegionCounts {
+    int all = 0, sub = 0, filled = 0;
+    double filledArea = 0;  // of the regions' boxes, stage units², a rough size only
+};
+
+void countRegion(TRegion* r, bool top, RegionCounts& c)
+{
+    ++c.all;
+    if (!top) ++c.sub;
+    if (r->getStyle() != 0) {
+        ++c.filled;
+        const TRectD b = r->getBBox();
+        c.filledArea += b.getLx() * b.getLy();
+    }
+    for (UINT i = 0; i < r->getSubregionCount(); ++i) countRegion(r->getSubregion(i), false, c);
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    int failed = 0;
+    for (int a = 1; a < argc; ++a) {
+        const std::string path = argv[a];
+        try {
+            TLevelReaderPli reader{TFilePath(path)};
+            TLevelP level = reader.loadInfo();
+            if (!level) throw std::runtime_error("no level");
+            std::string out = "{\"file\": \"" + path + "\"";
+            TPalette* palette = level->getPalette();
+            out += ", \"styles\": " + std::to_string(palette ? palette->getStyleCount() : -1);
+            out += ", \"frames\": [";
+            bool first = true;
+            for (auto it = level->begin(); it != level->end(); ++it) {
+                TImageReaderP ir = reader.getFrameReader(it->first);
+                TVectorImageP vi = ir->load();
+                if (!vi) throw std::runtime_error("frame " + it->first.expand() + " is not a vector image");
+                int points = 0;
+                std::string styles;
+                for (UINT s = 0; s < vi->getStrokeCount(); ++s) {
+                    points += vi->getStroke(s)->getControlPointCount();
+                    if (s < 8) styles += (s ? "," : "") + std::to_string(vi->getStroke(s)->getStyle());
+                }
+                RegionCounts c;
+                for (UINT r = 0; r < vi->getRegionCount(); ++r) countRegion(vi->getRegion(r), true, c);
+                char buf[512];
+                std::snprintf(buf, sizeof buf,
+                              "%s{\"id\": \"%s\", \"strokes\": %u, \"control_points\": %d, \"first_stroke_styles\": [%s], "
+                              "\"regions\": %d, \"top_regions\": %u, \"sub_regions\": %d, \"filled_regions\": %d}",
+                              first ? "" : ", ", it->first.expand(TFrameId::NO_PAD).c_str(), vi->getStrokeCount(), points, styles.c_str(),
+                              c.all, vi->getRegionCount(), c.sub, c.filled);
+                out += buf;
+                first = false;
+            }
+            out += "]}";
+            std::printf("%s\n", out.c_str());
+        } catch (const TException& e) {
+            std::printf("{\"file\": \"%s\", \"error\": \"%ls\"}\n", path.c_str(), e.getMessage().c_str());
+            ++failed;
+        } catch (const std::exception& e) {
+            std::printf("{\"file\": \"%s\", \"error\": \"%s\"}\n", path.c_str(), e.what());
+            ++failed;
+        } catch (...) {
+            std::printf("{\"file\": \"%s\", \"error\": \"unknown exception\"}\n", path.c_str());
+            ++failed;
+        }
+    }
+    return failed ? 1 : 0;
+}
