@@ -61,6 +61,25 @@ struct HandLevel {
     }
 };
 
+// A one-frame level of `g` with `fills`, its styles 1, 2, … in these colours.
+PliLevel oneFrameLevel(const StrokeGraph& g, const std::vector<PliFillBranch>& fills, std::initializer_list<const char*> colors)
+{
+    PliLevel level;
+    PliFrame f;
+    f.number = 1;
+    f.drawing = g;
+    f.fills = fills;
+    level.frames.push_back(f);
+    for (const char* c : colors) {
+        PliStyle st;
+        st.id = static_cast<int>(level.styles.size()) + 1;
+        st.color = *parseColor(c);
+        st.hasColor = true;
+        level.styles.push_back(st);
+    }
+    return level;
+}
+
 }  // namespace
 
 class TestPli : public QObject {
@@ -404,20 +423,7 @@ private Q_SLOTS:
         const ShapeFills made = closedShapeFills(g, styles);
         QCOMPARE(made.notFilled, std::vector<int>{2});  // crossed by the line
         QCOMPARE(made.fills.size(), size_t(4));
-        PliLevel level;
-        PliFrame f;
-        f.number = 1;
-        f.drawing = g;
-        f.fills = made.fills;
-        level.frames.push_back(f);
-        for (const char* c : {"#000000", "#ff0000", "#00ff00"}) {
-            PliStyle st;
-            st.id = static_cast<int>(level.styles.size()) + 1;
-            st.color = *parseColor(c);
-            st.hasColor = true;
-            level.styles.push_back(st);
-        }
-        const PliLevel back = readPli(writePli(level));
+        const PliLevel back = readPli(writePli(oneFrameLevel(g, made.fills, {"#000000", "#ff0000", "#00ff00"})));
         const std::vector<PliRegion> regions = fillRegions(back.frames[0]);
         std::map<unsigned, double> areaByStyle;
         for (const PliRegion& r : regions) areaByStyle[r.style] += r.area;
@@ -439,19 +445,7 @@ private Q_SLOTS:
         const ShapeFills made = closedShapeFills(g, {2, 0, 0});
         QVERIFY(made.notFilled.empty());
         QCOMPARE(made.fills.size(), size_t(4));  // the filled square's loop and its hole's
-        PliLevel level;
-        PliFrame f;
-        f.number = 1;
-        f.drawing = g;
-        f.fills = made.fills;
-        level.frames.push_back(f);
-        PliStyle st;
-        st.id = 2;
-        st.color = *parseColor("#ff0000");
-        st.hasColor = true;
-        level.styles = {st, st};
-        level.styles[0].id = 1;
-        const std::vector<PliRegion> regions = fillRegions(readPli(writePli(level)).frames[0]);
+        const std::vector<PliRegion> regions = fillRegions(readPli(writePli(oneFrameLevel(g, made.fills, {"#000000", "#ff0000"}))).frames[0]);
         QCOMPARE(regions.size(), size_t(2));
         QCOMPARE(regions[0].style, 2u);
         QVERIFY(std::abs(regions[0].area - 4e4) < 1);
