@@ -12,7 +12,7 @@
 #   TOONALGO=PATH  the toonalgo binary (default build/ci/bin/toonalgo)
 #   JOBS=N      parallel compiles (default 1)
 # Needs (locally only, not in scripts/install-deps.sh): qtbase5-dev libqt5opengl5-dev liblz4-dev
-# libglu1-mesa-dev libjpeg-dev.
+# libglu1-mesa-dev libjpeg-dev freeglut3-dev.
 set -euo pipefail
 repo="$(cd "$(dirname "$0")/.." && pwd)"
 build="${1:-/work/otbuild}"
@@ -73,16 +73,18 @@ obj/moc/%.moc.o: moc/%.moc.cpp
 libotcore.a: $(OBJS)
 	rm -f $@; ar rcs $@ $(wildcard $(OBJS))
 MAKE
-echo "building OpenToonz's level reader in $build (nice 19, ${JOBS:-1} job(s)); failures are listed as FAIL"
-nice -n 19 make -k -j"${JOBS:-1}" 2>&1 | grep -E '^FAIL|Error' || true
+if [ -z "${SKIP_BUILD:-}" ]; then  # SKIP_BUILD=1: link with the objects already compiled
+    echo "building OpenToonz's level reader in $build (nice 19, ${JOBS:-1} job(s)); failures are listed as FAIL"
+    nice -n 19 make -k -j"${JOBS:-1}" 2>&1 | grep -E '^FAIL|Error' || true
+fi
 rm -f libotcore.a && ar rcs libotcore.a $(find obj -name '*.o')
 
-libs="$(pkg-config --libs Qt5Core Qt5Gui Qt5OpenGL Qt5Network Qt5Widgets) -lGLU -lGL -llz4 -lz -ljpeg -lpthread"
+libs="$(pkg-config --libs Qt5Core Qt5Gui Qt5OpenGL Qt5Network Qt5Widgets) -lglut -lGLU -lGL -llz4 -lz -ljpeg -lpthread"
 flags="$(make -s -f - <<<'include Makefile
 print: ; @echo $(CXXFLAGS)' print)"
 # shellcheck disable=SC2086
 nice -n 19 g++ $flags "$repo/tests/opentoonz_check/ot_load_pli.cpp" -o ot_load_pli \
-    -Wl,--start-group libotcore.a -Wl,--end-group $libs -Wl,--unresolved-symbols=ignore-in-object-files
+    -Wl,--start-group libotcore.a -Wl,--end-group $libs
 
 # ToonAlgo's outputs.
 data="$repo/tests/data"
@@ -115,7 +117,7 @@ levels=("$out"/*.pli "$out"/scene/*.pli "$(first pare.pli)" "$(first bubb2.pli)"
 echo
 echo "level: frames | OpenToonz (strokes/control points/regions/sub-regions/filled) | ToonAlgo (strokes/filled)"
 for l in "${levels[@]}"; do
-    ot="$(./ot_load_pli "$l" || true)"
+    ot="$(./ot_load_pli "$l" 2>/dev/null | tail -n 1 || true)"
     ta="$("$toonalgo" info "$l" --json 2>/dev/null || echo '{}')"
     python3 - "$l" "$ot" "$ta" <<'PY'
 import json, sys

@@ -71,10 +71,10 @@ ShapeFills closedShapeFills(StrokeGraph& g, const std::vector<unsigned>& fillSty
             if (j != i && boxesMeet(boxes[static_cast<size_t>(i)], boxes[static_cast<size_t>(j)]) && strokesMeet(s, g.stroke(j))) a = false;
         alone[static_cast<size_t>(i)] = a;
     }
-    // An unfilled loop inside a filled one is its hole. OpenToonz computes a loaded frame's regions from
-    // its fill data alone (every stroke loaded is old for fill, so tcomputeregions.cpp's
-    // computeIntersections adds nothing), so the hole's loop is written too, unfilled: OpenToonz then
-    // nests it as a sub-region (addRegion) and leaves it out of the outer fill.
+    // An unfilled loop inside a filled one is its hole. OpenToonz computes the regions of a loaded frame
+    // that has fill data from that data alone (setFillData marks every stroke old for fill, so
+    // tcomputeregions.cpp's computeIntersections adds nothing), so the hole's loop is written too,
+    // unfilled: OpenToonz then nests it as a sub-region (addRegion) and leaves it out of the outer fill.
     auto isHole = [&](int i) {
         if (styleOf(i) != 0 || !alone[static_cast<size_t>(i)]) return false;
         const Vec2& p = g.stroke(i).points.front();

@@ -14,6 +14,8 @@
 #include "tfilepath.h"
 #include "texception.h"
 
+#include <QCoreApplication>
+
 #include <cstdio>
 #include <string>
 
@@ -40,6 +42,7 @@ void countRegion(TRegion* r, bool top, RegionCounts& c)
 
 int main(int argc, char** argv)
 {
+    QCoreApplication app(argc, argv);  // OpenToonz's TFileStatus sees no file without one
     int failed = 0;
     for (int a = 1; a < argc; ++a) {
         const std::string path = argv[a];

@@ -19,8 +19,9 @@ namespace toonalgo {
 //      boundaries): regions are nested as OpenToonz nests them (addRegion) — a region holds every
 //      region inside it, of one stroke or of several, that shares no edge with it — and a region's
 //      holes are the outlines of its direct sub-regions. Only the fill data makes regions: OpenToonz
-//      computes none from the strokes of a frame it loads (every loaded stroke is old for fill), so a
-//      closed stroke the fill data leaves out is no hole in OpenToonz either.
+//      computes none from the strokes of a frame with fill data (setFillData marks every stroke old for
+//      fill), so a closed stroke the fill data leaves out is no hole in OpenToonz either. (A frame
+//      without fill data gets regions from its strokes in OpenToonz, all unfilled.)
 struct PliRegion {
     unsigned style = 0;
     std::vector<Vec2> polygon;

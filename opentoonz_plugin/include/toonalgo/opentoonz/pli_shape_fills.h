@@ -10,7 +10,8 @@
 //      polyline parameters (0 and 1); filled loops that run the other way are reversed in `drawing`;
 //      the strokes whose fill was not made, because they are open or cross or touch another stroke.
 //      An unfilled loop standing alone inside a filled one gets its loop too, unfilled (style 0): its
-//      hole, which OpenToonz finds only in the fill data (it computes no regions of its own on load).
+//      hole, which OpenToonz finds only in the fill data (a frame with fill data gets no other regions
+//      on load; OpenToonz's own loader says so, manuals/opentoonz.md).
 #pragma once
 
 #include "toonalgo/opentoonz/pli.h"
