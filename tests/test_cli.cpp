@@ -708,8 +708,12 @@ private Q_SLOTS:
         const toonalgo::PliLevel lv = toonalgo::readPli(toonalgo::readFile((d + "/ring.pli").toStdString()));
         QCOMPARE(lv.frames.size(), size_t(1));
         const std::vector<toonalgo::PliRegion> regions = toonalgo::fillRegions(lv.frames[0]);
-        QCOMPARE(regions.size(), size_t(1));
+        // The ring and its hole, written as an unfilled loop so that OpenToonz nests it (it finds regions
+        // in the fill data only).
+        QCOMPARE(regions.size(), size_t(2));
+        QVERIFY(regions[0].style != 0 && regions[1].style == 0);
         QCOMPARE(regions[0].holes.size(), size_t(1));
+        QCOMPARE(regions[0].holes[0], regions[1].polygon);
         const double ring = M_PI * (60.0 * 60.0 - 16.0 * 16.0);
         QVERIFY2(std::abs(regions[0].area - M_PI * 60 * 60) < 0.04 * ring, qPrintable(QString::number(regions[0].area)));
         QCOMPARE(run(cli, {"render", d + "/ring.pli", "-o", d + "/level.png"}).exitCode, 0);
@@ -739,21 +743,25 @@ private Q_SLOTS:
         const toonalgo::PliLevel calm = toonalgo::readPli(toonalgo::readFile((dir.path() + "/calm.pli").toStdString()));
         QCOMPARE(calm.frames.size(), in.frames.size());
         int filled = 0, kept = 0;
+        double worst = 0;  // the largest relative change of a frame's filled area
         for (size_t f = 0; f < in.frames.size(); ++f) {
             std::set<unsigned> before, after;
+            double areaBefore = 0, areaAfter = 0;
             for (const auto& reg : toonalgo::fillRegions(in.frames[f]))
-                if (reg.style) before.insert(reg.style);
+                if (reg.style) before.insert(reg.style), areaBefore += reg.area;
             for (const auto& reg : toonalgo::fillRegions(calm.frames[f]))
-                if (reg.style) after.insert(reg.style);
+                if (reg.style) after.insert(reg.style), areaAfter += reg.area;
             if (before.empty()) continue;
             ++filled;
             kept += std::includes(after.begin(), after.end(), before.begin(), before.end());
+            worst = std::max(worst, std::abs(areaAfter - areaBefore) / areaBefore);
         }
-        qInfo("bubb2.pli denoised: %d of %d filled frames keep every fill style", kept, filled);
-        // Measured 8 of 10: frames 5 and 6 come out of the denoiser without the bubble's outline (the
-        // noise-free inbetween of frames 4 and 7 loses it), so there is no area to fill.
+        qInfo("bubb2.pli denoised: %d of %d filled frames keep every fill style, filled area within %.1f %%", kept, filled, 100 * worst);
+        // Frames 5 and 6 (which once came out of the denoiser without the bubble's outline) are filled
+        // too since the denoiser keeps it; the bubble's area moves with its smoothed outline only.
         QCOMPARE(filled, 10);
-        QVERIFY2(kept >= 8, qPrintable(QString("%1 of %2").arg(kept).arg(filled)));
+        QCOMPARE(kept, filled);
+        QVERIFY2(worst < 0.1, qPrintable(QString::number(worst)));
     }
 
     void inbetweenAnOpenToonzScene()

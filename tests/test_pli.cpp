@@ -61,6 +61,25 @@ struct HandLevel {
     }
 };
 
+// A one-frame level of `g` with `fills`, its styles 1, 2, … in these colours.
+PliLevel oneFrameLevel(const StrokeGraph& g, const std::vector<PliFillBranch>& fills, std::initializer_list<const char*> colors)
+{
+    PliLevel level;
+    PliFrame f;
+    f.number = 1;
+    f.drawing = g;
+    f.fills = fills;
+    level.frames.push_back(f);
+    for (const char* c : colors) {
+        PliStyle st;
+        st.id = static_cast<int>(level.styles.size()) + 1;
+        st.color = *parseColor(c);
+        st.hasColor = true;
+        level.styles.push_back(st);
+    }
+    return level;
+}
+
 }  // namespace
 
 class TestPli : public QObject {
@@ -404,25 +423,36 @@ private Q_SLOTS:
         const ShapeFills made = closedShapeFills(g, styles);
         QCOMPARE(made.notFilled, std::vector<int>{2});  // crossed by the line
         QCOMPARE(made.fills.size(), size_t(4));
-        PliLevel level;
-        PliFrame f;
-        f.number = 1;
-        f.drawing = g;
-        f.fills = made.fills;
-        level.frames.push_back(f);
-        for (const char* c : {"#000000", "#ff0000", "#00ff00"}) {
-            PliStyle st;
-            st.id = static_cast<int>(level.styles.size()) + 1;
-            st.color = *parseColor(c);
-            st.hasColor = true;
-            level.styles.push_back(st);
-        }
-        const PliLevel back = readPli(writePli(level));
+        const PliLevel back = readPli(writePli(oneFrameLevel(g, made.fills, {"#000000", "#ff0000", "#00ff00"})));
         const std::vector<PliRegion> regions = fillRegions(back.frames[0]);
         std::map<unsigned, double> areaByStyle;
         for (const PliRegion& r : regions) areaByStyle[r.style] += r.area;
         QVERIFY2(areaByStyle.size() == 2 && std::abs(areaByStyle[2] - 1e4) < 50 && std::abs(areaByStyle[3] - 1e4) < 50,
                  qPrintable(QString("%1 regions").arg(regions.size())));
+    }
+
+    void holesOfFilledShapesAreWrittenAsUnfilledLoops()
+    {
+        // OpenToonz finds a loaded frame's regions in its fill data only, so an unfilled loop inside a
+        // filled one is written as a loop of its own, unfilled: read back, it is the outer region's
+        // hole (a sub-region). An unfilled loop inside nothing filled gets nothing.
+        auto square = [](double x, double y, double side) {
+            Stroke s = test::makeStroke({Vec2(x, y), Vec2(x + side, y), Vec2(x + side, y + side), Vec2(x, y + side)}, 3);
+            s.closed = true;
+            return s;
+        };
+        StrokeGraph g = graphFromStrokes({square(100, 100, 200), square(175, 175, 50), square(600, 100, 80)}, 1920, 1080, 1e-6);
+        const ShapeFills made = closedShapeFills(g, {2, 0, 0});
+        QVERIFY(made.notFilled.empty());
+        QCOMPARE(made.fills.size(), size_t(4));  // the filled square's loop and its hole's
+        const std::vector<PliRegion> regions = fillRegions(readPli(writePli(oneFrameLevel(g, made.fills, {"#000000", "#ff0000"}))).frames[0]);
+        QCOMPARE(regions.size(), size_t(2));
+        QCOMPARE(regions[0].style, 2u);
+        QVERIFY(std::abs(regions[0].area - 4e4) < 1);
+        QCOMPARE(regions[0].holes.size(), size_t(1));
+        QCOMPARE(regions[1].style, 0u);
+        QVERIFY(std::abs(regions[1].area - 2500) < 1);
+        QCOMPARE(regions[0].holes[0], regions[1].polygon);
     }
 
     void redrawnFramesKeepTheirFills()
