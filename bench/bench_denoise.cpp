@@ -5,7 +5,8 @@
 //       clean icons moved by a known smooth motion (rigid, bending, stretching), every frame re-sketched
 //       with fresh noise; flicker and fidelity of the input, the neighbourhood-averaging baseline and ours
 //       at L = 0.25 … 1 (uniform sampling w = 7, and keyframes), plus the registration's end-point error.
-//   bench_denoise families ICON_DIR [--frames F] [--split dev|test|all] [--pictures DIR]
+//   bench_denoise families ICON_DIR [--frames F] [--split dev|test|all] [--pictures DIR] [--quick] [--only NAME]
+//                 [--blend uniform|staggered] [--crossing X] [--wavelength PX]
 //       issue 15's sequences: drawings with closed outlines, re-sketched roughly (2–3 passes, broken and
 //       merged strokes changing per frame, loops started anywhere), larger motions; every sequence
 //       reported (bench/denoise_families.cpp).
@@ -230,12 +231,26 @@ int main(int argc, char** argv)
         if (std::string(argv[i]) == "--split") split = argv[i + 1];
         if (std::string(argv[i]) == "--pictures") pictures = argv[i + 1];
     }
-    bool spiral = false;  // the spiral placement of before (NoiseParams::followRegisteredPath = false)
-    for (int i = 1; i < argc; ++i) spiral = spiral || std::string(argv[i]) == "--spiral";
-    if (mode == "families" && argc > 2) return runDenoiseFamilies(argv[2], std::max(3, frames), split, pictures, max, spiral);
+    FamilyOptions fo;
+    fo.frames = std::max(3, frames);
+    fo.split = split;
+    fo.pictures = pictures;
+    fo.maxIcons = max;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        fo.spiralPlacement = fo.spiralPlacement || a == "--spiral";
+        fo.quick = fo.quick || a == "--quick";
+        fo.why = fo.why || a == "--why";
+        if (i + 1 >= argc) continue;
+        if (a == "--only") fo.only = argv[i + 1];
+        if (a == "--blend") fo.blend.mode = std::string(argv[i + 1]) == "staggered" ? LevelBlend::staggered : LevelBlend::uniform;
+        if (a == "--crossing") fo.blend.crossing = std::atof(argv[i + 1]);
+        if (a == "--wavelength") fo.blend.wavelength = std::atof(argv[i + 1]);
+    }
+    if (mode == "families" && argc > 2) return runDenoiseFamilies(argv[2], fo);
     if (mode == "quality" && argc > 2) return quality(argv[2], max > 0 ? max : 5, std::max(3, frames));
     if (mode == "speed" && argc > 2) return speed(argv[2]);
     std::fprintf(stderr, "usage: bench_denoise quality ICON_DIR [--max N] [--frames F] | families ICON_DIR [--frames F] [--split dev|test|all]"
-                         " [--pictures DIR] [--spiral] | speed ICON_DIR\n");
+                         " [--pictures DIR] [--spiral] [--quick] [--only NAME] [--blend uniform|staggered] [--crossing X] [--wavelength PX] | speed ICON_DIR\n");
     return 2;
 }

@@ -13,6 +13,7 @@
 
 #include "toonalgo/core/arc_length.h"
 #include "toonalgo/core/build_nodes.h"
+#include "toonalgo/core/spatial_index.h"
 #include "toonalgo/core/transform.h"
 #include "toonalgo/denoise/resketch.h"
 #include "toonalgo/denoise/temporal_noise.h"
@@ -111,26 +112,38 @@ std::vector<fs::path> familyIcons(const std::string& dir)
 
 }  // namespace
 
-int runDenoiseFamilies(const std::string& dir, int frameCount, const std::string& split, const std::string& pictures, int maxIcons, bool spiralPlacement)
+// Whether v moves monotonically from its first value to its last (ties allowed).
+bool monotonic(const std::vector<double>& v)
 {
+    const double sign = v.back() >= v.front() ? 1.0 : -1.0;
+    for (size_t k = 1; k < v.size(); ++k)
+        if (sign * (v[k] - v[k - 1]) < 0) return false;
+    return true;
+}
+
+int runDenoiseFamilies(const std::string& dir, const FamilyOptions& fo)
+{
+    const int frameCount = fo.frames;
     NoiseParams oursParams;
-    oursParams.followRegisteredPath = !spiralPlacement;
+    oursParams.followRegisteredPath = !fo.spiralPlacement;
     std::vector<fs::path> icons = familyIcons(dir);
-    if (maxIcons > 0 && static_cast<int>(icons.size()) > maxIcons) icons.resize(maxIcons);
+    if (fo.maxIcons > 0 && static_cast<int>(icons.size()) > fo.maxIcons) icons.resize(fo.maxIcons);
     const std::map<std::string, Rigid> motions = {{"turn", {0.6, Vec2(80, 30)}}, {"large", {1.2, Vec2(160, 60)}}};
     const std::vector<double> levels = {0.25, 0.5, 0.75, 1.0};
-    std::printf("%d-frame sequences, 512 px canvas, rough re-sketching (σ = %.1f px), window 7; flicker / fidelity in px, far in σ\n",
-                frameCount, kJitter);
-    std::printf("%-28s %-6s %-5s | %-13s | %-13s | %-13s | %-18s | %-30s | far  | strokes in/out(max) | guarded\n", "drawing", "motion", "set",
-                "input", "baseline", "literal L=1", "ours L=1", "ours flicker L=.25 .5 .75");
+    std::printf("%d-frame sequences, 512 px canvas, rough re-sketching (σ = %.1f px), window 7, %s levels (crossing %.2f, %.0f px); flicker / "
+                "fidelity in px, far in σ (every level)\n",
+                frameCount, kJitter, fo.blend.mode == LevelBlend::uniform ? "uniform" : "staggered", fo.blend.crossing, fo.blend.wavelength);
+    std::printf("%-24s %-6s %-5s | %-13s | %-13s | %-13s | %-18s | %-17s | %-17s | mono | far  | strokes in/out(max) | guarded\n", "drawing", "motion",
+                "set", "input", "baseline", "literal L=1", "ours L=1", "flicker .25 .5 .75", "fidelity .25 .5 .75");
     std::map<std::string, std::vector<Measure>> all;
-    int index = 0, worstSeq = -1;
+    int index = 0, worstSeq = -1, notMonotonic = 0;
     double worstRatio = -1;
     unsigned seed = 1;
     std::vector<std::vector<StrokeGraph>> worstRows;
     for (const fs::path& icon : icons) {
         const bool dev = index++ % 2 == 0;
-        if ((split == "dev" && !dev) || (split == "test" && dev)) { seed += 100; continue; }
+        if ((fo.split == "dev" && !dev) || (fo.split == "test" && dev)) { seed += 100; continue; }
+        if (!fo.only.empty() && icon.stem().string() != fo.only) { seed += 2 * frameCount; continue; }
         StrokeGraph drawing = withClosedOutlines(loadGraph(icon.string()));
         transformGraph(drawing, Eigen::Affine2d(Eigen::Translation2d(60, 60) * Eigen::Scaling(10.0)));
         drawing.canvasWidth = drawing.canvasHeight = 512;
@@ -145,28 +158,64 @@ int runDenoiseFamilies(const std::string& dir, int frameCount, const std::string
                 frames.push_back(resketch(clean.back(), roughResketch(seed++)));
             }
             auto score = [&](const std::vector<StrokeGraph>& out) { return measure(out, frames, clean, motion, tau); };
-            const Measure in = score(frames), base = score(neighbourhoodAverage(frames));
+            const Measure in = score(frames), base = fo.quick ? Measure{} : score(neighbourhoodAverage(frames));
             NoiseParams literal;
             literal.inbetween.literal = true;
-            const std::vector<StrokeGraph> nfLiteral = noiseFree(frames, literal);
-            const Measure lit = score(nfLiteral);
+            const std::vector<StrokeGraph> nfLiteral = fo.quick ? frames : noiseFree(frames, literal);
+            const Measure lit = fo.quick ? Measure{} : score(nfLiteral);
             LevelParams lp;
+            lp.blend = fo.blend;
             const std::vector<StrokeGraph> nf = noiseFree(frames, oursParams, {}, &lp.jitter);
             std::vector<Measure> ours;
             LevelReport report;
             std::vector<StrokeGraph> one;
+            size_t guardedAtAnyLevel = 0;
             for (double L : levels) {
                 LevelReport r;
                 auto out = reduceNoise(frames, nf, std::vector<double>(frames.size(), L), lp, &r);
                 ours.push_back(score(out));
+                guardedAtAnyLevel = std::max(guardedAtAnyLevel, r.guarded.size());
                 if (L == 1.0) { report = r; one = std::move(out); }
             }
-            const Measure& o = ours.back();
-            std::printf("%-28s %-6s %-5s | %5.2f / %5.2f | %5.2f / %5.2f | %5.2f / %5.2f | %5.2f / %5.2f %s | %5.2f %5.2f %5.2f       | %4.2f | %4.1f / %4.1f (%2.0f)    | %zu (band %.2f px)\n",
+            if (fo.why) {
+                // The farthest vertex at L = 1 from its input frame's ink, with the guard and without it.
+                LevelParams unguarded = lp;
+                unguarded.guard = false;
+                const std::vector<StrokeGraph> raw = reduceNoise(frames, nf, std::vector<double>(frames.size(), 1.0), unguarded);
+                for (const auto& [label, seq] : {std::pair<const char*, const std::vector<StrokeGraph>*>("guarded", &one), {"unguarded", &raw}}) {
+                    double worst = 0;
+                    int wf = -1, ws = -1, wv = -1;
+                    for (int f = 0; f < frameCount; ++f) {
+                        const StrokeIndex ink(frames[f]);
+                        for (int si = 0; si < (*seq)[f].strokeCount(); ++si)
+                            for (int v = 0; v < (*seq)[f].stroke(si).size(); ++v) {
+                                const double d = ink.nearest((*seq)[f].stroke(si).points[v]).distance;
+                                if (d > worst) { worst = d; wf = f; ws = si; wv = v; }
+                            }
+                    }
+                    if (wf < 0) continue;
+                    const Stroke& s = (*seq)[wf].stroke(ws);
+                    std::printf("    why %s: %.2f σ (band %.2f σ) at frame %d stroke %d vertex %d of %d%s, level used %.2f, %d pulled; clean drawing %.2f px away\n",
+                                label, worst / kJitter, report.band / kJitter, wf, ws, wv, s.size(), s.closed ? " (closed)" : "",
+                                report.levelUsed[wf], report.pulledVertices[wf], StrokeIndex(clean[wf]).nearest(s.points[wv]).distance);
+                }
+            }
+            Measure o = ours.back();
+            std::vector<double> flickers = {in.flicker}, fidelities = {in.fidelity};
+            for (const Measure& m : ours) {
+                flickers.push_back(m.flicker);
+                fidelities.push_back(m.fidelity);
+                o.far = std::max(o.far, m.far);
+            }
+            const bool mono = monotonic(flickers) && monotonic(fidelities);
+            notMonotonic += !mono;
+            std::printf("%-24s %-6s %-5s | %5.2f / %5.2f | %5.2f / %5.2f | %5.2f / %5.2f | %5.2f / %5.2f %s | %5.3f %5.3f %5.3f | %5.3f %5.3f %5.3f | %s | %4.2f | %4.1f / "
+                        "%4.1f (%2.0f)    | %zu (band %.2f px)\n",
                         icon.stem().string().c_str(), name.c_str(), dev ? "dev" : "test", in.flicker, in.fidelity, base.flicker, base.fidelity,
                         lit.flicker, lit.fidelity, o.flicker, o.fidelity,
                         o.flicker <= 0.5 * in.flicker && o.fidelity <= 1.2 * in.fidelity ? "ok  " : "MISS", ours[0].flicker, ours[1].flicker,
-                        ours[2].flicker, o.far, in.strokes, o.strokes, o.maxStrokes, report.guarded.size(), report.band);
+                        ours[2].flicker, ours[0].fidelity, ours[1].fidelity, ours[2].fidelity, mono ? "ok  " : "MISS", o.far, in.strokes,
+                        o.strokes, o.maxStrokes, guardedAtAnyLevel, report.band);
             std::fflush(stdout);
             all["input"].push_back(in);
             all["baseline"].push_back(base);
@@ -195,11 +244,14 @@ int runDenoiseFamilies(const std::string& dir, int frameCount, const std::string
         std::printf("  %-16s mean flicker %.3f fidelity %.3f far %.2f σ | worst flicker %.3f fidelity %.3f far %.2f σ\n", label, mean.flicker,
                     mean.fidelity, mean.far, worst.flicker, worst.fidelity, worst.far);
     };
-    std::printf("over %zu sequences (%s):\n", all["input"].size(), split.c_str());
+    std::printf("over %zu sequences (%s), %d not monotonic in the level:\n", all["input"].size(), fo.split.c_str(), notMonotonic);
     summary("input", "input");
-    summary("baseline", "baseline");
-    summary("literal", "literal L=1");
+    if (!fo.quick) {
+        summary("baseline", "baseline");
+        summary("literal", "literal L=1");
+    }
     for (size_t l = 0; l < levels.size(); ++l) summary("ours " + std::to_string(l), ("ours L=" + std::to_string(levels[l]).substr(0, 4)).c_str());
+    const std::string& pictures = fo.pictures;
     if (!pictures.empty() && worstSeq >= 0) {
         // The sequence where ours gains least: input, ours and the literal preset, frames 7–14.
         fs::create_directories(pictures);

@@ -33,5 +33,15 @@ inline Vec2 inverse(const Motion& m, const Vec2& q, double tau)
 }  // namespace toonalgo::bench
 
 // The issue-15 families mode (bench/denoise_families.cpp).
-int runDenoiseFamilies(const std::string& iconDir, int frames, const std::string& split, const std::string& picturesDir, int maxIcons,
-                       bool spiralPlacement = false);
+struct FamilyOptions {
+    int frames = 30;
+    std::string split = "all";  // dev | test | all
+    std::string pictures;       // folder for the worst sequence's picture ("" : none)
+    int maxIcons = 0;
+    bool spiralPlacement = false;  // --spiral: the spiral alone (NoiseParams::followRegisteredPath = false)
+    bool quick = false;            // --quick: skip the baseline and the literal preset
+    std::string only;              // --only NAME: that drawing alone
+    bool why = false;              // --why: where the farthest vertex at L = 1 is (guarded and not)
+    toonalgo::LevelBlendParams blend;  // --blend uniform|staggered, --crossing X, --wavelength PX
+};
+int runDenoiseFamilies(const std::string& iconDir, const FamilyOptions& options);

@@ -72,6 +72,7 @@ int runDenoise(const Argv& argv)
     a.option("--timing", "TIMING.json", "{\"timing\": [t per frame]}: each frame's t inside its interval");
     a.flag("--baseline", "write the neighbourhood-averaging baseline (7.4.2) instead");
     a.flag("--literal", "the seed's correspondence (every stroke with its best partner) and BetweenIT's interpolation");
+    a.flag("--staggered-levels", "levels between 0 and 1 move each paired stroke across in its own region's part of the range instead of all at t = L");
     a.option("--noise-band", "PX", "keep every frame's vertices this close to its input's ink (default: 3x the estimated jitter)");
     a.option("--contact-sheet", "OUT.png", "input (top row) and output (bottom row) side by side");
     a.option("--animation", "OUT.gif", "the output frames as an animated GIF (12 frames per second)");
@@ -104,6 +105,7 @@ int runDenoise(const Argv& argv)
     np.inbetween.literal = a.has("--literal");
     LevelParams lp;
     lp.inbetween = np.inbetween;
+    if (a.has("--staggered-levels")) lp.blend.mode = LevelBlend::staggered;
     if (a.has("--noise-band")) {
         lp.noiseBand = a.number("--noise-band");
         if (!(lp.noiseBand > 0)) throw UsageError{"--noise-band must be a positive number of px"};

@@ -19,6 +19,7 @@ add_library(toonalgo STATIC
     core/transform.cpp
     core/validate.cpp
     denoise/arap_registration.cpp
+    denoise/level_blend.cpp
     denoise/noise_guard.cpp
     denoise/resketch.cpp
     denoise/stroke_tracks.cpp

@@ -290,6 +290,8 @@ private Q_SLOTS:
         // The jitter is 1.2 px: the band the guard keeps is about 3× that, and every frame is inside it.
         QVERIFY2(report.band > 2.0 && report.band < 6.0, qPrintable(QString::number(report.band)));
         for (int k = 0; k < n; ++k) QVERIFY(report.inkDistance[k] <= report.band);
+        // And within 3× the true jitter (the band is taken at the estimate's low end).
+        for (int k = 0; k < n; ++k) QVERIFY2(report.inkDistance[k] <= 3 * 1.2, qPrintable(QString("frame %1: %2 px").arg(k).arg(report.inkDistance[k])));
     }
 
     void jitterIsReadFromConsecutivePairs()
@@ -388,6 +390,149 @@ private Q_SLOTS:
         // Frames the guard did not touch are the noise-free frames exactly.
         for (int k : {1, 2, 5})
             if (std::find(after.guarded.begin(), after.guarded.end(), k) == after.guarded.end()) QCOMPARE(graphDifference(out[k], nf[k]), std::string());
+    }
+
+    void staggeredCrossingIsExact()
+    {
+        // crossingT: 0 before a vertex's part of the level range, 1 after it, linear inside; the share
+        // of a frame's vertices past their crossing at level L is L (the τ are spread evenly).
+        QCOMPARE(crossingT(0.0, 0.3, 0.2), 0.0);
+        QCOMPARE(crossingT(1.0, 0.99, 0.2), 1.0);
+        QCOMPARE(crossingT(0.5, 0.5, 0.2), 0.5);                   // τ(1 − δ) = 0.4: halfway at 0.5
+        QVERIFY(std::abs(crossingT(0.45, 0.5, 0.2) - 0.25) < 1e-12);
+        QCOMPARE(crossingT(0.39, 0.5, 0.2), 0.0);
+        QCOMPARE(crossingT(0.61, 0.5, 0.2), 1.0);
+        QCOMPARE(crossingT(0.37, 0.9, 1.0), 0.37);                 // crossing 1: the uniform blend
+        // 400 points of equal weight: the share with τ < L is L; the field is smooth, so neighbours
+        // 3 px apart are near in the order.
+        std::vector<Vec2> pts;
+        for (int k = 0; k < 400; ++k) pts.push_back(Vec2(3.0 * (k % 20), 5.0 * (k / 20)));
+        const std::vector<double> tau = staggerOrder(pts, std::vector<double>(400, 1.0), 96);
+        for (double L : {0.1, 0.25, 0.5, 0.75})
+            QCOMPARE(static_cast<int>(std::count_if(tau.begin(), tau.end(), [&](double t) { return t < L; })), static_cast<int>(std::lround(400 * L)));
+        double jump = 0;
+        for (int k = 0; k + 1 < 400; ++k)
+            if (k % 20 != 19) jump = std::max(jump, std::abs(tau[k] - tau[k + 1]));
+        QVERIFY2(jump < 0.2, qPrintable(QString::number(jump)));
+        // Weights (a stroke's vertex count): each point sits at the middle of its share of the total, so
+        // consecutive places differ by the mean of their two shares, exactly.
+        const std::vector<double> weights = {3, 1, 1, 1};
+        const std::vector<double> w = staggerOrder({Vec2(0, 0), Vec2(40, 0), Vec2(0, 40), Vec2(40, 40)}, weights, 96);
+        std::vector<int> byPlace = {0, 1, 2, 3};
+        std::sort(byPlace.begin(), byPlace.end(), [&](int a, int b) { return w[a] < w[b]; });
+        QVERIFY(std::abs(w[byPlace[0]] - weights[byPlace[0]] / 12) < 1e-12);
+        for (int k = 0; k + 1 < 4; ++k)
+            QVERIFY(std::abs(w[byPlace[k + 1]] - w[byPlace[k]] - (weights[byPlace[k]] + weights[byPlace[k + 1]]) / 12) < 1e-12);
+        // A frame at level L: each pair at its start before its crossing, at its end after it, exactly;
+        // a held stroke (no partner) goes with L and switches at 0.5.
+        StrokeTracks tracks;
+        for (int i = 0; i < 8; ++i) {
+            StrokeTrack tr;
+            tr.first = tr.second = i;
+            for (int k = 0; k < 10; ++k) {
+                tr.start.push_back(Vec2(10 + 4.0 * k, 20 + 30.0 * i));
+                tr.end.push_back(Vec2(10 + 4.0 * k, 22 + 30.0 * i + (k % 2)));
+            }
+            tr.widthStart = tr.widthEnd = std::vector<double>(10, 2.0);
+            tracks.tracks.push_back(tr);
+        }
+        StrokeTrack held = tracks.tracks[0];
+        held.second = -1;
+        held.shownTo = 0.5;
+        for (Vec2& p : held.start) p.x() += 100;
+        held.end = held.start;
+        tracks.tracks.push_back(held);
+        LevelBlendParams bp;
+        bp.mode = LevelBlend::staggered;
+        for (double L : {0.3, 0.5, 0.7}) {
+            const StrokeGraph g = levelFrame(tracks, L, bp, 300, 300);
+            QCOMPARE(g.strokeCount(), L < 0.5 ? 9 : 8);
+            int crossed = 0, waiting = 0;
+            for (int i = 0; i < 8; ++i) {
+                // Which of the frame's strokes is track i: the one at its row.
+                for (const Stroke& st : g.strokes()) {
+                    if (st.points.front().x() > 50 || std::abs(st.points.front().y() - (20 + 30.0 * i)) > 5) continue;
+                    if (st.points == tracks.tracks[i].start) ++waiting;
+                    else if (st.points == tracks.tracks[i].end) ++crossed;
+                }
+            }
+            QVERIFY2(crossed + waiting >= 7, qPrintable(QString("L %1: %2 crossed, %3 waiting").arg(L).arg(crossed).arg(waiting)));
+            QVERIFY2(std::abs(crossed - 8 * L) <= 1.5, qPrintable(QString("L %1: %2 crossed").arg(L).arg(crossed)));
+        }
+        QCOMPARE(levelFrame(tracks, 0.0, bp, 300, 300).strokeCount(), 9);
+        QCOMPARE(levelFrame(tracks, 1.0, bp, 300, 300).strokeCount(), 8);
+    }
+
+    void levelsNeverWorseThanTheirEndsOnARealDrawing()
+    {
+        // The tabler bike (two wheels: closed outlines) turning and sliding over 15 frames, every frame
+        // re-sketched roughly; flicker and fidelity at L = 0, .25, .5, .75, 1, both blends (level_blend.h).
+        // Flicker falls monotonically from the input's to the noise-free sequence's, and no level's
+        // fidelity is worse than the worse end's. (Fidelity is not monotonic: it is best between the
+        // ends under both blends — issue 15, left open; the curves are printed.)
+        StrokeGraph drawing = loadGraph(std::string(TOONALGO_SAMPLES) + "/tabler/bike.svg");
+        std::vector<Stroke> strokes;
+        for (Stroke st : drawing.strokes()) {
+            if (st.size() > 3 && (st.points.front() - st.points.back()).norm() < 1e-3) {
+                st.points.pop_back();
+                st.width.pop_back();
+                st.time.clear();
+                st.pressure.clear();
+                st.closed = true;
+            }
+            for (Vec2& p : st.points) p = Vec2(40, 40) + 10.0 * p;
+            for (double& w : st.width) w = 2.5;
+            strokes.push_back(st);
+        }
+        const Vec2 centre(160, 160);
+        auto motion = [&](const Vec2& p, double tau) { return Vec2(centre + Eigen::Rotation2Dd(0.3 * tau) * (p - centre) + Vec2(40 * tau, 15 * tau)); };
+        const int n = 15;
+        std::vector<StrokeGraph> frames, clean;
+        for (int f = 0; f < n; ++f) {
+            std::vector<Stroke> moved = strokes;
+            for (Stroke& st : moved)
+                for (Vec2& p : st.points) p = motion(p, f / (n - 1.0));
+            clean.push_back(graphFromStrokes(moved, 420, 420, 1e-9));
+            frames.push_back(resketch(clean.back(), roughResketch(700 + f)));
+        }
+        auto trueMotion = [&](const Vec2& q, int i, int j) {
+            const double ti = i / (n - 1.0), tj = j / (n - 1.0);
+            return motion(centre + Eigen::Rotation2Dd(-0.3 * ti) * (q - centre - Vec2(40 * ti, 15 * ti)), tj);
+        };
+        LevelParams lp;
+        const std::vector<StrokeGraph> nf = noiseFree(frames, NoiseParams{}, {}, &lp.jitter);
+        auto curve = [&](LevelBlend mode, std::vector<double>& flick, std::vector<double>& fid) {
+            lp.blend.mode = mode;
+            for (double L : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+                const auto out = reduceNoise(frames, nf, std::vector<double>(n, L), lp);
+                flick.push_back(flicker(out, trueMotion));
+                fid.push_back(fidelity(out, clean));
+            }
+        };
+        auto monotonic = [](const std::vector<double>& v) {
+            const double sign = v.back() >= v.front() ? 1 : -1;
+            for (size_t k = 1; k < v.size(); ++k)
+                if (sign * (v[k] - v[k - 1]) < 0) return false;
+            return true;
+        };
+        std::vector<double> flick, fid, uFlick, uFid;
+        curve(LevelBlend::staggered, flick, fid);
+        curve(LevelBlend::uniform, uFlick, uFid);
+        auto text = [](const std::vector<double>& v) {
+            QString s;
+            for (double x : v) s += QString::number(x, 'f', 3) + " ";
+            return s;
+        };
+        qInfo("staggered: flicker %s fidelity %s", qPrintable(text(flick)), qPrintable(text(fid)));
+        qInfo("uniform:   flicker %s fidelity %s", qPrintable(text(uFlick)), qPrintable(text(uFid)));
+        for (const auto* curveF : {&flick, &uFlick}) QVERIFY2(monotonic(*curveF), qPrintable(text(*curveF)));
+        QVERIFY2(flick.back() <= 0.5 * flick.front(), qPrintable(text(flick)));
+        for (const auto* curveF : {&fid, &uFid})
+            for (double f : *curveF) QVERIFY2(f <= std::max(curveF->front(), curveF->back()), qPrintable(text(*curveF)));
+        // The ends are the same frames under both blends: the input and the noise-free sequence.
+        QCOMPARE(fid.front(), uFid.front());
+        QCOMPARE(fid.back(), uFid.back());
+        QCOMPARE(flick.back(), uFlick.back());
     }
 
     void levelCurves()

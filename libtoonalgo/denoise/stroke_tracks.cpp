@@ -150,18 +150,27 @@ Polyline spiralBlend(const Polyline& a, const Polyline& b, double t)
 {
     if (t <= 0 || a.empty()) return a;
     if (t >= 1) return b;
+    return spiralBlend(a, b, std::vector<double>(a.size(), t));
+}
+
+Polyline spiralBlend(const Polyline& a, const Polyline& b, const std::vector<double>& t)
+{
+    if (a.empty()) return a;
     const int n = static_cast<int>(a.size());
     Complex alpha, beta;  // S(z) = αz + β, α the scale·rotation of a onto b
     similarityOnto(a, b, alpha, beta);
     const bool translation = std::abs(Complex(1, 0) - alpha) < 1e-9;
     const Complex fixed = translation ? Complex(0, 0) : beta / (Complex(1, 0) - alpha);
-    const Complex alphaT = std::polar(std::pow(std::abs(alpha), t), t * std::arg(alpha));
     Polyline out(n);
     for (int k = 0; k < n; ++k) {
+        const double tk = t[k];
+        if (tk <= 0) { out[k] = a[k]; continue; }
+        if (tk >= 1) { out[k] = b[k]; continue; }
+        const Complex alphaT = std::polar(std::pow(std::abs(alpha), tk), tk * std::arg(alpha));
         const Complex z = toComplex(a[k]);
-        const Complex moved = translation ? z + t * beta : fixed + alphaT * (z - fixed);  // S_t (eq. 6.3's spiral)
+        const Complex moved = translation ? z + tk * beta : fixed + alphaT * (z - fixed);  // S_t (eq. 6.3's spiral)
         const Complex residual = toComplex(b[k]) - (alpha * z + beta);
-        out[k] = toVec(moved + t * residual);
+        out[k] = toVec(moved + tk * residual);
     }
     return out;
 }

@@ -214,7 +214,7 @@ std::vector<StrokeGraph> reduceNoise(const std::vector<StrokeGraph>& frames, con
     if (static_cast<int>(nf.size()) != n || static_cast<int>(levels.size()) != n) throw Error("reduceNoise: frames, noise-free frames and levels differ in number");
     LevelReport rep;
     rep.jitter = params.jitter > 0 ? params.jitter : estimateJitter(frames, nf);
-    rep.band = params.noiseBand > 0 ? params.noiseBand : params.bandPerJitter * rep.jitter;
+    rep.band = params.noiseBand > 0 ? params.noiseBand : params.bandPerJitter * rep.jitter * (1 - params.jitterSpread);
     rep.levelUsed.assign(n, 0.0);
     rep.inkDistance.assign(n, 0.0);
     rep.pulledVertices.assign(n, 0);
@@ -227,7 +227,9 @@ std::vector<StrokeGraph> reduceNoise(const std::vector<StrokeGraph>& frames, con
             if (level <= 0 || representative) return frames[k];  // the input, exactly
             if (level >= 1) return nf[k];      // the noise-free frame, exactly
             if (!pair) pair = prepareInbetween(frames[k], nf[k], params.registration, {}, params.inbetween);
-            return createInbetween(*pair, level);
+            if (pair->literal) return createInbetween(*pair, level);
+            return levelFrame(pair->tracks, level, params.blend, std::max(frames[k].canvasWidth, nf[k].canvasWidth),
+                              std::max(frames[k].canvasHeight, nf[k].canvasHeight));
         };
         out[k] = build(L);
         // The guard. Isolated vertices outside the band are pulled in; a frame with many is rebuilt at a

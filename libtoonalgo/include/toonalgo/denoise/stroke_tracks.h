@@ -77,6 +77,9 @@ std::vector<StrokeCorrespondence> pairEveryStroke(const StrokeGraph& deformedFir
 // Corresponding points a[k] → b[k] at t: the least-squares similarity of a onto b taken along its
 // logarithmic spiral (a^t), plus t times the residual. t = 0 gives a, t = 1 gives b, exactly.
 Polyline spiralBlend(const Polyline& a, const Polyline& b, double t);
+// The same with one t per vertex (t.size() == a.size()): vertex k at t[k] on the pair's spiral (a[k] at 0,
+// b[k] at 1 exactly). Staggered levels (level_blend.h).
+Polyline spiralBlend(const Polyline& a, const Polyline& b, const std::vector<double>& t);
 // The same with the placement read from the frames' own motion, at frame `at` of `count` steps:
 // G(a) + t·(b − G₁(a)), G the least-squares similarity of a onto where the first `at` steps take it, G₁
 // onto where all of them do (the spiral is S^t(a) + t·(b − S(a))). Between representative frames far

@@ -7,7 +7,8 @@
 //   createInbetween:  Algorithm 2 at t.
 //   noiseFree:        phase 1 — representative frames (uniform window or keyframes), every other frame
 //                     replaced by the inbetween of its two representatives at its place in time.
-//   reduceNoise:      phase 2 — each input frame with its noise-free counterpart at level L ∈ [0, 1],
+//   reduceNoise:      phase 2 — each input frame with its noise-free counterpart at level L ∈ [0, 1]
+//                     (level_blend.h: the seed's blend at t = L, or staggered crossings),
 //                     guarded: a frame is never farther from its input's ink than the noise band (3× the
 //                     sketch jitter); a frame that would be is built at a lower level, and the report says so.
 //   neighbourhoodAverage: the baseline of 7.4.2.
@@ -18,6 +19,7 @@
 #pragma once
 
 #include "toonalgo/denoise/arap_registration.h"
+#include "toonalgo/denoise/level_blend.h"
 #include "toonalgo/denoise/stroke_tracks.h"
 
 #include <map>
@@ -80,12 +82,20 @@ struct LevelParams {
     RegistrationParams registration;
     InbetweenOptions inbetween;
     bool guard = true;      // keep every frame within the noise band of its input
-    double noiseBand = 0;   // px; 0: bandPerJitter × the sketch jitter
+    double noiseBand = 0;   // px; 0: bandPerJitter × the sketch jitter × (1 − jitterSpread)
     double jitter = 0;      // px: the sketch jitter (noiseFree's); 0: estimated from the frames (estimateJitter)
     double bandPerJitter = 3;
     // A frame with at most this share of its vertices outside the band has them pulled in (each by its
     // excess, spread along its stroke); a frame with more is rebuilt at a lower level.
     double maxPulledShare = 0.03;
+    // How a frame goes from its input to its noise-free frame between the ends (level_blend.h): the
+    // seed's blend at t = L by default, or staggered crossings.
+    LevelBlendParams blend;
+    // How much the jitter estimate may read high: its ratio is 0.35–0.37 about 0.36 on the development
+    // drawings (±2.8 %), and it read 2 % high on basket-key (far 3.03σ before) and 3.1 % on the test's
+    // rough ring and bar. The band is taken at the estimate's low end, so that it stays within
+    // bandPerJitter × the true jitter. Not applied to noiseBand.
+    double jitterSpread = 0.05;
 };
 
 struct LevelReport {
