@@ -5,7 +5,7 @@
 //       LazyBrush mask
 //   bench_segment strokestrip DIR [--max N]
 //       StrokeStrip sketches (ground truth: cluster ids): the largest clusters are scribbled
-//   bench_segment families [--drawings N] [--half dev|test|all] [--sizes 512,1024,2048]
+//   bench_segment families [--drawings N] [--half dev|test|all] [--sizes 512,1024,2048] [--only clutter,several]
 //       generated hard families (segment_families.h): ours, --preset seed and nearest scribble, mean and worst
 //   bench_segment sweep [--drawings N] [--rounds R] [--plot OUT.png]
 //       single-parameter sweeps (Fig. 5.15) fitted on the dev half, reported on the test half
@@ -378,6 +378,7 @@ int main(int argc, char** argv)
             sizes.push_back(std::stod(list.substr(a, b - a)));
             a = b + 1;
         }
+        bench::onlyFamilies(option("--only", ""));
         return bench::families(sizes, std::stoi(option("--drawings", "10")), option("--half", "test"), ours);
     }
     if (mode == "picture" && argc > 4) {

@@ -158,7 +158,17 @@ void plotCurves(const std::string& path, const std::vector<std::pair<Knob, std::
     cv::imwrite(path, img);
 }
 
+std::string familyFilter;  // comma-separated family names; empty: all
+
+bool wanted(Family f)
+{
+    if (familyFilter.empty()) return true;
+    return ("," + familyFilter + ",").find("," + familyName(f) + ",") != std::string::npos;
+}
+
 }  // namespace
+
+void onlyFamilies(const std::string& names) { familyFilter = names; }
 
 void printFamilies(const std::vector<double>& sizes, int drawings, const std::string& half, const ScribbleParams& ours)
 {
@@ -166,6 +176,7 @@ void printFamilies(const std::vector<double>& sizes, int drawings, const std::st
     std::map<Family, Tally> overall[3];
     for (Family f : allFamilies())
         for (double size : sizes) {
+            if (!wanted(f)) continue;
             Tally t[3];
             double cpu = 0;
             int segmentsSeen = 0;
@@ -187,8 +198,9 @@ void printFamilies(const std::vector<double>& sizes, int drawings, const std::st
         }
     std::printf("all sizes:\n");
     for (Family f : allFamilies())
-        std::printf("%-13s %6s %5d | %.3f / %.3f   | %.3f / %.3f   | %.3f / %.3f\n", familyName(f).c_str(), "all", overall[0][f].n, overall[0][f].mean(),
-                    overall[0][f].worst, overall[1][f].mean(), overall[1][f].worst, overall[2][f].mean(), overall[2][f].worst);
+        if (wanted(f))
+            std::printf("%-13s %6s %5d | %.3f / %.3f   | %.3f / %.3f   | %.3f / %.3f\n", familyName(f).c_str(), "all", overall[0][f].n,
+                        overall[0][f].mean(), overall[0][f].worst, overall[1][f].mean(), overall[1][f].worst, overall[2][f].mean(), overall[2][f].worst);
 }
 
 int families(const std::vector<double>& sizes, int drawings, const std::string& half, const ScribbleParams& ours)
@@ -275,6 +287,28 @@ int picture(Family f, double size, unsigned seed, const std::string& path, const
         captions.push_back(k ? cv::format("%s %.3f", names[k], lengthAccuracy(c.drawing, panels[k], c.truth)) : std::string(names[k]));
     }
     writePng(path, contactSheet(tiles, captions, 4));
+    // Which term decides: E(φ) of ours and of the truth under ours' energy (smoothness, data), and the
+    // segments that differ. E(truth) < E(ours): the minimiser missed; E(truth) > E(ours): the energy is wrong.
+    SmartScribbles solver(c.drawing, ours);
+    for (const auto& [st, l] : c.scribbles) solver.addScribble(st, l, Locality::Global);
+    const Labeling lab = solver.solve();
+    std::vector<int> truthSeg(lab.segmentLabel.size(), 0);
+    for (size_t i = 0; i < truthSeg.size(); ++i) {
+        const std::string& t = c.truth[solver.segments()[i].stroke];
+        const auto it = std::find(lab.labels.begin(), lab.labels.end(), t);
+        truthSeg[i] = it == lab.labels.end() ? 0 : static_cast<int>(it - lab.labels.begin());
+    }
+    auto terms = [&](const std::vector<int>& x) {
+        double smooth = 0, data = 0;
+        for (const CutEdge& e : solver.edges())
+            if (x[e.a] != x[e.b]) smooth += e.weight;
+        for (size_t i = 0; i < x.size(); ++i) data += solver.params().lambda * (1.0 - lab.affinity[x[i]][i]);
+        return std::pair{smooth, data};
+    };
+    const auto [so, dO] = terms(lab.segmentLabel);
+    const auto [st, dt] = terms(truthSeg);
+    std::printf("E(ours) = %.3f (smoothness %.3f + data %.3f); E(truth) = %.3f (smoothness %.3f + data %.3f); %s\n", so + dO, so, dO, st + dt, st,
+                dt, st + dt < so + dO ? "the minimiser missed a lower energy" : "the energy prefers ours");
     return 0;
 }
 

@@ -12,6 +12,8 @@ namespace toonalgo::bench {
 
 // Prints, per family and size: ours (`ours` params), --preset seed and the nearest-scribble baseline.
 // half: "dev" (even seeds), "test" (odd seeds) or "all"; `drawings` per half.
+// Restricts printFamilies to these families (comma-separated names; empty: all).
+void onlyFamilies(const std::string& names);
 void printFamilies(const std::vector<double>& sizes, int drawings, const std::string& half, const ScribbleParams& ours);
 int families(const std::vector<double>& sizes, int drawings, const std::string& half, const ScribbleParams& ours);
 // Coordinate descent of single-parameter sweeps on the dev half; curves as a PNG at plotPath.

@@ -45,6 +45,7 @@ add_library(toonalgo STATIC
     render/render.cpp
     segment/binary_cut.cpp
     segment/lazybrush.cpp
+    segment/multilabel_cut.cpp
     segment/scribble_params.cpp
     segment/segments.cpp
     segment/smart_scribbles.cpp

@@ -6,6 +6,7 @@
 #include "toonalgo/io/graph_file.h"
 #include "toonalgo/core/color.h"
 #include "toonalgo/segment/binary_cut.h"
+#include "toonalgo/segment/multilabel_cut.h"
 #include "toonalgo/segment/smart_scribbles.h"
 
 #include "segment_families.h"
@@ -286,12 +287,77 @@ private Q_SLOTS:
         QCOMPARE(strokeLabels(solver.solve()), truth);
     }
 
+    void hatchingCrossedByAnotherPartsScribble()
+    {
+        // The clutter failure (manual): a part's hatching has no scribble of its own, and the next part's
+        // outline and scribble run along its lines. "left": an outline in two passes, then 12 vertical
+        // hatching lines inside it; "right": an outline whose left flank (x ≈ 500, vertical) runs through
+        // the hatching, drawn right after it. Each part is scribbled along 60° of its outline, right's over
+        // that flank. The hatching lies inside left's outline and is centred in it: it is left's.
+        std::vector<Stroke> s;
+        std::vector<std::string> truth;
+        double t = 0;
+        auto circle = [&](double cx, double r, const std::string& label) {
+            for (int pass = 0; pass < 2; ++pass) {
+                Stroke st;
+                for (int k = 0; k <= 180; ++k) {
+                    const double a = 2 * M_PI * k / 180 + 0.5 * pass;
+                    st.points.emplace_back(cx + (r + 1.5 * pass) * std::cos(a), 600 + (r + 1.5 * pass) * std::sin(a));
+                    st.time.push_back(t += 6);
+                }
+                st.width.assign(st.points.size(), 2.0);
+                s.push_back(st);
+                truth.push_back(label);
+                t += 300;
+            }
+        };
+        circle(430, 200, "left");
+        for (int k = 0; k < 12; ++k) {
+            const double x = 364 + 12 * k, half = std::sqrt(std::max(0.0, 130.0 * 130.0 - (x - 430) * (x - 430)));
+            Stroke st;
+            for (int m = 0; m <= 30; ++m) {
+                st.points.emplace_back(x, 600 - half + 2 * half * m / 30.0);
+                st.time.push_back(t += 5);
+            }
+            st.width.assign(st.points.size(), 2.0);
+            s.push_back(st);
+            truth.push_back("left");
+            t += 250;
+        }
+        circle(700, 200, "right");
+        const StrokeGraph g = drawing(s);
+        std::vector<std::pair<Stroke, std::string>> scribbles;
+        for (const auto& [cx, a0, label] : {std::tuple{430.0, M_PI, "left"}, std::tuple{700.0, M_PI, "right"}}) {
+            Stroke sc;
+            for (int k = 0; k <= 40; ++k) {
+                const double a = a0 + (k - 20) * (M_PI / 3) / 40;
+                sc.points.emplace_back(cx + 199 * std::cos(a), 600 + 199 * std::sin(a));
+            }
+            sc.width.assign(sc.points.size(), 3.0);
+            sc.label = label;
+            scribbles.emplace_back(sc, label);
+        }
+        auto solve = [&](const ScribbleParams& p) {
+            SmartScribbles solver(g, p);
+            for (const auto& [sc, label] : scribbles) solver.addScribble(sc, label);
+            return strokeLabels(solver.solve());
+        };
+        QCOMPARE(solve(ScribbleParams::calibrated()), truth);
+        // Nearest scribble gives the hatching's right half to "right".
+        const std::vector<std::string> nearest = bench::nearestScribbleLabels(g, scribbles);
+        QVERIFY(nearest != truth);
+    }
+
     void generatedClutterEveryStrokeLabelled()
     {
         // Generated clutter (3–5 overlapping objects with hatching, each drawn before the next), one global
-        // scribble per part: every stroke gets a part's label (no background without locality). The accuracy
-        // is reported, not asserted: clutter is the family the calibrated energy does not yet solve (manual).
-        double ours = 0, nearest = 0;
+        // scribble per part: every stroke gets a part's label (no background without locality). The default
+        // gets 0.488 against the baseline's 0.510 here (not met: the manual's diagnosis); the coverage term with
+        // the short order tie (options, not the default) does not lose on these drawings (0.492).
+        double ours = 0, nearest = 0, covered = 0;
+        ScribbleParams withCoverage = ScribbleParams::calibrated();
+        withCoverage.coverageFull = 0.15;
+        withCoverage.sigmaOrderTie = 250;
         const int cases = 3;
         for (unsigned seed = 0; seed < cases; ++seed) {
             const bench::LabelledCase c = bench::makeCase(bench::Family::Clutter, 1024, 200 + seed);
@@ -302,8 +368,60 @@ private Q_SLOTS:
             QVERIFY(std::find(l.strokeLabel.begin(), l.strokeLabel.end(), 0) == l.strokeLabel.end());
             ours += bench::lengthAccuracy(c.drawing, strokeLabels(l), c.truth) / cases;
             nearest += bench::lengthAccuracy(c.drawing, bench::nearestScribbleLabels(c.drawing, c.scribbles), c.truth) / cases;
+            SmartScribbles cov(c.drawing, withCoverage);
+            for (const auto& [sc, label] : c.scribbles) cov.addScribble(sc, label);
+            covered += bench::lengthAccuracy(c.drawing, strokeLabels(cov.solve()), c.truth) / cases;
         }
-        qInfo("clutter: ours %.3f, nearest scribble %.3f", ours, nearest);
+        qInfo("clutter: ours %.3f, with coverage %.3f, nearest scribble %.3f", ours, covered, nearest);
+        QVERIFY2(covered >= ours, qPrintable(QString("%1 vs %2").arg(covered).arg(ours)));
+    }
+
+    void hatchingStaysWithItsPartNotTheNextOneDrawn()
+    {
+        // Generated "simple" drawing (dev seed 0 at 2048 px): a box's hatching, drawn last of its part, was
+        // tied by drawing order to the next part's outline 400 px away (the default order tie's σ is the
+        // smoothness's, 683 px here) and goes with it (0.791, nearest scribble 1.000). With the short order tie
+        // (sigma_order_tie 250, not the default: it costs held-out drawings elsewhere) every part is right.
+        const bench::LabelledCase c = bench::makeCase(bench::Family::Simple, 2048, 0);
+        auto accuracy = [&](const ScribbleParams& p) {
+            SmartScribbles solver(c.drawing, p);
+            for (const auto& [sc, label] : c.scribbles) solver.addScribble(sc, label);
+            return bench::lengthAccuracy(c.drawing, strokeLabels(solver.solve()), c.truth);
+        };
+        ScribbleParams shortTie = ScribbleParams::calibrated();
+        shortTie.sigmaOrderTie = 250;
+        const double ours = accuracy(shortTie), before = accuracy(ScribbleParams::calibrated());
+        qInfo("simple 2048 px seed 0: ours %.3f, order tie as wide as the smoothness %.3f", ours, before);
+        QVERIFY(ours >= 0.99);
+        QVERIFY(before <= 0.9);
+    }
+
+    void severalScribblesPerLabelBeatTheBaseline()
+    {
+        // Generated "several" drawings (2–3 scribbles per label on clutter; odd, held-out seeds): mean and worst
+        // drawing above the nearest scribble, with the default and with α-expansion.
+        double ours = 0, nearest = 0, before = 0, worst = 1, worstNearest = 1;
+        const int cases = 3;
+        for (unsigned seed = 0; seed < cases; ++seed) {
+            const bench::LabelledCase c = bench::makeCase(bench::Family::Several, 1024, 2 * seed + 1);
+            auto accuracy = [&](const ScribbleParams& p) {
+                SmartScribbles solver(c.drawing, p);
+                for (const auto& [sc, label] : c.scribbles) solver.addScribble(sc, label);
+                return bench::lengthAccuracy(c.drawing, strokeLabels(solver.solve()), c.truth);
+            };
+            ScribbleParams old = ScribbleParams::calibrated();
+            old.expansionCycles = 4;
+            const double a = accuracy(ScribbleParams::calibrated()), n = bench::lengthAccuracy(c.drawing, bench::nearestScribbleLabels(c.drawing, c.scribbles), c.truth);
+            ours += a / cases;
+            before += accuracy(old) / cases;
+            nearest += n / cases;
+            worst = std::min(worst, a);
+            worstNearest = std::min(worstNearest, n);
+        }
+        qInfo("several: ours %.3f (worst %.3f), alpha-expansion %.3f, nearest scribble %.3f (worst %.3f)", ours, worst, before, nearest, worstNearest);
+        QVERIFY(ours >= nearest + 0.1);
+        QVERIFY(before >= nearest + 0.1);
+        QVERIFY(worst >= worstNearest);
     }
 
     void roughScribblesOnLargeDrawings()
@@ -407,6 +525,52 @@ private Q_SLOTS:
             QVERIFY2(std::abs(energy(mask) - best) < 1e-9, qPrintable(QString("%1 vs %2").arg(energy(mask)).arg(best)));
             QVERIFY(std::abs(value - best) < 1e-9);
             if (round == 0) QCOMPARE(side, minCut(source, sink, edges));
+        }
+    }
+
+    void alphaExpansionIsExactOnTwoLabelsAndLocallyOptimalOnThree()
+    {
+        // Random Potts problems (duplicate edges included, as the drawing-order ties make them): with two labels
+        // α-expansion is the exact minimum over all 2^n labellings; with three, no expansion move (any subset
+        // of nodes switching to one label, checked exhaustively) lowers its energy, and it is never worse than
+        // the successive cuts it replaces.
+        std::mt19937 rng(9);
+        std::uniform_real_distribution<double> u(0, 1);
+        const int n = 9;
+        for (int round = 0; round < 8; ++round) {
+            std::vector<CutEdge> edges;
+            for (int a = 0; a < n; ++a)
+                for (int b = a + 1; b < n; ++b)
+                    if (u(rng) < 0.45) edges.push_back({a, b, 0.6 * u(rng)});
+            edges.push_back(edges.front());
+            const CutGraph graph(n, edges);
+            const int L = round < 3 ? 2 : 3;
+            Affinities A(L, std::vector<double>(n));
+            for (auto& row : A)
+                for (double& a : row) a = u(rng) < 0.5 ? 0.0 : u(rng);
+            std::vector<int> labels;
+            for (int l = 0; l < L; ++l) labels.push_back(l);
+            const double lambda = 1.0;
+            const std::vector<int> got = alphaExpansion(graph, edges, A, lambda, labels, std::vector<int>(n, 0), 10);
+            const double e = pottsEnergy(edges, A, lambda, got);
+            QVERIFY(e <= pottsEnergy(edges, A, lambda, successiveCuts(graph, A, lambda, labels)) + 1e-9);
+            if (L == 2) {
+                double best = 1e300;
+                for (unsigned mask = 0; mask < (1u << n); ++mask) {
+                    std::vector<int> x(n);
+                    for (int i = 0; i < n; ++i) x[i] = mask >> i & 1;
+                    best = std::min(best, pottsEnergy(edges, A, lambda, x));
+                }
+                QVERIFY2(std::abs(e - best) < 1e-9, qPrintable(QString("%1 vs %2").arg(e).arg(best)));
+            } else {
+                for (int alpha = 0; alpha < L; ++alpha)
+                    for (unsigned mask = 0; mask < (1u << n); ++mask) {
+                        std::vector<int> x = got;
+                        for (int i = 0; i < n; ++i)
+                            if (mask >> i & 1) x[i] = alpha;
+                        QVERIFY(pottsEnergy(edges, A, lambda, x) >= e - 1e-9);
+                    }
+            }
         }
     }
 

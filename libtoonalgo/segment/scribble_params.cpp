@@ -38,6 +38,10 @@ ScribbleParams ScribbleParams::calibrated()
     p.sigmaCentroid = 80;
     // Rough scribbles' directions over ±2 segments (dev half, 1024 + 2048 px: partial 0.964 → 1.000).
     p.scribbleDirectionWindow = 2;
+    // Not in the default (issue 13, third session; manuals/segmentation.md): coverage_full 0.15 and
+    // sigma_order_tie 250 gain dev clutter (0.600 → 0.625) but on the held-out half put simple at 2048 px
+    // below the nearest scribble (0.973 vs 1.000) and waiter's legs at 1024 px to 0.959; α-expansion
+    // (expansion_cycles) measures the same as the successive cuts here.
     return p;
 }
 
@@ -58,12 +62,13 @@ void ScribbleParams::set(const std::string& name, double v)
         {"segment_length", &segmentLength}, {"speed_alpha", &speedAlpha}, {"speed_beta", &speedBeta},
         {"min_weight", &minWeight}, {"reference_artboard", &referenceArtboard}, {"time_floor", &timeFloor},
         {"fallback", &fallback}, {"sigma_time_data", &sigmaTimeData}, {"window_weight", &windowWeight},
-        {"sigma_centroid", &sigmaCentroid}, {"sigma_window_time", &sigmaWindowTime},
+        {"sigma_centroid", &sigmaCentroid}, {"coverage_full", &coverageFull}, {"sigma_order_tie", &sigmaOrderTie}, {"sigma_window_time", &sigmaWindowTime},
     };
     if (!(v >= 0) || !std::isfinite(v)) throw Error("segmentation parameter '" + name + "' must be a non-negative number");
     if (name == "max_neighbours") { maxNeighbours = static_cast<int>(v); }
     else if (name == "stroke_window") { strokeWindow = static_cast<int>(v); }
     else if (name == "scribble_offset") { scribbleOffset = v != 0; }
+    else if (name == "expansion_cycles") { expansionCycles = static_cast<int>(v); }
     else if (name == "scribble_direction_window") { scribbleDirectionWindow = static_cast<int>(v); }
     else if (name == "curvature_window") { curvatureWindow = static_cast<int>(v); }
     else if (name == "use_time") { useTime = v != 0; }
@@ -84,7 +89,7 @@ std::vector<std::string> ScribbleParams::names()
             "sigma_prox_global", "sigma_dir_data", "sigma_curv_data", "background", "segment_length", "curvature_window",
             "speed_alpha", "speed_beta", "max_neighbours", "min_weight", "use_time", "reference_artboard", "normalised",
             "time_floor", "always_background", "drawing_order_ties", "fallback", "sigma_time_data", "stroke_window", "window_weight",
-            "sigma_centroid", "sigma_window_time", "scribble_direction_window", "scribble_offset"};
+            "sigma_centroid", "sigma_window_time", "scribble_direction_window", "scribble_offset", "expansion_cycles", "coverage_full", "sigma_order_tie"};
 }
 
 }  // namespace toonalgo

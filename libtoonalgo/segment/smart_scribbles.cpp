@@ -6,6 +6,7 @@
 #include "toonalgo/core/graph_edit.h"
 #include "toonalgo/core/point_kdtree.h"
 #include "toonalgo/segment/binary_cut.h"
+#include "toonalgo/segment/multilabel_cut.h"
 
 
 #include <algorithm>
@@ -41,7 +42,7 @@ struct SmartScribbles::Impl {
     // The tie between the end of a stroke and the start of the next one drawn: the pen's travel and pause.
     double orderTie(const Segment& a, const Segment& b) const
     {
-        return falloff((a.p - b.p).norm(), p.sigmaProxSmooth) * falloff(a.time - b.time, p.sigmaTimeSmooth);
+        return falloff((a.p - b.p).norm(), p.sigmaOrderTie > 0 ? p.sigmaOrderTie : p.sigmaProxSmooth) * falloff(a.time - b.time, p.sigmaTimeSmooth);
     }
     // Smoothness weight V_ij (eq. 5.2) for φ_i ≠ φ_j.
     double smoothness(const Segment& a, const Segment& b) const
@@ -60,7 +61,7 @@ SmartScribbles::SmartScribbles(const StrokeGraph& drawing, ScribbleParams params
 {
     if (artboard <= 0) artboard = std::max({drawing.canvasWidth, drawing.canvasHeight, 1.0});
     d_->scale = artboard / params.referenceArtboard;
-    for (double* px : {&params.sigmaProxSmooth, &params.sigmaProxLocal, &params.sigmaProxGlobal, &params.segmentLength, &params.sigmaCentroid})
+    for (double* px : {&params.sigmaProxSmooth, &params.sigmaProxLocal, &params.sigmaProxGlobal, &params.segmentLength, &params.sigmaCentroid, &params.sigmaOrderTie})
         *px *= d_->scale;
     if (params.sigmaProxLocal > params.sigmaProxGlobal) std::swap(params.sigmaProxLocal, params.sigmaProxGlobal);
     d_->p = params;
@@ -180,6 +181,7 @@ SmartScribbles::SmartScribbles(SmartScribbles&&) noexcept = default;
 
 const std::vector<Segment>& SmartScribbles::segments() const { return d_->segments; }
 size_t SmartScribbles::neighbourPairs() const { return d_->edges.size(); }
+const std::vector<CutEdge>& SmartScribbles::edges() const { return d_->edges; }
 const ScribbleParams& SmartScribbles::params() const { return d_->p; }
 
 double SmartScribbles::localitySigma(const Stroke& scribble, Locality locality) const
@@ -260,6 +262,21 @@ int SmartScribbles::addScribble(const Stroke& scribble, const std::string& label
             best = std::max(best, v);
         }
     }
+    if (p.coverageFull > 0) {
+        // A scribble drawn along a stroke covers much of its length; one crossing it or passing by covers
+        // little (another part's scribble over a hatching line): its affinity there is scaled by the share
+        // of the stroke it covers, full from coverageFull on.
+        std::vector<double> covered(d_->strokeCount, 0.0), length(d_->strokeCount, 0.0);
+        for (size_t i = 0; i < d_->segments.size(); ++i) {
+            const Segment& g = d_->segments[i];
+            length[g.stroke] += g.s1 - g.s0;
+            covered[g.stroke] += (g.s1 - g.s0) * std::min(1.0, s.affinity[i] / peak);
+        }
+        for (size_t i = 0; i < d_->segments.size(); ++i) {
+            const int k = d_->segments[i].stroke;
+            if (s.affinity[i] > 0) s.affinity[i] *= std::min(1.0, covered[k] / std::max(length[k], 1e-9) / p.coverageFull);
+        }
+    }
     if (p.fallback > 0 && !rs.empty()) {
         std::vector<Vec2> mids;
         for (const Segment& r : rs) mids.push_back(r.p);
@@ -320,28 +337,18 @@ Labeling SmartScribbles::solve() const
     }
 
     // N − 1 successive binary cuts (5.3.2): user labels in order, the background last (when it takes part;
-    // otherwise the last user label takes what is left).
+    // otherwise the last user label takes what is left). α-expansion starts from each segment's best label.
     std::vector<int> order;
     for (int l = 1; l < L; ++l) order.push_back(l);
     if (out.backgroundActive) order.push_back(0);
-    out.segmentLabel.assign(n, order.back());
-    std::vector<char> active(n, 1);  // segments not labelled yet
-    std::vector<double> source(n, 0.0), sink(n, 0.0);
-    for (size_t k = 0; k + 1 < order.size(); ++k) {
-        const int label = order[k];
-        for (size_t i = 0; i < n; ++i) {
-            if (!active[i]) continue;
-            double rest = 0;
-            for (size_t r = k + 1; r < order.size(); ++r) rest = std::max(rest, A[order[r]][i]);
-            source[i] = p.lambda * A[label][i];  // w_il = λ(1 − D_i(l)) = λ·A_l(i)
-            sink[i] = p.lambda * rest;
-        }
-        const std::vector<bool> side = d_->graph->cut(source, sink, active);
+    if (p.expansionCycles > 0 && order.size() > 1) {
+        std::vector<int> start(n, order.front());
         for (size_t i = 0; i < n; ++i)
-            if (side[i]) {
-                out.segmentLabel[i] = label;
-                active[i] = 0;
-            }
+            for (int l : order)
+                if (A[l][i] > A[start[i]][i]) start[i] = l;
+        out.segmentLabel = alphaExpansion(*d_->graph, d_->edges, A, p.lambda, order, std::move(start), p.expansionCycles);
+    } else {
+        out.segmentLabel = successiveCuts(*d_->graph, A, p.lambda, order);
     }
 
     // E(φ) (eq. 5.1) and the majority label of every stroke by arc length.
@@ -357,6 +364,7 @@ Labeling SmartScribbles::solve() const
     out.strokeLabel.assign(d_->strokeCount, 0);
     for (int s = 0; s < d_->strokeCount; ++s)
         out.strokeLabel[s] = static_cast<int>(std::max_element(votes[s].begin(), votes[s].end()) - votes[s].begin());
+    out.affinity = std::move(A);
     return out;
 }
 

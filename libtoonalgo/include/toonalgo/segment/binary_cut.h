@@ -27,6 +27,10 @@ public:
     // go to the sink side. source and sink have one weight per node (≥ 0).
     std::vector<bool> cut(const std::vector<double>& source, const std::vector<double>& sink, const std::vector<char>& active = {},
                           double* cutValue = nullptr) const;
+    // The same cut with this cut's own edge weights: edgeWeight has one weight (≥ 0) per edge given to the
+    // constructor, in its order (α-expansion halves the ties between differently labelled nodes).
+    std::vector<bool> cut(const std::vector<double>& source, const std::vector<double>& sink, const std::vector<char>& active,
+                          const std::vector<double>& edgeWeight, double* cutValue = nullptr) const;
     int nodes() const;
 
 private:

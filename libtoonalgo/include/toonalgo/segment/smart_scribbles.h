@@ -15,6 +15,7 @@
 
 #include "toonalgo/core/progress.h"
 #include "toonalgo/core/stroke_graph.h"
+#include "toonalgo/segment/binary_cut.h"
 #include "toonalgo/segment/segments.h"
 
 #include <map>
@@ -64,12 +65,17 @@ struct ScribbleParams {
     double sigmaTimeData = 0;  // ms; > 0: each scribble segment takes the time of its best-matching stroke
                                // segment, and its affinity falls off with δ(time − that time, σ) (0: off)
     bool drawingOrderTies = false;  // the end of each stroke tied to the start of the next one drawn (δ prox · δ time)
+    double sigmaOrderTie = 0;  // px: the pen's travel's σ in the drawing-order tie (0: σ_prox smooth)
     int strokeWindow = 0;      // > 0: each stroke is also tied to the next strokeWindow strokes drawn, with weight
     double windowWeight = 1;   // windowWeight·δ(pause, σ_time smooth)·δ(|centroid_a − centroid_b|, sigmaCentroid):
     double sigmaCentroid = 150;  // px; strokes drawn one after the other around the same place are one part
     double sigmaWindowTime = 0;  // ms: the pause's σ in the window ties (0: σ_time smooth)
     bool scribbleOffset = false;  // proximity to a scribble counts from its median distance to the nearest stroke
     int scribbleDirectionWindow = 0;  // > 0: a scribble segment's direction is its chord over ± this many segments
+    double coverageFull = 0;   // > 0: a scribble's affinity on a stroke scaled by min(1, covered share / this),
+                               // the covered share = Σ len·A/peak over the stroke's segments / its length (0: off)
+    int expansionCycles = 0;   // > 0: α-expansion (Boykov–Veksler–Zabih) for at most this many cycles over the
+                               // labels instead of the seed's successive binary cuts (5.3.2, 0)
     double fallback = 0;       // affinity floor f·σ_g/(σ_g + d) to each label's nearest scribble (d px):
                                // strokes no scribble reaches take the label of the nearest one
 
@@ -89,6 +95,7 @@ struct Labeling {
     std::vector<int> segmentLabel;    // per drawing segment
     std::vector<int> strokeLabel;     // per stroke: the label of the majority of its arc length
     double energy = 0;                // E(φ) of the result
+    std::vector<std::vector<double>> affinity;  // A[label][segment] the cut used (E of any labelling: pottsEnergy)
     bool backgroundActive = false;    // whether the background label took part in the cut
 };
 
@@ -112,6 +119,7 @@ public:
 
     const std::vector<Segment>& segments() const;
     size_t neighbourPairs() const;
+    const std::vector<CutEdge>& edges() const;  // the smoothness graph's weighted pairs (segment indices)
     const ScribbleParams& params() const;  // as scaled to the artboard
 
     // The σ_prox data a scribble gets (eq. 5.7 for Locality::Speed).
