@@ -208,6 +208,61 @@ private Q_SLOTS:
     }
 
     // At a junction each clone follows its own stroke: moving the stem leaves the bar's pixels as they were.
+    // The per-tile mapping against the definition it replaces: for every splat, the nearest stroke and the
+    // clone query (radius nearest + band) of the stroke index, one splat at a time. Dense clutter with
+    // loops, a stroke folded back on itself (exact ties: the lower arc length wins) and a T junction.
+    void tiledMappingEqualsPerSplatQueries()
+    {
+        StrokeGraph g = clutterScene(256, 40, 11);
+        Stroke hairpin;
+        for (int k = 0; k <= 20; ++k) hairpin.points.emplace_back(40 + 5 * k, 200);
+        for (int k = 20; k >= 0; --k) hairpin.points.emplace_back(40 + 5 * k, 208);
+        hairpin.width.assign(hairpin.points.size(), 4.0);
+        g.addStrokeWithNodes(hairpin);
+        const cv::Mat scan = drawTextured(g, Medium::Charcoal, 11);
+        const SplatSet splats = buildSplats(scan);
+        const std::vector<SplatAnchor> anchors = mapSplats(splats, g);
+        const StrokeIndex index(g);
+        std::vector<std::vector<int>> expected(splats.size());
+        for (int i = 0; i < splats.size(); ++i) {
+            const Vec2 p(splats.x(i), splats.y(i));
+            const NearestHit best = index.nearest(p);
+            expected[i].push_back(best.stroke);
+            for (const NearestHit& h : index.within(p, best.distance + MappingParams().cloneBandPx)) {
+                if (h.stroke == best.stroke) continue;
+                const CenterlineFrame f(g.stroke(h.stroke));
+                const double s = arcLengthAt(cumulativeArcLength(g.stroke(h.stroke).points, g.stroke(h.stroke).closed), h.segment, h.t);
+                if (h.distance <= 0.5 * f.at(s).width + MappingParams().cloneMarginPx) expected[i].push_back(h.stroke);
+            }
+        }
+        std::vector<std::vector<int>> got(splats.size());
+        for (const SplatAnchor& a : anchors) got[a.splat].push_back(a.stroke);
+        int differ = 0, clones = 0, ties = 0;
+        for (int i = 0; i < splats.size(); ++i) {
+            clones += static_cast<int>(got[i].size()) - 1;
+            const int gotBest = got[i].front();
+            std::sort(expected[i].begin(), expected[i].end());
+            std::sort(got[i].begin(), got[i].end());
+            if (expected[i] == got[i]) continue;
+            // Two strokes exactly as near: the per-splat query keeps the first it visits, the tiles the lower
+            // stroke index; anything else is a difference.
+            const Vec2 p(splats.x(i), splats.y(i));
+            const std::vector<NearestHit> nearest = index.within(p, index.nearest(p).distance);
+            if (nearest.size() > 1 && gotBest == nearest.front().stroke) ++ties;
+            else ++differ;
+        }
+        qInfo("%d splats, %d clones, %d exact ties between strokes, %d other differences from the per-splat queries", splats.size(), clones,
+              ties, differ);
+        QVERIFY(ties <= 5);
+        QVERIFY(clones > 500);  // the scene does have junctions and crossings
+        QCOMPARE(differ, 0);
+        // The hairpin's two sides: splats above its middle go to the upper run (s < half its length).
+        const CenterlineFrame pin(g.stroke(g.strokeCount() - 1));
+        for (const SplatAnchor& a : anchors)
+            if (a.stroke == g.strokeCount() - 1 && splats.y(a.splat) < 203 && splats.x(a.splat) > 45 && splats.x(a.splat) < 135)
+                QVERIFY2(a.s < 0.5 * pin.length(), qPrintable(QString("splat at y %1 on s %2").arg(splats.y(a.splat)).arg(a.s)));
+    }
+
     void junctionClones()
     {
         const StrokeGraph g = crossingScene();

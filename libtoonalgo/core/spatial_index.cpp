@@ -135,6 +135,25 @@ std::vector<NearestHit> StrokeIndex::within(const Vec2& p, double radius) const
     return out;
 }
 
+void StrokeIndex::segmentsNear(const Vec2& p, double radius, std::vector<int>& ids) const
+{
+    ids.clear();
+    if (segA_.empty()) return;
+    const Vec2 lo = (p - origin_).array() - radius;
+    const Vec2 hi = (p - origin_).array() + radius;
+    const int x0 = std::max(0, static_cast<int>(std::floor(lo.x() / cell_)));
+    const int y0 = std::max(0, static_cast<int>(std::floor(lo.y() / cell_)));
+    const int x1 = std::min(cols_ - 1, static_cast<int>(std::floor(hi.x() / cell_)));
+    const int y1 = std::min(rows_ - 1, static_cast<int>(std::floor(hi.y() / cell_)));
+    for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x) {
+            const size_t c = static_cast<size_t>(y) * cols_ + x;
+            ids.insert(ids.end(), cellItems_.begin() + cellStart_[c], cellItems_.begin() + cellStart_[c + 1]);
+        }
+    std::sort(ids.begin(), ids.end());
+    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+}
+
 void StrokeIndex::within(const Vec2& p, double radius, std::vector<NearestHit>& out) const
 {
     // Few strokes come near one point: a flat list searched linearly beats a map (no allocation per hit).

@@ -45,6 +45,36 @@ CenterlineFrame::Sample CenterlineFrame::at(double s) const
     return at(s, segment);
 }
 
+int CenterlineFrame::segmentOf(double& s, int hint, double& u) const
+{
+    if (closed_) s = s - length_ * std::floor(s / length_);
+    else s = std::clamp(s, 0.0, length_);
+    // The segment with cumulative[seg] <= s < cumulative[seg + 1] (the last one at the end): walked from the
+    // hint, since a splat's queries stay on or next to its closest point's segment; else binary search.
+    const int last = static_cast<int>(cumulative_.size()) - 2;
+    int seg = hint;
+    if (seg < 0 || seg > last) {
+        const auto it = std::upper_bound(cumulative_.begin(), cumulative_.end(), s);
+        seg = std::clamp(static_cast<int>(it - cumulative_.begin()) - 1, 0, last);
+    } else {
+        while (seg < last && cumulative_[seg + 1] <= s) ++seg;
+        while (seg > 0 && cumulative_[seg] > s) --seg;
+    }
+    const double segLen = cumulative_[seg + 1] - cumulative_[seg];
+    u = segLen > 0 ? std::clamp((s - cumulative_[seg]) / segLen, 0.0, 1.0) : 0.0;
+    return seg;
+}
+
+double CenterlineFrame::widthAt(double s, int& segment) const
+{
+    const int n = static_cast<int>(points_.size());
+    if (n == 0) return 0;
+    if (n == 1 || length_ <= 0) return width_[0];
+    double u = 0;
+    segment = segmentOf(s, segment, u);
+    return (1 - u) * width_[segment] + u * width_[(segment + 1) % n];
+}
+
 CenterlineFrame::Sample CenterlineFrame::at(double s, int& segment) const
 {
     Sample out;
@@ -55,22 +85,9 @@ CenterlineFrame::Sample CenterlineFrame::at(double s, int& segment) const
         out.width = width_[0];
         return out;
     }
-    if (closed_) s = s - length_ * std::floor(s / length_);
-    else s = std::clamp(s, 0.0, length_);
-    // The segment with cumulative[seg] <= s < cumulative[seg + 1] (the last one at the end): walked from the
-    // hint, since a splat's queries stay on or next to its closest point's segment; else binary search.
-    const int last = static_cast<int>(cumulative_.size()) - 2;
-    int seg = segment;
-    if (seg < 0 || seg > last) {
-        const auto it = std::upper_bound(cumulative_.begin(), cumulative_.end(), s);
-        seg = std::clamp(static_cast<int>(it - cumulative_.begin()) - 1, 0, last);
-    } else {
-        while (seg < last && cumulative_[seg + 1] <= s) ++seg;
-        while (seg > 0 && cumulative_[seg] > s) --seg;
-    }
+    double u = 0;
+    const int seg = segmentOf(s, segment, u);
     segment = seg;
-    const double segLen = cumulative_[seg + 1] - cumulative_[seg];
-    const double u = segLen > 0 ? std::clamp((s - cumulative_[seg]) / segLen, 0.0, 1.0) : 0.0;
     const int a = seg, b = (seg + 1) % n;
     out.point = points_[a] + u * (points_[b] - points_[a]);
     const Vec2 t = (1 - u) * vertexTangent_[a] + u * vertexTangent_[b];

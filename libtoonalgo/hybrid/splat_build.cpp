@@ -153,7 +153,8 @@ void SplatSet::computeValues()
     // The renderer's kernels are densities: amplitude 1 / (2π var) at identity (ewa_render.cpp).
     const double var = kernel.reconstructionSigma * kernel.reconstructionSigma + kernel.prefilterSigma * kernel.prefilterSigma;
     const double amp = 1.0 / (2.0 * 3.14159265358979323846 * var);
-    Values b(n), c(value.begin(), value.end()), r(n), p, gp;
+    Values& c = value;  // solved in place, starting from the pixel values
+    Values b(n), r(n), p, gp;
     for (int i = 0; i < n; ++i) {
         float w = 0;  // W_i = amp Σ_j ρ_ij over splats
         for (size_t o = 0; o < g.delta.size(); ++o)
@@ -187,7 +188,6 @@ void SplatSet::computeValues()
             for (int k = 0; k < 4; ++k) p[i][k] = r[i][k] + beta[k] * p[i][k];
         rr = rr2;
     }
-    for (int i = 0; i < n; ++i) value[i] = {c[i][0], c[i][1], c[i][2], c[i][3]};
 }
 
 SplatSet buildSplats(const cv::Mat& image, const SplatBuildParams& params)

@@ -32,6 +32,16 @@ public:
     // The same into `out` (cleared first), so a loop over many points reuses one buffer.
     void within(const Vec2& p, double radius, std::vector<NearestHit>& out) const;
 
+    // Ids of every segment that may come within `radius` px of p (each once, ascending; a superset: the
+    // segments of the cells the disc's box meets), for callers that share one candidate list among many
+    // nearby queries (the hybrid's per-tile mapping).
+    void segmentsNear(const Vec2& p, double radius, std::vector<int>& ids) const;
+    // Segment `id` (0 … segmentCount()): its ends, px, and which stroke and segment of the graph it is.
+    const Vec2& segmentStart(int id) const { return segA_[id]; }
+    const Vec2& segmentEnd(int id) const { return segB_[id]; }
+    int segmentStroke(int id) const { return refs_[id].stroke; }
+    int segmentInStroke(int id) const { return refs_[id].segment; }
+
     double cellSize() const { return cell_; }
     int segmentCount() const { return static_cast<int>(segA_.size()); }
 

@@ -29,6 +29,8 @@ public:
     // The same with `segment` a hint (in) and the segment of s (out): O(1) when s is on or near the hinted
     // segment, a binary search when the hint is −1. Results equal at(s).
     Sample at(double s, int& segment) const;
+    // at(s, segment).width alone (the mapping's clone test needs no frame).
+    double widthAt(double s, int& segment) const;
     // The point of local coordinates (u, n) where u = s + τ: for an open stroke, u beyond [0, length] runs
     // along the end tangent. `normalScale` multiplies n (a thickness edit).
     Vec2 position(double u, double n, double normalScale = 1.0) const;
@@ -43,6 +45,9 @@ public:
     Vec2 place(const Local& l, double normalScale = 1.0) const;
 
 private:
+    // The segment of arc length s (wrapped or clamped in place) from the hint, and s's place u ∈ [0, 1] on it.
+    int segmentOf(double& s, int hint, double& u) const;
+
     Polyline points_;
     std::vector<Vec2> vertexTangent_;
     std::vector<double> cumulative_, width_;
