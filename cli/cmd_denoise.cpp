@@ -10,6 +10,7 @@
 #include "toonalgo/core/atomic_file.h"
 #include "toonalgo/core/error.h"
 #include "toonalgo/denoise/temporal_noise.h"
+#include "toonalgo/hybrid/hybrid_denoise.h"
 #include "drawing_input.h"
 #include "toonalgo/io/graph_file.h"
 #include "toonalgo/opentoonz/pli.h"
@@ -70,6 +71,7 @@ int runDenoise(const Argv& argv)
     a.option("--levels", "CURVE.json", "{\"levels\": [[frame, L], …]} (linear between) or one L per frame");
     a.option("--pins", "PINS.json", "{\"pins\": [{\"frame\": k, \"from\": [x, y], \"to\": [x, y]}]} for the registration");
     a.option("--timing", "TIMING.json", "{\"timing\": [t per frame]}: each frame's t inside its interval");
+    a.option("--texture", "splats|lines", "with a .kra: draw each frame with its own pixels carried along its denoised strokes (splats) or as plain lines", "splats");
     a.flag("--baseline", "write the neighbourhood-averaging baseline (7.4.2) instead");
     a.flag("--literal", "the seed's correspondence (every stroke with its best partner) and BetweenIT's interpolation");
     a.option("--noise-band", "PX", "keep every frame's vertices this close to its input's ink (default: 3x the estimated jitter)");
@@ -97,6 +99,8 @@ int runDenoise(const Argv& argv)
         if (!levelMode && !kraMode && fs::exists(outDir / fs::path(in).filename()) && fs::equivalent(outDir / fs::path(in).filename(), in))
             throw Error("refusing to overwrite the input " + in + " (choose another output folder)");
 
+    const std::string texture = a.get("--texture");
+    if (texture != "splats" && texture != "lines") throw UsageError{"--texture must be splats or lines"};
     NoiseParams np;
     np.window = a.integer("--window");
     if (np.window < 1) throw UsageError{"--window must be at least 1"};
@@ -154,7 +158,8 @@ int runDenoise(const Argv& argv)
         }
     }
 
-    std::vector<StrokeGraph> out;
+    std::vector<StrokeGraph> out, noiseFreeFrames;
+    LevelReport report;
     if (a.has("--baseline")) {
         stats.stage("baseline");
         out = neighbourhoodAverage(frames);
@@ -165,8 +170,8 @@ int runDenoise(const Argv& argv)
         stats.stage("levels");
         bar.update(0.6, "noise levels");
         lp.registration = np.registration;
-        LevelReport report;
         out = reduceNoise(frames, nf, levels, lp, &report);
+        noiseFreeFrames = nf;
         std::vector<int> reps = representativeFrames(n, np);
         stats.count("representative_frames", static_cast<double>(reps.size()));
         stats.count("sketch_jitter_px", report.jitter);
@@ -189,7 +194,10 @@ int runDenoise(const Argv& argv)
         for (int k = 0; k < n; ++k) {
             outStrokes += out[k].strokeCount();
             // Level 0: the frame exactly as it was painted.
-            pixels[times[k]] = levels[k] <= 0 && !a.has("--baseline") ? input.at(times[k]) : renderLayerPixels(out[k], doc->width(), doc->height());
+            if (levels[k] <= 0 && !a.has("--baseline")) pixels[times[k]] = input.at(times[k]);
+            else if (texture == "splats" && !a.has("--baseline"))  // the frame's own pixels along its denoised strokes (seed 3.4.1)
+                pixels[times[k]] = denoisedFrameTextured(input.at(times[k]), frames[k], noiseFreeFrames[k], out[k], report.levelUsed[k], lp);
+            else pixels[times[k]] = renderLayerPixels(out[k], doc->width(), doc->height());
         }
         doc->addAnimatedPaintLayer(a.get("--layer") + " denoised", pixels);
         if (inPlace) replaceFileKeepingBackup(outDir.string(), doc->toBytes());  // the previous document stays as DOC.kra.bak

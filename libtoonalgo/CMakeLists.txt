@@ -25,6 +25,7 @@ add_library(toonalgo STATIC
     denoise/temporal_noise.cpp
     hybrid/centerline_frame.cpp
     hybrid/ewa_render.cpp
+    hybrid/hybrid_denoise.cpp
     hybrid/hybrid_inbetween.cpp
     hybrid/image_metrics.cpp
     hybrid/parallel.cpp

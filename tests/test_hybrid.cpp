@@ -463,6 +463,97 @@ private Q_SLOTS:
     // A Krita animated paint layer of two pencil keys, the second the first moved 40 px: the inbetween at
     // t = ½ drawn through the keys' splats is the pencil stroke moved 20 px, grain and all; as plain lines
     // (--texture lines) it is not.
+    // `denoise DOC.kra`: re-sketched pencil frames (a curve and a bar moving 4 px a frame, every vertex
+    // jittered by up to 1.5 px, each frame drawn in pencil) are denoised; each output frame is drawn with
+    // its own pixels along its denoised strokes, and compared with the noise-free motion drawn in pencil.
+    void rasterFramesDenoiseInTheirTexture()
+    {
+        QTemporaryDir dir;
+        StrokeGraph base;
+        base.canvasWidth = 220, base.canvasHeight = 120;
+        Stroke curve, bar;
+        for (int k = 0; k <= 12; ++k) curve.points.emplace_back(30 + 10 * k, 60 + 18 * std::sin(k / 12.0 * M_PI));
+        curve.width.assign(curve.points.size(), 7.0);
+        for (int k = 0; k <= 6; ++k) bar.points.emplace_back(40 + 10 * k, 25);
+        bar.width.assign(bar.points.size(), 5.0);
+        base.addStrokeWithNodes(curve), base.addStrokeWithNodes(bar);
+        const int n = 5;
+        auto moved = [&](int k, double jitter) {
+            StrokeGraph g = base;
+            for (int si = 0; si < g.strokeCount(); ++si)
+                for (size_t v = 0; v < g.stroke(si).points.size(); ++v)
+                    g.stroke(si).points[v] += Vec2(4.0 * k + jitter * (2 * valueNoise(v * 0.7, si * 5 + k * 11, 3) - 1),
+                                                   jitter * (2 * valueNoise(v * 0.7 + 50, si * 5 + k * 11, 4) - 1));
+            for (int si = 0; si < g.strokeCount(); ++si) {
+                g.node(g.stroke(si).from).pos = g.stroke(si).points.front();
+                g.node(g.stroke(si).to).pos = g.stroke(si).points.back();
+            }
+            return g;
+        };
+        KraDocument doc = KraDocument::blank(220, 120, 72, "frames");
+        std::map<int, cv::Mat> keys;
+        for (int k = 0; k < n; ++k) cv::cvtColor(drawTextured(moved(k, 1.5), Medium::Pencil, 7), keys[k], cv::COLOR_BGR2BGRA);
+        doc.addAnimatedPaintLayer("Pencil", keys);
+        const std::string in = dir.filePath("sketch.kra").toStdString();
+        doc.write(in);
+        auto denoise = [&](const char* texture) {
+            const QString out = dir.filePath(QString("dn_%1.kra").arg(texture));
+            const test::ProcessResult r = test::run(TOONALGO_CLI, {"denoise", QString::fromStdString(in), "--layer", "Pencil", "--texture", texture, "-o", out});
+            if (r.exitCode != 0) qWarning("%s", qPrintable(r.err));
+            return KraDocument::read(out.toStdString()).paintLayerFrames("Pencil denoised");
+        };
+        auto overWhite = [](const cv::Mat& bgra) {
+            cv::Mat over(bgra.size(), CV_8UC3);
+            for (int y = 0; y < bgra.rows; ++y)
+                for (int x = 0; x < bgra.cols; ++x) {
+                    const cv::Vec4b p = bgra.at<cv::Vec4b>(y, x);
+                    for (int c = 0; c < 3; ++c) over.at<cv::Vec3b>(y, x)[c] = static_cast<uchar>(std::lround((p[c] * p[3] + 255.0 * (255 - p[3])) / 255.0));
+                }
+            return over;
+        };
+        const std::map<int, cv::Mat> splats = denoise("splats"), lines = denoise("lines");
+        QCOMPARE(int(splats.size()), n);
+        QCOMPARE(int(lines.size()), n);
+        double worstGain = 1e9, worstSplats = 1e9, worstInk = 0, worstNccGain = 1e9, bestLinesInk = 1e9;
+        for (int k = 1; k < n - 1; ++k) {  // the rebuilt frames (0 and 4 are the representatives)
+            const cv::Mat truth = drawTextured(moved(k, 0), Medium::Pencil, 7);
+            const cv::Mat s = overWhite(splats.at(k)), l = overWhite(lines.at(k));
+            const cv::Rect box = inkBox(truth, 2);
+            const double ps = psnr(truth, s, box), pl = psnr(truth, l, box);
+            // The grain survives: the mean darkness of the ink is the input frame's (lines are solid black).
+            auto meanInk = [](const cv::Mat& bgr) {
+                cv::Mat gray;
+                cv::cvtColor(bgr, gray, cv::COLOR_BGR2GRAY);
+                double sum = 0;
+                int count = 0;
+                for (int i = 0; i < gray.rows * gray.cols; ++i)
+                    if (gray.data[i] < 200) sum += 1 - gray.data[i] / 255.0, ++count;
+                return count ? sum / count : 0.0;
+            };
+            const double inkIn = meanInk(overWhite(keys.at(k))), inkOut = meanInk(s);
+            // The grain itself: normalised cross-correlation with the truth over the ink's box (gray).
+            auto grayIn = [&](const cv::Mat& bgr) {
+                cv::Mat g;
+                cv::cvtColor(bgr(box), g, cv::COLOR_BGR2GRAY);
+                return std::vector<double>(g.begin<uchar>(), g.end<uchar>());
+            };
+            const double ns = ncc(grayIn(truth), grayIn(s)), nl = ncc(grayIn(truth), grayIn(l));
+            qInfo("frame %d: %.1f dB through splats, %.1f dB as lines; NCC %.3f vs %.3f; ink darkness %.3f in, %.3f out, %.3f as lines", k, ps, pl,
+                  ns, nl, inkIn, inkOut, meanInk(l));
+            worstGain = std::min(worstGain, ps - pl), worstSplats = std::min(worstSplats, ps);
+            worstNccGain = std::min(worstNccGain, ns - nl);
+            worstInk = std::max(worstInk, std::abs(inkOut - inkIn) / inkIn);
+            bestLinesInk = std::min(bestLinesInk, std::abs(meanInk(l) - inkIn) / inkIn);
+        }
+        // Measured: 20.5–21.3 dB against 18.0–18.5 as lines, NCC 0.67–0.73 against 0.46–0.50, the ink 7–15 %
+        // lighter than the input's (as lines 28–36 % darker). Both are held back by the denoised strokes'
+        // own placement (the vectorizer's centerlines and the noise-free inbetween), the same for both.
+        QVERIFY2(worstGain >= 1.5, qPrintable(QString::number(worstGain)));
+        QVERIFY2(worstNccGain >= 0.15, qPrintable(QString::number(worstNccGain)));
+        QVERIFY2(worstInk <= 0.2 && worstInk < bestLinesInk, qPrintable(QString("%1 vs %2").arg(worstInk).arg(bestLinesInk)));
+        QVERIFY2(worstSplats >= 19, qPrintable(QString::number(worstSplats)));
+    }
+
     void rasterKeysInbetweenInTheirTexture()
     {
         QTemporaryDir dir;

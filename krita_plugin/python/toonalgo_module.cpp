@@ -7,6 +7,7 @@
 #include "toonalgo/core/progress.h"
 #include "toonalgo/denoise/temporal_noise.h"
 #include "toonalgo/hybrid/hybrid_drawing.h"
+#include "toonalgo/hybrid/hybrid_denoise.h"
 #include "toonalgo/hybrid/hybrid_inbetween.h"
 #include "toonalgo/inbetween/session.h"
 #include "toonalgo/io/json_graph.h"
@@ -445,5 +446,36 @@ PYBIND11_MODULE(toonalgo, m)
         },
         py::arg("frames"), py::arg("level") = 1.0, py::arg("window") = 7, py::arg("progress") = py::none(),
         "temporal noise control (seed ch. 7): frames at noise-reduction level 0..1");
+    m.def(
+        "denoise_textured",
+        [](const std::vector<py::bytes>& pixels, int width, int height, const std::vector<StrokeGraph>& frames, double level, int window,
+           const py::object& progress) {
+            if (frames.size() < 2) throw Error("denoise_textured: needs at least 2 frames");
+            if (pixels.size() != frames.size()) throw Error("denoise_textured: one picture per frame");
+            std::vector<cv::Mat> images;
+            for (const py::bytes& p : pixels) images.push_back(bgraOf(p, width, height));
+            NoiseParams p;
+            p.window = window;
+            const ProgressFn fn = progressOf(progress);
+            std::vector<cv::Mat> made;
+            {
+                py::gil_scoped_release release;
+                LevelParams lp;
+                const std::vector<StrokeGraph> clean = noiseFree(frames, p, fn, &lp.jitter);
+                lp.registration = p.registration;
+                LevelReport report;
+                const std::vector<StrokeGraph> out = reduceNoise(frames, clean, std::vector<double>(frames.size(), level), lp, &report);
+                // Each frame's own pixels along its denoised strokes (seed 3.4.1), as `denoise DOC.kra` does.
+                for (size_t k = 0; k < frames.size(); ++k)
+                    made.push_back(denoisedFrameTextured(images[k], frames[k], clean[k], out[k], report.levelUsed[k], lp));
+            }
+            std::vector<py::bytes> result;
+            for (const cv::Mat& f : made) result.push_back(bytesOf(f));
+            return result;
+        },
+        py::arg("pixels"), py::arg("width"), py::arg("height"), py::arg("frames"), py::arg("level") = 1.0, py::arg("window") = 7,
+        py::arg("progress") = py::none(),
+        "temporal noise control (seed ch. 7) of painted frames (BGRA bytes and their vectorized graphs), each frame drawn with its own "
+        "pixels carried along its denoised strokes: BGRA frames");
     bindSession(m);  // toonalgo.Session: guides, edits, breakdown, timing
 }

@@ -101,6 +101,28 @@ class LogicTest(unittest.TestCase):
         reds = sum(1 for i in inked if mid[i + 2] > 150 and mid[i] < 100)
         self.assertGreater(reds / len(inked), 0.9)
 
+    def test_denoised_frames_keep_their_own_pixels(self):
+        """Denoise of painted frames (a red dash moving 5 px a frame, re-drawn 1-2 px up or down): the
+        rebuilt frames are drawn with their own pixels along the denoised strokes (the default), so the
+        dash stays red and keeps its painted length; as lines (texture=False) it is redrawn in black."""
+        red = (40, 40, 220)  # BGR
+        wobble = [0, 2, -1, 1, 0]
+        frames = {k: painted([(60 + 5 * k, 70 + wobble[k], 100 + 5 * k, 76 + wobble[k], red)]) for k in range(5)}
+        out = logic.denoise_frames(frames, W, H)
+        self.assertEqual(sorted(out), list(range(5)))
+        for k in (1, 2, 3):
+            f = out[k]
+            inked = [i for i in range(0, len(f), 4) if f[i + 3] > 200]
+            self.assertTrue(inked)
+            reds = sum(1 for i in inked if f[i + 2] > 150 and f[i] < 100)
+            self.assertGreater(reds / len(inked), 0.9)
+            xs = [(i // 4) % W for i in inked]
+            self.assertLess(abs((max(xs) - min(xs)) - 40), 5)
+        lines = logic.denoise_frames(frames, W, H, texture=False)[2]
+        dark = [i for i in range(0, len(lines), 4) if lines[i + 3] > 200]
+        self.assertTrue(dark)
+        self.assertLess(sum(1 for i in dark if lines[i + 2] > 150 and lines[i] < 100) / len(dark), 0.1)
+
     def test_animated_layer_is_written_into_a_krita_document(self):
         """The plugin's route to new keyframes: a copy of a Krita-saved document with the frames as a
         layer of one keyframe per time, laid out as Krita saves them."""

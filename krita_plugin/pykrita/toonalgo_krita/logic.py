@@ -168,11 +168,15 @@ def inbetween_keys(keys: Dict[int, bytes], width: int, height: int, progress: Pr
 
 
 def denoise_frames(frames: Dict[int, bytes], width: int, height: int, level: float = 1.0,
-                   progress: Progress = None) -> Dict[int, bytes]:
-    """Sketchy frames (time → BGRA) → the same times with their temporal noise reduced to `level`."""
+                   progress: Progress = None, texture: bool = True) -> Dict[int, bytes]:
+    """Sketchy frames (time → BGRA) → the same times with their temporal noise reduced to `level`, each
+    drawn with its own pixels carried along its denoised strokes (texture=True) or as plain lines."""
     times = sorted(frames)
     if len(times) < 2:
         raise ValueError("temporal noise control needs at least two frames")
     graphs = [toonalgo.vectorize(frames[t], width, height, base=True) for t in times]
+    if texture:
+        made = toonalgo.denoise_textured([frames[t] for t in times], width, height, graphs, level, 7, progress)
+        return dict(zip(times, made))
     clean = toonalgo.denoise(graphs, level, 7, progress)
     return {t: g.render(width, height) for t, g in zip(times, clean)}
