@@ -135,16 +135,22 @@ std::vector<NearestHit> StrokeIndex::within(const Vec2& p, double radius) const
     return out;
 }
 
+void StrokeIndex::cellsOfDisc(const Vec2& p, double radius, int& x0, int& y0, int& x1, int& y1) const
+{
+    const Vec2 lo = (p - origin_).array() - radius;
+    const Vec2 hi = (p - origin_).array() + radius;
+    x0 = std::max(0, static_cast<int>(std::floor(lo.x() / cell_)));
+    y0 = std::max(0, static_cast<int>(std::floor(lo.y() / cell_)));
+    x1 = std::min(cols_ - 1, static_cast<int>(std::floor(hi.x() / cell_)));
+    y1 = std::min(rows_ - 1, static_cast<int>(std::floor(hi.y() / cell_)));
+}
+
 void StrokeIndex::segmentsNear(const Vec2& p, double radius, std::vector<int>& ids) const
 {
     ids.clear();
     if (segA_.empty()) return;
-    const Vec2 lo = (p - origin_).array() - radius;
-    const Vec2 hi = (p - origin_).array() + radius;
-    const int x0 = std::max(0, static_cast<int>(std::floor(lo.x() / cell_)));
-    const int y0 = std::max(0, static_cast<int>(std::floor(lo.y() / cell_)));
-    const int x1 = std::min(cols_ - 1, static_cast<int>(std::floor(hi.x() / cell_)));
-    const int y1 = std::min(rows_ - 1, static_cast<int>(std::floor(hi.y() / cell_)));
+    int x0, y0, x1, y1;
+    cellsOfDisc(p, radius, x0, y0, x1, y1);
     for (int y = y0; y <= y1; ++y)
         for (int x = x0; x <= x1; ++x) {
             const size_t c = static_cast<size_t>(y) * cols_ + x;
@@ -159,12 +165,8 @@ void StrokeIndex::within(const Vec2& p, double radius, std::vector<NearestHit>& 
     // Few strokes come near one point: a flat list searched linearly beats a map (no allocation per hit).
     out.clear();
     if (segA_.empty()) return;
-    const Vec2 lo = (p - origin_).array() - radius;
-    const Vec2 hi = (p - origin_).array() + radius;
-    const int x0 = std::max(0, static_cast<int>(std::floor(lo.x() / cell_)));
-    const int y0 = std::max(0, static_cast<int>(std::floor(lo.y() / cell_)));
-    const int x1 = std::min(cols_ - 1, static_cast<int>(std::floor(hi.x() / cell_)));
-    const int y1 = std::min(rows_ - 1, static_cast<int>(std::floor(hi.y() / cell_)));
+    int x0, y0, x1, y1;
+    cellsOfDisc(p, radius, x0, y0, x1, y1);
     // Kept: distance ≤ radius, i.e. < the next double above it.
     const double limit = std::nextafter(radius, std::numeric_limits<double>::infinity());
     NearestHit h;

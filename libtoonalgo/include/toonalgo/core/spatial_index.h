@@ -48,6 +48,8 @@ public:
 private:
     struct SegmentRef { int stroke; int segment; };
     void visitCell(int cx, int cy, const Vec2& p, NearestHit& best) const;
+    // The cells (inclusive, clipped to the grid) of the box around the disc of `radius` about p.
+    void cellsOfDisc(const Vec2& p, double radius, int& x0, int& y0, int& x1, int& y1) const;
     // Writes segment seg's closest point to p into `hit` when it is closer than `limit` px.
     bool closerOnSegment(int seg, const Vec2& p, double limit, NearestHit& hit) const;
 
