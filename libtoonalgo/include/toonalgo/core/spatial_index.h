@@ -32,12 +32,24 @@ public:
     // The same into `out` (cleared first), so a loop over many points reuses one buffer.
     void within(const Vec2& p, double radius, std::vector<NearestHit>& out) const;
 
+    // Ids of every segment that may come within `radius` px of p (each once, ascending; a superset: the
+    // segments of the cells the disc's box meets), for callers that share one candidate list among many
+    // nearby queries (the hybrid's per-tile mapping).
+    void segmentsNear(const Vec2& p, double radius, std::vector<int>& ids) const;
+    // Segment `id` (0 … segmentCount()): its ends, px, and which stroke and segment of the graph it is.
+    const Vec2& segmentStart(int id) const { return segA_[id]; }
+    const Vec2& segmentEnd(int id) const { return segB_[id]; }
+    int segmentStroke(int id) const { return refs_[id].stroke; }
+    int segmentInStroke(int id) const { return refs_[id].segment; }
+
     double cellSize() const { return cell_; }
     int segmentCount() const { return static_cast<int>(segA_.size()); }
 
 private:
     struct SegmentRef { int stroke; int segment; };
     void visitCell(int cx, int cy, const Vec2& p, NearestHit& best) const;
+    // The cells (inclusive, clipped to the grid) of the box around the disc of `radius` about p.
+    void cellsOfDisc(const Vec2& p, double radius, int& x0, int& y0, int& x1, int& y1) const;
     // Writes segment seg's closest point to p into `hit` when it is closer than `limit` px.
     bool closerOnSegment(int seg, const Vec2& p, double limit, NearestHit& hit) const;
 
