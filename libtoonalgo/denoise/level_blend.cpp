@@ -88,14 +88,7 @@ StrokeGraph levelFrame(const StrokeTracks& tracks, double level, const LevelBlen
         const bool shown = uniform || pair ? t >= tr.shownFrom && (t < tr.shownTo || (tr.shownTo >= 1 && t >= 1))
                                            : (tr.second < 0 ? L < tr.shownTo : L >= tr.shownFrom);
         if (!shown || tr.start.size() < 2) continue;
-        Stroke s;
-        s.points = spiralBlend(tr.start, tr.end, t);
-        s.width.resize(s.points.size());
-        for (size_t k = 0; k < s.points.size(); ++k) s.width[k] = (1 - t) * tr.widthStart[k] + t * tr.widthEnd[k];
-        s.closed = tr.closed;
-        s.color = tr.color;
-        s.label = tr.label;
-        strokes.push_back(std::move(s));
+        strokes.push_back(trackStrokeAt(tr, t));
     }
     return graphFromStrokes(std::move(strokes), canvasWidth, canvasHeight, 1e-9);
 }

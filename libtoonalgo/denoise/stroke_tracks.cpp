@@ -326,6 +326,20 @@ StrokeTracks buildTracks(const StrokeGraph& f1, const StrokeGraph& f2, const Mot
     return out;
 }
 
+Stroke trackStrokeAt(const StrokeTrack& tr, double t, Vec2 bulge)
+{
+    Stroke s;
+    s.points = spiralBlend(tr.start, tr.end, t);
+    if (bulge != Vec2::Zero())
+        for (Vec2& p : s.points) p += t * (1 - t) * bulge;
+    s.width.resize(s.points.size());
+    for (size_t k = 0; k < s.points.size(); ++k) s.width[k] = (1 - t) * tr.widthStart[k] + t * tr.widthEnd[k];
+    s.closed = tr.closed;
+    s.color = tr.color;
+    s.label = tr.label;
+    return s;
+}
+
 StrokeGraph trackFrame(const StrokeTracks& tracks, double t, double canvasWidth, double canvasHeight, const std::vector<Vec2>* bulges)
 {
     std::vector<Stroke> strokes;
@@ -333,16 +347,7 @@ StrokeGraph trackFrame(const StrokeTracks& tracks, double t, double canvasWidth,
         const StrokeTrack& tr = tracks.tracks[i];
         const bool shown = t >= tr.shownFrom && (t < tr.shownTo || (tr.shownTo >= 1 && t >= 1));
         if (!shown || tr.start.size() < 2) continue;
-        Stroke s;
-        s.points = spiralBlend(tr.start, tr.end, t);
-        if (bulges && i < bulges->size())
-            for (Vec2& p : s.points) p += t * (1 - t) * (*bulges)[i];
-        s.width.resize(s.points.size());
-        for (size_t k = 0; k < s.points.size(); ++k) s.width[k] = (1 - t) * tr.widthStart[k] + t * tr.widthEnd[k];
-        s.closed = tr.closed;
-        s.color = tr.color;
-        s.label = tr.label;
-        strokes.push_back(std::move(s));
+        strokes.push_back(trackStrokeAt(tr, t, bulges && i < bulges->size() ? (*bulges)[i] : Vec2(Vec2::Zero())));
     }
     return graphFromStrokes(std::move(strokes), canvasWidth, canvasHeight, 1e-9);
 }

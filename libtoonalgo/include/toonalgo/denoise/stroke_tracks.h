@@ -51,6 +51,10 @@ struct StrokeTracks {
 StrokeTracks buildTracks(const StrokeGraph& first, const StrokeGraph& second, const MotionField& motion,
                          const TrackParams& params = {});
 
+// One track's stroke at t ∈ [0, 1] along its spiral (widths blended linearly), moved by `bulge` (px)
+// × t(1 − t) besides; colour, label and closedness from the track.
+Stroke trackStrokeAt(const StrokeTrack& track, double t, Vec2 bulge = Vec2::Zero());
+
 // The frame at t ∈ [0, 1]: the shown tracks, each along its spiral; with `bulges` (one per track, px),
 // track i moved by t(1 − t)·bulges[i] besides (pathBulges).
 StrokeGraph trackFrame(const StrokeTracks& tracks, double t, double canvasWidth, double canvasHeight,
