@@ -14,7 +14,8 @@ namespace toonalgo {
 
 // How the bands meet. `Simulated` is the seed's motion (δt steps, the stopping rule tested among 1-px
 // neighbours every step) and the default. `Rays` computes each pixel's stop from the others' straight
-// motion (walking its ray once per round over the pixel grid): 40 % less clustering time, but it misses
+// motion (walking its ray once per round over the pixel grid): 40 % less clustering time than the
+// simulation took before it kept moving and resting points apart (not re-measured since), but it misses
 // opposing pixels that cross its path from the side, and bench_vectorize widths measures it worse on
 // junctions of lines wider than 6 px (manuals/vectorization.md).
 enum class ClusteringMethod { Simulated, Rays };
