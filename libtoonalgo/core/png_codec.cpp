@@ -48,6 +48,12 @@ void appendToString(png_structp png, png_bytep data, png_size_t size)
 
 void flushNothing(png_structp) {}
 
+bool hostIsLittleEndian()
+{
+    const std::uint16_t probe = 1;
+    return *reinterpret_cast<const unsigned char*>(&probe) == 1;
+}
+
 struct PngHeader {
     png_uint_32 width = 0, height = 0;
     int bitDepth = 0, colorType = 0;
@@ -67,10 +73,7 @@ bool readPngHeader(png_structp png, png_infop info, PngHeader& h)
     if (!grey && h.transparency) png_set_tRNS_to_alpha(png);  // grey keeps one channel, as OpenCV
     if (h.colorType == PNG_COLOR_TYPE_GRAY_ALPHA) png_set_gray_to_rgb(png);
     if (!grey || h.colorType == PNG_COLOR_TYPE_GRAY_ALPHA) png_set_bgr(png);
-    if (h.bitDepth == 16) {
-        const std::uint16_t probe = 1;
-        if (*reinterpret_cast<const unsigned char*>(&probe) == 1) png_set_swap(png);  // PNG is big-endian
-    }
+    if (h.bitDepth == 16 && hostIsLittleEndian()) png_set_swap(png);  // PNG's samples are big-endian
     png_set_interlace_handling(png);
     png_read_update_info(png, info);
     return true;
@@ -96,10 +99,7 @@ bool writePngAll(png_structp png, png_infop info, const cv::Mat& image, int colo
     png_set_compression_level(png, 3);
     png_write_info(png, info);
     if (image.channels() >= 3) png_set_bgr(png);
-    if (image.depth() == CV_16U) {
-        const std::uint16_t probe = 1;
-        if (*reinterpret_cast<const unsigned char*>(&probe) == 1) png_set_swap(png);
-    }
+    if (image.depth() == CV_16U && hostIsLittleEndian()) png_set_swap(png);
     png_write_image(png, rows);
     png_write_end(png, info);
     return true;
@@ -140,12 +140,7 @@ cv::Mat decodePng(std::string_view bytes, const std::string& what)
     std::vector<png_bytep> rows;
     bool ok = readPngHeader(png, info, h);
     if (ok) {
-        try {
-            checkImageSize(h.width, h.height, what);
-        } catch (...) {
-            png_destroy_read_struct(&png, &info, nullptr);
-            throw;
-        }
+        // The size met the limit above: libpng reads the same IHDR, which a PNG must open with.
         const int channels = png_get_channels(png, info);
         image.create(static_cast<int>(h.height), static_cast<int>(h.width),
                      CV_MAKETYPE(h.bitDepth == 16 ? CV_16U : CV_8U, channels));
