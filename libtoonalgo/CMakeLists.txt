@@ -37,12 +37,15 @@ add_library(toonalgo STATIC
     hybrid/splat_mapping.cpp
     hybrid/stroke_boundary.cpp
     hybrid/textured_drawings.cpp
+    inbetween/composite_frames.cpp
     inbetween/composite_interpolation.cpp
     inbetween/coverage.cpp
     inbetween/global_motion.cpp
     inbetween/guide_geometry.cpp
     inbetween/guide_strokes.cpp
+    inbetween/loop_alignment.cpp
     inbetween/session.cpp
+    inbetween/session_guides.cpp
     inbetween/stroke_guard.cpp
     inbetween/stroke_matching.cpp
     render/raster.cpp

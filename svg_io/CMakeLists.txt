@@ -8,6 +8,8 @@ add_library(toonalgo_io STATIC
     src/svg_css.cpp
     src/svg_path.cpp
     src/svg_read.cpp
+    src/svg_shapes.cpp
+    src/svg_values.cpp
     src/svg_write.cpp
 )
 add_library(ToonAlgo::io ALIAS toonalgo_io)

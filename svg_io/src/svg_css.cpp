@@ -1,5 +1,6 @@
 // CSS in SVG <style> elements (see svg_css.h).
 #include "svg_css.h"
+#include "svg_values.h"
 
 #include <algorithm>
 #include <cctype>
@@ -9,14 +10,6 @@
 
 namespace toonalgo::detail {
 namespace {
-
-std::string trim(std::string_view s)
-{
-    size_t b = 0, e = s.size();
-    while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
-    while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1]))) --e;
-    return std::string(s.substr(b, e - b));
-}
 
 std::string lower(std::string s)
 {
@@ -42,12 +35,6 @@ std::string withoutComments(std::string_view css)
 }
 
 bool isNameChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || static_cast<unsigned char>(c) >= 0x80 || c == '\\'; }
-
-std::string localName(const char* name)
-{
-    const char* colon = std::strrchr(name, ':');
-    return colon ? colon + 1 : name;
-}
 
 // One selector of a group; Never parts for what is not supported.
 StyleSheet::Selector parseSelector(const std::string& text)

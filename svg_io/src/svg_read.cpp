@@ -5,6 +5,8 @@
 #include "number_format.h"
 #include "svg_css.h"
 #include "svg_path.h"
+#include "svg_shapes.h"
+#include "svg_values.h"
 #include "toonalgo/core/build_nodes.h"
 #include "toonalgo/core/color.h"
 #include "toonalgo/core/error.h"
@@ -28,114 +30,13 @@ namespace {
 using detail::FlatSubpath;
 using Affine = Eigen::Affine2d;
 
-std::string localName(const char* name)
-{
-    const char* colon = std::strrchr(name, ':');
-    return colon ? colon + 1 : name;
-}
-
-std::string trim(std::string s)
-{
-    const auto notSpace = [](unsigned char c) { return !std::isspace(c); };
-    s.erase(s.begin(), std::find_if(s.begin(), s.end(), notSpace));
-    s.erase(std::find_if(s.rbegin(), s.rend(), notSpace).base(), s.end());
-    return s;
-}
-
-// Numbers separated by whitespace and/or commas ("points", "viewBox", data-toonalgo-* arrays).
-std::vector<double> numberList(const std::string& text, const std::string& what)
-{
-    std::vector<double> out;
-    const char* p = text.c_str();
-    while (*p) {
-        while (*p && (std::isspace(static_cast<unsigned char>(*p)) || *p == ',')) ++p;
-        if (!*p) break;
-        char* end = nullptr;
-        const double v = std::strtod(p, &end);
-        if (end == p || !std::isfinite(v)) throw Error(what + ": '" + text.substr(0, 40) + "' is not a list of numbers");
-        out.push_back(v);
-        p = end;
-    }
-    return out;
-}
-
-// A CSS length in px (user units). percentBase: what 100% means.
-std::optional<double> parseLength(const std::string& raw, double dpi, double percentBase)
-{
-    const std::string s = trim(raw);
-    if (s.empty()) return std::nullopt;
-    char* end = nullptr;
-    const double v = std::strtod(s.c_str(), &end);
-    if (end == s.c_str() || !std::isfinite(v)) return std::nullopt;
-    std::string unit = trim(end);
-    std::transform(unit.begin(), unit.end(), unit.begin(), [](unsigned char c) { return std::tolower(c); });
-    if (unit.empty() || unit == "px") return v;
-    if (unit == "pt") return v * dpi / 72.0;
-    if (unit == "pc") return v * dpi / 6.0;
-    if (unit == "in") return v * dpi;
-    if (unit == "mm") return v * dpi / 25.4;
-    if (unit == "cm") return v * dpi / 2.54;
-    if (unit == "q") return v * dpi / 101.6;
-    if (unit == "em") return v * 16.0;
-    if (unit == "ex") return v * 8.0;
-    if (unit == "%") return v * percentBase / 100.0;
-    return std::nullopt;
-}
-
-// transform="matrix(…) translate(…) scale(…) rotate(a [cx cy]) skewX(a) skewY(a)", composed left to right.
-Affine parseTransform(const std::string& text)
-{
-    Affine result = Affine::Identity();
-    size_t pos = 0;
-    while (true) {
-        while (pos < text.size() && (std::isspace(static_cast<unsigned char>(text[pos])) || text[pos] == ',')) ++pos;
-        if (pos >= text.size()) break;
-        const size_t open = text.find('(', pos);
-        const size_t close = text.find(')', pos);
-        if (open == std::string::npos || close == std::string::npos || close < open)
-            throw Error("malformed transform '" + text + "'");
-        const std::string name = trim(text.substr(pos, open - pos));
-        const std::vector<double> a = numberList(text.substr(open + 1, close - open - 1), "transform");
-        Affine t = Affine::Identity();
-        auto need = [&](size_t lo, size_t hi) {
-            if (a.size() < lo || a.size() > hi) throw Error("malformed transform '" + text + "': " + name + " takes " + std::to_string(lo) + (lo == hi ? "" : "–" + std::to_string(hi)) + " numbers");
-        };
-        if (name == "matrix") {
-            need(6, 6);
-            t.matrix() << a[0], a[2], a[4], a[1], a[3], a[5], 0, 0, 1;
-        } else if (name == "translate") {
-            need(1, 2);
-            t.translate(Eigen::Vector2d(a[0], a.size() > 1 ? a[1] : 0.0));
-        } else if (name == "scale") {
-            need(1, 2);
-            t.scale(Eigen::Vector2d(a[0], a.size() > 1 ? a[1] : a[0]));
-        } else if (name == "rotate") {
-            if (a.size() != 1 && a.size() != 3) throw Error("malformed transform '" + text + "': rotate takes 1 or 3 numbers");
-            const Eigen::Vector2d c = a.size() == 3 ? Eigen::Vector2d(a[1], a[2]) : Eigen::Vector2d(0, 0);
-            t.translate(c);
-            t.rotate(a[0] * M_PI / 180.0);
-            t.translate(-c);
-        } else if (name == "skewX") {
-            need(1, 1);
-            t.matrix()(0, 1) = std::tan(a[0] * M_PI / 180.0);
-        } else if (name == "skewY") {
-            need(1, 1);
-            t.matrix()(1, 0) = std::tan(a[0] * M_PI / 180.0);
-        } else {
-            throw Error("malformed transform '" + text + "': unknown '" + name + "'");
-        }
-        result = result * t;
-        pos = close + 1;
-    }
-    return result;
-}
-
-// Largest stretch of the linear part (so a tolerance in px maps to user units conservatively).
-double maxScale(const Affine& a)
-{
-    Eigen::JacobiSVD<Eigen::Matrix2d> svd(a.linear());
-    return std::max(svd.singularValues()(0), 1e-12);
-}
+using detail::localName;
+using detail::maxScale;
+using detail::numberList;
+using detail::parseLength;
+using detail::parseTransform;
+using detail::shapeSubpaths;
+using detail::trim;
 
 struct Style {
     Affine ctm = Affine::Identity();
@@ -431,14 +332,7 @@ private:
         active_.erase(href);
     }
 
-    double length(const pugi::xml_node& el, const char* name, double base = 0.0) const
-    {
-        const pugi::xml_attribute a = el.attribute(name);
-        if (!a) return 0.0;
-        const auto v = parseLength(a.value(), opt_.dpi, base);
-        if (!v) throw Error("malformed SVG: <" + std::string(el.name()) + "> " + name + "='" + a.value() + "' is not a length");
-        return *v;
-    }
+    double length(const pugi::xml_node& el, const char* name, double base = 0.0) const { return detail::attributeLength(el, name, opt_.dpi, base); }
 
     void shape(const pugi::xml_node& el, const std::string& name, const Style& st)
     {
@@ -455,37 +349,12 @@ private:
             return;
         }
         const double tol = opt_.tolerance / maxScale(st.ctm);
-        std::vector<FlatSubpath> subpaths;
-        if (name == "path") {
-            try {
-                subpaths = detail::flattenPathData(el.attribute("d").as_string(), tol);
-            } catch (const Error& e) {
-                const std::string id = el.attribute("id").as_string();
-                throw Error(std::string(e.what()) + (id.empty() ? "" : " (path id '" + id + "')"));
-            }
-        } else if (name == "line") {
-            subpaths.push_back({{Vec2(length(el, "x1", width_), length(el, "y1", height_)),
-                                 Vec2(length(el, "x2", width_), length(el, "y2", height_))}, false});
-        } else if (name == "polyline" || name == "polygon") {
-            const std::vector<double> v = numberList(el.attribute("points").as_string(), "<" + name + "> points");
-            FlatSubpath sp;
-            for (size_t i = 0; i + 1 < v.size(); i += 2) sp.points.emplace_back(v[i], v[i + 1]);
-            sp.closed = name == "polygon";
-            if (sp.closed && sp.points.size() > 1 && (sp.points.back() - sp.points.front()).norm() < 1e-12) sp.points.pop_back();
-            subpaths.push_back(std::move(sp));
-        } else if (name == "rect") {
-            subpaths.push_back(rect(el, tol));
-        } else if (name == "circle") {
-            const double r = length(el, "r", width_);
-            if (r > 0) subpaths.push_back({detail::flattenEllipse(Vec2(length(el, "cx", width_), length(el, "cy", height_)), r, r, tol), true});
-        } else if (name == "ellipse") {
-            const double rx = length(el, "rx", width_), ry = length(el, "ry", height_);
-            if (rx > 0 && ry > 0)
-                subpaths.push_back({detail::flattenEllipse(Vec2(length(el, "cx", width_), length(el, "cy", height_)), rx, ry, tol), true});
-        } else {
+        const auto flat = shapeSubpaths(el, name, {width_, height_, opt_.dpi}, tol);
+        if (!flat) {
             ++report_->skipped["<" + name + ">"];
             return;  // unknown element: ignored
         }
+        const std::vector<FlatSubpath>& subpaths = *flat;
 
         const double widthScale = std::sqrt(std::abs(st.ctm.linear().determinant()));
         const Rgba paint = st.strokeCurrent ? st.color : st.stroke;
@@ -529,38 +398,6 @@ private:
                 loose_.push_back(makeStroke(sp));
                 readProperties(loose_.back().stroke);
             }
-    }
-
-    FlatSubpath rect(const pugi::xml_node& el, double tol) const
-    {
-        const double x = length(el, "x", width_), y = length(el, "y", height_);
-        const double w = length(el, "width", width_), h = length(el, "height", height_);
-        if (w <= 0 || h <= 0) return {};
-        double rx = length(el, "rx", width_), ry = length(el, "ry", height_);
-        if (!el.attribute("rx")) rx = ry;
-        if (!el.attribute("ry")) ry = rx;
-        rx = std::min(std::max(rx, 0.0), w / 2);
-        ry = std::min(std::max(ry, 0.0), h / 2);
-        FlatSubpath sp;
-        sp.closed = true;
-        if (rx <= 0 || ry <= 0) {
-            sp.points = {Vec2(x, y), Vec2(x + w, y), Vec2(x + w, y + h), Vec2(x, y + h)};
-            return sp;
-        }
-        Polyline& p = sp.points;
-        p.emplace_back(x + rx, y);
-        p.emplace_back(x + w - rx, y);
-        detail::flattenArc(p.back(), rx, ry, 0, false, true, Vec2(x + w, y + ry), tol, p);
-        p.emplace_back(x + w, y + h - ry);
-        detail::flattenArc(p.back(), rx, ry, 0, false, true, Vec2(x + w - rx, y + h), tol, p);
-        p.emplace_back(x + rx, y + h);
-        detail::flattenArc(p.back(), rx, ry, 0, false, true, Vec2(x, y + h - ry), tol, p);
-        p.emplace_back(x, y + ry);
-        detail::flattenArc(p.back(), rx, ry, 0, false, true, Vec2(x + rx, y), tol, p);
-        p.pop_back();  // back at the start
-        // Drop repeated vertices where a corner arc meets a straight side of zero length.
-        p.erase(std::unique(p.begin(), p.end(), [](const Vec2& a, const Vec2& b) { return (a - b).norm() < 1e-12; }), p.end());
-        return sp;
     }
 
     // Exact per-vertex data written by writeSvg (svg_write.cpp).
