@@ -5,7 +5,7 @@ target_compile_definitions(bench_foundation PRIVATE TOONALGO_SAMPLES_DIR="${PROJ
 target_link_libraries(bench_foundation PRIVATE toonalgo toonalgo_io)
 add_executable(bench_segment bench_segment.cpp segment_families.cpp segment_sweep.cpp)
 target_link_libraries(bench_segment PRIVATE toonalgo toonalgo_io nlohmann_json::nlohmann_json)
-add_executable(bench_inbetween bench_inbetween.cpp)
+add_executable(bench_inbetween bench_inbetween.cpp inbetween_pairs.cpp inbetween_motions.cpp inbetween_hard.cpp)
 target_link_libraries(bench_inbetween PRIVATE toonalgo toonalgo_io)
 add_executable(bench_denoise bench_denoise.cpp denoise_families.cpp)
 target_link_libraries(bench_denoise PRIVATE toonalgo toonalgo_io)
