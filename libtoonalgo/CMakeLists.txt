@@ -53,6 +53,7 @@ add_library(toonalgo STATIC
     segment/scribble_params.cpp
     segment/segments.cpp
     segment/smart_scribbles.cpp
+    segment/stroke_groups.cpp
     vectorize/base_centerlines.cpp
     vectorize/filled_areas.cpp
     vectorize/gradient_clustering.cpp

@@ -7,6 +7,7 @@
 #include "toonalgo/core/point_kdtree.h"
 #include "toonalgo/segment/binary_cut.h"
 #include "toonalgo/segment/multilabel_cut.h"
+#include "toonalgo/segment/stroke_groups.h"
 
 
 #include <algorithm>
@@ -39,6 +40,40 @@ struct SmartScribbles::Impl {
     std::map<int, Scribble> scribbles;
     int nextHandle = 0;
 
+    // Containment (stroke_groups.h): each stroke of a chain lying inside a closed outline — a hatching block, a
+    // detail — is tied to that outline, in proportion to its length and the share of it inside, so a block
+    // with no scribble of its own takes its outline's label rather than that of a scribble passing over it.
+    void addContainmentTies(const StrokeGraph& drawing)
+    {
+        std::vector<int> first(strokeCount, -1), last(strokeCount, -1);
+        for (size_t i = 0; i < segments.size(); ++i) {
+            const int s = segments[i].stroke;
+            if (first[s] < 0) first[s] = static_cast<int>(i);
+            last[s] = static_cast<int>(i);
+        }
+        std::vector<StrokeTiming> timing(strokeCount);
+        for (int s = 0; s < strokeCount; ++s)
+            if (first[s] >= 0) timing[s] = {segments[first[s]].time, segments[last[s]].time};
+        GroupOptions go;
+        go.chainGap = p.chainGap;
+        go.closeGap = p.closeGap;
+        go.jump = p.sessionJump;
+        const StrokeGroups groups = groupStrokes(drawing, timing, go);
+        for (size_t x = 0; x < groups.chains.size(); ++x) {
+            const int c = groups.containerOf[x];
+            if (c < 0) continue;
+            int outline = -1;  // the outline's longest stroke
+            for (int s : groups.chains[c].strokes)
+                if (first[s] >= 0 && (outline < 0 || last[s] - first[s] > last[outline] - first[outline])) outline = s;
+            if (outline < 0) continue;
+            for (int s : groups.chains[x].strokes) {
+                if (first[s] < 0) continue;
+                const double w = p.containWeight * (last[s] - first[s] + 1) * groups.insideShare[x] / 3;
+                for (double f : {1.0 / 6, 0.5, 5.0 / 6})
+                    edges.push_back({first[s] + static_cast<int>(f * (last[s] - first[s])), first[outline] + static_cast<int>(f * (last[outline] - first[outline])), w});
+            }
+        }
+    }
     // The tie between the end of a stroke and the start of the next one drawn: the pen's travel and pause.
     double orderTie(const Segment& a, const Segment& b) const
     {
@@ -61,7 +96,7 @@ SmartScribbles::SmartScribbles(const StrokeGraph& drawing, ScribbleParams params
 {
     if (artboard <= 0) artboard = std::max({drawing.canvasWidth, drawing.canvasHeight, 1.0});
     d_->scale = artboard / params.referenceArtboard;
-    for (double* px : {&params.sigmaProxSmooth, &params.sigmaProxLocal, &params.sigmaProxGlobal, &params.segmentLength, &params.sigmaCentroid, &params.sigmaOrderTie})
+    for (double* px : {&params.sigmaProxSmooth, &params.sigmaProxLocal, &params.sigmaProxGlobal, &params.segmentLength, &params.sigmaCentroid, &params.sigmaOrderTie, &params.chainGap, &params.closeGap})
         *px *= d_->scale;
     if (params.sigmaProxLocal > params.sigmaProxGlobal) std::swap(params.sigmaProxLocal, params.sigmaProxGlobal);
     d_->p = params;
@@ -172,6 +207,7 @@ SmartScribbles::SmartScribbles(const StrokeGraph& drawing, ScribbleParams params
                     d_->edges.push_back({x.first + static_cast<int>(f * (x.last - x.first)), y.first + static_cast<int>(f * (y.last - y.first)), w});
             }
     }
+    if (params.containWeight > 0) d_->addContainmentTies(drawing);
     d_->graph = std::make_unique<CutGraph>(static_cast<int>(n), d_->edges);
     reportProgress(progress, 1.0, "neighbourhood");
 }

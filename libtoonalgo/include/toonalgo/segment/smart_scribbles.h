@@ -76,6 +76,11 @@ struct ScribbleParams {
                                // the covered share = Σ len·A/peak over the stroke's segments / its length (0: off)
     int expansionCycles = 0;   // > 0: α-expansion (Boykov–Veksler–Zabih) for at most this many cycles over the
                                // labels instead of the seed's successive binary cuts (5.3.2, 0)
+    double containWeight = 0;  // > 0: every stroke of a chain lying inside a closed outline (stroke_groups.h) is tied to
+                               // that outline with containWeight × its segment count × the share inside (0: off)
+    double chainGap = 12;      // px: pen chains (stroke_groups.h): a stroke continuing the previous one starts this close
+    double closeGap = 20;      // px: a pen chain is closed when its end comes back this close to its first quarter
+    double sessionJump = 3000; // ms: the shortest pause that starts a new drawing session (and ≥ 6 × the median pause)
     double fallback = 0;       // affinity floor f·σ_g/(σ_g + d) to each label's nearest scribble (d px):
                                // strokes no scribble reaches take the label of the nearest one
 

@@ -1,0 +1,148 @@
+// Pen chains, drawing sessions and containment (stroke_groups.h).
+#include "toonalgo/segment/stroke_groups.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace toonalgo {
+namespace {
+
+constexpr size_t kPolygonSamples = 96;
+
+// Crossing-number test against a closed polygon.
+bool inside(const std::vector<Vec2>& poly, const Vec2& q)
+{
+    bool in = false;
+    for (size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+        const Vec2 &a = poly[i], &b = poly[j];
+        if ((a.y() > q.y()) != (b.y() > q.y()) && q.x() < (b.x() - a.x()) * (q.y() - a.y()) / (b.y() - a.y()) + a.x()) in = !in;
+    }
+    return in;
+}
+
+double shoelace(const std::vector<Vec2>& poly)
+{
+    double a = 0;
+    for (size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) a += poly[j].x() * poly[i].y() - poly[i].x() * poly[j].y();
+    return 0.5 * std::abs(a);
+}
+
+}  // namespace
+
+StrokeGroups groupStrokes(const StrokeGraph& g, const std::vector<StrokeTiming>& timing, const GroupOptions& opt)
+{
+    const int n = g.strokeCount();
+    StrokeGroups out;
+    out.chainOf.assign(n, -1);
+    std::vector<int> order(n);
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return timing[a].start < timing[b].start; });
+
+    // Sessions: a pause far longer than the drawing's usual one (robust: the median) starts a new one.
+    std::vector<double> pauses;
+    for (size_t k = 1; k < order.size(); ++k) pauses.push_back(std::max(0.0, timing[order[k]].start - timing[order[k - 1]].end));
+    double jump = opt.jump;
+    if (!pauses.empty()) {
+        std::vector<double> p = pauses;
+        std::nth_element(p.begin(), p.begin() + static_cast<std::ptrdiff_t>(p.size() / 2), p.end());
+        jump = std::max(jump, opt.jumpFactor * p[p.size() / 2]);
+    }
+
+    // Pen chains: the next stroke drawn starts where this one ended, after a short pause.
+    int session = 0;
+    for (size_t k = 0; k < order.size(); ++k) {
+        const int s = order[k];
+        if (g.stroke(s).size() < 1) continue;
+        const double pause = k ? pauses[k - 1] : 0.0;
+        if (k && pause >= jump) ++session;
+        bool continues = false;
+        if (k && !out.chains.empty() && out.chains.back().session == session) {
+            const int prev = order[k - 1];
+            continues = out.chainOf[prev] == static_cast<int>(out.chains.size()) - 1 && !g.stroke(prev).closed && !g.stroke(s).closed &&
+                        pause <= opt.chainPause && (g.stroke(s).points.front() - g.stroke(prev).points.back()).norm() <= opt.chainGap;
+        }
+        if (!continues) {
+            out.chains.emplace_back();
+            out.chains.back().session = session;
+            out.chains.back().start = timing[s].start;
+        }
+        out.chains.back().strokes.push_back(s);
+        out.chains.back().end = timing[s].end;
+        out.chainOf[s] = static_cast<int>(out.chains.size()) - 1;
+    }
+
+    for (PenChain& c : out.chains) {
+        std::vector<Vec2> pts;
+        for (int s : c.strokes) pts.insert(pts.end(), g.stroke(s).points.begin(), g.stroke(s).points.end());
+        const size_t step = std::max<size_t>(1, (pts.size() + kPolygonSamples - 1) / kPolygonSamples);
+        for (size_t i = 0; i < pts.size(); i += step) c.polygon.push_back(pts[i]);
+        if (c.polygon.back() != pts.back()) c.polygon.push_back(pts.back());
+        c.lo = c.hi = c.polygon.front();
+        Vec2 sum(0, 0);
+        for (const Vec2& q : c.polygon) {
+            c.lo = c.lo.cwiseMin(q);
+            c.hi = c.hi.cwiseMax(q);
+            sum += q;
+        }
+        c.centroid = sum / static_cast<double>(c.polygon.size());
+        // Closed: one closed stroke, or the chain's end comes back to its first quarter (a loop with overshoot).
+        c.closed = c.strokes.size() == 1 && g.stroke(c.strokes[0]).closed;
+        const size_t quarter = std::max<size_t>(1, pts.size() / 4);
+        if (!c.closed && pts.size() >= 8 && (c.hi - c.lo).norm() > 3 * opt.closeGap)
+            for (size_t i = 0; i < quarter && !c.closed; ++i) c.closed = (pts[i] - pts.back()).norm() <= opt.closeGap;
+        if (c.closed) c.area = shoelace(c.polygon);
+    }
+
+    // Containment.
+    const int m = static_cast<int>(out.chains.size());
+    out.containerOf.assign(m, -1);
+    out.insideShare.assign(m, 0.0);
+    std::vector<int> closed;
+    for (int i = 0; i < m; ++i)
+        if (out.chains[i].closed && out.chains[i].area > 0) closed.push_back(i);
+    for (int x = 0; x < m; ++x) {
+        const PenChain& X = out.chains[x];
+        auto share = [&](const PenChain& C) {
+            if (X.lo.x() > C.hi.x() || X.lo.y() > C.hi.y() || X.hi.x() < C.lo.x() || X.hi.y() < C.lo.y()) return 0.0;
+            if (X.closed && X.area >= opt.innerArea * C.area) return 0.0;
+            int in = 0, all = 0;
+            const size_t step = std::max<size_t>(1, X.polygon.size() / 12);
+            for (size_t i = 0; i < X.polygon.size(); i += step, ++all) in += inside(C.polygon, X.polygon[i]);
+            return all ? static_cast<double>(in) / all : 0.0;
+        };
+        int best = -1;
+        double bestShare = 0;
+        // The most recent enclosing outline drawn before X in its session.
+        for (auto it = closed.rbegin(); it != closed.rend(); ++it) {
+            const PenChain& C = out.chains[*it];
+            if (*it >= x || C.session != X.session) continue;
+            const double f = share(C);
+            if (f >= opt.enclosedShare) {
+                best = *it;
+                bestShare = f;
+                break;
+            }
+        }
+        // Otherwise (nothing in its session encloses it: a part finished at another moment): the enclosing
+        // outline of another session with the nearest centroid.
+        if (best < 0) {
+            double bestDistance = 1e300;
+            for (int c : closed) {
+                if (out.chains[c].session == X.session) continue;
+                const double f = share(out.chains[c]);
+                const double d = (out.chains[c].centroid - X.centroid).norm();
+                if (f >= opt.enclosedShare && d < bestDistance) {
+                    bestDistance = d;
+                    best = c;
+                    bestShare = f;
+                }
+            }
+        }
+        out.containerOf[x] = best;
+        out.insideShare[x] = bestShare;
+    }
+    return out;
+}
+
+}  // namespace toonalgo
