@@ -3,7 +3,7 @@ link_libraries(OpenCV::imgcodecs)  # benchmarks read and write their pictures wi
 add_executable(bench_foundation bench_foundation.cpp)
 target_compile_definitions(bench_foundation PRIVATE TOONALGO_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
 target_link_libraries(bench_foundation PRIVATE toonalgo toonalgo_io)
-add_executable(bench_segment bench_segment.cpp segment_families.cpp segment_sweep.cpp)
+add_executable(bench_segment bench_segment.cpp segment_families.cpp segment_sweep.cpp segment_groups.cpp)
 target_link_libraries(bench_segment PRIVATE toonalgo toonalgo_io nlohmann_json::nlohmann_json)
 add_executable(bench_inbetween bench_inbetween.cpp)
 target_link_libraries(bench_inbetween PRIVATE toonalgo toonalgo_io)

@@ -9,6 +9,8 @@
 //       generated hard families (segment_families.h): ours, --preset seed and nearest scribble, mean and worst
 //   bench_segment sweep [--drawings N] [--rounds R] [--plot OUT.png]
 //       single-parameter sweeps (Fig. 5.15) fitted on the dev half, reported on the test half
+//   bench_segment groups [--drawings N] [--half dev|test|all] [--sizes …] [--seed S]
+//       the containment cue alone: share of stroke length inside an outline and how often it is its own part's
 //   bench_segment picture FAMILY SEED OUT.png [--size S] [--param …]
 //       one generated drawing: truth, ours, --preset seed, nearest scribble
 //   bench_segment hanzi DIR [--max N]
@@ -380,6 +382,16 @@ int main(int argc, char** argv)
         }
         bench::onlyFamilies(option("--only", ""));
         return bench::families(sizes, std::stoi(option("--drawings", "10")), option("--half", "test"), ours);
+    }
+    if (mode == "groups") {
+        std::vector<double> sizes;
+        const std::string list = option("--sizes", "512,1024,2048");
+        for (size_t a = 0; a < list.size();) {
+            const size_t b = std::min(list.find(',', a), list.size());
+            sizes.push_back(std::stod(list.substr(a, b - a)));
+            a = b + 1;
+        }
+        return bench::groups(sizes, std::stoi(option("--drawings", "6")), option("--half", "dev"), ours, std::stoi(option("--seed", "-1")));
     }
     if (mode == "picture" && argc > 4) {
         for (bench::Family f : bench::allFamilies())

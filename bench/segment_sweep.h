@@ -19,6 +19,10 @@ int families(const std::vector<double>& sizes, int drawings, const std::string& 
 // Coordinate descent of single-parameter sweeps on the dev half; curves as a PNG at plotPath.
 int sweep(int drawings, int rounds, const std::string& plotPath, const ScribbleParams& start);
 
+// The containment cue on the families: share of stroke length with a container, and of it, the share whose
+// container is its own part (segment_groups.cpp); verboseSeed ≥ 0 lists that drawing's wrong containers.
+int groups(const std::vector<double>& sizes, int drawings, const std::string& half, const ScribbleParams& params, int verboseSeed);
+
 // One drawing of a family: truth, ours, --preset seed and nearest scribble side by side (PNG).
 int picture(Family f, double size, unsigned seed, const std::string& path, const ScribbleParams& ours);
 

@@ -8,6 +8,7 @@
 #include "toonalgo/segment/binary_cut.h"
 #include "toonalgo/segment/multilabel_cut.h"
 #include "toonalgo/segment/smart_scribbles.h"
+#include "toonalgo/segment/stroke_groups.h"
 
 #include "segment_families.h"
 
@@ -351,13 +352,12 @@ private Q_SLOTS:
     void generatedClutterEveryStrokeLabelled()
     {
         // Generated clutter (3–5 overlapping objects with hatching, each drawn before the next), one global
-        // scribble per part: every stroke gets a part's label (no background without locality). The default
-        // gets 0.488 against the baseline's 0.510 here (not met: the manual's diagnosis); the coverage term with
-        // the short order tie (options, not the default) does not lose on these drawings (0.492).
-        double ours = 0, nearest = 0, covered = 0;
-        ScribbleParams withCoverage = ScribbleParams::calibrated();
-        withCoverage.coverageFull = 0.15;
-        withCoverage.sigmaOrderTie = 250;
+        // scribble per part: every stroke gets a part's label (no background without locality), and the
+        // containment ties put the mean 0.05 above the nearest scribble. Without them (the third session's
+        // default) these drawings scored 0.488 against the baseline's 0.510.
+        double ours = 0, nearest = 0, without = 0;
+        ScribbleParams noContainment = ScribbleParams::calibrated();
+        noContainment.containWeight = 0;
         const int cases = 3;
         for (unsigned seed = 0; seed < cases; ++seed) {
             const bench::LabelledCase c = bench::makeCase(bench::Family::Clutter, 1024, 200 + seed);
@@ -368,32 +368,91 @@ private Q_SLOTS:
             QVERIFY(std::find(l.strokeLabel.begin(), l.strokeLabel.end(), 0) == l.strokeLabel.end());
             ours += bench::lengthAccuracy(c.drawing, strokeLabels(l), c.truth) / cases;
             nearest += bench::lengthAccuracy(c.drawing, bench::nearestScribbleLabels(c.drawing, c.scribbles), c.truth) / cases;
-            SmartScribbles cov(c.drawing, withCoverage);
-            for (const auto& [sc, label] : c.scribbles) cov.addScribble(sc, label);
-            covered += bench::lengthAccuracy(c.drawing, strokeLabels(cov.solve()), c.truth) / cases;
+            SmartScribbles old(c.drawing, noContainment);
+            for (const auto& [sc, label] : c.scribbles) old.addScribble(sc, label);
+            without += bench::lengthAccuracy(c.drawing, strokeLabels(old.solve()), c.truth) / cases;
         }
-        qInfo("clutter: ours %.3f, with coverage %.3f, nearest scribble %.3f", ours, covered, nearest);
-        QVERIFY2(covered >= ours, qPrintable(QString("%1 vs %2").arg(covered).arg(ours)));
+        qInfo("clutter: ours %.3f, without containment %.3f, nearest scribble %.3f", ours, without, nearest);
+        QVERIFY2(ours >= nearest + 0.05, qPrintable(QString("%1 vs %2").arg(ours).arg(nearest)));
+        QVERIFY(without < nearest + 0.05);
     }
 
     void hatchingStaysWithItsPartNotTheNextOneDrawn()
     {
         // Generated "simple" drawing (dev seed 0 at 2048 px): a box's hatching, drawn last of its part, was
-        // tied by drawing order to the next part's outline 400 px away (the default order tie's σ is the
-        // smoothness's, 683 px here) and goes with it (0.791, nearest scribble 1.000). With the short order tie
-        // (sigma_order_tie 250, not the default: it costs held-out drawings elsewhere) every part is right.
+        // tied by drawing order to the next part's outline 400 px away (the order tie's σ is the smoothness's,
+        // 683 px here) and went with it (0.791, nearest scribble 1.000). The hatching lies inside its box:
+        // the containment tie keeps it there (and the short order tie of the third session did too).
         const bench::LabelledCase c = bench::makeCase(bench::Family::Simple, 2048, 0);
         auto accuracy = [&](const ScribbleParams& p) {
             SmartScribbles solver(c.drawing, p);
             for (const auto& [sc, label] : c.scribbles) solver.addScribble(sc, label);
             return bench::lengthAccuracy(c.drawing, strokeLabels(solver.solve()), c.truth);
         };
-        ScribbleParams shortTie = ScribbleParams::calibrated();
+        ScribbleParams noContainment = ScribbleParams::calibrated(), shortTie = noContainment;
+        noContainment.containWeight = 0;
+        shortTie.containWeight = 0;
         shortTie.sigmaOrderTie = 250;
-        const double ours = accuracy(shortTie), before = accuracy(ScribbleParams::calibrated());
-        qInfo("simple 2048 px seed 0: ours %.3f, order tie as wide as the smoothness %.3f", ours, before);
+        const double ours = accuracy(ScribbleParams::calibrated()), before = accuracy(noContainment);
+        qInfo("simple 2048 px seed 0: ours %.3f, without containment %.3f", ours, before);
         QVERIFY(ours >= 0.99);
+        QVERIFY(accuracy(shortTie) >= 0.99);
         QVERIFY(before <= 0.9);
+    }
+
+    void containmentNamesTheOutlineDrawnLastOverAPlace()
+    {
+        // Two overlapping outlines, each a closed pass broken into two strokes, each followed by hatching inside
+        // it; A's hatching (x 330–390) lies inside A only, B's (x 470–530) inside both A and B. Then, after a
+        // 10 s pause, a detail inside both, nearer A's centre: a part finished at another moment (seed 5.5).
+        std::vector<Stroke> s;
+        std::vector<StrokeTiming> timing;
+        double t = 0;
+        auto add = [&](std::vector<Vec2> pts, double duration) {
+            Stroke st;
+            st.points = std::move(pts);
+            st.fillAttributes(2);
+            s.push_back(st);
+            timing.push_back({t, t + duration});
+            t += duration + 300;
+        };
+        auto outline = [&](double cx) {  // one pass: two halves, the second starting where the first ended
+            for (int half = 0; half < 2; ++half) {
+                std::vector<Vec2> pts;
+                for (int k = 0; k <= 90; ++k) {
+                    const double a = M_PI * (half + k / 90.0);
+                    pts.emplace_back(cx + 200 * std::cos(a), 600 + 200 * std::sin(a));
+                }
+                add(pts, 400);
+                t -= 250;  // a short pause between the halves
+            }
+        };
+        auto hatching = [&](double x0) {
+            for (int k = 0; k < 4; ++k) add({{x0 + 20 * k, 520}, {x0 + 20 * k, 600}, {x0 + 20 * k, 680}}, 200);
+        };
+        outline(400);  // strokes 0, 1
+        hatching(330);  // 2–5
+        outline(600);  // 6, 7
+        hatching(470);  // 8–11
+        t += 10000;
+        add({{440, 560}, {460, 600}, {440, 640}}, 200);  // 12
+        const StrokeGraph g = drawing(s);
+        GroupOptions opt;
+        const StrokeGroups groups = groupStrokes(g, timing, opt);
+        auto containerStrokes = [&](int stroke) {
+            const int c = groups.containerOf[groups.chainOf[stroke]];
+            return c < 0 ? std::vector<int>{} : groups.chains[c].strokes;
+        };
+        QCOMPARE(groups.chainOf[0], groups.chainOf[1]);
+        QVERIFY(groups.chains[groups.chainOf[0]].closed);
+        QVERIFY(std::abs(groups.chains[groups.chainOf[0]].area - M_PI * 200 * 200) < 0.01 * M_PI * 200 * 200);
+        QVERIFY(!groups.chains[groups.chainOf[2]].closed);
+        for (int k = 2; k <= 5; ++k) QCOMPARE(containerStrokes(k), (std::vector<int>{0, 1}));
+        for (int k = 8; k <= 11; ++k) QCOMPARE(containerStrokes(k), (std::vector<int>{6, 7}));  // inside A too
+        QCOMPARE(groups.containerOf[groups.chainOf[0]], -1);
+        QCOMPARE(groups.containerOf[groups.chainOf[6]], -1);  // an outline is no one's inner chain
+        QCOMPARE(groups.chains[groups.chainOf[12]].session, 1);
+        QCOMPARE(containerStrokes(12), (std::vector<int>{0, 1}));  // the most recent (B) would be wrong
     }
 
     void severalScribblesPerLabelBeatTheBaseline()

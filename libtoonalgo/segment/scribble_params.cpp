@@ -38,6 +38,12 @@ ScribbleParams ScribbleParams::calibrated()
     p.sigmaCentroid = 80;
     // Rough scribbles' directions over ±2 segments (dev half, 1024 + 2048 px: partial 0.964 → 1.000).
     p.scribbleDirectionWindow = 2;
+    // Containment (issue 13, fourth session; stroke_groups.h): an inner chain is tied to the outline it lies in.
+    // Dev half, 6 drawings a family and size: clutter 0.582 → 0.797, several 0.900 → 0.947, two-moments
+    // 0.604 → 0.784, simple 0.988 → 1.000 (the hatching drawn last no longer follows the next part); the weight
+    // saturates (0.1 … 1 measure the same), pen chains joined over 20 px gaps (12: fewer outlines closed at 512 px).
+    p.containWeight = 0.1;
+    p.chainGap = 20;
     // Not in the default (issue 13, third session; manuals/segmentation.md): coverage_full 0.15 and
     // sigma_order_tie 250 gain dev clutter (0.600 → 0.625) but on the held-out half put simple at 2048 px
     // below the nearest scribble (0.973 vs 1.000) and waiter's legs at 1024 px to 0.959; α-expansion

@@ -113,23 +113,27 @@ StrokeGroups groupStrokes(const StrokeGraph& g, const std::vector<StrokeTiming>&
         };
         int best = -1;
         double bestShare = 0;
-        // The most recent enclosing outline drawn before X in its session.
+        // The most recent outline (a closed chain inside no other) drawn before X in its session over X's box:
+        // X's container when it encloses X. An older outline is not looked at — the outline drawn last over a
+        // place is the part being drawn there (an inner chain of a later part is not the earlier part's).
         for (auto it = closed.rbegin(); it != closed.rend(); ++it) {
             const PenChain& C = out.chains[*it];
-            if (*it >= x || C.session != X.session) continue;
+            if (*it >= x || C.session != X.session || out.containerOf[*it] >= 0) continue;
+            if (X.lo.x() > C.hi.x() || X.lo.y() > C.hi.y() || X.hi.x() < C.lo.x() || X.hi.y() < C.lo.y()) continue;
+            if (X.closed && X.area >= opt.innerArea * C.area) continue;
             const double f = share(C);
             if (f >= opt.enclosedShare) {
                 best = *it;
                 bestShare = f;
-                break;
             }
+            break;
         }
         // Otherwise (nothing in its session encloses it: a part finished at another moment): the enclosing
         // outline of another session with the nearest centroid.
         if (best < 0) {
             double bestDistance = 1e300;
             for (int c : closed) {
-                if (out.chains[c].session == X.session) continue;
+                if (out.chains[c].session == X.session || out.containerOf[c] >= 0) continue;
                 const double f = share(out.chains[c]);
                 const double d = (out.chains[c].centroid - X.centroid).norm();
                 if (f >= opt.enclosedShare && d < bestDistance) {
