@@ -372,7 +372,7 @@ int main(int argc, char** argv)
             ours.set(kv.substr(0, eq), std::stod(kv.substr(eq + 1)));
         }
     oursParams = ours;
-    if (mode == "families") {
+    auto sizesOption = [&] {  // --sizes A,B,… (px)
         std::vector<double> sizes;
         const std::string list = option("--sizes", "512,1024,2048");
         for (size_t a = 0; a < list.size();) {
@@ -380,17 +380,15 @@ int main(int argc, char** argv)
             sizes.push_back(std::stod(list.substr(a, b - a)));
             a = b + 1;
         }
+        return sizes;
+    };
+    if (mode == "families") {
+        const std::vector<double> sizes = sizesOption();
         bench::onlyFamilies(option("--only", ""));
         return bench::families(sizes, std::stoi(option("--drawings", "10")), option("--half", "test"), ours);
     }
     if (mode == "groups") {
-        std::vector<double> sizes;
-        const std::string list = option("--sizes", "512,1024,2048");
-        for (size_t a = 0; a < list.size();) {
-            const size_t b = std::min(list.find(',', a), list.size());
-            sizes.push_back(std::stod(list.substr(a, b - a)));
-            a = b + 1;
-        }
+        const std::vector<double> sizes = sizesOption();
         return bench::groups(sizes, std::stoi(option("--drawings", "6")), option("--half", "dev"), ours, std::stoi(option("--seed", "-1")));
     }
     if (mode == "picture" && argc > 4) {

@@ -32,6 +32,7 @@ int groups(const std::vector<double>& sizes, int drawings, const std::string& ha
                 go.chainGap = params.chainGap * scale;
                 go.closeGap = params.closeGap * scale;
                 go.jump = params.sessionJump;
+                go.enclosedShare = params.containShare;
                 const StrokeGroups g = groupStrokes(c.drawing, timing, go);
                 for (size_t x = 0; x < g.chains.size(); ++x) {
                     if (static_cast<int>(seed) == verboseSeed)

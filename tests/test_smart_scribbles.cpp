@@ -400,6 +400,31 @@ private Q_SLOTS:
         QVERIFY(before <= 0.9);
     }
 
+    void twoMomentsBlocksOfDifferentOutlinesStayApart()
+    {
+        // Generated two-moments drawings (dev seeds at 2048 px; one part's details drawn after everything else):
+        // with the smoothness between inner strokes of different outlines weakened (contain_apart), two parts'
+        // hatching blocks side by side no longer go to one label; above the baseline and above containment alone.
+        double ours = 0, tiesOnly = 0, nearest = 0;
+        ScribbleParams noApart = ScribbleParams::calibrated();
+        noApart.containApart = 1;
+        const int cases = 3;
+        for (unsigned seed = 0; seed < cases; ++seed) {
+            const bench::LabelledCase c = bench::makeCase(bench::Family::TwoMoments, 2048, 2 * seed);
+            auto accuracy = [&](const ScribbleParams& p) {
+                SmartScribbles solver(c.drawing, p);
+                for (const auto& [sc, label] : c.scribbles) solver.addScribble(sc, label);
+                return bench::lengthAccuracy(c.drawing, strokeLabels(solver.solve()), c.truth);
+            };
+            ours += accuracy(ScribbleParams::calibrated()) / cases;
+            tiesOnly += accuracy(noApart) / cases;
+            nearest += bench::lengthAccuracy(c.drawing, bench::nearestScribbleLabels(c.drawing, c.scribbles), c.truth) / cases;
+        }
+        qInfo("two-moments 2048 px: ours %.3f, containment ties alone %.3f, nearest scribble %.3f", ours, tiesOnly, nearest);
+        QVERIFY(ours >= nearest + 0.1);
+        QVERIFY(ours > tiesOnly);
+    }
+
     void containmentNamesTheOutlineDrawnLastOverAPlace()
     {
         // Two overlapping outlines, each a closed pass broken into two strokes, each followed by hatching inside

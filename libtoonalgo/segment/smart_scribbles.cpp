@@ -58,7 +58,19 @@ struct SmartScribbles::Impl {
         go.chainGap = p.chainGap;
         go.closeGap = p.closeGap;
         go.jump = p.sessionJump;
+        go.enclosedShare = p.containShare;
         const StrokeGroups groups = groupStrokes(drawing, timing, go);
+        if (p.containApart < 1) {
+            // Inner strokes of different outlines are different parts: their smoothness ties are weakened.
+            auto outlineOf = [&](int segment) {
+                const int chain = groups.chainOf[segments[segment].stroke];
+                return chain < 0 ? -1 : groups.containerOf[chain];
+            };
+            for (CutEdge& e : edges) {
+                const int a = outlineOf(e.a), b = outlineOf(e.b);
+                if (a >= 0 && b >= 0 && a != b) e.weight *= p.containApart;
+            }
+        }
         for (size_t x = 0; x < groups.chains.size(); ++x) {
             const int c = groups.containerOf[x];
             if (c < 0) continue;

@@ -10,7 +10,8 @@
 //   V_ij = Π_g δ(g(i, j), σ_g) over prox, dir, curv, time when φ_i ≠ φ_j   (eq. 5.2, δ = exp(−g²/σ²), 5.3)
 //   D_i(l) = 1 − max_{r ∈ R(l)} A(i, r), A = δ'(prox)·δ(dir)·δ(curv_oriented)  (eq. 5.4, 5.5)
 //   δ'(prox) = exp(−prox²/σ_prox²) / σ_prox (locality control, eq. 5.6), A(i, b) = B (background).
-// ScribbleParams::seed() is that energy literally; the default normalises it (see ScribbleParams).
+// ScribbleParams::seed() is that energy literally; the default normalises it (see ScribbleParams) and adds
+// containment ties (stroke_groups.h): C_x·[φ_x ≠ φ_outline] from each inner stroke x to the outline it lies in.
 #pragma once
 
 #include "toonalgo/core/progress.h"
@@ -78,8 +79,11 @@ struct ScribbleParams {
                                // labels instead of the seed's successive binary cuts (5.3.2, 0)
     double containWeight = 0;  // > 0: every stroke of a chain lying inside a closed outline (stroke_groups.h) is tied to
                                // that outline with containWeight × its segment count × the share inside (0: off)
+    double containApart = 1;   // V_ij × this between inner strokes of different outlines (1: off): two parts' hatching
+                               // blocks side by side stay apart however alike their lines are
     double chainGap = 12;      // px: pen chains (stroke_groups.h): a stroke continuing the previous one starts this close
     double closeGap = 20;      // px: a pen chain is closed when its end comes back this close to its first quarter
+    double containShare = 0.6; // a chain lies inside an outline when at least this share of its samples do
     double sessionJump = 3000; // ms: the shortest pause that starts a new drawing session (and ≥ 6 × the median pause)
     double fallback = 0;       // affinity floor f·σ_g/(σ_g + d) to each label's nearest scribble (d px):
                                // strokes no scribble reaches take the label of the nearest one
