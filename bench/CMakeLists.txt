@@ -22,6 +22,8 @@ if(TOONALGO_XIMGPROC_INCLUDE AND TOONALGO_XIMGPROC_LIB)
 endif()
 add_executable(bench_hybrid bench_hybrid.cpp)
 target_link_libraries(bench_hybrid PRIVATE toonalgo)  # --figures writes the manual's pictures
+add_executable(bench_hybrid_areas bench_hybrid_areas.cpp)  # scale-axis centerlines of knotty areas
+target_link_libraries(bench_hybrid_areas PRIVATE toonalgo)
 add_executable(bench_guides bench_guides.cpp)  # issue 20: guide stroke → updated frames
 target_compile_definitions(bench_guides PRIVATE TOONALGO_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
 target_link_libraries(bench_guides PRIVATE toonalgo toonalgo_io)

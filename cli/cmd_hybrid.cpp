@@ -9,6 +9,7 @@
 #include "toonalgo/core/image_file.h"
 #include "toonalgo/hybrid/ewa_render.h"
 #include "toonalgo/hybrid/hybrid_inbetween.h"
+#include "toonalgo/hybrid/medial_axis.h"
 #include "toonalgo/hybrid/textured_drawings.h"
 #include "toonalgo/io/graph_file.h"
 #include "toonalgo/io/hybrid_file.h"
@@ -32,6 +33,10 @@ int build(const Argv& argv)
     a.option("-o,--output", "D.hybrid", "the hybrid drawing (manuals/hybrid.md)");
     a.option("--graph", "G.json", "its stroke graph (.json, .svg) in the image's pixels");
     a.option("--graph-out", "G.json", "also write the graph used (e.g. the vectorizer's) for editing");
+    a.option("--centerlines", "vectorize|scale-axis",
+             "without --graph: the vectorizer's lines, or the ink's medial axis pruned by the scale axis (areas drawn as knotty strokes)",
+             "vectorize");
+    a.option("--axis-scale", "S", "with --centerlines scale-axis: the scale s (1 = the raw medial axis)", "1.3");
     a.flag("--literal", "Zwicker's literal EWA (unit prefilter, pixel values as splat values): blurrier, see the manual");
     a.option("--stats", "FILE", "write counts and stage timings as JSON");
     if (!a.parse(argv)) return 0;
@@ -41,8 +46,17 @@ int build(const Argv& argv)
     stats.stage("read");
     const cv::Mat image = readImageFile(in);
     StrokeGraph graph;
+    const std::string centerlines = a.get("--centerlines");
+    if (centerlines != "vectorize" && centerlines != "scale-axis") throw UsageError{"--centerlines must be vectorize or scale-axis"};
     if (a.has("--graph")) {
         graph = loadGraph(a.get("--graph"));
+    } else if (centerlines == "scale-axis") {
+        stats.stage("scale axis");
+        ScaleAxisParams axis;
+        axis.scale = a.number("--axis-scale");
+        if (!(axis.scale >= 1.0 && axis.scale <= 4.0)) throw UsageError{"--axis-scale must be between 1 and 4"};
+        graph = centerlinesFromArea(inkRgba(image), axis);
+        if (graph.strokeCount() == 0) throw Error(in + ": no ink to take a medial axis of (an empty page?)");
     } else {
         stats.stage("vectorize");
         ProgressBar bar;

@@ -31,7 +31,10 @@ add_library(toonalgo STATIC
     hybrid/hybrid_denoise.cpp
     hybrid/hybrid_inbetween.cpp
     hybrid/image_metrics.cpp
+    hybrid/medial_axis.cpp
     hybrid/parallel.cpp
+    hybrid/scale_axis.cpp
+    hybrid/space_deformation.cpp
     hybrid/splat_build.cpp
     hybrid/splat_deform.cpp
     hybrid/splat_mapping.cpp

@@ -118,7 +118,8 @@ CenterlineFrame::Local CenterlineFrame::local(const Vec2& p, double s, int segme
     // Inside the stroke the closest point makes the offset normal; keep τ only past the ends (seed 3.4.1),
     // folding the small interior remainder (from the smoothed tangent) into s so p is reproduced.
     const bool pastEnd = !closed_ && ((l.s <= 0 && l.tau < 0) || (l.s >= length_ && l.tau > 0));
-    for (int it = 0; it < 2 && !pastEnd; ++it) {
+    // A residual under 1e-3 px is kept as τ (place() gives p back either way): most splats need no second frame.
+    for (int it = 0; it < 2 && !pastEnd && std::abs(l.tau) > 1e-3; ++it) {
         l.s += l.tau;
         if (!closed_) l.s = std::clamp(l.s, 0.0, length_);
         const Sample g = at(l.s, segment);

@@ -107,11 +107,12 @@ SplatNeighbourhoods neighbourhoods(const SplatSet& s, const cv::Mat& kernel)
 
 using Values = std::vector<std::array<float, 4>>;
 
-// out = G v, with G the restricted Gaussian.
-void applyKernel(const SplatNeighbourhoods& g, const Values& v, Values& out)
+// out = G v, with G the restricted Gaussian; returns vᵀ G v per channel (the step's curvature, in the same pass).
+std::array<double, 4> applyKernel(const SplatNeighbourhoods& g, const Values& v, Values& out)
 {
     const int n = static_cast<int>(v.size()), offsets = static_cast<int>(g.delta.size());
     out.resize(v.size());
+    std::array<double, 4> vgv{0, 0, 0, 0};
     for (int i = 0; i < n; ++i) {
         std::array<float, 4> sum{0, 0, 0, 0};
         const int* row = g.at.data() + g.pixel[i];
@@ -123,7 +124,9 @@ void applyKernel(const SplatNeighbourhoods& g, const Values& v, Values& out)
             for (int c = 0; c < 4; ++c) sum[c] += w * u[c];
         }
         out[i] = sum;
+        for (int c = 0; c < 4; ++c) vgv[c] += static_cast<double>(v[i][c]) * sum[c];
     }
+    return vgv;
 }
 
 std::array<double, 4> dot4(const Values& u, const Values& v)
@@ -172,8 +175,7 @@ void SplatSet::computeValues()
         bool done = true;
         for (int k = 0; k < 4; ++k) done = done && rr[k] <= 1e-9 * std::max(bb[k], 1e-12);  // |r| ≤ 3e-5 |b|: far below 8-bit steps
         if (done) break;
-        applyKernel(g, p, gp);
-        const std::array<double, 4> pgp = dot4(p, gp);
+        const std::array<double, 4> pgp = applyKernel(g, p, gp);
         std::array<float, 4> alpha{}, beta{};
         for (int k = 0; k < 4; ++k) alpha[k] = pgp[k] > 0 ? static_cast<float>(rr[k] / pgp[k]) : 0.0f;
         std::array<double, 4> rr2{0, 0, 0, 0};

@@ -11,16 +11,19 @@
 
 namespace toonalgo {
 
-std::vector<std::vector<BoundaryPoint>> mapBoundary(const cv::Mat& rgba, const StrokeGraph& graph, const BoundaryParams& params)
+cv::Mat inkMask(const cv::Mat& rgba, int alphaLevel)
 {
-    std::vector<std::vector<BoundaryPoint>> out;
-    if (graph.strokeCount() == 0 || rgba.empty()) return out;
     cv::Mat alpha;
     cv::extractChannel(rgba, alpha, 3);
-    cv::Mat mask = alpha >= params.alphaLevel;
+    cv::Mat mask = alpha >= alphaLevel;
     cv::morphologyEx(mask, mask, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
-    std::vector<std::vector<cv::Point>> contours;
-    cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+    return mask;
+}
+
+std::vector<std::vector<BoundaryPoint>> anchorBoundary(const std::vector<std::vector<Vec2>>& rings, const StrokeGraph& graph)
+{
+    std::vector<std::vector<BoundaryPoint>> out;
+    if (graph.strokeCount() == 0) return out;
     const StrokeIndex index(graph);
     std::vector<CenterlineFrame> frames;
     std::vector<std::vector<double>> cumulative;
@@ -28,11 +31,9 @@ std::vector<std::vector<BoundaryPoint>> mapBoundary(const cv::Mat& rgba, const S
         frames.emplace_back(s);
         cumulative.push_back(cumulativeArcLength(s.points, s.closed && s.size() > 2));
     }
-    for (const auto& c : contours) {
+    for (const auto& c : rings) {
         std::vector<BoundaryPoint> ring;
-        for (const cv::Point& q : c) {
-            // The contour runs through the outermost ink pixels: their outer edge is half a pixel further.
-            const Vec2 p(q.x + 0.5, q.y + 0.5);
+        for (const Vec2& p : c) {
             const NearestHit h = index.nearest(p);
             if (h.stroke < 0) continue;
             const CenterlineFrame::Local l = frames[h.stroke].local(p, arcLengthAt(cumulative[h.stroke], h.segment, h.t), h.segment);
@@ -41,6 +42,21 @@ std::vector<std::vector<BoundaryPoint>> mapBoundary(const cv::Mat& rgba, const S
         if (!ring.empty()) out.push_back(std::move(ring));
     }
     return out;
+}
+
+std::vector<std::vector<BoundaryPoint>> mapBoundary(const cv::Mat& rgba, const StrokeGraph& graph, const BoundaryParams& params)
+{
+    if (graph.strokeCount() == 0 || rgba.empty()) return {};
+    std::vector<std::vector<cv::Point>> contours;
+    cv::findContours(inkMask(rgba, params.alphaLevel), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+    std::vector<std::vector<Vec2>> rings;
+    for (const auto& c : contours) {
+        // The contour runs through the outermost ink pixels: their outer edge is half a pixel further.
+        std::vector<Vec2> ring;
+        for (const cv::Point& q : c) ring.emplace_back(q.x + 0.5, q.y + 0.5);
+        rings.push_back(std::move(ring));
+    }
+    return anchorBoundary(rings, graph);
 }
 
 std::vector<std::vector<Vec2>> placeBoundary(const std::vector<std::vector<BoundaryPoint>>& boundary, const StrokeGraph& graph,

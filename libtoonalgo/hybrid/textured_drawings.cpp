@@ -204,4 +204,29 @@ StrokeGraph handScene()
     return g;
 }
 
+StrokeGraph hatchedAreaScene(std::uint32_t seed, Polyline* path)
+{
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> U(0, 1);
+    const double pen = 4 + 4 * U(rng), swing = 7 + 6 * U(rng), step = pen * (0.3 + 0.2 * U(rng));  // the legs overlap: an area
+    const double bendA = 8 + 12 * U(rng), bendB = 20 + 20 * U(rng), phase = 6.28 * U(rng);
+    auto middle = [&](double u) { return Vec2(30 + u, 64 + bendA * std::sin(u / bendB + phase) - bendA * std::sin(phase)); };
+    StrokeGraph g;
+    g.canvasWidth = 200, g.canvasHeight = 128;
+    Stroke s;
+    for (int k = 0; step * k <= 140; ++k) {
+        const double u = step * k;
+        const Vec2 t = (middle(u + 0.5) - middle(u - 0.5)).normalized();
+        const double side = (k % 2 ? 1.0 : -1.0) * swing * (0.85 + 0.3 * U(rng));
+        s.points.push_back(middle(u) + side * Vec2(-t.y(), t.x()) + Vec2(U(rng) - 0.5, U(rng) - 0.5));
+    }
+    s.width.assign(s.points.size(), pen);
+    g.addStrokeWithNodes(s);
+    if (path) {
+        path->clear();
+        for (double u = 0; u <= 140; u += 1) path->push_back(middle(u));
+    }
+    return g;
+}
+
 }  // namespace toonalgo

@@ -30,6 +30,10 @@ struct BoundaryParams {
     int alphaLevel = 64;  // 0–255
 };
 
+// Ink mask of straight RGBA (inkRgba): alpha ≥ level, closed by 3 × 3 (grain does not make holes). CV_8U.
+cv::Mat inkMask(const cv::Mat& rgba, int alphaLevel);
+// Anchors boundary points (px) to their nearest centerline of `graph`; rings left empty stay out.
+std::vector<std::vector<BoundaryPoint>> anchorBoundary(const std::vector<std::vector<Vec2>>& rings, const StrokeGraph& graph);
 // Outer contours of the ink, each point anchored to its nearest centerline.
 std::vector<std::vector<BoundaryPoint>> mapBoundary(const cv::Mat& rgba, const StrokeGraph& graph, const BoundaryParams& params = {});
 // Flow 1: the boundary points through the edited centerlines (strokes by id; s' = s·L'/L, n' = n·w'/w).

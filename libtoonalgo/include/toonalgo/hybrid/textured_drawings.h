@@ -35,5 +35,9 @@ StrokeGraph clutterScene(int canvas, int strokes, std::uint32_t seed);  // rando
 // 240 × 260: a hand of five finger loops (stroke 3 the index finger, its base at (162, 130)) and a palm
 // line — the chapter's finger edit (Fig. 3.8).
 StrokeGraph handScene();
+// 200 × 128: an area hatched back and forth by one pen stroke (pen 4–8 px, swing ±7–13 px, turns every 0.3–0.5
+// pen widths, so the legs overlap) along a gentle random S path from x 30 to 170 — a band with a scalloped, knotty edge (Fig. 3.11 a).
+// `path` (out, may be null): the band's middle, 1 px steps, the centerline the area stands for.
+StrokeGraph hatchedAreaScene(std::uint32_t seed, Polyline* path = nullptr);
 
 }  // namespace toonalgo
