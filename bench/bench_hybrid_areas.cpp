@@ -2,13 +2,15 @@
 // axis pruned by the scale axis (Giesen et al. 2009) against the raw medial axis and a twig-pruned one, on
 // procedural hatched areas and thick strokes in three media. s is chosen on seeds 1–4, reported on 5–16.
 //
-//   bench_hybrid_areas [--figure OUT.png]
+//   bench_hybrid_areas [--figure OUT.png | --deform-figure OUT.png]   (the manual's pictures)
 // Per drawing: strokes (the truth is one), the output's mean distance to the true centerline (px),
 // coverage (share of the true centerline within max(2 px, w/4) of the output) and the IoU of the output's
 // discs with the ink.
 #include "toonalgo/core/build_nodes.h"
 #include "toonalgo/hybrid/centerline_frame.h"
+#include "toonalgo/hybrid/ewa_render.h"
 #include "toonalgo/hybrid/medial_axis.h"
+#include "toonalgo/hybrid/space_deformation.h"
 #include "toonalgo/hybrid/splat_set.h"
 #include "toonalgo/hybrid/textured_drawings.h"
 
@@ -187,7 +189,7 @@ void figure(const std::string& path)
         const Case c = makeCase(kind, 7, kind == 0 ? Medium::Charcoal : Medium::DryBrush);
         const cv::Mat scan = drawTextured(c.drawn, c.medium, 7);
         const cv::Mat rgba = inkRgba(scan);
-        for (double s : {1.0, 1.3}) {
+        for (double s : {1.0, 1.5}) {
             ScaleAxisParams p;
             p.scale = s;
             const StrokeGraph out = centerlinesFromArea(rgba, p);
@@ -198,7 +200,7 @@ void figure(const std::string& path)
                     cv::line(big, cv::Point2d(2 * st.points[v].x(), 2 * st.points[v].y()), cv::Point2d(2 * st.points[v + 1].x(), 2 * st.points[v + 1].y()),
                              cv::Scalar(40, 40, 230), 2, cv::LINE_AA);
             char label[80];
-            std::snprintf(label, sizeof label, "%s, %s: %d strokes", s == 1 ? "raw medial axis" : "scale axis s = 1.3", mediumName(c.medium), out.strokeCount());
+            std::snprintf(label, sizeof label, "%s, %s: %d strokes", s == 1 ? "raw medial axis" : "scale axis s = 1.5", mediumName(c.medium), out.strokeCount());
             cv::putText(big, label, {6, 18}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
             tiles.push_back(big);
         }
@@ -207,6 +209,38 @@ void figure(const std::string& path)
     cv::hconcat(std::vector<cv::Mat>{tiles[0], tiles[1]}, top);
     cv::hconcat(std::vector<cv::Mat>{tiles[2], tiles[3]}, bottom);
     cv::vconcat(top, bottom, sheet);
+    cv::imwrite(path, sheet);
+    std::printf("wrote %s\n", path.c_str());
+}
+
+// The space-deformation flow on a pencil T: the input, φ on the splats alone, the drawing re-mapped after φ,
+// then a line edit of the re-mapped drawing (the stem moved).
+void deformFigure(const std::string& path)
+{
+    const StrokeGraph g = crossingScene();
+    const cv::Mat scan = drawTextured(g, Medium::Pencil, 6);
+    const LinesAreasDrawing before = buildLinesAreas(scan, g);
+    const PlaneMap phi = bendField(Vec2(64, 64), 0.35 / 64, 1.12, 0.9);
+    const LinesAreasDrawing after = spaceDeformed(before, phi);
+    const HybridDrawing& d = after.drawing;
+    StrokeGraph moved = d.graph;
+    for (Vec2& p : moved.stroke(1).points) p += Vec2(12, 8);
+    const int W = d.splats.width, H = d.splats.height;
+    auto tile = [](const cv::Mat& img, const char* label) {
+        cv::Mat big;
+        cv::resize(img, big, {}, 2, 2, cv::INTER_NEAREST);
+        cv::putText(big, label, {6, 18}, cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+        return big;
+    };
+    const cv::Mat remapped = renderCanvas(placeSplats(d), d.splats.kernel, W, H);
+    cv::Mat sheet;
+    cv::hconcat(std::vector<cv::Mat>{tile(scan, "input (pencil)"),
+                                     tile(renderCanvas(placeSplats(before.drawing, phi), d.splats.kernel, W, H), "splats through phi"),
+                                     tile(remapped, "re-mapped"), tile(renderCanvas(placeSplats(d, moved), d.splats.kernel, W, H), "then the stem moved")},
+                sheet);
+    // The re-mapped boundary in red on the third tile.
+    for (const auto& ring : after.boundary)
+        for (const BoundaryPoint& b : ring) cv::circle(sheet, cv::Point2d(2 * 256 + 2 * b.point.x(), 2 * b.point.y()), 1, cv::Scalar(40, 40, 230), cv::FILLED);
     cv::imwrite(path, sheet);
     std::printf("wrote %s\n", path.c_str());
 }
@@ -220,8 +254,12 @@ int main(int argc, char** argv)
         figure(argv[2]);
         return 0;
     }
+    if (argc == 3 && std::string(argv[1]) == "--deform-figure") {
+        deformFigure(argv[2]);
+        return 0;
+    }
     if (argc != 1) {
-        std::fprintf(stderr, "usage: bench_hybrid_areas [--figure OUT.png]\n");
+        std::fprintf(stderr, "usage: bench_hybrid_areas [--figure OUT.png | --deform-figure OUT.png]\n");
         return 2;
     }
     const std::vector<double> scales{0, 1.0, 1.1, 1.2, 1.3, 1.5, 1.8};

@@ -80,11 +80,7 @@ private Q_SLOTS:
         const StrokeGraph g = crossingScene();
         const cv::Mat scan = drawTextured(g, Medium::Pencil, 6);
         const LinesAreasDrawing before = buildLinesAreas(scan, g);
-        const Vec2 c(64, 64);
-        const PlaneMap phi = [c](const Vec2& p) {
-            const Vec2 q = p - c;
-            return Vec2(c + Eigen::Rotation2Dd(0.35 * q.x() / 64) * Vec2(1.12 * q.x(), 0.9 * q.y()));  // turns more to the right
-        };
+        const PlaneMap phi = bendField(Vec2(64, 64), 0.35 / 64, 1.12, 0.9);  // turns more to the right, stretched along x
         const LinesAreasDrawing after = spaceDeformed(before, phi);
         const HybridDrawing& d = after.drawing;
         const cv::Mat direct = renderCanvas(placeSplats(before.drawing, phi), d.splats.kernel, d.splats.width, d.splats.height);

@@ -5,6 +5,8 @@
 #include "toonalgo/hybrid/centerline_frame.h"
 #include "toonalgo/hybrid/ewa_render.h"
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 
 namespace toonalgo {
@@ -37,6 +39,14 @@ StrokeGraph deformGraph(const StrokeGraph& graph, const PlaneMap& phi)
         }
     }
     return g;
+}
+
+PlaneMap bendField(const Vec2& centre, double radiansPerPx, double sx, double sy)
+{
+    return [=](const Vec2& p) {
+        const Vec2 q = p - centre;
+        return Vec2(centre + Eigen::Rotation2Dd(radiansPerPx * q.x()) * Vec2(sx * q.x(), sy * q.y()));
+    };
 }
 
 LinesAreasDrawing spaceDeformed(const LinesAreasDrawing& in, const PlaneMap& phi)

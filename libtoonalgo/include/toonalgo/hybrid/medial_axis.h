@@ -41,7 +41,7 @@ MedialAxis medialAxis(const cv::Mat& mask);
 std::vector<char> scaleAxisKeep(const MedialAxis& axis, double scale);
 
 struct ScaleAxisParams {
-    double scale = 1.3;        // s: balls covered by the others grown by s go (1 = the raw medial axis)
+    double scale = 1.5;        // s (chosen on bench_hybrid_areas' fit seeds): balls covered by the others grown by s go (1 = the raw medial axis)
     int alphaLevel = 64;       // 0–255: ink where the alpha reaches it (as mapBoundary)
     int closePx = 2;           // the ink also closed by a disc of this radius (grain gaps inside an area; 0: none)
     double fillHolesPx = 30;   // holes in the ink up to this area (px²) are grain, filled before the axis

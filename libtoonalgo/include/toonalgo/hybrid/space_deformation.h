@@ -37,6 +37,10 @@ LinesAreasDrawing buildLinesAreas(const cv::Mat& image, const StrokeGraph& graph
 // The graph through φ with each vertex's width scaled by |Dφ N| (central differences, h = 0.5 px).
 StrokeGraph deformGraph(const StrokeGraph& graph, const PlaneMap& phi);
 
+// A bend-and-stretch field (tests, benchmark, demo): p ↦ c + R(k·(p_x − c_x)) · diag(sx, sy) · (p − c), the
+// rotation R by k rad per px to the right of c.
+PlaneMap bendField(const Vec2& centre, double radiansPerPx, double sx, double sy);
+
 // The space-deformation flow: all three through φ, then splats and boundary re-mapped to the new centerlines.
 LinesAreasDrawing spaceDeformed(const LinesAreasDrawing& in, const PlaneMap& phi);
 

@@ -5,7 +5,7 @@
 // (alpha ≥ `alphaLevel`, closed by a 3 × 3 morphological close so pencil grain does not make holes),
 // every contour point anchored like a splat (stroke, s, n, τ). Flows:
 //  1. line edit — placeBoundary() moves the boundary with the edited centerlines (splats: splat_deform.h);
-//  2a. space deformation — mapGraph + placeSplats(φ) + φ on the boundary points, then remap;
+//  2a. space deformation — all three through φ, then splats and boundary re-mapped (space_deformation.h);
 //  2b. boundary edit that keeps the centerline — thicknessFromBoundary(): the stroke's width at each vertex
 //      becomes the boundary's normal extent there (the median |n| of the boundary points of each side within
 //      one vertex spacing, summed over the two sides); the splats follow through placeSplats(edited), whose
