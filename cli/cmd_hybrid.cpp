@@ -36,7 +36,7 @@ int build(const Argv& argv)
     a.option("--centerlines", "vectorize|scale-axis",
              "without --graph: the vectorizer's lines, or the ink's medial axis pruned by the scale axis (areas drawn as knotty strokes)",
              "vectorize");
-    a.option("--axis-scale", "S", "with --centerlines scale-axis: the scale s (1 = the raw medial axis)", "1.3");
+    a.option("--axis-scale", "S", "with --centerlines scale-axis: the scale s (1 = the raw medial axis)", "1.5");
     a.flag("--literal", "Zwicker's literal EWA (unit prefilter, pixel values as splat values): blurrier, see the manual");
     a.option("--stats", "FILE", "write counts and stage timings as JSON");
     if (!a.parse(argv)) return 0;
