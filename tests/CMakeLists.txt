@@ -52,6 +52,7 @@ add_dependencies(test_reliability toonalgo_cli)
 add_dependencies(test_batch toonalgo_cli)
 add_dependencies(test_hybrid toonalgo_cli)
 ecm_add_tests(test_hybrid_areas.cpp LINK_LIBRARIES toonalgo_testsupport)  # lines–areas hybrid: space deformation, scale axis
+add_dependencies(test_hybrid_areas toonalgo_cli)
 # Dozens of real commands per case (and a Slurm cluster's queue): longer than QtTest's 5-minute watchdog.
 set_tests_properties(test_batch PROPERTIES TIMEOUT 1800 ENVIRONMENT "QTEST_FUNCTION_TIMEOUT=1800000")
 # Junction choices by guide stroke (core and `vectorize --guides`).

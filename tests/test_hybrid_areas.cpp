@@ -9,8 +9,13 @@
 #include "toonalgo/hybrid/medial_axis.h"
 #include "toonalgo/hybrid/space_deformation.h"
 #include "toonalgo/hybrid/textured_drawings.h"
+#include "toonalgo/io/graph_file.h"
 
+#include <QFile>
+#include <QTemporaryDir>
 #include <QTest>
+
+#include <opencv2/imgcodecs.hpp>
 
 #include <opencv2/imgproc.hpp>
 
@@ -274,6 +279,23 @@ private Q_SLOTS:
         QVERIFY(areaIou > 0.8);
         for (const Stroke& s : axis.strokes())
             for (const Vec2& p : s.points) QVERIFY(mask.at<uchar>(static_cast<int>(p.y()), static_cast<int>(p.x())) != 0);
+    }
+
+    // The command: `hybrid build --centerlines scale-axis` builds on the scale axis' strokes (one for a solid
+    // bar); an --axis-scale out of range is refused in one line and writes nothing.
+    void commandLineScaleAxis()
+    {
+        QTemporaryDir dir;
+        const QString png = dir.filePath("bar.png"), out = dir.filePath("bar.hybrid"), graph = dir.filePath("bar.json");
+        QVERIFY(cv::imwrite(png.toStdString(), solidInk(straightStrokeScene(12, 64, 32))));
+        test::ProcessResult r = test::run(TOONALGO_CLI, {"hybrid", "build", png, "--centerlines", "scale-axis", "-o", out, "--graph-out", graph});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QCOMPARE(loadGraph(graph.toStdString()).strokeCount(), 1);
+        QVERIFY(QFile::exists(out));
+        r = test::run(TOONALGO_CLI, {"hybrid", "build", png, "--centerlines", "scale-axis", "--axis-scale", "0.5", "-o", dir.filePath("b.hybrid")});
+        QVERIFY(r.exitCode != 0);
+        QVERIFY2(r.err.trimmed().count('\n') == 0 && r.err.contains("--axis-scale"), qPrintable(r.err));
+        QVERIFY(!QFile::exists(dir.filePath("b.hybrid")));
     }
 };
 
