@@ -550,10 +550,11 @@ private Q_SLOTS:
         // Measured: 20.5–21.3 dB against 18.0–18.5 as lines, NCC 0.67–0.73 against 0.46–0.50, the ink 7–15 %
         // lighter than the input's (as lines 28–36 % darker). Both are held back by the denoised strokes'
         // own placement (the vectorizer's centerlines and the noise-free inbetween), the same for both.
-        // With the vectorizer's sub-pixel centres (issue 16) frame 1 fell to 19.0 dB (NCC 0.55) while frames
-        // 2 and 3 stayed at 20.8 / 21.1 dB; the cause is not found yet, so every frame must still beat
-        // every frame drawn as lines, and the mean gain must hold.
+        // With the vectorizer's sub-pixel centres (issue 16) frame 1 fell to 19.0 dB (NCC 0.55): a track far
+        // shorter at t = 0 than at L took splats near it and spread them across the frame. Such tracks carry
+        // no splats now (hybrid_denoise.cpp): frame 1 20.8 dB (NCC 0.69), frames 2–3 20.8 / 21.0 dB.
         QVERIFY2(sumGain / (n - 2) >= 1.5 && worstGain > 0, qPrintable(QString("%1, worst %2").arg(sumGain / (n - 2)).arg(worstGain)));
+        QVERIFY2(worstSplats >= 20.0, qPrintable(QString("worst frame %1 dB").arg(worstSplats)));
         QVERIFY2(sumNccGain / (n - 2) >= 0.15 && worstNccGain > 0, qPrintable(QString("%1, worst %2").arg(sumNccGain / (n - 2)).arg(worstNccGain)));
         QVERIFY2(worstInk <= 0.2 && worstInk < bestLinesInk, qPrintable(QString("%1 vs %2").arg(worstInk).arg(bestLinesInk)));
         QVERIFY2(worstSplats > bestLines, qPrintable(QString("%1 vs %2").arg(worstSplats).arg(bestLines)));

@@ -1,12 +1,16 @@
 // Denoised raster frames through the frame's splats (seed 3.4.1 with 7.3): see hybrid_denoise.h.
 #include "toonalgo/hybrid/hybrid_denoise.h"
 
+#include "toonalgo/hybrid/centerline_frame.h"
 #include "toonalgo/hybrid/ewa_render.h"
 
 #include <opencv2/imgproc.hpp>
 
 namespace toonalgo {
 namespace {
+
+// A source track shorter than this share of its length at L carries no splats (see below).
+constexpr double kCollapsed = 0.25;
 
 bool sameGeometry(const StrokeGraph& a, const StrokeGraph& b)
 {
@@ -47,7 +51,18 @@ cv::Mat denoisedFrameTextured(const cv::Mat& picture, const StrokeGraph& frame, 
     for (int i = 0; sameShape && i < target.strokeCount(); ++i) sameShape = output.stroke(i).size() == target.stroke(i).size();
     if (sameShape)
         for (int i = 0; i < target.strokeCount(); ++i) target.stroke(i).points = output.stroke(i).points;
-    const HybridDrawing drawing = buildHybrid(picture, source);
+    // A track that is far shorter at t = 0 than at L (an N-held stroke sliding out of F's ink, a spur the
+    // vectorizer left) would take F's splats near it and spread them along its whole length at L: a streak
+    // across the frame. F's pixels go to the other strokes only.
+    StrokeGraph carriers = source;
+    std::vector<int> collapsed;
+    for (int k = 0; k < source.strokeCount(); ++k) {
+        const int t = target.findStroke(source.stroke(k).id);
+        if (t >= 0 && CenterlineFrame(source.stroke(k)).length() < kCollapsed * CenterlineFrame(target.stroke(t)).length()) collapsed.push_back(k);
+    }
+    carriers.removeStrokes(collapsed);
+    if (carriers.strokeCount() == 0) return asBgra(picture);
+    const HybridDrawing drawing = buildHybrid(picture, carriers);
     return renderCanvas(placeSplats(drawing, target), drawing.splats.kernel, picture.cols, picture.rows, 1.0, {1, 1, 1, 0});
 }
 

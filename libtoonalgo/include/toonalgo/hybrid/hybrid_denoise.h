@@ -6,7 +6,8 @@
 // the rest (stroke_tracks.h). Every track shown at L starts on F's ink: a paired or F-held track starts as
 // F's own stroke, an N-held track slides onto F's ink at t = 0. So F's splats are mapped onto the shown
 // tracks at t = 0 and placed with the same tracks at t = L (strokes by id: the same fraction of arc length,
-// n scaled by the width ratio — splat_deform.h). At L = 1 the tracks end on N's strokes; the output's
+// n scaled by the width ratio — splat_deform.h). A track shorter at t = 0 than a quarter of its length at L
+// carries no splats (it would spread the ink near it along its whole length at L). At L = 1 the tracks end on N's strokes; the output's
 // vertices are used where the guard moved them (pullIntoBand keeps the vertex counts).
 //
 // In: F's picture (any layout inkRgba takes; F's canvas px), F's graph, N, the output reduceNoise gave for
