@@ -14,7 +14,7 @@
 //   bench_vectorize selection ICON_DIR [--max N]
 //       Algorithm 1's selection accuracy against continuations labelled from the exact centerlines, and
 //       its misclassification as a function of t (the seed's Fig. 4.13), in vectorize_selection.cpp.
-//   bench_vectorize widths ICON_DIR [--max N] [--half fit|test|all]
+//   bench_vectorize widths ICON_DIR [--max N] [--half fit|test|all] [--widths 3,5,8] [--only ICON]
 //       icons with ≥ 2 junctions at 512 px, lines 2–16 px wide: CE, SPE and count error per width
 //       (vectorize_widths.cpp).
 //   bench_vectorize brush - [--max N]
@@ -93,7 +93,8 @@ using namespace toonalgo::bench;
 
 namespace toonalgo {
 int selectionMode(const std::string& dir, int max);  // vectorize_selection.cpp
-int widthsMode(const std::string& dir, int max, const std::string& half, const VectorizeParams& ours);  // vectorize_widths.cpp
+int widthsMode(const std::string& dir, int max, const std::string& half, const VectorizeParams& ours, const std::vector<double>& widths,
+               const std::string& only);  // vectorize_widths.cpp
 int guidesMode(const std::string& dir, int max, const std::string& half, double width, double offsetShare, double jitterPx);  // vectorize_guides.cpp
 int brushMode(int count, const VectorizeParams& ours);  // vectorize_brush.cpp
 }
@@ -271,7 +272,8 @@ int main(int argc, char** argv)
     int max = 60, threads = 2;
     double lineWidth = 4, guideWidth = 6, guideOffset = 0.5, guideJitter = 1.0;
     std::vector<int> sizes = {1024, 2048};
-    std::string half = "all";
+    std::string half = "all", only;
+    std::vector<double> widths = {2, 3, 4, 5, 6, 8, 10, 12, 16};
     for (int i = 3; i + 1 < argc; ++i)
         if (std::string(argv[i]) == "--max") max = std::stoi(argv[i + 1]);
         else if (std::string(argv[i]) == "--half") half = argv[i + 1];
@@ -287,12 +289,22 @@ int main(int argc, char** argv)
         else if (std::string(argv[i]) == "--offset") guideOffset = std::stod(argv[i + 1]);
         else if (std::string(argv[i]) == "--jitter") guideJitter = std::stod(argv[i + 1]);
         else if (std::string(argv[i]) == "--turn-threshold") oursParams.reverse.turnThreshold = std::stod(argv[i + 1]);
+        else if (std::string(argv[i]) == "--only") only = argv[i + 1];
+        else if (std::string(argv[i]) == "--smoothing") oursParams.centerlines.smoothingIterations = std::stoi(argv[i + 1]);
+        else if (std::string(argv[i]) == "--widths") {  // comma-separated, px
+            widths.clear();
+            for (size_t at = 0, next; at < std::string(argv[i + 1]).size(); at = next + 1) {
+                const std::string list = argv[i + 1];
+                next = std::min(list.find(',', at), list.size());
+                widths.push_back(std::stod(list.substr(at, next - at)));
+            }
+        }
     try {
         if (mode == "icons") return iconsMode(dir, max);
         if (mode == "speed") return speedMode(dir, threads, sizes, lineWidth);
         if (mode == "hanzi") return hanziMode(dir, max);
         if (mode == "selection") return selectionMode(dir, max);
-        if (mode == "widths") return widthsMode(dir, max, half, oursParams);
+        if (mode == "widths") return widthsMode(dir, max, half, oursParams, widths, only);
         if (mode == "brush") return brushMode(max, oursParams);
         if (mode == "guides") return guidesMode(dir, max, half, guideWidth, guideOffset, guideJitter);
     } catch (const std::exception& e) {

@@ -52,7 +52,7 @@ std::vector<Vec2> salientPoints(const StrokeGraph& g)
         }
     }
     for (size_t i = 0; i < segs.size(); ++i)
-        for (size_t j = i + 2; j < segs.size(); ++j) {
+        for (size_t j = i + 1; j < segs.size(); ++j) {  // i + 1 too: two one-segment strokes are neighbours in the list
             if (owner[i] == owner[j] && j == i + 1) continue;
             const Vec2 a = segs[i].first, r = segs[i].second - a, b = segs[j].first, q = segs[j].second - b;
             const double den = r.x() * q.y() - r.y() * q.x();

@@ -18,7 +18,8 @@
 
 namespace toonalgo {
 
-int widthsMode(const std::string& dir, int max, const std::string& half, const VectorizeParams& ours)
+int widthsMode(const std::string& dir, int max, const std::string& half, const VectorizeParams& ours, const std::vector<double>& widths,
+               const std::string& only)
 {
     using namespace toonalgo::bench;
     constexpr double kCanvas = 512, kScale = kCanvas / 24;
@@ -44,9 +45,10 @@ int widthsMode(const std::string& dir, int max, const std::string& half, const V
     std::printf("width | CE ours / base / thin | SPE ours / base / thin | |#salient−truth| ours / base / thin | worst SPE (ours)\n");
     VectorizeParams base = ours;
     base.reverseDrawing = false;
-    for (double width : {2.0, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0, 12.0, 16.0}) {
+    for (double width : widths) {
         Tally o, b, t;
         for (const auto& f : spread) {
+            if (!only.empty() && f.stem().string() != only) continue;
             const StrokeGraph truth = iconAt(f, kScale, width);
             const cv::Mat gray = grayOf(truth);
             const std::string name = f.stem().string();
@@ -62,7 +64,16 @@ int widthsMode(const std::string& dir, int max, const std::string& half, const V
                 saveGraph(stem + ".base.json", theirs);
             }
             if (haveThinning()) t.add(score(thinningBaseline(gray), truth, width), name);
-            if (std::getenv("BENCH_VERBOSE")) std::printf("  %-24s %4.0f px  CE %5.2f  SPE %6.1f  #%d/%d\n", name.c_str(), width, so.ce, so.spe, so.salient, so.salientTruth);
+            if (const char* verbose = std::getenv("BENCH_VERBOSE")) {
+                std::printf("  %-24s %4.0f px  CE %5.2f  SPE %6.1f  #%d/%d\n", name.c_str(), width, so.ce, so.spe, so.salient, so.salientTruth);
+                if (std::string(verbose) == "2") {  // the salient points themselves
+                    for (const auto& [label, g] : {std::pair<const char*, const StrokeGraph*>{"truth", &truth}, {"ours", &mine}}) {
+                        std::printf("    %-5s", label);
+                        for (const Vec2& p : salientPoints(*g)) std::printf(" (%.1f, %.1f)", p.x(), p.y());
+                        std::printf("\n");
+                    }
+                }
+            }
         }
         auto m = [](const Tally& x, double v) { return x.n ? v / x.n : 0.0; };
         std::printf("%4.0f px | %5.2f / %5.2f / %5.2f %% | %6.1f / %6.1f / %6.1f %% | %5.2f / %5.2f / %5.2f | %.0f %% %s\n", width, m(o, o.ce), m(b, b.ce), m(t, t.ce),

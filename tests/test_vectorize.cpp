@@ -11,6 +11,7 @@
 #include "toonalgo/vectorize/base_centerlines.h"
 #include "toonalgo/vectorize/gradient_clustering.h"
 #include "toonalgo/vectorize/topology.h"
+#include "toonalgo/vectorize/vectorize.h"
 
 #include <QTest>
 
@@ -184,6 +185,31 @@ private Q_SLOTS:
             }
         qInfo("%d of %d ground-truth samples farther than 4 px from the output", missed, samples);
         QVERIFY2(missed * 20 < samples, qPrintable(QString("%1 of %2 missed").arg(missed).arg(samples)));
+    }
+
+    void sharpCornersLeaveNoKnots()
+    {
+        // The macro icon's cup (Tabler, 512 px, 12 px line): a zigzag of 56° and 90° corners. The smoothing
+        // of eq. 4.1/4.2 cut the corners and left the centerline crossing itself at the middle one, a
+        // loop far shorter than π × the width (all ink, no hole): a false crossing for the SPE, 4 widths
+        // each. None may remain.
+        std::vector<Vec2> zigzag;
+        for (const auto& [x, y] : std::vector<std::pair<double, double>>{{7, 9}, {7, 3}, {10, 5}, {12, 3}, {14, 5}, {17, 3}, {17, 9}})
+            zigzag.emplace_back(x * 512 / 24, y * 512 / 24);
+        const StrokeGraph truth = graphFromStrokes({makeStroke(zigzag, 12)}, 512, 512, 1e-9);
+        const StrokeGraph g = vectorizeImage(grayOf(truth)).graph;
+        QVERIFY(g.strokeCount() >= 1);
+        int knots = 0;
+        for (const Stroke& st : g.strokes())
+            for (int i = 0; i + 1 < st.size(); ++i)
+                for (int j = i + 2; j + 1 < st.size(); ++j) {
+                    const Vec2 a = st.points[i], r = st.points[i + 1] - a, b = st.points[j], q = st.points[j + 1] - b;
+                    const double den = r.x() * q.y() - r.y() * q.x();
+                    if (std::abs(den) < 1e-12) continue;
+                    const double t = ((b - a).x() * q.y() - (b - a).y() * q.x()) / den, u = ((b - a).x() * r.y() - (b - a).y() * r.x()) / den;
+                    knots += t > 0 && t < 1 && u > 0 && u < 1;
+                }
+        QCOMPARE(knots, 0);
     }
 
     void blankImageGivesNothing()

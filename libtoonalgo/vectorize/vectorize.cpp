@@ -11,6 +11,7 @@
 #include <cmath>
 #include <chrono>
 #include <ctime>
+#include <optional>
 
 namespace toonalgo {
 
@@ -59,8 +60,63 @@ int chooseSupersampling(const cv::Mat& gray)
 
 namespace {
 
+constexpr double kPi = 3.14159265358979323846;
+
+// Where segments a0–a1 and b0–b1 cross strictly inside both, or nothing.
+std::optional<Vec2> segmentCrossing(const Vec2& a0, const Vec2& a1, const Vec2& b0, const Vec2& b1)
+{
+    const Vec2 r = a1 - a0, q = b1 - b0, w = b0 - a0;
+    const double den = r.x() * q.y() - r.y() * q.x();
+    if (std::abs(den) < 1e-12) return std::nullopt;
+    const double t = (w.x() * q.y() - w.y() * q.x()) / den, u = (w.x() * r.y() - w.y() * r.x()) / den;
+    if (t <= 0 || t >= 1 || u <= 0 || u >= 1) return std::nullopt;
+    return a0 + t * r;
+}
+
+// A stroke of width w that crosses itself over a loop shorter than π·w draws no hole: the loop is all ink
+// (a loop of diameter D shows paper only when D > w). The smoothing of eq. 4.1/4.2 and the reverse
+// drawing's joins leave such knots at sharp corners (bench_vectorize widths: the macro icon's cup); each
+// reads as a false crossing. Cut them out at the crossing, and drop loop strokes at a node that short.
+void removeInvisibleLoops(StrokeGraph& g)
+{
+    std::vector<int> knots;
+    for (int si = 0; si < g.strokeCount(); ++si) {
+        Stroke& st = g.stroke(si);
+        if (st.size() < 4) continue;
+        std::vector<double> widths = st.width;
+        std::nth_element(widths.begin(), widths.begin() + widths.size() / 2, widths.end());
+        const double limit = kPi * widths[widths.size() / 2];
+        if (!st.closed && st.from == st.to && strokeLength(st.points, false) < limit) {
+            knots.push_back(si);
+            continue;
+        }
+        for (bool cut = true; cut;) {
+            cut = false;
+            const std::vector<double> arc = cumulativeArcLength(st.points, false);
+            for (int i = 0; i + 1 < st.size() && !cut; ++i)
+                for (int j = i + 2; j + 1 < st.size() && arc[j] - arc[i + 1] < limit && !cut; ++j)
+                    if (const auto x = segmentCrossing(st.points[i], st.points[i + 1], st.points[j], st.points[j + 1])) {
+                        // points 0..i, the crossing, points j+1..: the loop between goes
+                        st.points.erase(st.points.begin() + i + 1, st.points.begin() + j + 1);
+                        st.points.insert(st.points.begin() + i + 1, *x);
+                        const double wx = 0.5 * (st.width[i] + st.width[j + 1]);
+                        st.width.erase(st.width.begin() + i + 1, st.width.begin() + j + 1);
+                        st.width.insert(st.width.begin() + i + 1, wx);
+                        if (!st.time.empty()) st.time.clear();
+                        if (!st.pressure.empty()) st.pressure.clear();
+                        cut = true;
+                    }
+        }
+    }
+    if (!knots.empty()) {
+        g.removeStrokes(std::move(knots));
+        g.removeIsolatedNodes();
+    }
+}
+
 StrokeGraph finishCenterlines(const VectorizeResult& res, StrokeGraph g)
 {
+    removeInvisibleLoops(g);
     // A leg can shrink to a point (a guide ending a line right at its crossing, the centres moved onto
     // the ink's): no stroke of zero length leaves the vectorization.
     std::vector<int> empty;
