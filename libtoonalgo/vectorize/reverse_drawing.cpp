@@ -499,6 +499,23 @@ StrokeGraph assembleCenterlines(const ReverseDrawing& rd)
                         hitArc = hit->second;
                     }
                 }
+                if (hitPiece < 0) {  // a ray grazing an accepted centerline (a line tangent to a circle) meets it where it passes closest
+                    double bestGap = e.radius;
+                    for (int pi : accepted) {
+                        const Polyline& pl = pieces[pi].points;
+                        double arc = 0;
+                        for (size_t i = 0; i < pl.size(); ++i) {
+                            if (i) arc += (pl[i] - pl[i - 1]).norm();
+                            const Vec2 off = pl[i] - e.point;
+                            const double along = off.dot(e.inward), gap = std::abs(off.x() * e.inward.y() - off.y() * e.inward.x());
+                            if (along > 0 && along < 3 * reg.radius + 2 * e.radius && gap < bestGap) {
+                                bestGap = gap;
+                                hitPiece = pi;
+                                hitArc = arc;
+                            }
+                        }
+                    }
+                }
                 if (hitPiece < 0) {  // the ray misses: join the nearest accepted centerline
                     double bestD = 1e300;
                     for (int pi : accepted) {
