@@ -212,6 +212,24 @@ private Q_SLOTS:
         QCOMPARE(knots, 0);
     }
 
+    void aStemTheClusterGraphBreaksKeepsItsCenterline()
+    {
+        // The macro icon at 512 px with 3 px lines: the stem's topology segment runs over a gap that
+        // only the skeleton's restored loops bridge (its last points are not reachable on the cluster
+        // graph), and the base centerlines dropped the whole stem. That leg now follows the skeleton.
+        StrokeGraph truth = loadGraph(std::string(TOONALGO_TEST_DATA) + "/vectorize/macro.svg");
+        transformGraph(truth, Eigen::Affine2d(Eigen::Scaling(512.0 / 24)), false);
+        truth.canvasWidth = truth.canvasHeight = 512;
+        for (int i = 0; i < truth.strokeCount(); ++i)
+            for (double& w : truth.stroke(i).width) w = 3;
+        const PixelCluster c = clusterPixels(grayOf(truth));
+        const StrokeGraph g = baseCenterlines(c, extractTopology(c), 512, 512);
+        const StrokeIndex out(g);
+        int missed = 0;
+        for (double y = 240; y <= 400; y += 4) missed += out.nearest(Vec2(256, y)).distance > 1.5;  // the stem, x = 12 units
+        QCOMPARE(missed, 0);
+    }
+
     void blankImageGivesNothing()
     {
         const cv::Mat white(50, 50, CV_8U, cv::Scalar(255));

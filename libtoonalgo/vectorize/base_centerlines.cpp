@@ -110,17 +110,21 @@ StrokeGraph baseCenterlines(const PixelCluster& c, const Topology& t, double w, 
         constexpr double kWaypointRadii = 12.0;
         const int pieces = std::max(3, static_cast<int>(along.back() / (kWaypointRadii * radiusSum / m)));
         std::vector<int> stops = {seg.points.front()};
+        std::vector<size_t> stopAt = {0};  // the stops' indices in seg.points
         for (int k = 1, at = 0; k < pieces; ++k) {
             while (at + 1 < static_cast<int>(m) && along[at] < along.back() * k / pieces) ++at;
-            if (at > 0 && at + 1 < static_cast<int>(m) && seg.points[at] != stops.back()) stops.push_back(seg.points[at]);
+            if (at > 0 && at + 1 < static_cast<int>(m) && seg.points[at] != stops.back()) stops.push_back(seg.points[at]), stopAt.push_back(at);
         }
         stops.push_back(seg.points.back());
+        stopAt.push_back(m - 1);
         std::vector<int> path = {stops.front()};
-        for (size_t k = 0; k + 1 < stops.size() && !path.empty(); ++k) {
+        for (size_t k = 0; k + 1 < stops.size(); ++k) {
             if (stops[k] == stops[k + 1]) continue;
             const std::vector<int> leg = shortestPath(g, stops[k], stops[k + 1], pred, dist);
-            if (leg.empty()) path.clear();
-            else path.insert(path.end(), leg.begin() + 1, leg.end());
+            if (!leg.empty()) path.insert(path.end(), leg.begin() + 1, leg.end());
+            // The skeleton's restored loops (local MSTs over 4r) may bridge a gap the cluster graph
+            // (points within r) does not: that leg follows the skeleton rather than losing the stroke.
+            else path.insert(path.end(), seg.points.begin() + stopAt[k] + 1, seg.points.begin() + stopAt[k + 1] + 1);
         }
         if (path.size() < 2) continue;
         Stroke s;
