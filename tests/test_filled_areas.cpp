@@ -138,6 +138,28 @@ private Q_SLOTS:
         }
     }
 
+    void thinCrossingsAreNoArea()
+    {
+        // The Tabler topology-full icon at 512 px with 2 and 3 px lines: its X of two diagonal lines is no
+        // blot. At 3 px the page's ridge median gives a line radius of 1 px, so the core radius fell to the
+        // minimum; at the old minimum of 3 px the crossing reached it and became a 6 × 6 px area (the X
+        // erased, four free ends).
+        for (double width : {2.0, 3.0}) {
+            StrokeGraph truth = loadGraph(std::string(TOONALGO_TEST_DATA) + "/vectorize/topology-full.svg");
+            transformGraph(truth, Eigen::Affine2d(Eigen::Scaling(512.0 / 24)), false);
+            truth.canvasWidth = truth.canvasHeight = 512;
+            for (int i = 0; i < truth.strokeCount(); ++i)
+                for (double& w : truth.stroke(i).width) w = width;
+            const cv::Mat gray = grayOf(truth);
+            QVERIFY2(separateAreas(gray).areas.empty(), qPrintable(QString("areas at %1 px").arg(width)));
+            if (width == 3.0) {
+                AreaParams old;
+                old.minRadius = 3.0;
+                QCOMPARE(static_cast<int>(separateAreas(gray, old).areas.size()), 1);  // the failure this guards
+            }
+        }
+    }
+
     void areasTravelThroughJsonAndSvg()
     {
         cv::Mat page(160, 160, CV_8U, cv::Scalar(255));
