@@ -14,11 +14,15 @@
 #include "toonalgo/io/graph_file.h"
 #include "toonalgo/krita/kra.h"
 #include "toonalgo/render/render.h"
+#include "toonalgo/segment/smart_scribbles.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QTemporaryDir>
 #include <QTest>
+
+#include <map>
+#include <set>
 
 using namespace toonalgo;
 
@@ -193,25 +197,62 @@ private Q_SLOTS:
         for (const KraLayer& l : out.layers())
             if (l.path.rfind(group.toStdString() + "/", 0) == 0) live3 += out.vectorLayer(l.path).strokeCount();
         QCOMPARE(live3, 12);
-        for (const QJsonValue& t : result["live_ms"].toArray())
-            qInfo("scribble → updated labels: %.1f ms wall, %.1f ms CPU (solve %.2f ms CPU)", t.toArray()[0].toDouble(), t.toArray()[1].toDouble(),
-                  t.toArray()[2].toDouble());
-        // The dense sketch: every update labels all 830 strokes; its response times.
+        for (const QJsonValue& layer : updates[3].toArray()) QCOMPARE(layer.toArray()[2].toInt(), 1);  // one width: one shape per label layer
+        auto stages = [](const QJsonValue& v) {
+            const QJsonObject t = v.toObject();
+            return QString::asprintf("%.1f ms wall, %.1f ms CPU (solve %.1f ms CPU; read by %.1f ms, solved with the layers' SVG by %.1f ms wall, "
+                                     "%.1f ms CPU; Krita's layers %.1f ms wall, %.1f ms CPU: %d layers changed, %d shapes removed in %.1f ms, %d added in %.1f ms)",
+                                     t["wall"].toDouble(), t["cpu"].toDouble(), t["solve_cpu"].toDouble(), t["read"].toDouble(), t["solved"].toDouble(),
+                                     t["solved_cpu"].toDouble(), t["wall"].toDouble() - t["solved"].toDouble(), t["cpu"].toDouble() - t["solved_cpu"].toDouble(),
+                                     t["layers_changed"].toInt(), t["shapes_removed"].toInt(), t["removing"].toDouble(), t["shapes_added"].toInt(),
+                                     t["adding"].toDouble());
+        };
+        for (const QJsonValue& t : result["live_ms"].toArray()) qInfo("scribble → updated labels: %s", qPrintable(stages(t)));
+        // The dense sketch: every update labels all 830 strokes, each label layer one shape of subpaths.
         qInfo("dense sketch: %d segments", result["big_segments"].toInt());
         QVERIFY(result["big_segments"].toInt() > 15000);
         const QJsonArray bigUpdates = result["big_updates"].toArray();
         QCOMPARE(bigUpdates.size(), 3);
         for (int u = 0; u < 3; ++u) {
             int n = 0;
-            for (const QJsonValue& layer : bigUpdates[u].toArray()) n += layer.toArray()[1].toInt();
+            for (const QJsonValue& layer : bigUpdates[u].toArray()) {
+                n += layer.toArray()[1].toInt();
+                QCOMPARE(layer.toArray()[2].toInt(), 1);
+            }
             QCOMPARE(bigUpdates[u].toArray().size(), u + 1);
             QCOMPARE(n, 830);
         }
-        for (const QJsonValue& t : result["big_ms"].toArray())
-            qInfo("dense: scribble → updated labels: %.1f ms wall, %.1f ms CPU (solve %.2f ms CPU; read by %.1f ms, solved by %.1f ms wall; %d shapes removed in %.1f ms, "
-                  "%d added in %.1f ms)",
-                  t.toArray()[0].toDouble(), t.toArray()[1].toDouble(), t.toArray()[2].toDouble(), t.toArray()[3].toDouble(), t.toArray()[4].toDouble(),
-                  t.toArray()[5].toInt(), t.toArray()[7].toDouble(), t.toArray()[6].toInt(), t.toArray()[8].toDouble());
+        // The saved label layers hold exactly the strokes the core gives each label for the same three
+        // scribbles (solved afresh here): live re-solving and drawing strokes as subpaths lose nothing.
+        SmartScribbles reference(big);
+        for (int i = 0; i < 3; ++i) reference.addScribble(test::makeStroke(parts[i].second, 3), colours[i]);
+        const Labeling truth = reference.solve();
+        std::map<int, std::set<int>> truthParts;
+        for (int i = 0; i < big.strokeCount(); ++i) truthParts[truth.strokeLabel[i]].insert(i);
+        std::set<std::set<int>> expected, saved;
+        for (const auto& [label, members] : truthParts)
+            if (label != 0) expected.insert(members);  // 0: the background (none here: every stroke is labelled)
+        for (const KraLayer& l : out.layers()) {
+            if (l.path.rfind("Dense labels/", 0) != 0) continue;
+            std::set<int> members;
+            const StrokeGraph layer = out.vectorLayer(l.path);
+            for (const Stroke& st : layer.strokes()) {
+                int found = -1;
+                for (int i = 0; i < big.strokeCount() && found < 0; ++i)
+                    if ((big.stroke(i).points.front() - st.points.front()).norm() < 0.05 && (big.stroke(i).points.back() - st.points.back()).norm() < 0.05) found = i;
+                QVERIFY2(found >= 0, qPrintable(QString::fromStdString(l.path)));
+                members.insert(found);
+            }
+            saved.insert(members);
+        }
+        for (const QJsonValue& layer : result["big_after_stop"].toArray()) QCOMPARE(layer.toArray()[2].toInt(), 1);  // the old shapes removed
+        QCOMPARE(result["big_after_stop"].toArray().size(), 3);
+        for (const QJsonValue& c : result["big_cleanups"].toArray())
+            qInfo("dense: %d replaced shapes removed on an idle poll in %.1f ms wall", c.toArray()[0].toInt(), c.toArray()[1].toDouble());
+        QCOMPARE(saved.size(), size_t(3));
+        QVERIFY(saved == expected);
+        for (const QJsonValue& t : result["big_ms"].toArray()) qInfo("dense: scribble → updated labels: %s", qPrintable(stages(t)));
+        qInfo("dense: a full refreshProjection (no longer part of an update): %.1f ms wall", result["big_refresh_ms"].toDouble());
         for (const QJsonValue& t : result["big_idle_poll_ms"].toArray()) qInfo("dense: a poll with nothing changed: %.1f ms wall", t.toDouble());
         for (const char* png : {"/junctions-before.png", "/junctions-after.png", "/live-scribbles.png"}) QVERIFY(QFile::exists(shots + png));
     }

@@ -224,6 +224,22 @@ PYBIND11_MODULE(toonalgo, m)
             "to_krita_svg", [](const StrokeGraph& g, int w, int h, double dpi) { return kritaShapesSvg(g, w, h, dpi); }, py::arg("width"),
             py::arg("height"), py::arg("dpi"), "SVG in points for VectorLayer.addShapesFromSvg")
         .def(
+            "to_krita_label_svg",
+            [](const StrokeGraph& g, const std::vector<int>& strokes, const std::string& colour, int w, int h, double dpi, const std::string& prefix) {
+                py::gil_scoped_release release;
+                return kritaLabelShapesSvg(g, strokes, colour, w, h, dpi, prefix);
+            },
+            py::arg("strokes"), py::arg("colour"), py::arg("width"), py::arg("height"), py::arg("dpi"), py::arg("name_prefix") = "toonalgo-part-",
+            "the strokes at these indices in one colour as few shapes (one path per width class, each stroke a subpath), for a label layer")
+        .def_property_readonly(
+            "labels", [](const StrokeGraph& g) {
+                std::vector<std::string> out;
+                out.reserve(g.strokeCount());
+                for (const Stroke& s : g.strokes()) out.push_back(s.label);
+                return out;
+            },
+            "every stroke's label in stroke order, without copying the strokes out")
+        .def(
             "render", [](const StrokeGraph& g, int w, int h) {
                 RenderOptions o;
                 o.background = {0, 0, 0, 0};

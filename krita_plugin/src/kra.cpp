@@ -242,16 +242,6 @@ std::string uuid()
     return buf;
 }
 
-std::string fmt(double v)
-{
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.4f", v);
-    std::string s = buf;
-    s.erase(s.find_last_not_of('0') + 1);
-    if (!s.empty() && s.back() == '.') s.pop_back();
-    return s == "-0" ? "0" : s;
-}
-
 }  // namespace
 
 std::vector<KraLayer> KraDocument::layers() const
@@ -470,57 +460,6 @@ NewLayer placeLayer(pugi::xml_node image, const std::vector<KraLayer>& existing,
 }
 
 }  // namespace
-
-std::string kritaShapesSvg(const StrokeGraph& graph, int width, int height, double dpi)
-{
-    // In points, as Krita writes content.svg: one path per stroke, round caps and joins.
-    const double k = 72.0 / dpi;
-    std::ostringstream svg;
-    svg << "<?xml version=\"1.0\" standalone=\"no\"?>\n"
-        << "<!DOCTYPE svg PUBLIC \"-//W3C//DTD SVG 20010904//EN\" \"http://www.w3.org/TR/2001/REC-SVG-20010904/DTD/svg10.dtd\">\n"
-        << "<!-- Created using ToonAlgo -->\n"
-        << "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" xmlns:krita=\"http://krita.org/namespaces/svg/krita\" "
-           "xmlns:sodipodi=\"http://sodipodi.sourceforge.net/DTD/sodipodi-0.dtd\" width=\""
-        << fmt(width * k) << "pt\" height=\"" << fmt(height * k) << "pt\" viewBox=\"0 0 " << fmt(width * k) << " " << fmt(height * k) << "\">\n"
-        << "<defs/>\n";
-    int id = 0;
-    auto ring = [&](const Stroke& s) {
-        for (int i = 0; i < s.size(); ++i) svg << (i ? " L" : "M") << fmt(s.points[i].x() * k) << " " << fmt(s.points[i].y() * k);
-        svg << " Z";
-    };
-    for (const Stroke& s : graph.strokes()) {
-        if (s.points.empty()) continue;
-        if (const auto fill = s.properties.find("fill"); s.closed && fill != s.properties.end()) {
-            // A filled area (vectorize/filled_areas.h): a filled shape, its holes as even-odd subpaths.
-            // A closed shape drawn with a line and filled (another tool's SVG) keeps its line too.
-            if (fill->second == "none") continue;
-            const bool line = s.meanWidth() > 0;
-            svg << "<path id=\"shape" << id++ << "\" krita:type=\"" << (line ? "toonalgo-stroke" : "toonalgo-area") << "\" fill=\"" << fill->second
-                << "\" fill-rule=\"evenodd\" ";
-            if (line)
-                svg << "stroke=\"" << (s.color.empty() ? "#000000" : s.color) << "\" stroke-width=\"" << fmt(s.meanWidth() * k)
-                    << "\" stroke-linecap=\"round\" stroke-linejoin=\"round\" d=\"";
-            else
-                svg << "stroke=\"none\" d=\"";
-            ring(s);
-            for (const Stroke& h : graph.strokes())
-                if (const auto of = h.properties.find("hole-of"); h.closed && of != h.properties.end() && of->second == std::to_string(s.id)) {
-                    svg << " ";
-                    ring(h);
-                }
-            svg << "\"/>\n";
-            continue;
-        }
-        svg << "<path id=\"shape" << id++ << "\" krita:type=\"toonalgo-stroke\" fill=\"none\" stroke=\"" << (s.color.empty() ? "#000000" : s.color)
-            << "\" stroke-opacity=\"1\" stroke-width=\"" << fmt(std::max(0.01, s.meanWidth()) * k)
-            << "\" stroke-linecap=\"round\" stroke-linejoin=\"round\" d=\"";
-        for (int i = 0; i < s.size(); ++i) svg << (i ? " L" : "M") << fmt(s.points[i].x() * k) << " " << fmt(s.points[i].y() * k);
-        if (s.closed) svg << " Z";
-        svg << "\"/>\n";
-    }
-    svg << "</svg>\n";
-    return svg.str();
-}
 
 std::string KraDocument::addVectorLayer(const std::string& name, const StrokeGraph& graph, const std::string& parent)
 {

@@ -123,6 +123,14 @@ class JunctionChoicesFileTest(unittest.TestCase):
                 self.assertEqual(f.read(), "{not json")
 
 
+def subpaths(svg):
+    """{shape id: [first point of each subpath (pt)]} of a label layer's SVG."""
+    out = {}
+    for name, d in re.findall(r'<path id="([^"]+)"[^>]* d="([^"]+)"', svg):
+        out[name] = [tuple(float(v) for v in m) for m in re.findall(r"M([-\d.]+) ([-\d.]+)", d)]
+    return out
+
+
 class LiveScribblesTest(unittest.TestCase):
     def test_updates_follow_the_scribbles_on_one_precompute(self):
         live = live_scribbles.LiveSegmentation(sketch_svg(), W, H, DPI)
@@ -131,35 +139,57 @@ class LiveScribblesTest(unittest.TestCase):
         scribbles.add_stroke([(27, 30), (29, 130)], 3, "#ff0000")
         first = live.update(scribbles)
         self.assertEqual([(layer.name, layer.strokes) for layer in first.layers], [("red", 8)])  # one scribble: every stroke is red
-        # The changes a host applies to its layers: all 8 strokes join "red", as shapes named by stroke id.
+        # The shapes a host puts on the layer: one path (the sketch has one width) with a subpath per stroke.
         red = first.layers[0]
-        self.assertEqual((red.added, red.removed, first.gone), (8, [], []))
-        names = re.findall(r'id="([^"]+)"', red.added_svg)
-        self.assertEqual(len(set(names)), 8)
-        self.assertTrue(all(n.startswith(live_scribbles.SHAPE_PREFIX) for n in names))
+        self.assertTrue(red.changed)
+        self.assertEqual(first.gone, [])
+        shapes = subpaths(red.svg)
+        self.assertEqual(list(shapes), [live_scribbles.PART_PREFIX + "0"])
+        self.assertEqual(len(shapes[live_scribbles.PART_PREFIX + "0"]), 8)
+        self.assertIn('stroke="#ff0000"', red.svg)
         self.assertIsNone(live.update(scribbles))  # nothing changed: no re-solve
         scribbles.add_stroke([(166, 30), (164, 130)], 3, "#0000ff")
         second = live.update(scribbles)
         self.assertEqual(sorted((layer.name, layer.strokes) for layer in second.layers), [("blue", 4), ("red", 4)])
-        # Four strokes move from red to blue: red loses those four shapes, blue gains them, nothing else.
+        # The four right-hand strokes (x > 150 px) moved from red to blue; both layers changed.
         changes = {layer.name: layer for layer in second.layers}
-        moved = re.findall(r'id="([^"]+)"', changes["blue"].added_svg)
-        self.assertEqual(sorted(changes["red"].removed), sorted(moved))
-        self.assertEqual((changes["red"].added, changes["red"].added_svg, changes["blue"].removed), (0, "", []))
-        self.assertEqual(len(moved), 4)
-        self.assertTrue(set(moved) <= set(names))
-        self.assertIn('stroke="#0000ff"', changes["blue"].added_svg)
-        erased = toonalgo.Graph(W, H)  # the red scribble erased
+        self.assertTrue(changes["red"].changed and changes["blue"].changed)
+        blue_starts = subpaths(changes["blue"].svg)[live_scribbles.PART_PREFIX + "0"]
+        red_starts = subpaths(changes["red"].svg)[live_scribbles.PART_PREFIX + "0"]
+        self.assertTrue(all(x / PT > 150 for x, _ in blue_starts))
+        self.assertTrue(all(x / PT < 50 for x, _ in red_starts))
+        self.assertEqual(sorted(blue_starts + red_starts), sorted(shapes[live_scribbles.PART_PREFIX + "0"]))
+        self.assertIn('stroke="#0000ff"', changes["blue"].svg)
+        # A scribble that changes no stroke's label: nothing for the host to redraw.
+        scribbles.add_stroke([(160, 40), (160, 120)], 3, "#0000ff")
+        same = live.update(scribbles)
+        self.assertEqual([layer.changed for layer in same.layers], [False, False])
+        erased = toonalgo.Graph(W, H)  # the red scribbles erased
         erased.add_stroke([(166, 30), (164, 130)], 3, "#0000ff")
         third = live.update(erased)
         self.assertEqual([(layer.name, layer.strokes) for layer in third.layers], [("blue", 8)])
         self.assertEqual(third.gone, ["#ff0000"])  # the red layer goes
-        self.assertEqual(sorted(re.findall(r'id="([^"]+)"', third.layers[0].added_svg)), sorted(set(names) - set(moved)))
-        # Every layer's shapes as a host holds them after applying the changes: each stroke in one layer.
-        self.assertEqual(sorted(live.members["#0000ff"]), sorted(names))
+        self.assertTrue(third.layers[0].changed)
         self.assertIs(live.solver, solver)  # the precompute was kept
         self.assertGreater(live.solver.segment_count, 8)
-        self.assertEqual(live.update(toonalgo.Graph(W, H)).layers, [])
+        nothing = live.update(toonalgo.Graph(W, H))
+        self.assertEqual((nothing.layers, nothing.gone), ([], ["#0000ff"]))
+
+    def test_widths_share_a_shape_within_five_percent(self):
+        g = toonalgo.Graph(W, H)
+        for k, width in enumerate((2.0, 2.04, 2.0, 3.0, 8.0)):
+            g.add_stroke([(20 + 10 * k, 20), (20 + 10 * k, 100)], width)
+        svg = g.to_krita_label_svg([0, 1, 2, 3, 4], "#123456", W, H, DPI, "p")
+        widths = [float(w) / PT for w in re.findall(r'stroke-width="([\d.]+)"', svg)]
+        self.assertEqual(list(subpaths(svg)), ["p0", "p1", "p2"])  # thinnest first
+        self.assertEqual([len(v) for v in subpaths(svg).values()], [3, 1, 1])
+        self.assertAlmostEqual(widths[0], (2.0 + 2.04 + 2.0) / 3, delta=0.002)
+        self.assertAlmostEqual(widths[2], 8.0, delta=0.002)
+        self.assertEqual(g.labels, [""] * 5)
+        self.assertIn("p0", g.to_krita_label_svg([2], "#123456", W, H, DPI, "p"))
+        self.assertNotIn("<path", g.to_krita_label_svg([], "#123456", W, H, DPI, "p"))
+        with self.assertRaises(toonalgo.Error):
+            g.to_krita_label_svg([5], "#123456", W, H, DPI, "p")
 
 
 class NamedScribblesTest(unittest.TestCase):

@@ -12,12 +12,10 @@ import toonalgo
 
 from . import host
 from .junction_choices import describe, guides_from_shapes, is_marker, junctions_path
-from .live_scribbles import LiveSegmentation, name_shapes
+from .live_scribbles import PART_PREFIX, LiveSegmentation
 
 POLL_MS = 250  # how often a watched layer is read (a change shows within this plus the update)
-# Krita 5.1.5 takes about 3× as long to remove a shape (Shape.remove) as to add one in addShapesFromSvg
-# (dense test: 3–5 ms against 1.2 ms at load 15), so a label layer losing over a quarter of its shapes is made again.
-REMOVE_COST = 3.0
+STALE = "toonalgo-stale"  # a live label layer's replaced shape, hidden until the next idle poll removes it
 SKETCH_EVERY = 8  # live scribbles: the sketch layer (large, rarely edited) is read every 8th poll, 2 s
 
 
@@ -141,11 +139,12 @@ class JunctionEditor:
 
 class LiveScribbles:
     """While "Live" is on, the scribble layer is read every POLL_MS; when it changed, the labels re-solve on
-    the sketch's kept precompute (toonalgo.Scribbler) and the group "⟨sketch⟩ labels" is rebuilt."""
+    the sketch's kept precompute (toonalgo.Scribbler) and the label layers of the group "⟨sketch⟩ labels"
+    whose strokes changed get their new shapes (one per width class, live_scribbles.py)."""
 
     def __init__(self, docker, form):
         self.docker, self.live, self.group = docker, None, None
-        self.timings = []  # (wall ms, CPU ms, solve CPU ms) per update: scribble read → label layers replaced
+        self.timings = []  # a dict per update: scribble read → label layers changed (wall and CPU ms, by stage)
         self.check = QCheckBox("Live (re-solve while you scribble)")
         self.check.toggled.connect(self._toggled)
         form.addRow(self.check)
@@ -170,19 +169,37 @@ class LiveScribbles:
             if self.sketch.type() != "vectorlayer":
                 raise ValueError("'%s' is not a vector layer" % self.sketch.name())
             self.scribbles = host.find_node(doc, d.scribbles.currentText())
-            self.live = LiveSegmentation(self.sketch.toSvg(), doc.width(), doc.height(), doc.xRes(), "local" if d.local.isChecked() else "global")
+            self.sketch_svg = self.sketch.toSvg()
+            self.live = LiveSegmentation(self.sketch_svg, doc.width(), doc.height(), doc.xRes(), "local" if d.local.isChecked() else "global")
         except (ValueError, toonalgo.Error) as e:
             d.status.setText("Live Smart Scribbles: %s." % e)
             host.trace("live scribbles: %s" % e)
             self.check.setChecked(False)
             return
-        self.signature, self.group, self.layers, self.last_look_ms, self.polls = None, None, {}, 0.0, 0
+        self.drawn, self.group, self.layers, self.last_look_ms, self.polls = None, None, {}, 0.0, 0
+        self.stale, self.cleanups = False, []  # hidden old shapes waiting for removal; (removed, wall ms) per removal
         self.timer.start()
         self.poll()
 
     def stop(self):
         self.timer.stop()
         self.live = None
+        if getattr(self, "stale", False):
+            self._remove_stale()
+
+    def _remove_stale(self):
+        """Removes the label layers' hidden old shapes (named STALE by an update); times it in `cleanups`."""
+        start = time.perf_counter()
+        removed = 0
+        for node in self.layers.values():
+            try:
+                for shape in node.shapes():
+                    if shape.name() == STALE:
+                        removed += shape.remove()
+            except RuntimeError:  # the artist deleted the layer
+                pass
+        self.stale = False
+        self.cleanups.append((removed, 1000.0 * (time.perf_counter() - start)))
 
     def _signature(self, node):
         if node.type() == "vectorlayer":
@@ -200,29 +217,33 @@ class LiveScribbles:
         try:
             start = _now()
             self.polls += 1
-            if self.signature is None or self.polls % SKETCH_EVERY == 0:  # the sketch changes rarely: looked at less often
-                self.sketch_svg = self.sketch.toSvg()
-            sketch_svg = self.sketch_svg
-            signature = (sketch_svg, self._signature(self.scribbles))
-            self.last_look_ms = _elapsed(start)[0]  # what a poll costs when nothing changed
-            if signature == self.signature:
+            drawn = self._signature(self.scribbles)
+            rebuild = False
+            if drawn == self.drawn and self.polls % SKETCH_EVERY == 0:
+                # The sketch (large: its SVG takes 20–45 ms to read on 830 strokes) changes rarely: looked at on
+                # every 8th poll, and only on one that found no new scribble, so its read never delays an update.
+                svg = self.sketch.toSvg()
+                if svg != self.sketch_svg:  # the sketch itself was edited: a new precompute, every label layer anew
+                    self.sketch_svg, rebuild = svg, True
+                    self.live = LiveSegmentation(svg, self.doc.width(), self.doc.height(), self.doc.xRes(), self.live.locality)
+            if drawn == self.drawn and not rebuild:
+                if self.stale:
+                    self._remove_stale()
+                self.last_look_ms = _elapsed(start)[0]  # what a poll costs when nothing changed
                 return False
-            if self.signature is not None and sketch_svg != self.signature[0]:  # the sketch itself was edited: a new precompute
-                self.live = LiveSegmentation(sketch_svg, self.doc.width(), self.doc.height(), self.doc.xRes(), self.live.locality)
-            self.signature = signature
+            self.drawn = drawn
             scribbles = host.scribbles_of(self.doc, self.scribbles)
-            read = _elapsed(start)[0]
+            read = _elapsed(start)
             result = self.live.update(scribbles)
             if result is None:
                 return False
-            solved = _elapsed(start)[0]
-            self._replace_group(result)
-            self.doc.refreshProjection()
+            solved = _elapsed(start)
+            stages = self._replace_group(result, rebuild)
             wall, cpu = _elapsed(start)
-            # wall ms, CPU ms, solve CPU ms, then the wall ms by which the layers were read and the labels
-            # solved (the rest is Krita changing the label layers), then the shapes removed and added and the
-            # wall ms removing and adding them
-            self.timings.append((wall, cpu, self.live.last_solve_ms, read, solved) + tuple(self.layer_ops))
+            # Wall and CPU ms of the whole update, the solve's CPU ms, the wall ms by which the scribbles were
+            # read and the labels solved (with the label layers' SVG), and what changing Krita's layers took.
+            self.timings.append(dict(wall=wall, cpu=cpu, solve_cpu=self.live.last_solve_ms, read=read[0], solved=solved[0],
+                                     solved_cpu=solved[1], **stages))
             labelled = sum(layer.strokes for layer in result.layers)
             self.docker.status.setText("Live Smart Scribbles: %d labels, %d strokes labelled (%.0f ms)." % (len(result.layers), labelled, wall))
             host.trace("live update: %d labels in %.1f ms (CPU %.1f ms, solve %.1f ms)" % (len(result.layers), wall, cpu, self.live.last_solve_ms))
@@ -233,19 +254,21 @@ class LiveScribbles:
             host.trace("live scribbles stopped: %s" % e)
             return False
 
-    def _replace_group(self, result):
-        """The label layers brought to `result`: in each kept layer only the strokes whose label changed are
-        removed or added (result's `removed`/`added_svg`), a layer per new label, none for a label gone;
-        the whole group is rebuilt only the first time or when the artist deleted a layer of it."""
+    def _replace_group(self, result, rebuild=False):
+        """The label layers brought to `result`: a kept layer whose strokes changed gets its new shapes (its
+        old PART_PREFIX shapes removed, the new ones added in one addShapesFromSvg: a removal and an
+        addition per width class, whatever the number of strokes), a layer per new label, none for a label
+        gone; the whole group is rebuilt the first time, after a sketch edit, or when the artist deleted
+        part of it. Returns what it did: layers changed, shapes removed and added, wall ms for each."""
         active = self.doc.activeNode()
-        ops = self.layer_ops = [0, 0, 0.0, 0.0]  # shapes removed, added; ms removing, adding
+        stages = dict(layers_changed=0, shapes_removed=0, shapes_added=0, removing=0.0, adding=0.0)
         try:
-            kept = self.group is not None and all(layer.label in self.layers or not layer.removed for layer in result.layers) and \
+            kept = not rebuild and self.group is not None and \
                 {c.name() for c in self.group.childNodes()} >= {n.name() for n in self.layers.values()}
         except RuntimeError:  # the artist deleted the group
             kept = False
         if not kept:
-            self._rebuild_group(result)
+            self._rebuild_group(result, stages)
         else:
             for label in result.gone:
                 gone = self.layers.pop(label, None)
@@ -253,30 +276,29 @@ class LiveScribbles:
                     gone.remove()
             for layer in result.layers:
                 node = self.layers.get(layer.label)
-                if node is None:
-                    self.layers[layer.label] = host.add_vector_layer(self.doc, self.group, layer.name or layer.label, layer.added_svg or layer.svg, sibling_unique=True)
-                    continue
                 a = time.perf_counter()
-                if REMOVE_COST * len(layer.removed) > layer.strokes:
-                    # Cheaper to make the layer again with the strokes that stay than to remove these one by one.
-                    node.remove()
+                if node is None:
+                    self.layers[layer.label] = host.add_vector_layer(self.doc, self.group, layer.name or layer.label, layer.svg, sibling_unique=True)
+                    b = a
+                elif layer.changed:
+                    # Krita 5.1.5's Shape.remove runs a command stroke and waits for the image (for the
+                    # rasterization of the shapes just added too): the old shapes are hidden and renamed now,
+                    # at no wait, and removed on the next poll that finds nothing new (_remove_stale).
+                    for shape in node.shapes():
+                        if shape.name().startswith(PART_PREFIX):
+                            shape.setVisible(False)
+                            shape.setName(STALE)
+                            shape.update()
+                            stages["shapes_removed"] += 1
+                            self.stale = True
                     b = time.perf_counter()
-                    svg = name_shapes(layer.svg, list(self.live.members.get(layer.label, {})))
-                    self.layers[layer.label] = host.add_vector_layer(self.doc, self.group, layer.name or layer.label, svg, sibling_unique=True)
-                    ops[1] += layer.strokes
+                    node.addShapesFromSvg(layer.svg)
                 else:
-                    if layer.removed:
-                        gone = set(layer.removed)
-                        for shape in node.shapes():
-                            if shape.name() in gone:
-                                shape.remove()
-                    b = time.perf_counter()
-                    if layer.added_svg:
-                        node.addShapesFromSvg(layer.added_svg)
-                    ops[1] += layer.added
-                ops[0] += len(layer.removed)
-                ops[2] += 1000.0 * (b - a)
-                ops[3] += 1000.0 * (time.perf_counter() - b)
+                    continue
+                stages["layers_changed"] += 1
+                stages["shapes_added"] += layer.svg.count("<path ")
+                stages["removing"] += 1000.0 * (b - a)
+                stages["adding"] += 1000.0 * (time.perf_counter() - b)
             if not result.layers and self.group is not None:
                 self.group.remove()
                 self.group, self.layers = None, {}
@@ -284,8 +306,9 @@ class LiveScribbles:
             # Krita makes a layer added by the API the active one once its events run: set the artist's
             # layer back after them, so the next scribble still goes onto the scribble layer.
             QTimer.singleShot(POLL_MS // 5, lambda: self._reactivate(active))
+        return stages
 
-    def _rebuild_group(self, result):
+    def _rebuild_group(self, result, stages):
         if self.group is not None:
             try:
                 self.group.remove()
@@ -295,11 +318,11 @@ class LiveScribbles:
         if result.layers:
             self.group = host.add_group_above(self.doc, self.sketch, self.sketch.name() + " labels")
             start = time.perf_counter()
-            for layer in result.layers:  # every shape named after its stroke, for the next updates' changes
-                svg = name_shapes(layer.svg, list(self.live.members.get(layer.label, {})))
-                self.layers[layer.label] = host.add_vector_layer(self.doc, self.group, layer.name or layer.label, svg, sibling_unique=True)
-                self.layer_ops[1] += layer.strokes
-            self.layer_ops[3] += 1000.0 * (time.perf_counter() - start)
+            for layer in result.layers:
+                self.layers[layer.label] = host.add_vector_layer(self.doc, self.group, layer.name or layer.label, layer.svg, sibling_unique=True)
+                stages["layers_changed"] += 1
+                stages["shapes_added"] += layer.svg.count("<path ")
+            stages["adding"] += 1000.0 * (time.perf_counter() - start)
 
     def _reactivate(self, node):
         try:

@@ -2,9 +2,8 @@
 in a toonalgo.Scribbler; each update adds the scribbles that are new and removes the ones that are gone
 (matched by their points, colour and label), then re-solves only the cuts. Tested by
 krita_plugin/tests/test_interactive.py; the Krita side polls the scribble layer (interactive.py)."""
-import re
 import time
-from typing import Dict, Optional, Tuple
+from typing import Dict, FrozenSet, Optional, Tuple
 
 import toonalgo
 
@@ -12,6 +11,10 @@ try:
     from . import logic
 except ImportError:  # imported on its own (the tests put this folder on sys.path)
     import logic
+
+# A live label layer's shapes are named PART_PREFIX0, PART_PREFIX1, … (one per width class): the host
+# replaces only these, so a shape the artist added to a label layer stays.
+PART_PREFIX = "toonalgo-part-"
 
 
 def _key(stroke) -> Tuple:
@@ -27,10 +30,18 @@ class LiveSegmentation:
         self.width, self.height, self.dpi, self.locality = width, height, dpi, locality
         self.solver = toonalgo.Scribbler(drawing)
         self.handles: Dict[Tuple, int] = {}
+        # What each label layer holds as the host last drew it: label → (stroke indices, colour).
+        self.members: Dict[str, Tuple[FrozenSet[int], str]] = {}
         self.last_solve_ms = 0.0  # CPU time of the last update's solve (process time)
 
     def update(self, scribbles: "toonalgo.Graph") -> Optional[logic.SegmentResult]:
-        """The label layers for `scribbles`, or None when they are the ones of the last update."""
+        """The label layers for `scribbles`, or None when they are the ones of the last update.
+
+        Each layer's `svg` draws its strokes as few shapes (one path per width class, every stroke a
+        subpath, named PART_PREFIX + n): Krita 5.1.5 adds or removes a shape at a fixed cost each (a
+        command stroke and a wait for the image), so one shape per stroke made a dense sketch's update
+        cost hundreds of those. `changed` says whether a layer's strokes or colour differ from the last
+        update's (only those need new shapes); `result.gone` lists the labels with no layer any more."""
         strokes = {_key(s): s for s in scribbles.strokes}
         gone = [k for k in self.handles if k not in strokes]
         new = [k for k in strokes if k not in self.handles]
@@ -41,48 +52,35 @@ class LiveSegmentation:
         for k in new:
             self.handles[k] = self.solver.add_scribble(strokes[k], self.locality)
         if not self.handles:
-            return logic.SegmentResult()
+            result = logic.SegmentResult()
+            result.gone, self.members = list(self.members), {}
+            return result
         start = time.process_time()
         labelled, labels = self.solver.solve()
         self.last_solve_ms = 1000.0 * (time.process_time() - start)
-        result = logic.label_layers(labelled, labels, scribbles, self.width, self.height, self.dpi)
-        self._changes(result, labelled)
-        return result
+        return self._layers(labelled, labels, scribbles)
 
     def forget_layers(self) -> None:
-        """The label layers are gone (deleted by the artist): the next update describes all of them anew."""
+        """The label layers are gone (deleted by the artist): the next update describes all of them as changed."""
         self.members = {}
 
-    def _changes(self, result: logic.SegmentResult, labelled: "toonalgo.Graph") -> None:
-        """What each label layer must change since the last update, so a host moves only the strokes whose
-        label changed instead of rebuilding every layer (on a dense sketch most strokes keep their label):
-        per layer `added_svg` (the strokes that joined it, each shape named SHAPE_PREFIX + stroke id) and
-        `removed` (the shape names that left it); `result.gone`, the labels with no layer any more."""
-        members = getattr(self, "members", {})
-        colours = {layer.label: layer.color for layer in result.layers}
-        by_label: Dict[str, Dict[str, object]] = {}
-        for st in labelled.strokes:
-            if st.label:
-                by_label.setdefault(st.label, {})[SHAPE_PREFIX + str(st.id)] = st
-        for layer in result.layers:
-            now, before = by_label.get(layer.label, {}), members.get(layer.label, {})
-            joined = [name for name in now if name not in before]
-            layer.removed = [name for name in before if name not in now]
-            part = toonalgo.Graph(self.width, self.height)
-            for name in joined:
-                st = now[name]
-                part.add_stroke(st.points, sum(st.width) / len(st.width), colours[layer.label], layer.label, st.closed)
-            layer.added = len(joined)
-            layer.added_svg = name_shapes(part.to_krita_svg(self.width, self.height, self.dpi), joined) if joined else ""
-        result.gone = [label for label in members if label not in by_label]
-        self.members = {label: dict.fromkeys(names) for label, names in by_label.items()}
-
-
-SHAPE_PREFIX = "toonalgo-s"  # a label layer's shape names: the sketch stroke's id after it
-_SHAPE_ID = re.compile(r'id="shape(\d+)"')
-
-
-def name_shapes(svg: str, names) -> str:
-    """The core's SVG with its shapes' ids (shape0, shape1, … in stroke order) replaced by `names`:
-    Krita keeps an id as the shape's name."""
-    return _SHAPE_ID.sub(lambda m: 'id="%s"' % names[int(m.group(1))], svg)
+    def _layers(self, labelled: "toonalgo.Graph", labels, scribbles: "toonalgo.Graph") -> logic.SegmentResult:
+        colours: Dict[str, str] = {}
+        for s in scribbles.strokes:
+            colours.setdefault(s.label or s.color, s.color or "#000000")
+        by_label: Dict[str, list] = {}
+        for i, label in enumerate(labelled.labels):  # labels only: the strokes stay in the module
+            by_label.setdefault(label, []).append(i)
+        result = logic.SegmentResult()
+        members = {}
+        for label, name in zip(labels, toonalgo.readable_labels(labels)):
+            indices, colour = by_label.get(label, []), colours.get(label, "#000000")
+            members[label] = (frozenset(indices), colour)
+            layer = logic.LabelLayer(label, colour, labelled.to_krita_label_svg(indices, colour, self.width, self.height, self.dpi, PART_PREFIX),
+                                     len(indices), name=name)
+            layer.changed = self.members.get(label) != members[label]
+            result.layers.append(layer)
+        result.unlabelled = len(by_label.get("", []))
+        result.gone = [label for label in self.members if label not in members]
+        self.members = members
+        return result

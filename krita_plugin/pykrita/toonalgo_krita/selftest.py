@@ -4,6 +4,7 @@ the docker's Smart Scribbles and Vectorize run on the named layers, screenshots 
 is saved, and Krita exits with status 0 (kritarunner-style exits would hide a Python exception)."""
 import json
 import os
+import time
 import traceback
 
 from krita import Krita
@@ -31,10 +32,14 @@ def _wait(ms):
         QApplication.processEvents()
 
 
+_started = time.perf_counter()
+
+
 def _trace(job, stage):
+    """A stage reached, with the seconds since the self-test started (where a slow run spent its time)."""
     if job.get("trace"):
         with open(job["trace"], "a") as f:
-            f.write(stage + "\n")
+            f.write("%s [%.1f s]\n" % (stage, time.perf_counter() - _started))
 
 
 def open_job_document(job, size=None):
@@ -70,8 +75,10 @@ def _run():
 
             ok = selftest_interactive.run(job, app, window, doc, docker, result, _wait, _trace)
             doc.setBatchmode(True)
+            _trace(job, "save")
             result["saved"] = bool(doc.saveAs(job["output"]))
             doc.waitForDone()
+            _trace(job, "saved")
             if job.get("reload_junctions"):
                 ok = selftest_interactive.reload_junctions(job, app, window, doc, docker, result, _wait, _trace) and ok
             result["ok"] = ok and result["saved"]

@@ -6,6 +6,7 @@ when the job says "scenario": "interactive"):
   3. live Smart Scribbles: scribbles added to a vector layer one by one while Live is on.
 Screenshots after 1 and 3; the document is saved for the C++ side to check."""
 import json
+import time
 
 from PyQt5.QtCore import Qt
 
@@ -91,9 +92,17 @@ def run(job, app, window, doc, docker, result, wait, trace):
     docker.live_scribbles.check.setChecked(True)
     updates = []
 
-    def group_counts():
+    def group_counts(hidden=False):
+        """(layer, strokes, shapes) per label layer: a live label layer draws its strokes as subpaths of few
+        shapes. Shapes an update replaced are hidden until the next idle poll removes them: counted only
+        when `hidden`."""
+        import toonalgo
+
         group = docker.live_scribbles.group
-        return sorted((c.name(), len(c.shapes())) for c in group.childNodes()) if group is not None else []
+        if group is None:
+            return []
+        return sorted((c.name(), len(toonalgo.Graph.from_svg(c.toSvg(), dpi)), len([s for s in c.shapes() if hidden or s.visible()]))
+                      for c in group.childNodes())
 
     updates.append(group_counts())
     active = []  # the active layer after each update: still the scribble layer
@@ -144,7 +153,12 @@ def run(job, app, window, doc, docker, result, wait, trace):
             docker.live_scribbles.poll()
             looks.append(docker.live_scribbles.last_look_ms)
         result["big_idle_poll_ms"] = looks
+        start = time.perf_counter()  # what the update no longer does: a full refresh of the projection
+        doc.refreshProjection()
+        result["big_refresh_ms"] = 1000.0 * (time.perf_counter() - start)
         docker.live_scribbles.check.setChecked(False)
+        result["big_cleanups"] = docker.live_scribbles.cleanups
+        result["big_after_stop"] = group_counts(hidden=True)  # no hidden shape left behind
     result["ok_interactive"] = bool(applied and segmented is not None and len(updates) == len(job["scribbles"]) + 1)
     trace(job, "interactive done " + json.dumps(result["guide_ms"]) + " " + json.dumps(result["live_ms"]))
     return result["ok_interactive"]

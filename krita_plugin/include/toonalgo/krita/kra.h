@@ -89,6 +89,15 @@ private:
 // for a width × height px canvas at `dpi`, one round-capped path per stroke in its colour.
 std::string kritaShapesSvg(const StrokeGraph& graph, int width, int height, double dpi);
 
+// A label layer's shapes (live Smart Scribbles): the strokes `strokes` (indices into graph.strokes()) in
+// `colour`, as few paths as their widths allow — one path per class of widths within 5 % (drawn at the
+// class's mean width), each stroke one subpath; the paths' ids (Krita's shape names) are namePrefix0,
+// namePrefix1, … from the thinnest. Krita 5.1.5 adds or removes a shape at a fixed cost each (one command
+// stroke and a wait for the image), so a label layer of hundreds of strokes changes at the cost of one or
+// two shapes. Throws Error for an index out of range.
+std::string kritaLabelShapesSvg(const StrokeGraph& graph, const std::vector<int>& strokes, const std::string& colour, int width, int height, double dpi,
+                                const std::string& namePrefix);
+
 // Krita's tile format (VERSION 2, 64×64, LZF-compressed planar or raw interleaved tiles) → 8-bit BGRA.
 // pixelSize: 4 for 8-bit RGBA, 8 for 16-bit RGBA (little-endian channels, rounded to 8 bits); the
 // data's PIXELSIZE must agree. defaultPixel: pixelSize bytes.
