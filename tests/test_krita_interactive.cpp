@@ -200,9 +200,9 @@ private Q_SLOTS:
         for (const QJsonValue& layer : updates[3].toArray()) QCOMPARE(layer.toArray()[2].toInt(), 1);  // one width: one shape per label layer
         auto stages = [](const QJsonValue& v) {
             const QJsonObject t = v.toObject();
-            return QString::asprintf("%.1f ms wall, %.1f ms CPU (solve %.1f ms CPU; read by %.1f ms, solved with the layers' SVG by %.1f ms wall, "
+            return QString::asprintf("%.1f ms wall, %.1f ms CPU, %.1f ms of it Krita's GUI thread (solve %.1f ms CPU; read by %.1f ms, solved with the layers' SVG by %.1f ms wall, "
                                      "%.1f ms CPU; Krita's layers %.1f ms wall, %.1f ms CPU: %d layers changed, %d shapes removed in %.1f ms, %d added in %.1f ms)",
-                                     t["wall"].toDouble(), t["cpu"].toDouble(), t["solve_cpu"].toDouble(), t["read"].toDouble(), t["solved"].toDouble(),
+                                     t["wall"].toDouble(), t["cpu"].toDouble(), t["thread_cpu"].toDouble(), t["solve_cpu"].toDouble(), t["read"].toDouble(), t["solved"].toDouble(),
                                      t["solved_cpu"].toDouble(), t["wall"].toDouble() - t["solved"].toDouble(), t["cpu"].toDouble() - t["solved_cpu"].toDouble(),
                                      t["layers_changed"].toInt(), t["shapes_removed"].toInt(), t["removing"].toDouble(), t["shapes_added"].toInt(),
                                      t["adding"].toDouble());

@@ -216,6 +216,7 @@ class LiveScribbles:
             return False
         try:
             start = _now()
+            thread = time.thread_time()  # the GUI thread's own CPU (process time adds Krita's worker threads)
             self.polls += 1
             drawn = self._signature(self.scribbles)
             rebuild = False
@@ -242,8 +243,8 @@ class LiveScribbles:
             wall, cpu = _elapsed(start)
             # Wall and CPU ms of the whole update, the solve's CPU ms, the wall ms by which the scribbles were
             # read and the labels solved (with the label layers' SVG), and what changing Krita's layers took.
-            self.timings.append(dict(wall=wall, cpu=cpu, solve_cpu=self.live.last_solve_ms, read=read[0], solved=solved[0],
-                                     solved_cpu=solved[1], **stages))
+            self.timings.append(dict(wall=wall, cpu=cpu, thread_cpu=1000.0 * (time.thread_time() - thread), solve_cpu=self.live.last_solve_ms,
+                                     read=read[0], solved=solved[0], solved_cpu=solved[1], **stages))
             labelled = sum(layer.strokes for layer in result.layers)
             self.docker.status.setText("Live Smart Scribbles: %d labels, %d strokes labelled (%.0f ms)." % (len(result.layers), labelled, wall))
             host.trace("live update: %d labels in %.1f ms (CPU %.1f ms, solve %.1f ms)" % (len(result.layers), wall, cpu, self.live.last_solve_ms))
