@@ -67,9 +67,9 @@ std::string kritaShapesSvg(const StrokeGraph& graph, int width, int height, doub
     std::ostringstream svg;
     openSvg(svg, width, height, k);
     int id = 0;
-    auto ring = [&](const Stroke& s) {
-        for (int i = 0; i < s.size(); ++i) svg << (i ? " L" : "M") << fmt(s.points[i].x() * k) << " " << fmt(s.points[i].y() * k);
-        svg << " Z";
+    auto ring = [&](const Stroke& s) {  // a filled area's outline or hole: closed whatever s.closed says
+        subpath(svg, s, k);
+        if (!s.closed) svg << " Z";
     };
     for (const Stroke& s : graph.strokes()) {
         if (s.points.empty()) continue;

@@ -257,8 +257,8 @@ class LiveScribbles:
 
     def _replace_group(self, result, rebuild=False):
         """The label layers brought to `result`: a kept layer whose strokes changed gets its new shapes (its
-        old PART_PREFIX shapes removed, the new ones added in one addShapesFromSvg: a removal and an
-        addition per width class, whatever the number of strokes), a layer per new label, none for a label
+        old PART_PREFIX shapes hidden, to be removed on the next idle poll; the new ones added in one
+        addShapesFromSvg, whatever the number of strokes), a layer per new label, none for a label
         gone; the whole group is rebuilt the first time, after a sketch edit, or when the artist deleted
         part of it. Returns what it did: layers changed, shapes removed and added, wall ms for each."""
         active = self.doc.activeNode()

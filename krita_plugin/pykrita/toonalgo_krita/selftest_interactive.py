@@ -175,9 +175,12 @@ def reload_junctions(job, app, window, doc, docker, result, wait, trace):
     result["junctions_file"] = path + "." + job["ink"] + ".toonalgo-junctions.json"
     result["junctions_file_saved"] = os.path.exists(result["junctions_file"])
     docker.junction_editor.finish()
+    trace(job, "close")  # each step traced: a run hung here twice in nine (2026-12-17), cause not found
     doc.close()
     wait(500)
+    trace(job, "reopen")
     again = app.openDocument(path)
+    trace(job, "view")
     window.addView(again)
     app.setActiveDocument(again)
     wait(1000)
