@@ -210,11 +210,18 @@ int speed(const std::string& dir)
     }
     NoiseParams np;
     np.window = 2;  // 4 frame pairs, run two at a time
+    const double c3 = cpuMs();
     const auto t3 = std::chrono::steady_clock::now();
     const auto nf = noiseFree(frames, np);
     const auto t4 = std::chrono::steady_clock::now();
-    std::printf("noise-free sequence of 9 frames (4 pairs, on %u threads): %.0f ms, %.0f ms per pair\n", std::thread::hardware_concurrency(),
-                ms(t4 - t3), ms(t4 - t3) / 4);
+    const double c4 = cpuMs();
+    std::printf("noise-free sequence of 9 frames (4 pairs, on %u threads): %.0f ms wall, %.0f ms per pair; %.0f ms CPU (all threads)\n",
+                std::thread::hardware_concurrency(), ms(t4 - t3), ms(t4 - t3) / 4, c4 - c3);
+    // The same without the window means (the seed's noise-free sequence), for their cost.
+    np.meanRepresentatives = false;
+    const double c5 = cpuMs();
+    const auto seedFrames = noiseFree(frames, np);
+    std::printf("  without the window means: %.0f ms CPU (all threads)\n", cpuMs() - c5);
     return 0;
 }
 
@@ -241,16 +248,23 @@ int main(int argc, char** argv)
         fo.spiralPlacement = fo.spiralPlacement || a == "--spiral";
         fo.quick = fo.quick || a == "--quick";
         fo.why = fo.why || a == "--why";
+        fo.seedKeys = fo.seedKeys || a == "--seed-keys";
         if (i + 1 >= argc) continue;
         if (a == "--only") fo.only = argv[i + 1];
         if (a == "--blend") fo.blend.mode = std::string(argv[i + 1]) == "staggered" ? LevelBlend::staggered : LevelBlend::uniform;
         if (a == "--crossing") fo.blend.crossing = std::atof(argv[i + 1]);
         if (a == "--wavelength") fo.blend.wavelength = std::atof(argv[i + 1]);
+        if (a == "--mean-half") fo.windowMean.halfWindow = std::atoi(argv[i + 1]);
+        if (a == "--mean-radius") fo.windowMean.radius = std::atof(argv[i + 1]);
+        if (a == "--mean-smoothing") fo.windowMean.smoothing = std::atof(argv[i + 1]);
+        if (a == "--mean-inbetweens") fo.inbetweenPull = std::atof(argv[i + 1]);
+        if (a == "--mean-motion") fo.windowMean.motionScale = std::atof(argv[i + 1]);
     }
     if (mode == "families" && argc > 2) return runDenoiseFamilies(argv[2], fo);
     if (mode == "quality" && argc > 2) return quality(argv[2], max > 0 ? max : 5, std::max(3, frames));
     if (mode == "speed" && argc > 2) return speed(argv[2]);
     std::fprintf(stderr, "usage: bench_denoise quality ICON_DIR [--max N] [--frames F] | families ICON_DIR [--frames F] [--split dev|test|all]"
-                         " [--pictures DIR] [--spiral] [--quick] [--only NAME] [--blend uniform|staggered] [--crossing X] [--wavelength PX] | speed ICON_DIR\n");
+                         " [--pictures DIR] [--spiral] [--quick] [--only NAME] [--blend uniform|staggered] [--crossing X] [--wavelength PX]"
+                         " [--seed-keys] [--mean-half H] [--mean-radius X] [--mean-smoothing PX] [--mean-motion PX] [--mean-inbetweens X] | speed ICON_DIR\n");
     return 2;
 }

@@ -112,12 +112,13 @@ std::vector<fs::path> familyIcons(const std::string& dir)
 
 }  // namespace
 
-// Whether v moves monotonically from its first value to its last (ties allowed).
-bool monotonic(const std::vector<double>& v)
+// Whether v moves monotonically from its first value to its last (ties allowed; a step back of at most
+// `tolerance` too).
+bool monotonic(const std::vector<double>& v, double tolerance = 0)
 {
     const double sign = v.back() >= v.front() ? 1.0 : -1.0;
     for (size_t k = 1; k < v.size(); ++k)
-        if (sign * (v[k] - v[k - 1]) < 0) return false;
+        if (sign * (v[k] - v[k - 1]) < -tolerance) return false;
     return true;
 }
 
@@ -126,6 +127,9 @@ int runDenoiseFamilies(const std::string& dir, const FamilyOptions& fo)
     const int frameCount = fo.frames;
     NoiseParams oursParams;
     oursParams.followRegisteredPath = !fo.spiralPlacement;
+    oursParams.meanRepresentatives = !fo.seedKeys;
+    oursParams.windowMean = fo.windowMean;
+    oursParams.inbetweenPull = fo.inbetweenPull;
     std::vector<fs::path> icons = familyIcons(dir);
     if (fo.maxIcons > 0 && static_cast<int>(icons.size()) > fo.maxIcons) icons.resize(fo.maxIcons);
     const std::map<std::string, Rigid> motions = {{"turn", {0.6, Vec2(80, 30)}}, {"large", {1.2, Vec2(160, 60)}}};
@@ -136,7 +140,7 @@ int runDenoiseFamilies(const std::string& dir, const FamilyOptions& fo)
     std::printf("%-24s %-6s %-5s | %-13s | %-13s | %-13s | %-18s | %-17s | %-17s | mono | far  | strokes in/out(max) | guarded\n", "drawing", "motion",
                 "set", "input", "baseline", "literal L=1", "ours L=1", "flicker .25 .5 .75", "fidelity .25 .5 .75");
     std::map<std::string, std::vector<Measure>> all;
-    int index = 0, worstSeq = -1, notMonotonic = 0;
+    int index = 0, worstSeq = -1, notMonotonic = 0, notStrict = 0;
     double worstRatio = -1;
     unsigned seed = 1;
     std::vector<std::vector<StrokeGraph>> worstRows;
@@ -178,6 +182,14 @@ int runDenoiseFamilies(const std::string& dir, const FamilyOptions& fo)
                 if (L == 1.0) { report = r; one = std::move(out); }
             }
             if (fo.why) {
+                // Where the noise-free sequence's own error is: its representative frames against the others.
+                const std::vector<int> reps = representativeFrames(frameCount, oursParams);
+                double repFid = 0, midFid = 0;
+                for (int f = 0; f < frameCount; ++f) (std::count(reps.begin(), reps.end(), f) ? repFid : midFid) += chamfer(nf[f], clean[f]);
+                std::printf("    why noise-free fidelity: representative frames %.3f px, the others %.3f px; each representative (input → ours):",
+                            repFid / reps.size(), midFid / (frameCount - reps.size()));
+                for (int r : reps) std::printf(" %d: %.2f → %.2f", r, chamfer(frames[r], clean[r]), chamfer(nf[r], clean[r]));
+                std::printf("\n");
                 // The farthest vertex at L = 1 from its input frame's ink, with the guard and without it.
                 LevelParams unguarded = lp;
                 unguarded.guard = false;
@@ -207,14 +219,17 @@ int runDenoiseFamilies(const std::string& dir, const FamilyOptions& fo)
                 fidelities.push_back(m.fidelity);
                 o.far = std::max(o.far, m.far);
             }
-            const bool mono = monotonic(flickers) && monotonic(fidelities);
+            // Fidelity may step back by 1 % of the input's (the measure's own spread between seeds is larger).
+            const bool strict = monotonic(flickers) && monotonic(fidelities);
+            const bool mono = monotonic(flickers) && monotonic(fidelities, 0.01 * in.fidelity);
             notMonotonic += !mono;
+            notStrict += !strict;
             std::printf("%-24s %-6s %-5s | %5.2f / %5.2f | %5.2f / %5.2f | %5.2f / %5.2f | %5.2f / %5.2f %s | %5.3f %5.3f %5.3f | %5.3f %5.3f %5.3f | %s | %4.2f | %4.1f / "
                         "%4.1f (%2.0f)    | %zu (band %.2f px)\n",
                         icon.stem().string().c_str(), name.c_str(), dev ? "dev" : "test", in.flicker, in.fidelity, base.flicker, base.fidelity,
                         lit.flicker, lit.fidelity, o.flicker, o.fidelity,
                         o.flicker <= 0.5 * in.flicker && o.fidelity <= 1.2 * in.fidelity ? "ok  " : "MISS", ours[0].flicker, ours[1].flicker,
-                        ours[2].flicker, ours[0].fidelity, ours[1].fidelity, ours[2].fidelity, mono ? "ok  " : "MISS", o.far, in.strokes,
+                        ours[2].flicker, ours[0].fidelity, ours[1].fidelity, ours[2].fidelity, strict ? "ok  " : mono ? "1%  " : "MISS", o.far, in.strokes,
                         o.strokes, o.maxStrokes, guardedAtAnyLevel, report.band);
             std::fflush(stdout);
             all["input"].push_back(in);
@@ -244,7 +259,8 @@ int runDenoiseFamilies(const std::string& dir, const FamilyOptions& fo)
         std::printf("  %-16s mean flicker %.3f fidelity %.3f far %.2f σ | worst flicker %.3f fidelity %.3f far %.2f σ\n", label, mean.flicker,
                     mean.fidelity, mean.far, worst.flicker, worst.fidelity, worst.far);
     };
-    std::printf("over %zu sequences (%s), %d not monotonic in the level:\n", all["input"].size(), fo.split.c_str(), notMonotonic);
+    std::printf("over %zu sequences (%s), %d not monotonic in the level within 1 %% of the input's fidelity (%d strictly):\n", all["input"].size(),
+                fo.split.c_str(), notMonotonic, notStrict);
     summary("input", "input");
     if (!fo.quick) {
         summary("baseline", "baseline");

@@ -43,5 +43,8 @@ struct FamilyOptions {
     std::string only;              // --only NAME: that drawing alone
     bool why = false;              // --why: where the farthest vertex at L = 1 is (guarded and not)
     toonalgo::LevelBlendParams blend;  // --blend uniform|staggered, --crossing X, --wavelength PX
+    double inbetweenPull = toonalgo::NoiseParams{}.inbetweenPull;  // --mean-inbetweens X
+    bool seedKeys = false;             // --seed-keys: representative frames as they are (NoiseParams::meanRepresentatives = false)
+    toonalgo::WindowMeanParams windowMean;  // --mean-half H, --mean-radius X (× σ), --mean-smoothing PX
 };
 int runDenoiseFamilies(const std::string& iconDir, const FamilyOptions& options);

@@ -26,6 +26,7 @@ add_library(toonalgo STATIC
     denoise/resketch.cpp
     denoise/stroke_tracks.cpp
     denoise/temporal_noise.cpp
+    denoise/window_mean.cpp
     hybrid/centerline_frame.cpp
     hybrid/ewa_render.cpp
     hybrid/hybrid_denoise.cpp

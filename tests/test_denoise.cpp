@@ -166,9 +166,19 @@ private Q_SLOTS:
         NoiseParams np;
         np.window = 4;  // representatives: frames 0 and 4
         QCOMPARE(representativeFrames(5, np), (std::vector<int>{0, 4}));
+        // The seed's noise-free sequence keeps its representative frames as they are; by default they are
+        // denoised by their window (window_mean.h): the same strokes and vertex counts, moved.
+        NoiseParams seed = np;
+        seed.meanRepresentatives = false;
+        const std::vector<StrokeGraph> asDrawn = noiseFree(frames, seed);
+        QCOMPARE(graphDifference(asDrawn[0], frames[0]), std::string());
+        QCOMPARE(graphDifference(asDrawn[4], frames[4]), std::string());
         const std::vector<StrokeGraph> nf = noiseFree(frames, np);
-        QCOMPARE(graphDifference(nf[0], frames[0]), std::string());
-        QCOMPARE(graphDifference(nf[4], frames[4]), std::string());
+        for (int r : {0, 4}) {
+            QVERIFY(!graphDifference(nf[r], frames[r]).empty());
+            QCOMPARE(nf[r].strokeCount(), frames[r].strokeCount());
+            for (int i = 0; i < nf[r].strokeCount(); ++i) QCOMPARE(nf[r].stroke(i).size(), frames[r].stroke(i).size());
+        }
         QVERIFY(!graphDifference(nf[2], frames[2]).empty());
         const auto zero = reduceNoise(frames, nf, std::vector<double>(5, 0.0));
         LevelParams unguarded;
@@ -238,6 +248,38 @@ private Q_SLOTS:
         QVERIFY((straight.stroke(0).points[0] - Vec2(130, 130)).norm() < 1e-9);  // the spiral (here a line)
         QCOMPARE(trackFrame(tracks, 0.0, 400, 400, &bulges).stroke(0).points, tr.start);
         QCOMPARE(trackFrame(tracks, 1.0, 400, 400, &bulges).stroke(0).points, tr.end);
+    }
+
+    void windowMeanIsTheMeanOfTheWindow()
+    {
+        // A horizontal line at y = 51 and its window's lines at y = 49, 50 and 52 (each moved onto it):
+        // every vertex goes to the mean, y = 50.5, exactly (all four within ±3σ of each other). A vertical
+        // line crossing it and a parallel line 12 px away do not count; the moves smoothed along the stroke
+        // are the same everywhere, so the ends move as the middle does.
+        auto line = [](double y) { return makeStroke({Vec2(20, y), Vec2(40, y), Vec2(60, y), Vec2(80, y)}); };
+        const StrokeGraph frame = graphFromStrokes({line(51), line(63)}, 100, 100, 1e-9);
+        std::vector<StrokeGraph> around;
+        for (double y : {49.0, 50.0, 52.0})
+            around.push_back(graphFromStrokes({line(y), makeStroke({Vec2(42, 30), Vec2(42, 70)})}, 100, 100, 1e-9));
+        const StrokeGraph out = windowMean(frame, around, 1.0);
+        QCOMPARE(out.strokeCount(), 2);
+        for (const Vec2& p : out.stroke(0).points) QVERIFY2(std::abs(p.y() - 50.5) < 1e-9, qPrintable(QString::number(p.y(), 'g', 12)));
+        for (int i = 0; i < 4; ++i) QCOMPARE(out.stroke(0).points[i].x(), frame.stroke(0).points[i].x());
+        // The line at 63 has no ink within 3σ but its own: it stays.
+        QCOMPARE(out.stroke(1).points, frame.stroke(1).points);
+        // A line farther than 3σ from the others' mode is not pulled onto them (mean shift from its own place).
+        const StrokeGraph alone = windowMean(graphFromStrokes({line(56)}, 100, 100, 1e-9), around, 1.0);
+        QCOMPARE(alone.stroke(0).points, line(56).points);
+        // deformFrameBack undoes deformFrame (a smooth field: a small rotation about the canvas centre).
+        MotionField m = registerFrames(frame, frame);
+        for (int j = 0; j < m.rows; ++j)
+            for (int i = 0; i < m.cols; ++i) {
+                const Vec2 q = m.controlPoint(i, j) - Vec2(50, 50);
+                m.displacement[j * m.cols + i] = Eigen::Rotation2Dd(0.05) * q - q + Vec2(2, -1);
+            }
+        const StrokeGraph back = deformFrameBack(m, deformFrame(m, frame));
+        for (int i = 0; i < frame.strokeCount(); ++i)
+            for (int k = 0; k < frame.stroke(i).size(); ++k) QVERIFY((back.stroke(i).points[k] - frame.stroke(i).points[k]).norm() < 1e-6);
     }
 
     void closedShapeDrawnInPassesThatChangeCount()
@@ -468,8 +510,7 @@ private Q_SLOTS:
         // The tabler bike (two wheels: closed outlines) turning and sliding over 15 frames, every frame
         // re-sketched roughly; flicker and fidelity at L = 0, .25, .5, .75, 1, both blends (level_blend.h).
         // Flicker falls monotonically from the input's to the noise-free sequence's, and no level's
-        // fidelity is worse than the worse end's. (Fidelity is not monotonic: it is best between the
-        // ends under both blends — issue 15, left open; the curves are printed.)
+        // fidelity is worse than the worse end's.
         StrokeGraph drawing = loadGraph(std::string(TOONALGO_SAMPLES) + "/tabler/bike.svg");
         std::vector<Stroke> strokes;
         for (Stroke st : drawing.strokes()) {
@@ -529,6 +570,13 @@ private Q_SLOTS:
         QVERIFY2(flick.back() <= 0.5 * flick.front(), qPrintable(text(flick)));
         for (const auto* curveF : {&fid, &uFid})
             for (double f : *curveF) QVERIFY2(f <= std::max(curveF->front(), curveF->back()), qPrintable(text(*curveF)));
+        // Fidelity falls monotonically too under the default blend (within 1 % of the input's): the
+        // noise-free frames interpolate representative frames denoised by their window, so L = 1 is nearer
+        // the clean drawing than any blend of it with the input. (With the representative frames as
+        // drawn, the seed's, it was best halfway: 0.714, 0.655, 0.620, 0.630, 0.668 px.)
+        const double tolerance = 0.01 * uFid.front();
+        for (size_t k = 1; k < uFid.size(); ++k) QVERIFY2(uFid[k] <= uFid[k - 1] + tolerance, qPrintable(text(uFid)));
+        QVERIFY2(uFid.back() < uFid[2], qPrintable(text(uFid)));
         // The ends are the same frames under both blends: the input and the noise-free sequence.
         QCOMPARE(fid.front(), uFid.front());
         QCOMPARE(fid.back(), uFid.back());

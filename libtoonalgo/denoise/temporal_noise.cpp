@@ -1,6 +1,8 @@
 // Temporal noise control for sketchy animation (seed chapter 7).
 #include "toonalgo/denoise/temporal_noise.h"
 
+#include "toonalgo/denoise/window_mean.h"
+
 #include "toonalgo/core/error.h"
 #include "toonalgo/core/point_kdtree.h"
 #include "toonalgo/inbetween/composite_interpolation.h"
@@ -139,26 +141,72 @@ std::vector<StrokeGraph> noiseFree(const std::vector<StrokeGraph>& frames, const
     // Each step's registered noise too (the median distance of D(M, F_k)'s vertices to F_k+1's ink): the
     // sketch jitter is read from these consecutive pairs, each moved little, rather than from the few
     // representative pairs, whose registration error grows with the motion between them.
+    const bool meanKeys = p.meanRepresentatives && !p.inbetween.literal;
+    if (meanKeys) {
+        // The windows of the representative frames need their consecutive pairs too (e.g. the last
+        // interval, one frame long, is not chained).
+        std::vector<char> want(std::max(0, n - 1), 0);
+        for (int k : steps) want[k] = 1;
+        for (int r = 0; r < n; ++r)
+            if (p.inbetweenPull > 0 || std::binary_search(reps.begin(), reps.end(), r))
+                for (int k = std::max(0, r - p.windowMean.halfWindow); k < std::min(n - 1, r + p.windowMean.halfWindow); ++k)
+                    if (!want[k]) want[k] = 1, steps.push_back(k);
+    }
     std::vector<double> stepNoise(steps.size(), 0.0);
+    std::vector<char> haveStep(std::max(0, n - 1), 0);
+    for (int k : steps) haveStep[k] = 1;
     parallelFor(static_cast<int>(steps.size()), [&](int i) {
         const int k = steps[i];
         step[k] = registerFrames(frames[k], frames[k + 1], p.registration);
-        if (jitter) stepNoise[i] = registeredNoise(deformFrame(step[k], frames[k]), frames[k + 1]);
+        if (jitter || meanKeys) stepNoise[i] = registeredNoise(deformFrame(step[k], frames[k]), frames[k + 1]);
     });
+    auto medianOf = [](const std::vector<double>& values) {
+        std::vector<double> v;
+        for (double x : values)
+            if (x > 0) v.push_back(x);
+        std::sort(v.begin(), v.end());
+        return v.empty() ? 0.0 : v[v.size() / 2];
+    };
+    constexpr double stepMedianPerJitter = 0.36;  // fit on bench_denoise's development drawings (0.35–0.37)
+    const double stepJitter = medianOf(stepNoise) / stepMedianPerJitter;
+    // The representative frames denoised by their window (window_mean.h): each neighbour moved onto
+    // it through the consecutive registrations (backwards through their inverse), so the noise-free
+    // sequence interpolates means of several sketches rather than single ones.
+    std::vector<StrokeGraph> keys(frames.size());
+    for (int r : reps) keys[r] = frames[r];
+    // The input frames of c's window (c itself excluded), each moved onto frame c.
+    auto windowAround = [&](int c) {
+        const int h = std::max(0, p.windowMean.halfWindow);
+        std::vector<StrokeGraph> around;
+        for (int k = c - 1; k >= std::max(0, c - h) && haveStep[k]; --k)
+            around.push_back(deformFrame(smoothMotion(composeMotions(std::vector<MotionField>(step.begin() + k, step.begin() + c)), p.windowMean.motionScale),
+                                         frames[k]));
+        for (int k = c + 1; k <= std::min(n - 1, c + h) && haveStep[k - 1]; ++k)
+            around.push_back(deformFrameBack(smoothMotion(composeMotions(std::vector<MotionField>(step.begin() + c, step.begin() + k)), p.windowMean.motionScale),
+                                             frames[k]));
+        return around;
+    };
+    if (meanKeys && stepJitter > 0)
+        parallelFor(static_cast<int>(reps.size()), [&](int ri) {
+            const int c = reps[ri];
+            const std::vector<StrokeGraph> around = windowAround(c);
+            if (!around.empty()) keys[c] = windowMean(frames[c], around, stepJitter, p.windowMean);
+        });
+    for (int r : reps) out[r] = keys[r];
     std::vector<double> pairNoise(reps.size(), 0.0);
     // The composed motion carries every step's registration error; registering the representative
     // frames once more, after it, leaves only one step's.
     auto refinedChain = [&](int ra, int rb) {
         const MotionField chain = composeMotions(std::vector<MotionField>(step.begin() + ra, step.begin() + rb));
-        return composeMotions({chain, registerFrames(deformFrame(chain, frames[ra]), frames[rb], p.registration)});
+        return composeMotions({chain, registerFrames(deformFrame(chain, keys[ra]), keys[rb], p.registration)});
     };
     parallelFor(static_cast<int>(reps.size()) - 1, [&](int r) {
         const int ra = reps[r], rb = reps[r + 1];
         if (rb - ra < 2) return;
         auto pins = p.pins.find(ra);
         const InbetweenPair pair =
-            chained(ra, rb) ? prepareInbetween(frames[ra], frames[rb], refinedChain(ra, rb), p.inbetween)
-                            : prepareInbetween(frames[ra], frames[rb], p.registration, pins == p.pins.end() ? std::vector<Pin>{} : pins->second, p.inbetween);
+            chained(ra, rb) ? prepareInbetween(keys[ra], keys[rb], refinedChain(ra, rb), p.inbetween)
+                            : prepareInbetween(keys[ra], keys[rb], p.registration, pins == p.pins.end() ? std::vector<Pin>{} : pins->second, p.inbetween);
         std::vector<double> t(rb - ra - 1);
         for (int k = ra + 1; k < rb; ++k) {
             const double uniform = static_cast<double>(k - ra) / (rb - ra);
@@ -191,17 +239,23 @@ std::vector<StrokeGraph> noiseFree(const std::vector<StrokeGraph>& frames, const
     if (jitter) {
         // Registered frames differ by their sketches' noise alone (the motion removed): consecutive
         // pairs where the intervals are chained, else the representative pairs.
-        auto medianOf = [](const std::vector<double>& values) {
-            std::vector<double> v;
-            for (double x : values)
-                if (x > 0) v.push_back(x);
-            std::sort(v.begin(), v.end());
-            return v.empty() ? 0.0 : v[v.size() / 2];
-        };
         constexpr double registeredMedianPerJitter = 0.41;  // fit on bench_denoise's development drawings
-        constexpr double stepMedianPerJitter = 0.36;        // the same for consecutive pairs (dev: 0.35–0.37)
-        const double fromSteps = medianOf(stepNoise);
-        *jitter = fromSteps > 0 ? fromSteps / stepMedianPerJitter : medianOf(pairNoise) / registeredMedianPerJitter;
+        *jitter = stepJitter > 0 ? stepJitter : medianOf(pairNoise) / registeredMedianPerJitter;
+    }
+    if (meanKeys && p.inbetweenPull > 0 && stepJitter > 0) {
+        WindowMeanParams pull = p.windowMean;
+        pull.strength = p.inbetweenPull;
+        // Every inbetween pulled onto the mode of its own window's ink (the input frames around it moved
+        // onto it): where the spiral and the timing leave it off the drawing's path, by what the window's
+        // sketches agree on; its strokes (the representatives') and their coherence are kept.
+        std::vector<StrokeGraph> refined(out);
+        parallelFor(n, [&](int c) {
+            if (std::binary_search(reps.begin(), reps.end(), c)) return;
+            std::vector<StrokeGraph> around = windowAround(c);
+            around.push_back(frames[c]);
+            refined[c] = windowMean(out[c], around, stepJitter, pull, false);
+        });
+        out = std::move(refined);
     }
     reportProgress(progress, 1.0, "noise-free sequence");
     return out;

@@ -6,18 +6,18 @@
 // a level L ∈ [0, 1]. Out: the frame at L.
 //   uniform:   (default) every track at t = L, the seed as written. Halfway a paired vertex is the mean
 //              of two independent sketches, and the held strokes (no partner: most of a re-sketched
-//              frame's strokes) switch at L = 0.5: fidelity is best between the ends (issue 15's held-out
-//              means 0.721, 0.659, 0.614, 0.626, 0.658 px at L = 0, .25, .5, .75, 1).
+//              frame's strokes) switch at L = 0.5. With the seed's noise-free frames (one sketch's noise
+//              each) fidelity was best between the ends (held out 0.721, 0.659, 0.614, 0.626, 0.658 px at
+//              L = 0, .25, .5, .75, 1); with the representative frames and inbetweens denoised by their
+//              window (window_mean.h) it falls to L = 1 (manuals/denoising.md).
 //   staggered: every pair crosses as a whole from its input place to its noise-free place, along its
 //              spiral, within a short part `crossing` of the level range; which part is read from a
 //              smooth field over the canvas (wavelength px) at the stroke's centroid, ranked over the
 //              frame's pairs so that at level L a share L of their vertices has crossed: no pair is the
 //              mean of two sketches. Held strokes switch at the middle of the range, each at its own
-//              frame's place. It shows why the uniform blend is not monotonic: with no averaging left,
-//              fidelity still rises from L = .5 to 1 (0.655 → 0.668 px on tests/test_denoise's bike): the
-//              noise-free frames' paired strokes lie farther from the clean drawing than the input's, and
-//              the gain is all in the held strokes' switch. It is not the default: it does not make
-//              fidelity monotonic either, and its fidelity is worse than the uniform blend's at every level there.
+//              frame's place. Not the default: its fidelity is worse than the uniform blend's at the
+//              levels between (held out, representative frames denoised: chisel large 0.705, 0.542,
+//              0.527 px at .25, .5, .75 against the uniform blend's 0.620, 0.476, 0.462).
 #pragma once
 
 #include "toonalgo/denoise/stroke_tracks.h"

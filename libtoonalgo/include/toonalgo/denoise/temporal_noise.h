@@ -21,6 +21,7 @@
 #include "toonalgo/denoise/arap_registration.h"
 #include "toonalgo/denoise/level_blend.h"
 #include "toonalgo/denoise/stroke_tracks.h"
+#include "toonalgo/denoise/window_mean.h"
 
 #include <map>
 #include <optional>
@@ -63,6 +64,16 @@ struct NoiseParams {
     // registrations take it (pathBulges): the spiral between representative frames far apart departs
     // from the true path (issue 15). false: the spiral alone (the earlier default).
     bool followRegisteredPath = true;
+    // Chained intervals: each representative frame moved onto the robust mean of the registered frames
+    // of its window (window_mean.h) before it is interpolated, so the noise-free sequence is not one
+    // sketch's noise (issue 15). false: the representative frames as they are (the seed, 7.3.1).
+    bool meanRepresentatives = true;
+    // With it, every inbetween pulled this share of the way onto the mode of the ink of the input frames
+    // around it (windowMean without its own ink): the spiral's and the timing's departures from the
+    // drawing's path corrected, at a price in flicker (1: 0.46× the input's on chisel large, past the
+    // target; 0.5: ≤ 0.39×; manuals/denoising.md). 0: off.
+    double inbetweenPull = 0.5;
+    WindowMeanParams windowMean;
     RegistrationParams registration;
     InbetweenOptions inbetween;
     std::map<int, std::vector<Pin>> pins;  // by the first frame of a registered pair
@@ -71,7 +82,8 @@ struct NoiseParams {
 // Indices of the representative frames (always the first and the last).
 std::vector<int> representativeFrames(int frameCount, const NoiseParams& params);
 
-// Phase 1. Representative frames are kept as they are. `progress` sees one step per frame.
+// Phase 1. Representative frames are kept as they are unless meanRepresentatives (then denoised by their
+// window, and their inbetweens built from those). `progress` sees one step per frame.
 // `jitter`, when given, receives the sketch jitter (px) read from the registered pairs: the median over
 // consecutive pairs of registeredNoise ÷ 0.36 (chained intervals), else over the representative
 // pairs ÷ 0.41 — the ratios re-sketched lines give (0 without pairs).
