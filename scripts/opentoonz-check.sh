@@ -1,22 +1,33 @@
 #!/usr/bin/env bash
 # A manual check, never run by CI or CTest: load what ToonAlgo writes with OpenToonz's own code.
-# Builds the part of OpenToonz that reads a level — tnzcore (vector images, strokes, regions, palettes)
-# and the image library's .pli reader (TLevelReaderPli / ParsedPli) — from OpenToonz's public source,
-# outside the repository, at low priority; links tests/opentoonz_check/ot_load_pli.cpp against it;
-# writes ToonAlgo's outputs (a level from a JSON drawing, a vectorized page, inbetweens of pare.pli and
-# hook.pli and of a scene's column, a denoised bubb2.pli) and prints, per level and frame, what
-# OpenToonz loads beside what `toonalgo info --json` reads.
+# Builds, from OpenToonz's public source, outside the repository, at low priority:
+#  - levels: tnzcore (vector images, strokes, regions, palettes) and the image library's .pli reader
+#    (TLevelReaderPli / ParsedPli), linked with tests/opentoonz_check/ot_load_pli.cpp;
+#  - scenes (SCENES=1): also tnzbase, tnzext and toonzlib (ToonzScene::load, TXsheet, levels), linked
+#    with tests/opentoonz_check/ot_load_tnz.cpp.
+# Then writes ToonAlgo's outputs (a level from a JSON drawing, a holes drawing, a vectorized page,
+# inbetweens of pare.pli and hook.pli and of a scene's column, a denoised bubb2.pli, every stock level
+# re-saved by `convert X.pli -o Y.pli`) and compares what OpenToonz loads with what ToonAlgo reads:
+# per frame the stroke and filled-region counts, per stroke its style and control points, per style its
+# colour (compare_points.py); with SCENES=1 also the xsheet of each scene, row by row (compare_scene.py).
 #
 # Usage: scripts/opentoonz-check.sh [BUILD_DIR]     (default /work/otbuild; ~1 h of one core at first)
+#   SCENES=1    also build and check scene loading (toonzlib & co.: 232 more sources, several hours of
+#               one core at nice 19; resumable: run again and it goes on where it stopped)
+#   BUILD_ONLY=1  build (and link) only, e.g. in the background: nohup env SCENES=1 BUILD_ONLY=1 scripts/opentoonz-check.sh &
+#   SKIP_BUILD=1  link with the objects already compiled, build nothing
 #   OT_SRC=DIR  an OpenToonz checkout (default: a shallow clone of github.com/opentoonz/opentoonz in BUILD_DIR)
-#   TOONALGO=PATH  the toonalgo binary (default build/ci/bin/toonalgo)
+#   TOONALGO=PATH  the toonalgo binary (default build/ci/bin/toonalgo; its libraries in build/ci/lib)
 #   JOBS=N      parallel compiles (default 1)
 # Needs (locally only, not in scripts/install-deps.sh): qtbase5-dev libqt5opengl5-dev liblz4-dev
-# libglu1-mesa-dev libjpeg-dev freeglut3-dev.
+# libglu1-mesa-dev libjpeg-dev freeglut3-dev; for SCENES=1 also qtscript5-dev qtmultimedia5-dev
+# libmypaint-dev libglew-dev.
 set -euo pipefail
 repo="$(cd "$(dirname "$0")/.." && pwd)"
 build="${1:-/work/otbuild}"
 toonalgo="${TOONALGO:-$repo/build/ci/bin/toonalgo}"
+talib="$(dirname "$toonalgo")/../lib"
+check="$repo/tests/opentoonz_check"
 mkdir -p "$build"
 cd "$build"
 
@@ -27,9 +38,10 @@ if [ ! -d toonz/sources/common ]; then
         src="$build/src"
     fi
     if [ -d "$src/.git" ] || git -C "$src" rev-parse --git-dir >/dev/null 2>&1; then
-        git -C "$src" archive --format=tar HEAD toonz/sources/common toonz/sources/include toonz/sources/image toonz/sources/tnzcore/CMakeLists.txt | tar -x -C "$build"
+        git -C "$src" archive --format=tar HEAD toonz/sources/common toonz/sources/include toonz/sources/image toonz/sources/tnzcore/CMakeLists.txt \
+            toonz/sources/tnzbase toonz/sources/tnzext toonz/sources/toonzlib | tar -x -C "$build"
     else
-        mkdir -p toonz/sources && cp -r "$src/toonz/sources/"{common,include,image,tnzcore} toonz/sources/
+        mkdir -p toonz/sources && cp -r "$src/toonz/sources/"{common,include,image,tnzcore,tnzbase,tnzext,toonzlib} toonz/sources/
     fi
 fi
 
@@ -77,14 +89,73 @@ if [ -z "${SKIP_BUILD:-}" ]; then  # SKIP_BUILD=1: link with the objects already
     echo "building OpenToonz's level reader in $build (nice 19, ${JOBS:-1} job(s)); failures are listed as FAIL"
     nice -n 19 make -k -j"${JOBS:-1}" 2>&1 | grep -E '^FAIL|Error' || true
 fi
-rm -f libotcore.a && ar rcs libotcore.a $(find obj -name '*.o')
+core_objs() {
+    while read -r f; do [ -f "obj/$f.o" ] && echo "obj/$f.o"; done < core_srcs.txt
+    ls obj/moc/{tundo,tthread,tthreadp,tmsgcore,tfunctorinvoker}.moc.o 2>/dev/null
+}
+rm -f libotcore.a && ar rcs libotcore.a $(core_objs)
 
 libs="$(pkg-config --libs Qt5Core Qt5Gui Qt5OpenGL Qt5Network Qt5Widgets) -lglut -lGLU -lGL -llz4 -lz -ljpeg -lpthread"
 flags="$(make -s -f - <<<'include Makefile
 print: ; @echo $(CXXFLAGS)' print)"
 # shellcheck disable=SC2086
-nice -n 19 g++ $flags "$repo/tests/opentoonz_check/ot_load_pli.cpp" -o ot_load_pli \
+nice -n 19 g++ $flags "$check/ot_load_pli.cpp" -o ot_load_pli \
     -Wl,--start-group libotcore.a -Wl,--end-group $libs
+
+# Scene loading: tnzbase, tnzext and toonzlib, the sources ToonzScene::load needs first
+# (order_scene_sources.py), then tnzcore's sound, which sound columns use.
+if [ -n "${SCENES:-}" ]; then
+    if [ ! -d toonz/sources/toonzlib ]; then
+        src="${OT_SRC:-$build/src}"
+        git -C "$src" archive --format=tar HEAD toonz/sources/tnzbase toonz/sources/tnzext toonz/sources/toonzlib | tar -x -C "$build"
+    fi
+    [ -f scene_srcs.txt ] || { python3 "$check/order_scene_sources.py"; printf '%s\n' $S/common/tsound/{tsound,tsound_io,tsop}.cpp; } > scene_srcs.txt
+    cat > Makefile.scene <<'MAKE'
+S := toonz/sources
+SRCS := $(shell cat scene_srcs.txt)
+MOCH := $(S)/include/tcacheresourcepool.h $(S)/common/tfx/trendererP.h $(addprefix $(S)/include/toonz/,fullcolorpalette.h palettecontroller.h preferences.h tcolumnhandle.h tframehandle.h tfxhandle.h tobjecthandle.h tonionskinmaskhandle.h tpalettehandle.h tscenehandle.h txsheethandle.h txshlevel.h txshlevelhandle.h txshsimplelevel.h txshsoundcolumn.h stylemanager.h tcenterlinevectorizer.h movierenderer.h multimediarenderer.h scriptengine.h scriptbinding.h scriptbinding_files.h scriptbinding_image.h scriptbinding_level.h scriptbinding_scene.h scriptbinding_image_builder.h scriptbinding_renderer.h scriptbinding_rasterizer.h scriptbinding_outline_vectorizer.h scriptbinding_centerline_vectorizer.h scriptbinding_toonz_raster_converter.h)
+MOCS := $(patsubst %.h,moc/%.moc.cpp,$(notdir $(MOCH)))
+OBJS := $(patsubst %,obj/%.o,$(SRCS))
+MOCOBJS := $(patsubst %.cpp,obj/%.o,$(MOCS))
+QT := $(shell pkg-config --cflags Qt5Core Qt5Gui Qt5OpenGL Qt5Network Qt5Widgets Qt5Script Qt5Multimedia libmypaint 2>/dev/null)
+INC := -I$(S)/include -I$(S)/toonzlib -I$(S)/tnzbase -I$(S)/tnzext -I$(S)/common/tfx -I$(S)/common/tparam -I$(S)/common/expressions -I$(S)/common/tvectorimage -I$(S)/common/tvrender -I$(S)/common/tcore -I$(S)/image/pli -I$(S)/image -I$(S)/common/trop -I$(S)/common/tiio -I$(S)/common/flash
+DEFS := -DLINUX -DTNZ_LITTLE_ENDIAN=1 -Dx64 -DQT_SHARED -DQT_GUI_LIB -DQT_CORE_LIB -DQT_NETWORK_LIB -DTNZCORE_EXPORTS -DTOONZLIB_EXPORTS -DTNZBASE_EXPORTS -DTPARAM_EXPORTS -DTXSHEET_EXPORTS -DTFX_EXPORTS -DTAPPTOOLS_EXPORTS -DTTEST_EXPORTS -DTNZEXT_EXPORTS
+CXXFLAGS := -std=c++17 -O0 -g0 -fPIC -w $(DEFS) $(INC) $(QT)
+all: $(OBJS) $(MOCOBJS)
+moc/%.moc.cpp:
+	@mkdir -p moc; /usr/lib/qt5/bin/moc $(DEFS) $(INC) $(filter %/$*.h,$(MOCH)) -o $@
+obj/%.cpp.o: %.cpp
+	@mkdir -p $(dir $@); $(CXX) $(CXXFLAGS) -c $< -o $@ 2> $@.err && { rm -f $@.err; echo "$$(date +%T) OK $<"; } || { echo "$$(date +%T) FAIL $<"; false; }
+obj/moc/%.moc.o: moc/%.moc.cpp
+	@mkdir -p obj/moc; $(CXX) $(CXXFLAGS) -c $< -o $@ 2> $@.err && { rm -f $@.err; echo "$$(date +%T) OK $<"; } || { echo "$$(date +%T) FAIL $<"; false; }
+MAKE
+    total=$(( $(wc -l < scene_srcs.txt) + 33 ))
+    scene_objs() {
+        while read -r f; do [ -f "obj/$f.o" ] && echo "obj/$f.o"; done < scene_srcs.txt
+        find obj/moc -name '*.moc.o' | grep -v -E '/(tundo|tthread|tthreadp|tmsgcore|tfunctorinvoker)\.moc\.o$'
+    }
+    if [ -z "${SKIP_BUILD:-}" ]; then
+        echo "building OpenToonz's scene loading in $build: $(scene_objs | wc -l) of $total compiled;" \
+             "progress in $build/scene_make.log (nice 19, ${JOBS:-1} job(s))"
+        nice -n 19 make -k -j"${JOBS:-1}" -f Makefile.scene >> scene_make.log 2>&1 || true
+        grep FAIL scene_make.log | sort -u || true
+    fi
+    echo "scene loading: $(scene_objs | wc -l) of $total sources compiled"
+    rm -f libotscene.a && ar rcs libotscene.a $(scene_objs)
+    sflags="$(make -s -f Makefile.scene -f - <<<'print: ; @echo $(CXXFLAGS)' print)"
+    slibs="$(pkg-config --libs Qt5Script Qt5Multimedia libmypaint glew) $libs"
+    # Every object of the scene library in (its classes register themselves for loading), the core as needed.
+    # shellcheck disable=SC2086
+    if nice -n 19 g++ $sflags "$check/ot_load_tnz.cpp" -o ot_load_tnz -Wl,--whole-archive libotscene.a -Wl,--no-whole-archive \
+        -Wl,--start-group libotcore.a -Wl,--end-group $slibs 2> ot_load_tnz.link.log; then
+        echo "ot_load_tnz linked"
+    else
+        rm -f ot_load_tnz
+        echo "ot_load_tnz does not link yet: $(grep -o "undefined reference to \`[^']*'" ot_load_tnz.link.log | sort -u | wc -l)" \
+             "symbols undefined (in $build/ot_load_tnz.link.log)"
+    fi
+fi
+[ -n "${BUILD_ONLY:-}" ] && exit 0
 
 # ToonAlgo's outputs.
 data="$repo/tests/data"
@@ -136,3 +207,49 @@ for f in ot['frames']:
 print(f"{name}: {len(ot['frames'])} frames, {ot['styles']} styles loaded by OpenToonz; frames differing: {diff}")
 PY
 done
+
+# Stroke by stroke: OpenToonz's reading (ot_load_pli --points) against ToonAlgo's (ta_dump_pli) of the
+# same file — styles, control points, style colours, to 1e-9.
+# shellcheck disable=SC2046
+nice -n 19 g++ -std=c++17 -O1 $(pkg-config --cflags eigen3) -I"$repo/libtoonalgo/include" -I"$repo/opentoonz_plugin/include" \
+    "$check/ta_dump_pli.cpp" -o ta_dump_pli "$talib/libtoonalgo_opentoonz.a" "$talib/libtoonalgo.a" -lpugixml
+echo
+echo "stroke by stroke, OpenToonz's reading against ToonAlgo's:"
+for l in "${levels[@]}"; do
+    ./ot_load_pli --points "$l" > "$out/ot.json" 2>/dev/null || true
+    ./ta_dump_pli "$l" > "$out/ta.json" 2>/dev/null || true
+    python3 "$check/compare_points.py" "$(basename "$l")" "$out/ot.json" "$out/ta.json" || true
+done
+
+# Every stock level re-saved by ToonAlgo, judged by OpenToonz: its reading of the copy against its
+# reading of the original — control points within half the format's step (1/16384 unit), thickness
+# within 1/255 of the stroke's largest, the same styles and colours.
+echo
+echo "stock levels through 'toonalgo convert X.pli -o Y.pli', OpenToonz's reading of Y against X:"
+mkdir -p "$out/resaved"
+same=0 total=0
+while IFS= read -r -d '' l; do
+    y="$out/resaved/$(basename "$(dirname "$l")")_$(basename "$l")"
+    "$toonalgo" convert "$l" -o "$y" >/dev/null 2>&1 || { echo "$(basename "$l"): convert FAILED"; continue; }
+    ./ot_load_pli --points "$l" > "$out/ot.json" 2>/dev/null || true
+    ./ot_load_pli --points "$y" > "$out/ot_y.json" 2>/dev/null || true
+    total=$((total + 1))
+    if python3 "$check/compare_points.py" "$(basename "$y")" "$out/ot.json" "$out/ot_y.json" --coords 3.1e-5 --thick 0.00393 > "$out/cmp.txt"; then
+        same=$((same + 1))
+    else
+        cat "$out/cmp.txt"
+    fi
+done < <(find "$lib" -name '*.pli' -print0 | sort -z)
+echo "stock levels OpenToonz reads back the same: $same of $total"
+
+# Scenes: OpenToonz's xsheet against ToonAlgo's reading of the same .tnz.
+if [ -x ot_load_tnz ]; then
+    echo
+    echo "scenes, OpenToonz's ToonzScene::load against 'toonalgo info SCENE.tnz --json':"
+    rm -rf "$out/stuff" && mkdir -p "$out/stuff"
+    for t in "$out"/scene/*.tnz; do
+        ./ot_load_tnz "$out/stuff" "$t" > "$out/ot_scene.json" 2>/dev/null || true
+        "$toonalgo" info "$t" --json > "$out/ta_scene.json"
+        python3 "$check/compare_scene.py" "$(basename "$t")" "$out/ot_scene.json" "$out/ta_scene.json" || true
+    done
+fi

@@ -645,8 +645,94 @@ private Q_SLOTS:
         for (int i = 0; i < moved.strokeCount(); ++i) {
             Polyline poly = moved.stroke(i).points;
             if (moved.stroke(i).closed) poly.push_back(poly.front());
-            for (const Vec2& p : back.frames[0].drawing.stroke(i).points) QVERIFY(test::distanceToPolyline(p, poly) < 0.25 + 0.1 + 2e-4);
+            // + 0.0125 px: the control points on OpenToonz's 1/128-unit grid (newStrokesLieOnOpenToonzRegionGrid)
+            for (const Vec2& p : back.frames[0].drawing.stroke(i).points) QVERIFY(test::distanceToPolyline(p, poly) < 0.25 + 0.1 + 0.0125);
         }
+    }
+
+    void newStrokesLieOnOpenToonzRegionGrid()
+    {
+        // OpenToonz truncates a stroke's control points to 1/128 stage unit when it computes the
+        // regions of a frame without fill data on load (tcomputeregions.cpp roundStroke): new strokes
+        // of such a frame are written on that grid so that they do not move, as OpenToonz's own
+        // drawings lie on it. (Frames with fill data load as written, at 1/16384.)
+        const PliLevel l = level("ant.pli");
+        StrokeGraph moved = l.frames[0].drawing;
+        for (int i = 0; i < moved.strokeCount(); ++i)
+            for (Vec2& p : moved.stroke(i).points) p += Vec2(0.3 * std::sin(p.y() / 40), 0.2 * std::cos(p.x() / 50));
+        PliLevel out = l;
+        out.frames.resize(1);
+        out.frames[0].replaceDrawing(moved);
+        const PliLevel back = readPli(writePli(out));
+        auto onGrid = [](const PliControlPoint& p) {
+            return std::abs(p.x * 128 - std::round(p.x * 128)) < 1e-9 && std::abs(p.y * 128 - std::round(p.y * 128)) < 1e-9;
+        };
+        auto near = [](const PliControlPoint& a, const PliControlPoint& b) { return std::hypot(a.x - b.x, a.y - b.y) < 1.0 / 128; };
+        int points = 0, offGrid = 0;
+        for (const auto& chain : back.frames[0].controlPoints)
+            for (size_t k = 0; k < chain.size(); ++k) {
+                // A middle point on an end is moved off it on read, as OpenToonz does (next test).
+                if (k % 2 == 1 && (near(chain[k], chain[k - 1]) || near(chain[k], chain[k + 1]))) continue;
+                ++points;
+                offGrid += !onGrid(chain[k]);
+            }
+        QVERIFY2(points > 150, qPrintable(QString::number(points)));
+        QCOMPARE(offGrid, 0);
+        // The level drawn in OpenToonz: every point on the grid.
+        int sourcePoints = 0, sourceOff = 0;
+        for (const PliFrame& f : l.frames)
+            for (const auto& chain : f.controlPoints)
+                for (const PliControlPoint& p : chain) {
+                    ++sourcePoints;
+                    sourceOff += !onGrid(p);
+                }
+        QVERIFY(sourcePoints > 1000);
+        QCOMPARE(sourceOff, 0);
+    }
+
+    void middlePointOnAnEndIsMovedAsOpenToonzReadsIt()
+    {
+        // OpenToonz's reader moves a quadratic's middle control point off an end it sits on, by 1/1000
+        // of the chord (pli_io.cpp readThickQuadraticChainTag): P1 = P0 + 0.001 (P2 − P0) when P1 = P0,
+        // P1 = P0 + 0.999 (P1 − P0)… i.e. P2 − 0.001 (P2 − P0) when P1 = P2. ToonAlgo reads it alike.
+        auto build = [](int d1x, int d2x) {
+            HandLevel h{false, {}};
+            std::string& b = h.b;
+            auto u8 = [&](unsigned v) { h.u8(v); };
+            auto p16 = [&](std::string& p, unsigned v) { h.p16(p, v); };
+            b += "PLIM";
+            u8(71); u8(0);
+            u8(0); u8(0);                      // empty creator
+            for (int k = 0; k < 4; ++k) u8(0);  // file length
+            u8(1); u8(0);                      // one frame
+            u8(2); u8(1); u8(15);              // autoclose 1.15
+            std::string st; p16(st, 1); p16(st, 0); st += '\x02'; p16(st, 3); p16(st, 0);
+            for (int c : {0, 0, 0, 255}) { st += '\x01'; st += static_cast<char>(c); }
+            const size_t s1 = h.tag(20, st);
+            std::string grp; grp += '\x05'; p16(grp, static_cast<unsigned>(s1));
+            h.tag(14, grp);
+            std::string ib; p16(ib, 1); ib += '\0';
+            h.tag(22, ib);
+            u8(2);
+            std::string prec; p16(prec, 128);
+            const size_t o1 = h.tag(25, prec);
+            std::string ch; ch += static_cast<char>(2);
+            p16(ch, 0); p16(ch, 0); ch += static_cast<char>(255);
+            p16(ch, static_cast<unsigned>(d1x)); p16(ch, 0); ch += static_cast<char>(255);
+            p16(ch, static_cast<unsigned>(d2x)); p16(ch, 0); ch += static_cast<char>(255);
+            const size_t o2 = h.tag(10, ch);
+            std::string img; p16(img, 1); img += '\0'; p16(img, static_cast<unsigned>(o1)); p16(img, static_cast<unsigned>(o2));
+            h.tag(16, img);
+            u8(0);
+            return readPli(b);
+        };
+        const PliLevel first = build(0, 100), last = build(100, 0), plain = build(40, 60);
+        QCOMPARE(first.frames[0].controlPoints[0].size(), size_t(3));
+        QCOMPARE(first.frames[0].controlPoints[0][1].x, 0.001 * 100 / 128);
+        QCOMPARE(first.frames[0].controlPoints[0][2].x, 100 / 128.0);
+        QCOMPARE(last.frames[0].controlPoints[0][1].x, 0.999 * 100 / 128);
+        QCOMPARE(last.frames[0].controlPoints[0][2].x, 100 / 128.0);
+        QCOMPARE(plain.frames[0].controlPoints[0][1].x, 40 / 128.0);
     }
 
     void readStrokesGetTheirChainsBack()

@@ -279,6 +279,11 @@ private:
             const double t2 = u8() * ratio;
             q.p[1] = (p + d1) / scale;
             q.p[2] = (p + d1 + d2) / scale;
+            // A middle point on an end is moved off it by 1/1000 of the chord, as OpenToonz's reader
+            // does (pli_io.cpp readThickQuadraticChainTag: such points break increaseControlPoints).
+            const bool d1Zero = d1.x() == 0 && d1.y() == 0, d2Zero = d2.x() == 0 && d2.y() == 0;
+            if (d1Zero && !d2Zero) q.p[1] = (p + 0.001 * d2) / scale;
+            else if (d2Zero && !d1Zero) q.p[1] = (p + 0.999 * d1) / scale;
             q.t[1] = t1;
             q.t[2] = t2;
             p = p + d1 + d2;

@@ -267,7 +267,7 @@ private:
     // it was flattened from (its vertices' w known: chainFromParameters), any other is fitted within
     // the fit tolerance. Returns the tag's offset; `chain` receives the chain (its vertex parameters
     // carry fill data onto it).
-    size_t chain(const Stroke& s, const std::vector<double>* sourceW, int sourceQuadratics, ThickQuadraticChain& c)
+    size_t chain(const Stroke& s, const std::vector<double>* sourceW, int sourceQuadratics, bool regionGrid, ThickQuadraticChain& c)
     {
         std::vector<double> half(s.width.size());
         for (size_t i = 0; i < half.size(); ++i) half[i] = 0.5 * s.width[i];
@@ -279,13 +279,20 @@ private:
         } else {
             c = fitThickQuadratics(s.points, half, s.closed, opt_.fitTolerance);
         }
-        // Quantise absolute points once; deltas come from the quantised points (no drift).
-        const double scale = 16384;
+        // Quantise absolute points once; deltas come from the quantised points (no drift). Written at
+        // precision 16384 as OpenToonz writes; with `regionGrid` (new strokes of a frame without fill
+        // data) on its region grid of 1/128 unit: OpenToonz truncates every control point of a stroke
+        // to that grid when it computes the regions of such a frame on load (tcomputeregions.cpp
+        // roundStroke, REGION_COMPUTING_PRECISION), so points off it would move; its own drawings lie
+        // on it. A frame with fill data is loaded as written; a chain recovered from a level keeps its
+        // points as they were.
+        const double scale = 16384, grid = !sourceW && regionGrid ? 128 : scale;
         std::vector<std::pair<long, long>> q;  // control points: vertex, middle, vertex, …
         std::vector<double> thick;
         for (size_t i = 0; i < c.points.size(); ++i) {
-            const Vec2 u = toUnits(c.points[i]) * scale;
-            q.emplace_back(std::lround(u.x()), std::lround(u.y()));
+            const Vec2 u = toUnits(c.points[i]) * grid;
+            const long step = static_cast<long>(scale / grid);
+            q.emplace_back(std::lround(u.x()) * step, std::lround(u.y()) * step);
             thick.push_back(c.thickness[i] / k_);
         }
         long maxAbs = std::max(std::labs(q[0].first), std::labs(q[0].second));
@@ -408,8 +415,11 @@ private:
         // A frame read from a level gets its chains back (its fill data names their w as it is); the
         // strokes of any other are fitted (its fill data is in polyline parameters, moved onto them).
         const bool asRead = f.hasSourceChains();
+        const bool withFills = !f.fills.empty() && (asRead || f.vertexW.empty());  // as below
         std::vector<ThickQuadraticChain> chains(static_cast<size_t>(g.strokeCount()));
-        auto strokeTag = [&](int i) { return chain(g.stroke(i), asRead ? &f.vertexW[i] : nullptr, asRead ? f.quadratics[i] : 0, chains[i]); };
+        auto strokeTag = [&](int i) {
+            return chain(g.stroke(i), asRead ? &f.vertexW[i] : nullptr, asRead ? f.quadratics[i] : 0, !withFills, chains[i]);
+        };
         // Labels become stroke groups: consecutive strokes of one label form a group.
         for (int i = 0; i < g.strokeCount();) {
             const Stroke& s = g.stroke(i);

@@ -2,8 +2,10 @@
 // TLevelReaderPli, built from OpenToonz's source by scripts/opentoonz-check.sh) and prints, per level,
 // what OpenToonz reads: its styles, and per frame its strokes, control points, the regions it computes
 // on load (top-level, sub-regions, filled ones) — one JSON object per level, to be compared with
-// `toonalgo info LEVEL --json`. A manual check, never built by CI or CTest.
-// In: level paths. Out: one JSON line per level on stdout; exit 1 when a level fails to load.
+// `toonalgo info LEVEL --json`. With --points, per style its main colour (0–255 RGBA) and per frame
+// and stroke its style and control points (stage units; thickness = half width), in the layout of
+// ta_dump_pli, for a stroke-by-stroke comparison. A manual check, never built by CI or CTest.
+// In: [--points] level paths. Out: one JSON line per level on stdout; exit 1 when a level fails to load.
 #include "tiio_pli.h"
 #include "tlevel.h"
 #include "tpalette.h"
@@ -38,15 +40,58 @@ void countRegion(TRegion* r, bool top, RegionCounts& c)
     for (UINT i = 0; i < r->getSubregionCount(); ++i) countRegion(r->getSubregion(i), false, c);
 }
 
+// Styles' colours and every stroke's control points, as ta_dump_pli prints ToonAlgo's reading.
+std::string dumpPoints(const std::string& path)
+{
+    TLevelReaderPli reader{TFilePath(path)};
+    TLevelP level = reader.loadInfo();
+    if (!level) throw std::runtime_error("no level");
+    std::string out = "{\"file\": \"" + path + "\", \"style_colors\": {";
+    TPalette* palette = level->getPalette();
+    for (int i = 1; palette && i < palette->getStyleCount(); ++i) {
+        const TPixel32 c = palette->getStyle(i)->getMainColor();
+        out += (i > 1 ? ", \"" : "\"") + std::to_string(i) + "\": [" + std::to_string(c.r) + ", " + std::to_string(c.g) + ", " +
+               std::to_string(c.b) + ", " + std::to_string(c.m) + "]";
+    }
+    out += "}, \"frames\": [";
+    bool firstFrame = true;
+    for (auto it = level->begin(); it != level->end(); ++it) {
+        TImageReaderP ir = reader.getFrameReader(it->first);
+        TVectorImageP vi = ir->load();
+        if (!vi) throw std::runtime_error("frame " + it->first.expand() + " is not a vector image");
+        out += (firstFrame ? "" : ", ") + std::string("{\"id\": \"") + it->first.expand(TFrameId::NO_PAD) + "\", \"strokes\": [";
+        firstFrame = false;
+        for (UINT s = 0; s < vi->getStrokeCount(); ++s) {
+            const TStroke* st = vi->getStroke(s);
+            out += (s ? ", " : "") + std::string("{\"style\": ") + std::to_string(st->getStyle()) +
+                   ", \"loop\": " + (st->isSelfLoop() ? "true" : "false") + ", \"cp\": [";
+            for (int k = 0; k < st->getControlPointCount(); ++k) {
+                const TThickPoint p = st->getControlPoint(k);
+                char buf[96];
+                std::snprintf(buf, sizeof buf, "%s[%.9g, %.9g, %.9g]", k ? ", " : "", p.x, p.y, p.thick);
+                out += buf;
+            }
+            out += "]}";
+        }
+        out += "]}";
+    }
+    return out + "]}";
+}
+
 }  // namespace
 
 int main(int argc, char** argv)
 {
     QCoreApplication app(argc, argv);  // OpenToonz's TFileStatus sees no file without one
     int failed = 0;
-    for (int a = 1; a < argc; ++a) {
+    const bool points = argc > 1 && std::string(argv[1]) == "--points";
+    for (int a = points ? 2 : 1; a < argc; ++a) {
         const std::string path = argv[a];
         try {
+            if (points) {
+                std::printf("%s\n", dumpPoints(path).c_str());
+                continue;
+            }
             TLevelReaderPli reader{TFilePath(path)};
             TLevelP level = reader.loadInfo();
             if (!level) throw std::runtime_error("no level");
