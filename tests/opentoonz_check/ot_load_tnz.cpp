@@ -117,7 +117,7 @@ int main(int argc, char** argv)
     TEnv::setApplicationFileName(argv[0]);
     TEnv::setStuffDir(TFilePath(argv[1]));
     TProjectManager* pm = TProjectManager::instance();
-    pm->addDefaultProjectsRoot();
+    pm->addProjectsRoot(TFilePath(argv[1]) + "projects");  // as addDefaultProjectsRoot (private)
     pm->createSandboxIfNeeded();
     TLevelWriter::define("pli", TLevelWriterPli::create, false);  // as image/tiio.cpp's initImageIo
     TLevelReader::define("pli", TLevelReaderPli::create);
