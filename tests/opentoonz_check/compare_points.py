@@ -70,10 +70,14 @@ def main():
         colours += 1
         if ca.get(s) != cb.get(s):
             problems.append(f"style {s}: colour {ca.get(s)} vs {cb.get(s)}")
-    print(f"{name}: {len(fa)} frames, {strokes} strokes, {points} control points, {colours} stroke colours; "
-          f"largest difference {worst_xy:.3g} units, thickness {worst_t:.3g} of the stroke's largest; "
-          f"{'SAME' if not problems else str(len(problems)) + ' differences'}")
-    for p in problems[:5]:
+    return report(f"{name}: {len(fa)} frames, {strokes} strokes, {points} control points, {colours} stroke colours; "
+                  f"largest difference {worst_xy:.3g} units, thickness {worst_t:.3g} of the stroke's largest", problems, 5)
+
+
+def report(summary, problems, shown):
+    """Prints the summary, SAME or the number of differences, and the first `shown` of them; 1 if any."""
+    print(f"{summary}: {'SAME' if not problems else str(len(problems)) + ' differences'}")
+    for p in problems[:shown]:
         print('    ' + p)
     return 1 if problems else 0
 

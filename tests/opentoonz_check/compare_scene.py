@@ -10,10 +10,7 @@ Prints a summary line and up to 8 lines naming differences; exit 1 when somethin
 import json
 import sys
 
-
-def load(path):
-    lines = [l for l in open(path, encoding='utf-8', errors='replace') if l.startswith('{')]
-    return json.loads(lines[-1]) if lines else {'error': 'no output'}
+from compare_points import load, report
 
 
 def main():
@@ -65,12 +62,9 @@ def main():
                 break
     if ot.get('frame_count') != max([len(c['rows']) for c in ot['columns'] if c.get('rows') is not None] + [0]):
         problems.append(f"OpenToonz's frame count {ot.get('frame_count')} is not its longest column")
-    print(f"{name}: OpenToonz loads {len(ot['levels'])} levels, {len(ot['columns'])} columns, frame count "
-          f"{ot.get('frame_count')} (project {ot.get('project')!s}); {rows_compared} rows compared with ToonAlgo's "
-          f"reading: {'SAME' if not problems else str(len(problems)) + ' differences'}")
-    for p in problems[:8]:
-        print('    ' + p)
-    return 1 if problems else 0
+    return report(f"{name}: OpenToonz loads {len(ot['levels'])} levels, {len(ot['columns'])} columns, frame count "
+                  f"{ot.get('frame_count')} (project {ot.get('project')!s}); {rows_compared} rows compared with "
+                  f"ToonAlgo's reading", problems, 8)
 
 
 if __name__ == '__main__':

@@ -40,12 +40,27 @@ void countRegion(TRegion* r, bool top, RegionCounts& c)
     for (UINT i = 0; i < r->getSubregionCount(); ++i) countRegion(r->getSubregion(i), false, c);
 }
 
+// The level's frame index and palette, and one frame as OpenToonz loads it (its regions read from its
+// fill data or computed).
+TLevelP levelInfo(TLevelReaderPli& reader)
+{
+    TLevelP level = reader.loadInfo();
+    if (!level) throw std::runtime_error("no level");
+    return level;
+}
+
+TVectorImageP loadFrame(TLevelReaderPli& reader, const TFrameId& id)
+{
+    TVectorImageP vi = reader.getFrameReader(id)->load();
+    if (!vi) throw std::runtime_error("frame " + id.expand() + " is not a vector image");
+    return vi;
+}
+
 // Styles' colours and every stroke's control points, as ta_dump_pli prints ToonAlgo's reading.
 std::string dumpPoints(const std::string& path)
 {
     TLevelReaderPli reader{TFilePath(path)};
-    TLevelP level = reader.loadInfo();
-    if (!level) throw std::runtime_error("no level");
+    TLevelP level = levelInfo(reader);
     std::string out = "{\"file\": \"" + path + "\", \"style_colors\": {";
     TPalette* palette = level->getPalette();
     for (int i = 1; palette && i < palette->getStyleCount(); ++i) {
@@ -56,9 +71,7 @@ std::string dumpPoints(const std::string& path)
     out += "}, \"frames\": [";
     bool firstFrame = true;
     for (auto it = level->begin(); it != level->end(); ++it) {
-        TImageReaderP ir = reader.getFrameReader(it->first);
-        TVectorImageP vi = ir->load();
-        if (!vi) throw std::runtime_error("frame " + it->first.expand() + " is not a vector image");
+        TVectorImageP vi = loadFrame(reader, it->first);
         out += (firstFrame ? "" : ", ") + std::string("{\"id\": \"") + it->first.expand(TFrameId::NO_PAD) + "\", \"strokes\": [";
         firstFrame = false;
         for (UINT s = 0; s < vi->getStrokeCount(); ++s) {
@@ -93,17 +106,14 @@ int main(int argc, char** argv)
                 continue;
             }
             TLevelReaderPli reader{TFilePath(path)};
-            TLevelP level = reader.loadInfo();
-            if (!level) throw std::runtime_error("no level");
+            TLevelP level = levelInfo(reader);
             std::string out = "{\"file\": \"" + path + "\"";
             TPalette* palette = level->getPalette();
             out += ", \"styles\": " + std::to_string(palette ? palette->getStyleCount() : -1);
             out += ", \"frames\": [";
             bool first = true;
             for (auto it = level->begin(); it != level->end(); ++it) {
-                TImageReaderP ir = reader.getFrameReader(it->first);
-                TVectorImageP vi = ir->load();
-                if (!vi) throw std::runtime_error("frame " + it->first.expand() + " is not a vector image");
+                TVectorImageP vi = loadFrame(reader, it->first);
                 int points = 0;
                 std::string styles;
                 for (UINT s = 0; s < vi->getStrokeCount(); ++s) {
