@@ -209,7 +209,8 @@ PY
 done
 
 # Stroke by stroke: OpenToonz's reading (ot_load_pli --points) against ToonAlgo's (ta_dump_pli) of the
-# same file — styles, control points, style colours, to 1e-9.
+# same file — styles, control points, filled regions' styles, style colours, to 1e-9 — for ToonAlgo's
+# outputs and every stock level.
 # shellcheck disable=SC2046
 nice -n 19 g++ -std=c++17 -O1 $(pkg-config --cflags eigen3) -I"$repo/libtoonalgo/include" -I"$repo/opentoonz_plugin/include" \
     "$check/ta_dump_pli.cpp" -o ta_dump_pli "$talib/libtoonalgo_opentoonz.a" "$talib/libtoonalgo.a" -lpugixml
@@ -220,6 +221,18 @@ for l in "${levels[@]}"; do
     ./ta_dump_pli "$l" > "$out/ta.json" 2>/dev/null || true
     python3 "$check/compare_points.py" "$(basename "$l")" "$out/ot.json" "$out/ta.json" || true
 done
+same=0 total=0
+while IFS= read -r -d '' l; do
+    ./ot_load_pli --points "$l" > "$out/ot.json" 2>/dev/null || true
+    ./ta_dump_pli "$l" > "$out/ta.json" 2>/dev/null || true
+    total=$((total + 1))
+    if python3 "$check/compare_points.py" "$(basename "$(dirname "$l")")/$(basename "$l")" "$out/ot.json" "$out/ta.json" > "$out/cmp.txt"; then
+        same=$((same + 1))
+    else
+        cat "$out/cmp.txt"
+    fi
+done < <(find "$lib" -name '*.pli' -print0 | sort -z)
+echo "stock levels both readers read the same: $same of $total"
 
 # Every stock level re-saved by ToonAlgo, judged by OpenToonz: its reading of the copy against its
 # reading of the original — control points within half the format's step (1/16384 unit), thickness

@@ -671,7 +671,7 @@ private Q_SLOTS:
         int points = 0, offGrid = 0;
         for (const auto& chain : back.frames[0].controlPoints)
             for (size_t k = 0; k < chain.size(); ++k) {
-                // A middle point on an end is moved off it on read, as OpenToonz does (next test).
+                // A middle point on an end is moved off it on read, as OpenToonz does (chainsAreReadAsOpenToonzReadsThem).
                 if (k % 2 == 1 && (near(chain[k], chain[k - 1]) || near(chain[k], chain[k + 1]))) continue;
                 ++points;
                 offGrid += !onGrid(chain[k]);
@@ -690,12 +690,12 @@ private Q_SLOTS:
         QCOMPARE(sourceOff, 0);
     }
 
-    void middlePointOnAnEndIsMovedAsOpenToonzReadsIt()
+    void chainsAreReadAsOpenToonzReadsThem()
     {
         // OpenToonz's reader moves a quadratic's middle control point off an end it sits on, by 1/1000
         // of the chord (pli_io.cpp readThickQuadraticChainTag): P1 = P0 + 0.001 (P2 − P0) when P1 = P0,
-        // P1 = P0 + 0.999 (P1 − P0)… i.e. P2 − 0.001 (P2 − P0) when P1 = P2. ToonAlgo reads it alike.
-        auto build = [](int d1x, int d2x) {
+        // P1 = P2 − 0.001 (P2 − P0) when P1 = P2. ToonAlgo reads it alike.
+        auto build = [](int d1x, int d2x, unsigned chainTag = 10) {
             HandLevel h{false, {}};
             std::string& b = h.b;
             auto u8 = [&](unsigned v) { h.u8(v); };
@@ -720,7 +720,7 @@ private Q_SLOTS:
             p16(ch, 0); p16(ch, 0); ch += static_cast<char>(255);
             p16(ch, static_cast<unsigned>(d1x)); p16(ch, 0); ch += static_cast<char>(255);
             p16(ch, static_cast<unsigned>(d2x)); p16(ch, 0); ch += static_cast<char>(255);
-            const size_t o2 = h.tag(10, ch);
+            const size_t o2 = h.tag(chainTag, ch);
             std::string img; p16(img, 1); img += '\0'; p16(img, static_cast<unsigned>(o1)); p16(img, static_cast<unsigned>(o2));
             h.tag(16, img);
             u8(0);
@@ -733,6 +733,27 @@ private Q_SLOTS:
         QCOMPARE(last.frames[0].controlPoints[0][1].x, 0.999 * 100 / 128);
         QCOMPARE(last.frames[0].controlPoints[0][2].x, 100 / 128.0);
         QCOMPARE(plain.frames[0].controlPoints[0][1].x, 40 / 128.0);
+        // A loop's ends meet at their midpoint, thickness too (TStroke::setSelfLoop on load).
+        const PliLevel loop = build(40, 60, 23);
+        QCOMPARE(loop.frames[0].controlPoints[0].front().x, 50 / 128.0);
+        QCOMPARE(loop.frames[0].controlPoints[0].back().x, 50 / 128.0);
+        // Every loop of the stock levels, as OpenToonz loads it: first control point = last (before, 109
+        // loops of 6 levels — custom_styles/big_, domino, foot, pansee, scho, stai — were up to 0.09
+        // unit apart).
+        int loops = 0, apart = 0;
+        for (const auto& e : std::filesystem::recursive_directory_iterator(std::string(TOONALGO_TEST_DATA) + "/opentoonz/library")) {
+            if (e.path().extension() != ".pli") continue;
+            const PliLevel l = readPli(readFile(e.path().string()));
+            for (const PliFrame& f : l.frames)
+                for (size_t i = 0; i < f.controlPoints.size(); ++i) {
+                    if (!f.drawing.stroke(static_cast<int>(i)).closed) continue;
+                    ++loops;
+                    const PliControlPoint &a = f.controlPoints[i].front(), &b = f.controlPoints[i].back();
+                    apart += a.x != b.x || a.y != b.y || a.thickness != b.thickness;
+                }
+        }
+        QVERIFY2(loops > 100, qPrintable(QString::number(loops)));
+        QCOMPARE(apart, 0);
     }
 
     void readStrokesGetTheirChainsBack()

@@ -290,6 +290,14 @@ private:
             t = t2;
             c.quads.push_back(q);
         }
+        if (loop && !c.quads.empty()) {  // the ends of a loop meet at their midpoint (TStroke::setSelfLoop)
+            Quadratic& a = c.quads.front();
+            Quadratic& b = c.quads.back();
+            const Vec2 m = 0.5 * (a.p[0] + b.p[2]);
+            const double tm = 0.5 * (a.t[0] + b.t[2]);
+            a.p[0] = b.p[2] = m;
+            a.t[0] = b.t[2] = tm;
+        }
         return c;
     }
 

@@ -2,7 +2,7 @@
 """Compares two stroke-by-stroke dumps of .pli levels (ot_load_pli --points, ta_dump_pli): per level,
 frames and strokes matched by order, each stroke's style, control-point count and the largest
 difference of its control points (x, y in stage units; thickness also relative to the stroke's
-largest), and the colour of every style the strokes use. Part of scripts/opentoonz-check.sh.
+largest), each frame's filled regions (their fill styles), and the colour of every style used. Part of scripts/opentoonz-check.sh.
 
 usage: compare_points.py NAME A.json B.json [--coords EPS] [--thick REL]
   A, B: one JSON line each (the last line starting with '{' counts; programs print other lines).
@@ -35,13 +35,17 @@ def main():
             return 1
     problems = []
     worst_xy = worst_t = 0.0
-    strokes = points = 0
+    strokes = points = fills = 0
     used_styles = set()
     fa = {f['id']: f for f in a['frames']}
     fb = {f['id']: f for f in b['frames']}
     if sorted(fa) != sorted(fb):
         problems.append(f"frame ids differ: {sorted(fa)} vs {sorted(fb)}")
     for fid in sorted(set(fa) & set(fb), key=lambda s: (len(s), s)):
+        if fa[fid].get('fills') != fb[fid].get('fills'):
+            problems.append(f"frame {fid}: filled regions' styles {fa[fid].get('fills')} vs {fb[fid].get('fills')}")
+        used_styles.update(fa[fid].get('fills', []))
+        fills += len(fa[fid].get('fills', []))
         sa, sb = fa[fid]['strokes'], fb[fid]['strokes']
         if len(sa) != len(sb):
             problems.append(f"frame {fid}: {len(sa)} vs {len(sb)} strokes")
@@ -70,7 +74,7 @@ def main():
         colours += 1
         if ca.get(s) != cb.get(s):
             problems.append(f"style {s}: colour {ca.get(s)} vs {cb.get(s)}")
-    return report(f"{name}: {len(fa)} frames, {strokes} strokes, {points} control points, {colours} stroke colours; "
+    return report(f"{name}: {len(fa)} frames, {strokes} strokes, {points} control points, {fills} filled regions, {colours} colours; "
                   f"largest difference {worst_xy:.3g} units, thickness {worst_t:.3g} of the stroke's largest", problems, 5)
 
 

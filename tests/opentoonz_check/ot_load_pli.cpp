@@ -3,7 +3,8 @@
 // what OpenToonz reads: its styles, and per frame its strokes, control points, the regions it computes
 // on load (top-level, sub-regions, filled ones) — one JSON object per level, to be compared with
 // `toonalgo info LEVEL --json`. With --points, per style its main colour (0–255 RGBA) and per frame
-// and stroke its style and control points (stage units; thickness = half width), in the layout of
+// and stroke its style and control points (stage units; thickness = half width) and the fill styles of
+// its filled regions, in the layout of
 // ta_dump_pli, for a stroke-by-stroke comparison. A manual check, never built by CI or CTest.
 // In: [--points] level paths. Out: one JSON line per level on stdout; exit 1 when a level fails to load.
 #include "tiio_pli.h"
@@ -18,7 +19,9 @@
 
 #include <QCoreApplication>
 
+#include <algorithm>
 #include <cstdio>
+#include <functional>
 #include <string>
 
 namespace {
@@ -72,8 +75,19 @@ std::string dumpPoints(const std::string& path)
     bool firstFrame = true;
     for (auto it = level->begin(); it != level->end(); ++it) {
         TVectorImageP vi = loadFrame(reader, it->first);
-        out += (firstFrame ? "" : ", ") + std::string("{\"id\": \"") + it->first.expand(TFrameId::NO_PAD) + "\", \"strokes\": [";
+        out += (firstFrame ? "" : ", ") + std::string("{\"id\": \"") + it->first.expand(TFrameId::NO_PAD) + "\", ";
         firstFrame = false;
+        // The fill styles of its filled regions, sub-regions included, in increasing order.
+        std::vector<int> fills;
+        std::function<void(TRegion*)> collect = [&](TRegion* r) {
+            if (r->getStyle() != 0) fills.push_back(r->getStyle());
+            for (UINT i = 0; i < r->getSubregionCount(); ++i) collect(r->getSubregion(i));
+        };
+        for (UINT r = 0; r < vi->getRegionCount(); ++r) collect(vi->getRegion(r));
+        std::sort(fills.begin(), fills.end());
+        out += "\"fills\": [";
+        for (size_t k = 0; k < fills.size(); ++k) out += (k ? ", " : "") + std::to_string(fills[k]);
+        out += "], \"strokes\": [";
         for (UINT s = 0; s < vi->getStrokeCount(); ++s) {
             const TStroke* st = vi->getStroke(s);
             out += (s ? ", " : "") + std::string("{\"style\": ") + std::to_string(st->getStyle()) +

@@ -1,11 +1,13 @@
 // ta_dump_pli — what ToonAlgo's .pli reader reads, in the layout `ot_load_pli --points` prints for
 // OpenToonz's reader, so that scripts/opentoonz-check.sh can compare the two stroke by stroke: per
 // style its colour (0–255 RGBA), per frame and stroke its style and its chain's control points as the
-// file encodes them (stage units; thickness = half width). Built by the check script against
+// file encodes them (stage units; thickness = half width), the fill styles of its filled regions. Built by the check script against
 // build/ci/lib, never by CI or CTest.
 // In: level paths. Out: one JSON line per level; exit 1 when a level fails to read.
 #include "toonalgo/opentoonz/pli.h"
+#include "toonalgo/opentoonz/pli_regions.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -34,7 +36,13 @@ int main(int argc, char** argv)
             out += "}, \"frames\": [";
             for (size_t f = 0; f < level.frames.size(); ++f) {
                 const toonalgo::PliFrame& fr = level.frames[f];
-                out += (f ? ", " : "") + std::string("{\"id\": \"") + std::to_string(fr.number) + fr.suffix + "\", \"strokes\": [";
+                out += (f ? ", " : "") + std::string("{\"id\": \"") + std::to_string(fr.number) + fr.suffix + "\", \"fills\": [";
+                std::vector<unsigned> fills;  // the fill styles of its filled regions, in increasing order
+                for (const toonalgo::PliRegion& r : toonalgo::fillRegions(fr))
+                    if (r.style != 0) fills.push_back(r.style);
+                std::sort(fills.begin(), fills.end());
+                for (size_t k = 0; k < fills.size(); ++k) out += (k ? ", " : "") + std::to_string(fills[k]);
+                out += "], \"strokes\": [";
                 for (size_t s = 0; s < fr.controlPoints.size(); ++s) {
                     const toonalgo::Stroke& st = fr.drawing.stroke(static_cast<int>(s));
                     const auto style = st.properties.find("pli_style");
