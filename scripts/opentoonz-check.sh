@@ -105,9 +105,12 @@ nice -n 19 g++ $flags "$check/ot_load_pli.cpp" -o ot_load_pli \
 # Scene loading: tnzbase, tnzext and toonzlib, the sources ToonzScene::load needs first
 # (order_scene_sources.py), then tnzcore's sound, which sound columns use.
 if [ -n "${SCENES:-}" ]; then
+    src="${OT_SRC:-$build/src}"
     if [ ! -d toonz/sources/toonzlib ]; then
-        src="${OT_SRC:-$build/src}"
         git -C "$src" archive --format=tar HEAD toonz/sources/tnzbase toonz/sources/tnzext toonz/sources/toonzlib | tar -x -C "$build"
+    fi
+    if [ ! -d toonz/sources/stdfx ]; then  # scenefx.cpp includes stdfx's motionawarebasefx.h: its headers only
+        git -C "$src" archive --format=tar HEAD $(git -C "$src" ls-tree --name-only HEAD toonz/sources/stdfx/ | grep '\.h$') | tar -x -C "$build"
     fi
     [ -f scene_srcs.txt ] || { python3 "$check/order_scene_sources.py"; printf '%s\n' $S/common/tsound/{tsound,tsound_io,tsop}.cpp; } > scene_srcs.txt
     cat > Makefile.scene <<'MAKE'
