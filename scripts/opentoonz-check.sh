@@ -21,7 +21,7 @@
 #   JOBS=N      parallel compiles (default 1)
 # Needs (locally only, not in scripts/install-deps.sh): qtbase5-dev libqt5opengl5-dev liblz4-dev
 # libglu1-mesa-dev libjpeg-dev freeglut3-dev; for SCENES=1 also qtscript5-dev qtmultimedia5-dev
-# libmypaint-dev libglew-dev.
+# libmypaint-dev libglew-dev libsuperlu-dev.
 set -euo pipefail
 repo="$(cd "$(dirname "$0")/.." && pwd)"
 build="${1:-/work/otbuild}"
@@ -121,7 +121,7 @@ MOCS := $(patsubst %.h,moc/%.moc.cpp,$(notdir $(MOCH)))
 OBJS := $(patsubst %,obj/%.o,$(SRCS))
 MOCOBJS := $(patsubst %.cpp,obj/%.o,$(MOCS))
 QT := $(shell pkg-config --cflags Qt5Core Qt5Gui Qt5OpenGL Qt5Network Qt5Widgets Qt5Script Qt5Multimedia libmypaint 2>/dev/null)
-INC := -I$(S)/include -I$(S)/toonzlib -I$(S)/tnzbase -I$(S)/tnzext -I$(S)/common/tfx -I$(S)/common/tparam -I$(S)/common/expressions -I$(S)/common/tvectorimage -I$(S)/common/tvrender -I$(S)/common/tcore -I$(S)/image/pli -I$(S)/image -I$(S)/common/trop -I$(S)/common/tiio -I$(S)/common/flash
+INC := -I/usr/include/superlu -I$(S)/include -I$(S)/toonzlib -I$(S)/tnzbase -I$(S)/tnzext -I$(S)/common/tfx -I$(S)/common/tparam -I$(S)/common/expressions -I$(S)/common/tvectorimage -I$(S)/common/tvrender -I$(S)/common/tcore -I$(S)/image/pli -I$(S)/image -I$(S)/common/trop -I$(S)/common/tiio -I$(S)/common/flash
 DEFS := -DLINUX -DTNZ_LITTLE_ENDIAN=1 -Dx64 -DQT_SHARED -DQT_GUI_LIB -DQT_CORE_LIB -DQT_NETWORK_LIB -DTNZCORE_EXPORTS -DTOONZLIB_EXPORTS -DTNZBASE_EXPORTS -DTPARAM_EXPORTS -DTXSHEET_EXPORTS -DTFX_EXPORTS -DTAPPTOOLS_EXPORTS -DTTEST_EXPORTS -DTNZEXT_EXPORTS
 CXXFLAGS := -std=c++17 -O0 -g0 -fPIC -w $(DEFS) $(INC) $(QT)
 all: $(OBJS) $(MOCOBJS)
@@ -146,7 +146,7 @@ MAKE
     echo "scene loading: $(scene_objs | wc -l) of $total sources compiled"
     rm -f libotscene.a && ar rcs libotscene.a $(scene_objs)
     sflags="$(make -s -f Makefile.scene -f - <<<'print: ; @echo $(CXXFLAGS)' print)"
-    slibs="$(pkg-config --libs Qt5Script Qt5Multimedia libmypaint glew) $libs"
+    slibs="$(pkg-config --libs Qt5Script Qt5Multimedia libmypaint glew) -lsuperlu -lblas $libs"
     # Every object of the scene library in (its classes register themselves for loading), the core as needed.
     # shellcheck disable=SC2086
     if nice -n 19 g++ $sflags "$check/ot_load_tnz.cpp" -o ot_load_tnz -Wl,--whole-archive libotscene.a -Wl,--no-whole-archive \
