@@ -149,7 +149,15 @@ MAKE
     slibs="$(pkg-config --libs Qt5Script Qt5Multimedia libmypaint glew) -lsuperlu -lblas $libs"
     # Every object of the scene library in (its classes register themselves for loading), the core as needed.
     # shellcheck disable=SC2086
-    if nice -n 19 g++ $sflags "$check/ot_load_tnz.cpp" -o ot_load_tnz -Wl,--whole-archive libotscene.a -Wl,--no-whole-archive \
+    # Also tnzcore's psdlib and Qt sound and tnzbase's scanner front (outside the lists); the TWAIN/USB
+    # scanner back ends are stand-ins (ot_load_tnz_stubs.cpp). Header-defined version functions appear
+    # in several objects (each a shared library in OpenToonz): --allow-multiple-definition.
+    mkdir -p obj/extra
+    for f in common/psdlib/psd.cpp common/psdlib/psdutils.cpp common/tsound/tsound_qt.cpp tnzbase/tscanner/tscanner.cpp; do
+        [ -f "obj/extra/$(basename $f).o" ] || nice -n 19 g++ $sflags -c "$S/$f" -o "obj/extra/$(basename $f).o"
+    done
+    if nice -n 19 g++ $sflags "$check/ot_load_tnz.cpp" "$check/ot_load_tnz_stubs.cpp" -o ot_load_tnz -Wl,--allow-multiple-definition \
+        -Wl,--whole-archive libotscene.a -Wl,--no-whole-archive obj/extra/*.o \
         -Wl,--start-group libotcore.a -Wl,--end-group $slibs 2> ot_load_tnz.link.log; then
         echo "ot_load_tnz linked"
     else
@@ -264,7 +272,7 @@ if [ -x ot_load_tnz ]; then
     echo "scenes, OpenToonz's ToonzScene::load against 'toonalgo info SCENE.tnz --json':"
     rm -rf "$out/stuff" && mkdir -p "$out/stuff"
     for t in "$out"/scene/*.tnz; do
-        ./ot_load_tnz "$out/stuff" "$t" > "$out/ot_scene.json" 2>/dev/null || true
+        ./ot_load_tnz "$(cd "$out/stuff" && pwd)" "$(cd "$(dirname "$t")" && pwd)/$(basename "$t")" > "$out/ot_scene.json" 2>/dev/null || true
         "$toonalgo" info "$t" --json > "$out/ta_scene.json"
         python3 "$check/compare_scene.py" "$(basename "$t")" "$out/ot_scene.json" "$out/ta_scene.json" || true
     done

@@ -26,6 +26,7 @@
 #include "toonz/txshsimplelevel.h"
 
 #include <QCoreApplication>
+#include <QDir>
 
 #include <cstdio>
 #include <string>
@@ -115,7 +116,8 @@ int main(int argc, char** argv)
     TEnv::setRootVarName("OPENTOONZROOT");
     TEnv::setSystemVarPrefix("OPENTOONZ");
     TEnv::setApplicationFileName(argv[0]);
-    TEnv::setStuffDir(TFilePath(argv[1]));
+    TEnv::setStuffDir(TFilePath(argv[1]));  // absolute (TProjectManager asserts it)
+    QDir().mkpath(QString(argv[1]) + "/profiles/layouts/rooms/Default");  // Preferences needs a room
     TProjectManager* pm = TProjectManager::instance();
     pm->addProjectsRoot(TFilePath(argv[1]) + "projects");  // as addDefaultProjectsRoot (private)
     pm->createSandboxIfNeeded();
