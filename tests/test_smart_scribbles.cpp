@@ -52,6 +52,17 @@ std::vector<std::string> strokeLabels(const Labeling& l)
     return out;
 }
 
+// Share of a generated case's stroke length labelled right by Smart Scribbles with `p` (its scribbles
+// added in their order), and by the nearest-scribble baseline.
+double caseAccuracy(const bench::LabelledCase& c, const ScribbleParams& p = ScribbleParams::calibrated())
+{
+    SmartScribbles solver(c.drawing, p);
+    for (const auto& [sc, label] : c.scribbles) solver.addScribble(sc, label);
+    return bench::lengthAccuracy(c.drawing, strokeLabels(solver.solve()), c.truth);
+}
+
+double nearestAccuracy(const bench::LabelledCase& c) { return bench::lengthAccuracy(c.drawing, bench::nearestScribbleLabels(c.drawing, c.scribbles), c.truth); }
+
 }  // namespace
 
 class TestSmartScribbles : public QObject {
@@ -243,11 +254,9 @@ private Q_SLOTS:
             for (bool useTime : {true, false}) {
                 ScribbleParams p = ScribbleParams::calibrated();
                 p.useTime = useTime;
-                SmartScribbles solver(c.drawing, p);
-                for (const auto& [sc, label] : c.scribbles) solver.addScribble(sc, label);
-                (useTime ? with : without) += bench::lengthAccuracy(c.drawing, strokeLabels(solver.solve()), c.truth) / cases;
+                (useTime ? with : without) += caseAccuracy(c, p) / cases;
             }
-            nearest += bench::lengthAccuracy(c.drawing, bench::nearestScribbleLabels(c.drawing, c.scribbles), c.truth) / cases;
+            nearest += nearestAccuracy(c) / cases;
         }
         qInfo("waiter's legs: with time %.3f, without %.3f, nearest scribble %.3f", with, without, nearest);
         QVERIFY(with >= 0.95);
@@ -367,10 +376,8 @@ private Q_SLOTS:
             QVERIFY(!l.backgroundActive);
             QVERIFY(std::find(l.strokeLabel.begin(), l.strokeLabel.end(), 0) == l.strokeLabel.end());
             ours += bench::lengthAccuracy(c.drawing, strokeLabels(l), c.truth) / cases;
-            nearest += bench::lengthAccuracy(c.drawing, bench::nearestScribbleLabels(c.drawing, c.scribbles), c.truth) / cases;
-            SmartScribbles old(c.drawing, noContainment);
-            for (const auto& [sc, label] : c.scribbles) old.addScribble(sc, label);
-            without += bench::lengthAccuracy(c.drawing, strokeLabels(old.solve()), c.truth) / cases;
+            nearest += nearestAccuracy(c) / cases;
+            without += caseAccuracy(c, noContainment) / cases;
         }
         qInfo("clutter: ours %.3f, without containment %.3f, nearest scribble %.3f", ours, without, nearest);
         QVERIFY2(ours >= nearest + 0.05, qPrintable(QString("%1 vs %2").arg(ours).arg(nearest)));
@@ -384,11 +391,7 @@ private Q_SLOTS:
         // 683 px here) and went with it (0.791, nearest scribble 1.000). The hatching lies inside its box:
         // the containment tie keeps it there (and the short order tie of the third session did too).
         const bench::LabelledCase c = bench::makeCase(bench::Family::Simple, 2048, 0);
-        auto accuracy = [&](const ScribbleParams& p) {
-            SmartScribbles solver(c.drawing, p);
-            for (const auto& [sc, label] : c.scribbles) solver.addScribble(sc, label);
-            return bench::lengthAccuracy(c.drawing, strokeLabels(solver.solve()), c.truth);
-        };
+        auto accuracy = [&](const ScribbleParams& p) { return caseAccuracy(c, p); };
         ScribbleParams noContainment = ScribbleParams::calibrated(), shortTie = noContainment;
         noContainment.containWeight = 0;
         shortTie.containWeight = 0;
@@ -411,14 +414,10 @@ private Q_SLOTS:
         const int cases = 3;
         for (unsigned seed = 0; seed < cases; ++seed) {
             const bench::LabelledCase c = bench::makeCase(bench::Family::TwoMoments, 2048, 2 * seed);
-            auto accuracy = [&](const ScribbleParams& p) {
-                SmartScribbles solver(c.drawing, p);
-                for (const auto& [sc, label] : c.scribbles) solver.addScribble(sc, label);
-                return bench::lengthAccuracy(c.drawing, strokeLabels(solver.solve()), c.truth);
-            };
+            auto accuracy = [&](const ScribbleParams& p) { return caseAccuracy(c, p); };
             ours += accuracy(ScribbleParams::calibrated()) / cases;
             tiesOnly += accuracy(noApart) / cases;
-            nearest += bench::lengthAccuracy(c.drawing, bench::nearestScribbleLabels(c.drawing, c.scribbles), c.truth) / cases;
+            nearest += nearestAccuracy(c) / cases;
         }
         qInfo("two-moments 2048 px: ours %.3f, containment ties alone %.3f, nearest scribble %.3f", ours, tiesOnly, nearest);
         QVERIFY(ours >= nearest + 0.1);
@@ -488,14 +487,10 @@ private Q_SLOTS:
         const int cases = 3;
         for (unsigned seed = 0; seed < cases; ++seed) {
             const bench::LabelledCase c = bench::makeCase(bench::Family::Several, 1024, 2 * seed + 1);
-            auto accuracy = [&](const ScribbleParams& p) {
-                SmartScribbles solver(c.drawing, p);
-                for (const auto& [sc, label] : c.scribbles) solver.addScribble(sc, label);
-                return bench::lengthAccuracy(c.drawing, strokeLabels(solver.solve()), c.truth);
-            };
+            auto accuracy = [&](const ScribbleParams& p) { return caseAccuracy(c, p); };
             ScribbleParams old = ScribbleParams::calibrated();
             old.expansionCycles = 4;
-            const double a = accuracy(ScribbleParams::calibrated()), n = bench::lengthAccuracy(c.drawing, bench::nearestScribbleLabels(c.drawing, c.scribbles), c.truth);
+            const double a = accuracy(ScribbleParams::calibrated()), n = nearestAccuracy(c);
             ours += a / cases;
             before += accuracy(old) / cases;
             nearest += n / cases;
@@ -519,12 +514,10 @@ private Q_SLOTS:
             const int cases = 3;
             for (unsigned seed : seeds) {
                 const bench::LabelledCase c = bench::makeCase(f, 2048, seed);
-                SmartScribbles solver(c.drawing);
-                for (const auto& [sc, label] : c.scribbles) solver.addScribble(sc, label);
-                const double a = bench::lengthAccuracy(c.drawing, strokeLabels(solver.solve()), c.truth);
+                const double a = caseAccuracy(c);
                 ours += a / cases;
                 worst = std::min(worst, a);
-                nearest += bench::lengthAccuracy(c.drawing, bench::nearestScribbleLabels(c.drawing, c.scribbles), c.truth) / cases;
+                nearest += nearestAccuracy(c) / cases;
             }
             qInfo("%s at 2048 px: ours %.3f (worst %.3f), nearest scribble %.3f", bench::familyName(f).c_str(), ours, worst, nearest);
             QVERIFY(ours >= 0.98);
