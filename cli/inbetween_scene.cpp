@@ -80,21 +80,22 @@ int inbetweenScene(const Args& a)
     if (levelPath.extension() != ".pli") throw Error(in + ": level '" + level->name + "' is not a vector level (.pli): " + levelPath.string());
     PliLevel pli = loadLevel(levelPath.string());
 
-    // Keys: runs of rows showing one drawing; a run held for n rows gets n − 1 inbetweens towards the next key.
-    struct Key { int drawing; int row; int length; };
+    // Keys: runs of rows showing one drawing (its number and letter); a run held for n rows gets n − 1
+    // inbetweens towards the next key.
+    auto frameOf = [&](const TnzExposure& e) -> size_t {
+        for (size_t i = 0; i < pli.frames.size(); ++i)
+            if (pli.frames[i].number == e.frame && pli.frames[i].suffix == e.suffix) return i;
+        throw Error(levelPath.string() + ": the scene exposes frame " + std::to_string(e.frame) + e.suffix + ", which the level lacks");
+    };
+    struct Key { TnzExposure drawing; int row; int length; };
     std::vector<Key> keys;
     for (int r = 0; r < static_cast<int>(rows.size());) {
         if (rows[r].level < 0) { ++r; continue; }
         int n = 1;
         while (r + n < static_cast<int>(rows.size()) && rows[r + n] == rows[r]) ++n;
-        keys.push_back({rows[r].frame, r, n});
+        keys.push_back({rows[r], r, n});
         r += n;
     }
-    auto frameOf = [&](int number) -> size_t {
-        for (size_t i = 0; i < pli.frames.size(); ++i)
-            if (pli.frames[i].number == number) return i;
-        throw Error(levelPath.string() + ": the scene exposes frame " + std::to_string(number) + ", which the level lacks");
-    };
     int nextFrame = 1;
     for (const PliFrame& f : pli.frames) nextFrame = std::max(nextFrame, f.number + 1);
     stats.stage("interpolate");
@@ -112,7 +113,7 @@ int inbetweenScene(const Args& a)
             const double t = applyEase(static_cast<double>(j) / keys[k].length, ease);
             made.make(session, pli.frames[keyFrame], pli.frames[nextKeyFrame], t, f);
             pli.frames.push_back(std::move(f));
-            rows[keys[k].row + j] = {levelId, pli.frames.back().number};
+            rows[keys[k].row + j] = {levelId, pli.frames.back().number, ""};
             ++added;
         }
     }

@@ -194,6 +194,21 @@ SVG
 "$toonalgo" denoise "$(first bubb2.pli)" --window 3 -o "$out/bubb2_calm.pli" >/dev/null 2>&1
 mkdir -p "$out/scene" && cp "$data/opentoonz/scenes/"* "$out/scene/" && chmod -R u+w "$out/scene"
 "$toonalgo" inbetween "$out/scene/two_columns.tnz" --column 1 -o "$out/scene/two_columns_ib.tnz" >/dev/null
+# A lettered drawing: ant's drawing 7 again as 0004a, held for rows 4-6 as OpenToonz writes it (one
+# cell per row, TXshLevelColumn::saveData); the inbetweens must go towards it and keep the letter.
+rm -rf "$out/lettered" && mkdir -p "$out/lettered"
+"$toonalgo" convert "$out/scene/ant.pli" -o "$out/lettered/" >/dev/null
+cp "$out/lettered/ant_0007.json" "$out/lettered/ant_0004a.json"
+"$toonalgo" convert "$out/lettered/" -o "$out/scene/antl.pli" >/dev/null
+python3 - "$out/scene/ant_holds.tnz" "$out/scene/lettered.tnz" <<'PY'
+import sys
+s = open(sys.argv[1]).read()
+one = "          <cell>\n            3 3 <level id='1'/>0004 0 \n          </cell>\n"
+three = "".join(f"          <cell>\n            {r} 1 <level id='1'/>0004a 0 \n          </cell>\n" for r in (3, 4, 5))
+assert one in s
+open(sys.argv[2], "w").write(s.replace(one, three).replace("$scenefolder/ant.pli", "$scenefolder/antl.pli"))
+PY
+"$toonalgo" inbetween "$out/scene/lettered.tnz" --column 1 -o "$out/scene/lettered_ib.tnz" >/dev/null
 levels=("$out"/*.pli "$out"/scene/*.pli "$(first pare.pli)" "$(first bubb2.pli)")
 
 echo

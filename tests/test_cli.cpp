@@ -824,6 +824,76 @@ private Q_SLOTS:
         QCOMPARE(hookLevel.frames.back().number, 13);
     }
 
+    void inbetweenKeepsLetteredDrawings()
+    {
+        // OpenToonz writes a lettered drawing ("0004a") as one cell per row and gives a run's letter to
+        // its first row only (TXshLevelColumn::saveData/loadData). The level gets a drawing 4a (a copy
+        // of drawing 7) beside drawing 4; the scene holds 1 for three rows, then 4a for three.
+        QTemporaryDir dir;
+        const QString scenes = data + "/opentoonz/scenes";
+        toonalgo::PliLevel ant = toonalgo::readPli(toonalgo::readFile((scenes + "/ant.pli").toStdString()));
+        toonalgo::PliFrame lettered;
+        for (const toonalgo::PliFrame& f : ant.frames)
+            if (f.number == 7 && f.suffix.empty()) lettered = f;
+        QVERIFY(lettered.number == 7);
+        lettered.number = 4;
+        lettered.suffix = "a";
+        ant.frames.insert(ant.frames.begin() + 4, lettered);
+        toonalgo::writeFileAtomically((dir.path() + "/ant.pli").toStdString(), toonalgo::writePli(ant));
+        const std::string holds = toonalgo::readFile((scenes + "/ant_holds.tnz").toStdString());
+        const std::string oneCell = "          <cell>\n            3 3 <level id='1'/>0004 0 \n          </cell>\n";
+        const size_t at = holds.find(oneCell);
+        QVERIFY(at != std::string::npos);
+        std::string threeCells;
+        for (int row = 3; row < 6; ++row)
+            threeCells += "          <cell>\n            " + std::to_string(row) + " 1 <level id='1'/>0004a 0 \n          </cell>\n";
+        std::string letteredScene = holds, sevenScene = holds;
+        letteredScene.replace(at, oneCell.size(), threeCells);
+        sevenScene.replace(at, oneCell.size(), "          <cell>\n            3 3 <level id='1'/>0007 0 \n          </cell>\n");
+        toonalgo::writeFileAtomically((dir.path() + "/lettered.tnz").toStdString(), letteredScene);
+        toonalgo::writeFileAtomically((dir.path() + "/seven.tnz").toStdString(), sevenScene);
+        const std::vector<toonalgo::TnzExposure> in = toonalgo::readTnz(letteredScene).exposure(1);
+        QCOMPARE(in[3], (toonalgo::TnzExposure{1, 4, "a"}));
+        QCOMPARE(in[5], (toonalgo::TnzExposure{1, 4, "a"}));
+
+        const QString out = dir.path() + "/out/lettered_ib.tnz", outSeven = dir.path() + "/seven_out/seven_ib.tnz";
+        const auto r = run(cli, {"inbetween", dir.path() + "/lettered.tnz", "--column", "1", "-o", out});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QCOMPARE(run(cli, {"inbetween", dir.path() + "/seven.tnz", "--column", "1", "-o", outSeven}).exitCode, 0);
+        const std::string written = toonalgo::readFile(out.toStdString());
+        const std::vector<toonalgo::TnzExposure> rows = toonalgo::readTnz(written).exposure(1);
+        const int next = 8;  // the level's frames are 1–7 and 4a: the inbetweens are 8 and 9
+        const std::vector<toonalgo::TnzExposure> expect = {{1, 1}, {1, next}, {1, next + 1}, {1, 4, "a"}, {1, 4, "a"}, {1, 4, "a"}};
+        QCOMPARE(rows, expect);
+        QVERIFY(written.find(threeCells) != std::string::npos);  // the letter kept, one cell per row as OpenToonz writes it
+        // The inbetweens go towards drawing 4a, not 4: the same points as towards drawing 7 itself.
+        const toonalgo::PliLevel a = toonalgo::readPli(toonalgo::readFile((dir.path() + "/out/ant_inbetweened.pli").toStdString()));
+        const toonalgo::PliLevel b = toonalgo::readPli(toonalgo::readFile((dir.path() + "/seven_out/ant_inbetweened.pli").toStdString()));
+        auto frame = [](const toonalgo::PliLevel& l, int number) -> const toonalgo::PliFrame* {
+            for (const toonalgo::PliFrame& f : l.frames)
+                if (f.number == number && f.suffix.empty()) return &f;
+            return nullptr;
+        };
+        for (int n : {next, next + 1}) {
+            const toonalgo::PliFrame *fa = frame(a, n), *fb = frame(b, n);
+            QVERIFY(fa && fb);
+            QCOMPARE(fa->drawing.strokeCount(), fb->drawing.strokeCount());
+            for (int s = 0; s < fa->drawing.strokeCount(); ++s) {
+                const toonalgo::Polyline& pa = fa->drawing.stroke(s).points;
+                const toonalgo::Polyline& pb = fb->drawing.stroke(s).points;
+                QCOMPARE(pa.size(), pb.size());
+                for (size_t k = 0; k < pa.size(); ++k) QVERIFY(pa[k] == pb[k]);
+            }
+        }
+        // A letter OpenToonz never accepts is refused with one line.
+        std::string bad = letteredScene;
+        bad.replace(bad.find("0004a"), 5, "0004.x");
+        toonalgo::writeFileAtomically((dir.path() + "/bad.tnz").toStdString(), bad);
+        const auto rb = run(cli, {"inbetween", dir.path() + "/bad.tnz", "--column", "1", "-o", dir.path() + "/bad_out.tnz"});
+        QCOMPARE(rb.exitCode, 1);
+        QVERIFY2(rb.err.contains("invalid letter"), qPrintable(rb.err));
+    }
+
     void vectorizeCommand()
     {
         QTemporaryDir dir;

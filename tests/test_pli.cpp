@@ -960,6 +960,43 @@ private Q_SLOTS:
         QVERIFY_THROWS_EXCEPTION(Error, rewriteTnz(xml, 2, rows, {}));  // no column 2
     }
 
+    void letteredFrameIdsSurviveARewrite()
+    {
+        // OpenToonz gives a run's letter to its first row only and writes a lettered drawing as one cell
+        // per row (TXshLevelColumn::loadData/saveData); "0004a" used to come back as 4 and be written "0004".
+        const std::string dir = std::string(TOONALGO_TEST_DATA) + "/opentoonz/scenes/";
+        const std::string xml = readFile(dir + "ant_holds.tnz");
+        std::vector<TnzExposure> rows = readTnz(xml).exposure(1);
+        rows[3] = rows[4] = rows[5] = {1, 4, "a"};
+        rows.push_back({1, 5, "b"});
+        rows.push_back({1, 5});
+        rows.push_back({1, 6});
+        const std::string out = rewriteTnz(xml, 1, rows, {});
+        const TnzScene back = readTnz(out);
+        QCOMPARE(back.exposure(1), rows);
+        // Runs: 0 3 0001 hold; 3 1 0004a, 4 1 0004a, 5 1 0004a; 6 1 0005b; 7 2 0005 +1.
+        QCOMPARE(back.columns[0].runs.size(), size_t(6));
+        for (int k = 1; k <= 4; ++k) QCOMPARE(back.columns[0].runs[k].count, 1);
+        QCOMPARE(back.columns[0].runs[4].suffix, std::string("b"));
+        QCOMPARE(back.columns[0].runs[5].increment, 1);
+        QVERIFY(out.find("            4 1 <level id='1'/>0004a 0 \n") != std::string::npos);
+        QVERIFY(out.find("            7 2 <level id='1'/>0005 1 \n") != std::string::npos);
+        // A lettered run longer than one row (not OpenToonz's, but readable): the letter on its first row.
+        std::string longRun = xml;
+        longRun.replace(longRun.find("3 3 <level id='1'/>0004 0"), 25, "3 3 <level id='1'/>0004c 0");
+        const std::vector<TnzExposure> lr = readTnz(longRun).exposure(1);
+        QVERIFY(lr[3] == (TnzExposure{1, 4, "c"}) && lr[4] == (TnzExposure{1, 4}) && lr[5] == (TnzExposure{1, 4}));
+        // Letters TFilePath's frame-id pattern never accepts are refused; '&' is kept and escaped.
+        std::string bad = longRun;
+        bad.replace(bad.find("0004c"), 5, "0004_c");
+        QVERIFY_THROWS_EXCEPTION(Error, readTnz(bad));
+        std::vector<TnzExposure> amp = rows;
+        amp[6].suffix = "&";
+        const std::string withAmp = rewriteTnz(xml, 1, amp, {});
+        QVERIFY(withAmp.find("0005&amp; 0 ") != std::string::npos);
+        QCOMPARE(readTnz(withAmp).exposure(1)[6].suffix, std::string("&"));
+    }
+
     void damagedLevelsNeverCrash()
     {
         // Truncated and byte-flipped levels (fixed seed): reading fails with an Error or gives a level

@@ -60,7 +60,17 @@ TnzCellRun parseCell(const pugi::xml_node& cell)
     checkLimit("scene_rows", static_cast<std::int64_t>(run.row) + run.count, "tnz", "xsheet rows");
     if (std::abs(run.increment) > 1000) throw Error("tnz: <cell> increment " + std::to_string(run.increment) + " is out of range");
     run.suffix = fid.substr(digits);
+    // The letters TFilePath::fidRegExpStr accepts at its most lenient: no separator, no digit.
+    if (run.suffix.find_first_of("._ \\/:,;*?\"<>|0123456789") != std::string::npos) throw Error("tnz: cell frame id '" + fid + "' has an invalid letter");
     return run;
+}
+
+// A letter as element text ('&' is the one character a letter may hold that XML escapes).
+std::string xmlText(const std::string& s)
+{
+    std::string out;
+    for (char c : s) out += c == '&' ? std::string("&amp;") : std::string(1, c);
+    return out;
 }
 
 pugi::xml_node columnsNode(pugi::xml_document& doc)
@@ -84,7 +94,7 @@ std::vector<TnzExposure> TnzScene::exposure(int column) const
         if (c.index != column) continue;
         for (const TnzCellRun& r : c.runs) {
             if (r.row + r.count > static_cast<int>(rows.size())) rows.resize(r.row + r.count);
-            for (int k = 0; k < r.count; ++k) rows[r.row + k] = {r.level, r.frame + k * r.increment};
+            for (int k = 0; k < r.count; ++k) rows[r.row + k] = {r.level, r.frame + k * r.increment, k == 0 ? r.suffix : std::string()};
         }
     }
     return rows;
@@ -124,26 +134,29 @@ TnzScene readTnz(std::string_view xml)
     return s;
 }
 
-// Runs of a column's rows: a hold (INC 0) or consecutive frames (INC 1) of one level.
+// Runs of a column's rows: a hold (INC 0) or consecutive frames (INC 1) of one level; a lettered frame
+// id alone, because OpenToonz gives a run's letter to its first row only.
 std::vector<TnzCellRun> cellRuns(const std::vector<TnzExposure>& rows)
 {
     std::vector<TnzCellRun> runs;
+    auto joins = [&](size_t r, size_t next) { return rows[next].level == rows[r].level && rows[r].suffix.empty() && rows[next].suffix.empty(); };
     for (size_t r = 0; r < rows.size();) {
         if (rows[r].level < 0) { ++r; continue; }
         size_t n = 1;
         int inc = 0;
-        if (r + 1 < rows.size() && rows[r + 1].level == rows[r].level) {
+        if (r + 1 < rows.size() && joins(r, r + 1)) {
             if (rows[r + 1].frame == rows[r].frame) inc = 0;
             else if (rows[r + 1].frame == rows[r].frame + 1) inc = 1;
             else inc = -1;
         }
         if (inc >= 0)
-            while (r + n < rows.size() && rows[r + n].level == rows[r].level && rows[r + n].frame == rows[r].frame + static_cast<int>(n) * inc) ++n;
+            while (r + n < rows.size() && joins(r, r + n) && rows[r + n].frame == rows[r].frame + static_cast<int>(n) * inc) ++n;
         TnzCellRun run;
         run.row = static_cast<int>(r);
         run.count = static_cast<int>(n);
         run.level = rows[r].level;
         run.frame = rows[r].frame;
+        run.suffix = rows[r].suffix;
         run.increment = std::max(inc, 0);
         runs.push_back(run);
         r += n;
@@ -207,7 +220,7 @@ std::string rewriteTnz(std::string_view xml, int column, const std::vector<TnzEx
         char fid[16];
         std::snprintf(fid, sizeof fid, "%04d", r.frame);
         block += indent + "  <cell>\n" + indent + "    " + std::to_string(r.row) + " " + std::to_string(r.count) + " <level id='" +
-                 std::to_string(r.level) + "'/>" + fid + " " + std::to_string(r.increment) + " \n" + indent + "  </cell>\n";
+                 std::to_string(r.level) + "'/>" + fid + xmlText(r.suffix) + " " + std::to_string(r.increment) + " \n" + indent + "  </cell>\n";
     }
     block += indent + "  </cells>";
     edits.push_back({begin, end, block});

@@ -43,7 +43,8 @@ def main():
             for k in range(r['count']):
                 while len(rows) < r['row'] + k:
                     rows.append(None)
-                rows.append([names.get(r['level'], '?'), str(int(digits) + k * r['increment']) + suffix])
+                # a run's letter is its first row's only (TXshLevelColumn::loadData)
+                rows.append([names.get(r['level'], '?'), str(int(digits) + k * r['increment']) + (suffix if k == 0 else '')])
         o = ot_cols.get(c['index'])
         if not o or o.get('type') != 'level':
             problems.append(f"column {c['index']}: OpenToonz has {o.get('type') if o else 'no column'}")

@@ -6,6 +6,7 @@
 #include <map>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace toonalgo {
@@ -32,7 +33,10 @@ struct TnzColumn {
 struct TnzExposure {
     int level = -1;  // −1: an empty cell
     int frame = 0;
-    bool operator==(const TnzExposure& o) const { return level == o.level && frame == o.frame; }
+    std::string suffix;  // the frame id's letter ("0004a" → 4, "a"); OpenToonz holds a lettered drawing as one cell per row
+    TnzExposure() = default;
+    TnzExposure(int level_, int frame_, std::string suffix_ = {}) : level(level_), frame(frame_), suffix(std::move(suffix_)) {}
+    bool operator==(const TnzExposure& o) const { return level == o.level && frame == o.frame && suffix == o.suffix; }
 };
 
 struct TnzScene {
@@ -41,7 +45,8 @@ struct TnzScene {
     std::vector<TnzLevel> levels;
     std::vector<TnzColumn> columns;
     const TnzLevel* level(int id) const;
-    // One entry per row of the column, up to its last exposed row.
+    // One entry per row of the column, up to its last exposed row. A run's letter belongs to its first
+    // row only, as TXshLevelColumn::loadData reads it (OpenToonz never writes a lettered run longer than 1).
     std::vector<TnzExposure> exposure(int column) const;
 };
 
@@ -51,6 +56,7 @@ TnzScene readTnz(std::string_view xml);
 // level paths changed as given (level id → path as to write it), and framecount grown to fit. The
 // text is edited in place: every other byte is kept, and the new cells are laid out as OpenToonz
 // writes them (checked against scenes OpenToonz saved: tests/data/opentoonz/scenes).
+// A lettered row is a run of its own (count 1, increment 0), as TXshLevelColumn::saveData writes it.
 // The runs alone: cellRuns.
 std::vector<TnzCellRun> cellRuns(const std::vector<TnzExposure>& rows);
 std::string rewriteTnz(std::string_view xml, int column, const std::vector<TnzExposure>& rows, const std::map<int, std::string>& levelPaths);
