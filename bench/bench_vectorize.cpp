@@ -8,9 +8,10 @@
 //   bench_vectorize hanzi HANZI_DIR [--max N]
 //       hanzi-writer-data glyphs: the stroke outlines filled at 256 px, the medians as approximate
 //       centerlines (stroke width = ink area / median length); the same metrics.
-//   bench_vectorize speed ICON_DIR [--size S] [--width W] [--threads T]
+//   bench_vectorize speed ICON_DIR [--size S] [--width W] [--threads T] [--reps N]
 //       grids of icons at 1024² and 2048² (or S²; a few hundred strokes, W px lines): CPU time per stage,
-//       the median of five runs.
+//       the median of N runs (5). BENCH_DUMP=DIR writes each page (speed-S-W.png) and its graph
+//       (speed-S-W.json), to compare the output of two builds byte for byte.
 //   bench_vectorize selection ICON_DIR [--max N]
 //       Algorithm 1's selection accuracy against continuations labelled from the exact centerlines, and
 //       its misclassification as a function of t (the seed's Fig. 4.13), in vectorize_selection.cpp.
@@ -217,7 +218,7 @@ int hanziMode(const std::string& dir, int max)
     return 0;
 }
 
-int speedMode(const std::string& dir, int threads, const std::vector<int>& sizes, double lineWidth)
+int speedMode(const std::string& dir, int threads, const std::vector<int>& sizes, double lineWidth, int reps)
 {
     const std::vector<fs::path> all = icons(dir, 100000);
     for (int size : sizes) {
@@ -242,7 +243,7 @@ int speedMode(const std::string& dir, int threads, const std::vector<int>& sizes
         VectorizeParams params = oursParams;
         params.clustering.threads = threads;
         std::vector<std::tuple<double, double, VectorizeResult>> runs;
-        for (int rep = 0; rep < 5; ++rep) {
+        for (int rep = 0; rep < std::max(1, reps); ++rep) {
             const auto t0 = std::chrono::steady_clock::now();
             const std::clock_t c0 = std::clock();
             VectorizeResult r = vectorizeImage(gray, params);
@@ -251,6 +252,12 @@ int speedMode(const std::string& dir, int threads, const std::vector<int>& sizes
         }
         std::sort(runs.begin(), runs.end(), [](const auto& a, const auto& b) { return std::get<0>(a) < std::get<0>(b); });
         const auto& [cpu, wall, r] = runs[runs.size() / 2];
+        if (const char* dump = std::getenv("BENCH_DUMP")) {
+            char name[64];
+            std::snprintf(name, sizeof name, "/speed-%d-%g", size, lineWidth);
+            cv::imwrite(std::string(dump) + name + ".png", gray);
+            saveGraph(std::string(dump) + name + ".json", r.graph);
+        }
         std::printf("%d² with %zu strokes %.0f px wide (%d ink pixels moving, %d threads): CPU median %.3f s (fastest %.3f s), wall %.3f s —", size, n, lineWidth,
                     r.movingPixels, threads, cpu, std::get<0>(runs.front()), wall);
         for (const auto& [stage, s] : r.stageCpuSeconds) std::printf(" %s %.0f ms", stage.c_str(), 1000 * s);
@@ -269,7 +276,7 @@ int main(int argc, char** argv)
         return 2;
     }
     const std::string mode = argv[1], dir = argv[2];
-    int max = 60, threads = 2;
+    int max = 60, threads = 2, reps = 5;
     double lineWidth = 4, guideWidth = 6, guideOffset = 0.5, guideJitter = 1.0;
     std::vector<int> sizes = {1024, 2048};
     std::string half = "all", only;
@@ -278,6 +285,7 @@ int main(int argc, char** argv)
         if (std::string(argv[i]) == "--max") max = std::stoi(argv[i + 1]);
         else if (std::string(argv[i]) == "--half") half = argv[i + 1];
         else if (std::string(argv[i]) == "--threads") threads = std::stoi(argv[i + 1]);
+        else if (std::string(argv[i]) == "--reps") reps = std::stoi(argv[i + 1]);
         else if (std::string(argv[i]) == "--ink-widths") oursParams.centerlines.inkWidths = std::stoi(argv[i + 1]) != 0;
         else if (std::string(argv[i]) == "--step") oursParams.clustering.step = std::stod(argv[i + 1]);
         else if (std::string(argv[i]) == "--ray-rounds") oursParams.clustering.rayRounds = std::stoi(argv[i + 1]);
@@ -301,7 +309,7 @@ int main(int argc, char** argv)
         }
     try {
         if (mode == "icons") return iconsMode(dir, max);
-        if (mode == "speed") return speedMode(dir, threads, sizes, lineWidth);
+        if (mode == "speed") return speedMode(dir, threads, sizes, lineWidth, reps);
         if (mode == "hanzi") return hanziMode(dir, max);
         if (mode == "selection") return selectionMode(dir, max);
         if (mode == "widths") return widthsMode(dir, max, half, oursParams, widths, only);

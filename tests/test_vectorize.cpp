@@ -230,6 +230,69 @@ private Q_SLOTS:
         QCOMPARE(missed, 0);
     }
 
+    void sleepingPixelsStopWhereThePlainLoopStops()
+    {
+        // The simulation tests a pixel only when an opposing pixel could stop it (gradient_clustering.cpp
+        // bounds the steps from the along-line distance and the cells searched). The plain loop tests every
+        // moving pixel every step. On the six sample icons (Tabler, MIT) drawn at 3, 6 and 11 px, thin, thick
+        // and odd, with their junctions, loops and round caps, the contracted points must be the same to
+        // the last bit: a bound that is not safe stops some pixel a step late.
+        StrokeGraph page;
+        page.canvasWidth = 720;
+        page.canvasHeight = 480;
+        const char* icons[] = {"bike", "building-bridge", "cat", "fish", "star", "tree"};
+        const double widths[] = {3, 6, 11};
+        for (int k = 0; k < 18; ++k) {
+            StrokeGraph icon = loadGraph(std::string(TOONALGO_SAMPLES) + "/tabler/" + icons[k % 6] + ".svg");
+            transformGraph(icon, Eigen::Affine2d(Eigen::Translation2d(120.0 * (k % 6), 160.0 * (k / 6)) * Eigen::Scaling(k / 6 == 2 ? 5.0 : 4.5)), false);
+            for (Stroke s : icon.strokes()) {
+                s.from = s.to = -1;
+                for (double& w : s.width) w = widths[k / 6];
+                page.addStrokeWithNodes(std::move(s));
+            }
+        }
+        const cv::Mat gray = grayOf(page);
+        ClusteringParams plain;
+        plain.sleep = false;
+        const PixelCluster fast = clusterPixels(gray), slow = clusterPixels(gray, plain);
+        QVERIFY(fast.points.size() > 3000);
+        QCOMPARE(fast.iterations, slow.iterations);
+        QCOMPARE(fast.points.size(), slow.points.size());
+        int differ = 0;
+        for (size_t i = 0; i < fast.points.size(); ++i)
+            differ += fast.points[i] != slow.points[i] || fast.radius[i] != slow.radius[i] || fast.weight[i] != slow.weight[i];
+        QCOMPARE(differ, 0);
+    }
+
+    void clusteringPinnedOnARealPage()
+    {
+        // building-bridge (Tabler, MIT) as 6 px line art at 240 px: the output of the clustering as the
+        // previous implementation gave it (counts exact, sums to the printed digits). A speed change must
+        // leave them alone.
+        StrokeGraph truth = loadGraph(std::string(TOONALGO_SAMPLES) + "/tabler/building-bridge.svg");
+        transformGraph(truth, Eigen::Affine2d(Eigen::Scaling(10.0)), false);
+        truth.canvasWidth = truth.canvasHeight = 240;
+        for (int i = 0; i < truth.strokeCount(); ++i)
+            for (double& w : truth.stroke(i).width) w = 6;
+        const PixelCluster c = clusterPixels(grayOf(truth));
+        double sx = 0, sy = 0, sr = 0;
+        long sw = 0;
+        for (size_t i = 0; i < c.points.size(); ++i) {
+            sx += c.points[i].x();
+            sy += c.points[i].y();
+            sr += c.radius[i];
+            sw += c.weight[i];
+        }
+        qInfo("moving %d, iterations %d, points %zu, weights %ld, sums x %.6f y %.6f r %.6f", c.movingAtStart, c.iterations, c.points.size(), sw, sx, sy, sr);
+        QCOMPARE(c.movingAtStart, 3340);
+        QCOMPARE(c.iterations, 55);
+        QCOMPARE(static_cast<int>(c.points.size()), 1545);
+        QCOMPARE(sw, 3286L);
+        QCOMPARE(QString::number(sx, 'f', 6), QStringLiteral("185328.492120"));
+        QCOMPARE(QString::number(sy, 'f', 6), QStringLiteral("177944.310611"));
+        QCOMPARE(QString::number(sr, 'f', 6), QStringLiteral("5990.800000"));
+    }
+
     void blankImageGivesNothing()
     {
         const cv::Mat white(50, 50, CV_8U, cv::Scalar(255));

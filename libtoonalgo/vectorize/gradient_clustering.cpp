@@ -13,6 +13,14 @@
 namespace toonalgo {
 namespace {
 
+// floor(v) as an int, without the libm call (std::floor is a function call at -march=x86-64): the same
+// integer for every finite v in int range.
+inline int floorToInt(double v)
+{
+    const int t = static_cast<int>(v);
+    return t - (v < t);
+}
+
 // Points bucketed in cells of `cell` px over the image (a counting sort into a dense array, rebuilt as
 // they move; points that leave the image fall into the border cells).
 class Grid {
@@ -50,26 +58,37 @@ public:
     }
 
 private:
-    int clampX(double x) const { return std::clamp(static_cast<int>(std::floor(x / cell_)), 0, nx_ - 1); }
-    int clampY(double y) const { return std::clamp(static_cast<int>(std::floor(y / cell_)), 0, ny_ - 1); }
+    int clampX(double x) const { return std::clamp(floorToInt(x / cell_), 0, nx_ - 1); }
+    int clampY(double y) const { return std::clamp(floorToInt(y / cell_), 0, ny_ - 1); }
     int index(const Vec2& p) const { return clampY(p.y()) * nx_ + clampX(p.x()); }
     double cell_;
     int nx_, ny_;
     std::vector<int> start_, items_, cellOf_;
 };
 
+
+// The rings of cells around a pixel's 3×3 that a test may search for a longer sleep (1: none). On the
+// 1024² page with 4 px lines: 1.21 M tests visiting 13.1 M list entries with 1, 0.38 M / 7.8 M with 2,
+// 0.32 M / 7.7 M with 3, 0.29 M / 7.7 M with 4.
+constexpr int kRing = 3;
+
 // The seed's motion (4.4.1): every step, pixels move δt along their direction unless a pixel of the
 // opposing band within the neighbourhood has travelled past them. Returns the steps taken.
 //
-// Four things make it cheap without changing a single stop (bench_vectorize speed; the contracted points
-// are bit-identical to the plain loop's):
+// Five things make it cheap without changing a single stop (bench_vectorize speed; the contracted points
+// are bit-identical to the plain loop's, test_vectorize clusteringPinnedOnARealPage):
 // - The points sit in per-cell lists over the image, resting ones (which never move again) apart from
 //   moving ones; only the moving lists are rebuilt each step, from the points, not from the cells.
 // - Only moving pixels are visited, from a shrinking list; a point's position and direction are adjacent.
-// - A pixel i is tested only when an opposing pixel can be within the neighbourhood. A test also finds the
-//   nearest opposing pixels among the cells around i's (all points closer than `cover`, i's distance to
-//   the block's edge, are there); a moving pair closes by at most 2δt per step and a resting one by δt,
-//   so i sleeps until the first step at which one of them could be within reach.
+// - A pixel i is tested only when an opposing pixel can stop it. A test also bounds, for each opposing
+//   pixel j among the cells around i's, the steps before j can stop i: j must come within the
+//   neighbourhood, and it must get behind i — its distance ahead of i along ∇_i, `along`, shrinks by at
+//   most 2δt per step while both move (δt once j rests), so j needs max(along, |p_j − p_i| − r) / 2δt
+//   steps (/ δt for a resting j). All points outside the cells searched are at least i's distance to
+//   their edge away; when that distance is what limits the sleep, the test searches one ring of cells
+//   further (up to kRing). i sleeps until the first step at which one of them could stop it. (With the
+//   3×3 cells and distances alone, the opposing band just ahead of i woke it almost every step.)
+// - floor without the libm call; the coordinates read as plain doubles.
 int simulate(std::vector<Vec2>& pos, const std::vector<Vec2>& dir, std::vector<double>& travelled, std::vector<char>& wandered, int width, int height,
              double maxTravel, const ClusteringParams& p, const ProgressFn& progress)
 {
@@ -78,25 +97,25 @@ int simulate(std::vector<Vec2>& pos, const std::vector<Vec2>& dir, std::vector<d
     const int nx = std::max(1, static_cast<int>(std::ceil(width / cell))), ny = std::max(1, static_cast<int>(std::ceil(height / cell)));
     const size_t cells = static_cast<size_t>(nx) * ny;
     std::vector<int> headMoving(cells, -1), headResting(cells, -1), next(n, -1), cellOf(n, 0);
-    auto cellIndex = [&](const Vec2& q) {
-        const int cx = std::clamp(static_cast<int>(std::floor(q.x() / cell)), 0, nx - 1), cy = std::clamp(static_cast<int>(std::floor(q.y() / cell)), 0, ny - 1);
+    auto cellIndex = [&](double x, double y) {
+        const int cx = std::clamp(floorToInt(x / cell), 0, nx - 1), cy = std::clamp(floorToInt(y / cell), 0, ny - 1);
         return cy * nx + cx;
     };
     std::vector<int> moving(n), still;  // indices of the moving pixels, ascending
     for (int i = 0; i < n; ++i) moving[i] = i;
     // Position and direction side by side (one cache line per visited point), written back at the end.
     struct Moving {
-        Vec2 p, d;
+        double x, y, dx, dy;
     };
     std::vector<Moving> pt(n);
-    for (int i = 0; i < n; ++i) pt[i] = {pos[i], dir[i]};
+    for (int i = 0; i < n; ++i) pt[i] = {pos[i].x(), pos[i].y(), dir[i].x(), dir[i].y()};
     std::vector<int> wake(n, 0);  // the first step at which i may stop
     std::vector<char> stop(n, 0);
     const double closing = 2 * p.step * (1 + 1e-6), resting = p.step * (1 + 1e-6), slack = 1e-9;
     int it = 0;
     for (; it < p.maxIterations && static_cast<double>(moving.size()) >= std::max(1.0, p.stopFraction * n); ++it) {
         for (int i : moving) {  // the moving lists, in the cells the points are in now
-            const int c = cellOf[i] = cellIndex(pt[i].p);
+            const int c = cellOf[i] = cellIndex(pt[i].x, pt[i].y);
             next[i] = headMoving[c];
             headMoving[c] = i;
         }
@@ -105,40 +124,55 @@ int simulate(std::vector<Vec2>& pos, const std::vector<Vec2>& dir, std::vector<d
             for (size_t k = begin; k < end; ++k) {
                 const int i = moving[k];
                 stop[i] = 0;
-                if (wake[i] > it) continue;
-                const Vec2 pi = pt[i].p, di = pt[i].d;
-                const double fx = pi.x() / cell, fy = pi.y() / cell;
-                const int cx = static_cast<int>(std::floor(fx)), cy = static_cast<int>(std::floor(fy));
+                if (p.sleep && wake[i] > it) continue;
+                const double px = pt[i].x, py = pt[i].y, ix = pt[i].dx, iy = pt[i].dy;
+                const double fx = px / cell, fy = py / cell;
+                const int cx = floorToInt(fx), cy = floorToInt(fy);
                 const bool inside = cx >= 0 && cy >= 0 && cx < nx && cy < ny;
                 const int x0 = std::clamp(cx, 0, nx - 1), y0 = std::clamp(cy, 0, ny - 1);
-                double nearMoving2 = std::numeric_limits<double>::infinity(), nearResting2 = nearMoving2;
-                // Whether an opposing point of the list from `j` stops i; the nearest one otherwise.
-                auto visit = [&](int j, double& nearest) {
+                const int xa = std::max(0, x0 - 1), xb = std::min(nx - 1, x0 + 1), ya = std::max(0, y0 - 1), yb = std::min(ny - 1, y0 + 1);
+                // The gaps (px) the nearest opposing moving / resting pixels must close before they can
+                // stop i; the moving one starts at the unseen points' (the block's edge).
+                const double minFrac = inside ? std::min({fx - cx, cx + 1 - fx, fy - cy, cy + 1 - fy}) : 0.0;
+                double gapMoving = cell * (kRing + minFrac) - r, gapResting = std::numeric_limits<double>::infinity();
+                // Whether an opposing point of the list from `j` stops i; else each lowers `gap`.
+                auto visit = [&](int j, double& gap) {
                     for (; j >= 0; j = next[j]) {
-                        if (pt[j].d.dot(di) >= 0) continue;  // j == i too
-                        const Vec2 d = pt[j].p - pi;
-                        const double dd = d.squaredNorm();
-                        if (dd <= r2 && d.dot(di) < 0) return true;
-                        nearest = std::min(nearest, dd);
+                        const Moving& q = pt[j];
+                        if (q.dx * ix + q.dy * iy >= 0) continue;  // j == i too
+                        const double ex = q.x - px, ey = q.y - py;
+                        const double dd = ex * ex + ey * ey, along = ex * ix + ey * iy;
+                        if (dd <= r2 && along < 0) return true;
+                        if (along < gap && dd < (gap + r) * (gap + r)) gap = std::max(along, std::sqrt(dd) - r);
                     }
                     return false;
                 };
                 auto scan = [&] {  // the 3×3 cells around i's
-                    for (int y = std::max(0, y0 - 1); y <= std::min(ny - 1, y0 + 1); ++y)
-                        for (int x = std::max(0, x0 - 1); x <= std::min(nx - 1, x0 + 1); ++x) {
+                    for (int y = ya; y <= yb; ++y)
+                        for (int x = xa; x <= xb; ++x) {
                             const size_t c = static_cast<size_t>(y) * nx + x;
-                            if (visit(headMoving[c], nearMoving2) || visit(headResting[c], nearResting2)) return true;
+                            if (visit(headMoving[c], gapMoving) || visit(headResting[c], gapResting)) return true;
                         }
                     return false;
                 };
                 if ((stop[i] = scan()) || !inside) continue;
-                // Points outside the 3×3 cells are at least `cover` away (only for i inside the image: the
-                // border cells also hold the points beyond it). (Looking further, at 5×5 cells, costs more
-                // than the longer sleeps save.)
-                const double cover = cell * (1 + std::min({fx - cx, cx + 1 - fx, fy - cy, cy + 1 - fy}));
-                const double movingGap = std::min(cover, std::sqrt(nearMoving2)) - r - slack, restingGap = std::sqrt(nearResting2) - r - slack;
+                // Limited by the unseen points: look one ring of cells further (up to kRing).
+                int ring = 1;
+                for (; ring < kRing && gapMoving >= cell * (ring + minFrac) - r; ++ring) {
+                    const int d = ring + 1;
+                    for (int y = std::max(0, y0 - d); y <= std::min(ny - 1, y0 + d); ++y) {
+                        const int step = y == y0 - d || y == y0 + d ? 1 : 2 * d;
+                        for (int x = x0 - d; x <= x0 + d; x += step) {
+                            if (x < 0 || x >= nx) continue;
+                            const size_t c = static_cast<size_t>(y) * nx + x;
+                            visit(headMoving[c], gapMoving);
+                            visit(headResting[c], gapResting);
+                        }
+                    }
+                }
+                gapMoving = std::min(gapMoving, cell * (ring + minFrac) - r);
                 // Safe for the steps m with gap − m·speed > 0.
-                const double m = std::min(movingGap / closing, restingGap / resting);
+                const double m = std::min((gapMoving - slack) / closing, (gapResting - slack) / resting);
                 if (m > 1) wake[i] = it + static_cast<int>(std::ceil(std::min(m, 1e6)));  // the first step that may not be safe
             }
         };
@@ -158,14 +192,15 @@ int simulate(std::vector<Vec2>& pos, const std::vector<Vec2>& dir, std::vector<d
                 headResting[cellOf[i]] = i;
                 continue;
             }
-            pt[i].p += p.step * pt[i].d;
+            pt[i].x += p.step * pt[i].dx;
+            pt[i].y += p.step * pt[i].dy;
             travelled[i] += p.step;
             still.push_back(i);
         }
         moving.swap(still);
         if ((it & 15) == 0) reportProgress(progress, 1.0 - static_cast<double>(moving.size()) / std::max(1, n), "clustering");
     }
-    for (int i = 0; i < n; ++i) pos[i] = pt[i].p;
+    for (int i = 0; i < n; ++i) pos[i] = Vec2(pt[i].x, pt[i].y);
     return it;
 }
 
@@ -182,7 +217,7 @@ double centreShift(const cv::Mat& dark, const Vec2& p, const Vec2& axis, double 
     for (int k = -half; k <= half; ++k) {
         const double s = 0.5 * k;
         const double x = p.x() + s * axis.x() - 0.5, y = p.y() + s * axis.y() - 0.5;  // pixel centres at +0.5
-        const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
+        const int x0 = floorToInt(x), y0 = floorToInt(y);
         if (x0 < 0 || y0 < 0 || x0 + 1 >= dark.cols || y0 + 1 >= dark.rows) return 0;
         const double fx = x - x0, fy = y - y0;
         const float* r0 = dark.ptr<float>(y0);
@@ -261,7 +296,7 @@ PixelCluster clusterPixels(const cv::Mat& input, const ClusteringParams& p, cons
                 const Vec2 o = pos[i], d = dir[i];
                 double b = maxTravel + 1e-9;
                 for (double s = 0; b >= 0 && s <= 2 * b + 2; s += 0.5) {
-                    const int qx = static_cast<int>(std::floor(o.x() + s * d.x())), qy = static_cast<int>(std::floor(o.y() + s * d.y()));
+                    const int qx = floorToInt(o.x() + s * d.x()), qy = floorToInt(o.y() + s * d.y());
                     if (qx < -1 || qy < -1 || qx > gray.cols || qy > gray.rows) break;
                     for (int y = std::max(0, qy - 1); y <= std::min(gray.rows - 1, qy + 1); ++y)
                         for (int x = std::max(0, qx - 1); x <= std::min(gray.cols - 1, qx + 1); ++x) {
@@ -338,8 +373,8 @@ PixelCluster clusterPixels(const cv::Mat& input, const ClusteringParams& p, cons
         std::vector<std::pair<long, int>> byCell;
         byCell.reserve(kept.size());
         for (int i : kept) {
-            const long cx = std::clamp(static_cast<long>(std::floor(pos[i].x() / p.mergeCell)), -1L, cols - 2) + 1;
-            const long cy = static_cast<long>(std::floor(pos[i].y() / p.mergeCell)) + 1;
+            const long cx = std::clamp(static_cast<long>(floorToInt(pos[i].x() / p.mergeCell)), -1L, cols - 2) + 1;
+            const long cy = static_cast<long>(floorToInt(pos[i].y() / p.mergeCell)) + 1;
             byCell.emplace_back(cy * cols + cx, i);
         }
         std::sort(byCell.begin(), byCell.end());

@@ -27,6 +27,9 @@ struct ClusteringParams {
     double stopFraction = 0.01;       // Simulated: stop when fewer than this share of the moving pixels still move
     double neighbourhood = 1.0;       // px: the neighbourhood of the stopping rule and of the outlier test
     int maxIterations = 2000;         // Simulated
+    // Simulated: a pixel is tested only at the steps at which an opposing pixel could stop it (the .cpp
+    // bounds them); false tests every moving pixel every step, the plain loop: the same stops, slower.
+    bool sleep = true;
     int threads = 2;                  // the stopping tests (and rays) are independent per pixel: split over this many threads
     int rayRounds = 3;                // Rays: rounds of stops computed from the last round's (see the .cpp)
     // px: the contracted pixels that end in one cell of this size become one point (their mean position,
