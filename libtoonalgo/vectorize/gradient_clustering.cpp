@@ -160,14 +160,18 @@ int simulate(std::vector<Vec2>& pos, const std::vector<Vec2>& dir, std::vector<d
                 int ring = 1;
                 for (; ring < kRing && gapMoving >= cell * (ring + minFrac) - r; ++ring) {
                     const int d = ring + 1;
-                    for (int y = std::max(0, y0 - d); y <= std::min(ny - 1, y0 + d); ++y) {
-                        const int step = y == y0 - d || y == y0 + d ? 1 : 2 * d;
-                        for (int x = x0 - d; x <= x0 + d; x += step) {
-                            if (x < 0 || x >= nx) continue;
-                            const size_t c = static_cast<size_t>(y) * nx + x;
-                            visit(headMoving[c], gapMoving);
-                            visit(headResting[c], gapResting);
-                        }
+                    auto visitCell = [&](int x, int y) {
+                        const size_t c = static_cast<size_t>(y) * nx + x;
+                        visit(headMoving[c], gapMoving);
+                        visit(headResting[c], gapResting);
+                    };
+                    const int xl = std::max(0, x0 - d), xr = std::min(nx - 1, x0 + d);
+                    for (const int y : {y0 - d, y0 + d})  // the ring's top and bottom rows
+                        if (y >= 0 && y < ny)
+                            for (int x = xl; x <= xr; ++x) visitCell(x, y);
+                    for (int y = std::max(0, y0 - d + 1); y <= std::min(ny - 1, y0 + d - 1); ++y) {  // its sides
+                        if (x0 - d >= 0) visitCell(x0 - d, y);
+                        if (x0 + d < nx) visitCell(x0 + d, y);
                     }
                 }
                 gapMoving = std::min(gapMoving, cell * (ring + minFrac) - r);
