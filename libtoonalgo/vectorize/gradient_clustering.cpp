@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <thread>
 
@@ -376,12 +377,18 @@ PixelCluster clusterPixels(const cv::Mat& input, const ClusteringParams& p, cons
         const long cols = static_cast<long>(std::ceil(gray.cols / p.mergeCell)) + 2;
         std::vector<std::pair<long, int>> byCell;
         byCell.reserve(kept.size());
+        long lowest = 0;
         for (int i : kept) {
             const long cx = std::clamp(static_cast<long>(floorToInt(pos[i].x() / p.mergeCell)), -1L, cols - 2) + 1;
             const long cy = static_cast<long>(floorToInt(pos[i].y() / p.mergeCell)) + 1;
             byCell.emplace_back(cy * cols + cx, i);
+            lowest = std::min(lowest, cy * cols + cx);
         }
-        std::sort(byCell.begin(), byCell.end());
+        // Sorted as (cell, index) pairs packed into one integer each: the same order, compared as integers.
+        std::vector<uint64_t> packed(byCell.size());
+        for (size_t k = 0; k < byCell.size(); ++k) packed[k] = (static_cast<uint64_t>(byCell[k].first - lowest) << 32) | static_cast<uint32_t>(byCell[k].second);
+        std::sort(packed.begin(), packed.end());
+        for (size_t k = 0; k < byCell.size(); ++k) byCell[k] = {static_cast<long>(packed[k] >> 32) + lowest, static_cast<int>(packed[k] & 0xffffffffu)};
         for (size_t a = 0; a < byCell.size();) {
             size_t b = a;
             Vec2 sum(0, 0), axis(0, 0);
