@@ -32,6 +32,17 @@ cv::Mat grayOf(const StrokeGraph& g)
     return gray;
 }
 
+// The building-bridge icon (Tabler, MIT) as 6 px line art at 240 px, as `toonalgo demo` draws it.
+StrokeGraph bridgeAt6px()
+{
+    StrokeGraph truth = loadGraph(std::string(TOONALGO_SAMPLES) + "/tabler/building-bridge.svg");
+    transformGraph(truth, Eigen::Affine2d(Eigen::Scaling(10.0)), false);
+    truth.canvasWidth = truth.canvasHeight = 240;
+    for (int i = 0; i < truth.strokeCount(); ++i)
+        for (double& w : truth.stroke(i).width) w = 6;
+    return truth;
+}
+
 }  // namespace
 
 class TestVectorize : public QObject {
@@ -167,11 +178,7 @@ private Q_SLOTS:
         // the towers and the hanger. Every topology segment must be reachable in the cluster graph, so
         // each becomes a stroke and every ground-truth line is covered. Regression: an asymmetric cluster
         // graph (edge only when the lower index's radius reached) left the three verticals unreachable.
-        StrokeGraph truth = loadGraph(std::string(TOONALGO_SAMPLES) + "/tabler/building-bridge.svg");
-        transformGraph(truth, Eigen::Affine2d(Eigen::Scaling(10.0)), false);
-        truth.canvasWidth = truth.canvasHeight = 240;
-        for (int i = 0; i < truth.strokeCount(); ++i)
-            for (double& w : truth.stroke(i).width) w = 6;
+        const StrokeGraph truth = bridgeAt6px();
         const PixelCluster c = clusterPixels(grayOf(truth));
         const Topology t = extractTopology(c);
         const StrokeGraph g = baseCenterlines(c, t, 240, 240);
@@ -269,11 +276,7 @@ private Q_SLOTS:
         // building-bridge (Tabler, MIT) as 6 px line art at 240 px: the output of the clustering as the
         // previous implementation gave it (counts exact, sums to the printed digits). A speed change must
         // leave them alone.
-        StrokeGraph truth = loadGraph(std::string(TOONALGO_SAMPLES) + "/tabler/building-bridge.svg");
-        transformGraph(truth, Eigen::Affine2d(Eigen::Scaling(10.0)), false);
-        truth.canvasWidth = truth.canvasHeight = 240;
-        for (int i = 0; i < truth.strokeCount(); ++i)
-            for (double& w : truth.stroke(i).width) w = 6;
+        const StrokeGraph truth = bridgeAt6px();
         const PixelCluster c = clusterPixels(grayOf(truth));
         double sx = 0, sy = 0, sr = 0;
         long sw = 0;
