@@ -690,6 +690,27 @@ private Q_SLOTS:
         QCOMPARE(sourceOff, 0);
     }
 
+    void slimRegionsAreDroppedAsOpenToonzDropsThem()
+    {
+        // OpenToonz keeps a traced region when the "quasi area" of a coarse outline (per edge its ends
+        // and on-curve control points, or two samples when few) exceeds 0.1 unit² (tcomputeregions.cpp
+        // isValidArea). The true area of the flattened outline against 0.25 px² kept a sliver of 0.4 px²
+        // in pansee's frames 2 and 3 and lost one of stencil_flame's regions. The counts are OpenToonz's
+        // own (ot_load_pli --points, scripts/opentoonz-check.sh; the old test gave 24, 28, 26 and 370).
+        const std::string lib = std::string(TOONALGO_TEST_DATA) + "/opentoonz/library/";
+        auto filled = [&](const std::string& name) {
+            std::vector<int> counts;
+            for (const PliFrame& f : readPli(readFile(lib + name)).frames) {
+                int n = 0;
+                for (const PliRegion& r : fillRegions(f)) n += r.style != 0;
+                counts.push_back(n);
+            }
+            return counts;
+        };
+        QCOMPARE(filled("custom_styles/pansee.pli"), (std::vector<int>{24, 27, 25}));
+        QCOMPARE(filled("vector_brushes/toonz_vector_brushes/stencil_flame.pli"), (std::vector<int>{371}));
+    }
+
     void chainsAreReadAsOpenToonzReadsThem()
     {
         // OpenToonz's reader moves a quadratic's middle control point off an end it sits on, by 1/1000

@@ -111,7 +111,7 @@ private Q_SLOTS:
         // Every stock frame with fill data traces regions; a filled region is, to within the lines' own
         // width, the area a flood fill of the drawn lines finds around a point inside it — an
         // independent reading of the same drawing (autoclose gaps and hairline lines aside).
-        int frames = 0, traced = 0, filled = 0, checked = 0, agree = 0;
+        int frames = 0, traced = 0, filled = 0, checked = 0, agree = 0, inverted = 0;
         for (const std::string& path : stockLevels()) {
             const PliLevel l = readPli(readFile(path));
             for (const PliFrame& f : l.frames) {
@@ -120,7 +120,10 @@ private Q_SLOTS:
                 const std::vector<PliRegion> regions = fillRegions(f);
                 if (!regions.empty()) ++traced;
                 for (const PliRegion& r : regions) {
-                    QVERIFY(r.area > 0 && r.polygon.size() >= 3);
+                    QVERIFY(r.polygon.size() >= 3);
+                    // OpenToonz judges a region by a coarse outline (isValidArea); one of stencil_flame's
+                    // filled regions turns the other way once its curves are flattened (−1.96 px²).
+                    if (r.area <= 0) ++inverted;
                     if (r.style == 0) continue;
                     ++filled;
                     if (r.area < 3000) continue;
@@ -164,6 +167,7 @@ private Q_SLOTS:
         QVERIFY(frames >= 100);
         QVERIFY(traced >= 0.9 * frames);  // the rest hold only degenerate autoclose data (ball.pli: four gap closers between two points)
         QVERIFY(filled >= frames);
+        QCOMPARE(inverted, 1);
         QVERIFY(checked >= 50);
         QVERIFY2(agree >= 0.9 * checked, qPrintable(QString("%1 of %2").arg(agree).arg(checked)));
     }

@@ -453,6 +453,8 @@ private:
             strokes.push_back(std::move(s));
         };
         for (size_t o : objects) walk(o, "");
+        f.pxPerUnit = opt_.cameraWidth / (opt_.cameraInches * opt_.unitsPerInch);
+        f.pxCentre = Vec2(opt_.cameraWidth / 2, opt_.cameraHeight / 2);
         f.rawBegin = current_.rawBegin;
         f.sourcePrecision = current_.sourcePrecision;
         f.fills = std::move(current_.fills);

@@ -5,6 +5,7 @@
 #include "toonalgo/core/polygon.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <map>
 
@@ -30,6 +31,7 @@ public:
         for (size_t i = 0; i < f.loadIndex.size(); ++i) byLoad_[f.loadIndex[i]] = static_cast<int>(i);
     }
     bool has(long stroke) const { return byLoad_.count(stroke) != 0; }
+    int index(long stroke) const { return byLoad_.at(stroke); }
     Vec2 point(long stroke, double w) const
     {
         std::vector<Vec2> run = points(stroke, w, w);
@@ -78,6 +80,78 @@ struct Edge {
         return stroke == e.stroke && ((w0 == e.w0 && w1 == e.w1) || (w0 == e.w1 && w1 == e.w0));
     }
 };
+
+// TStroke::getPoint(w) on a chain of n control points, control point i at w = i / (n − 1)
+// (tstroke.cpp computeParameterInControlPoint, retrieveChunkAndItsParamameter): the quadratic of the
+// first control point at or after w, t linear in w within it.
+Vec2 chainPoint(const std::vector<Vec2>& cp, double w)
+{
+    const size_t n = cp.size();
+    if (w < 0) return cp.front();
+    if (w > 1) return cp.back();
+    size_t at = 0;
+    while (at < n && static_cast<double>(at) / static_cast<double>(n - 1) < w) ++at;  // lower_bound
+    size_t c = at + (at & 1);
+    c >>= 1;
+    c = c ? c - 1 : 0;
+    const double w0 = static_cast<double>(2 * c) / static_cast<double>(n - 1), w1 = static_cast<double>(2 * c + 2) / static_cast<double>(n - 1);
+    const double t = (w < w0 || w > w1) ? 0.5 * (w0 + w1) : (w - w0) / (w1 - w0);
+    return (1 - t) * (1 - t) * cp[2 * c] + 2 * t * (1 - t) * cp[2 * c + 1] + t * t * cp[2 * c + 2];
+}
+
+// TStroke::getControlPointIndexAfterParameter: the first control point whose w exceeds w (n if none).
+int controlPointAfter(size_t n, double w)
+{
+    size_t at = 0;
+    while (at < n && static_cast<double>(at) / static_cast<double>(n - 1) <= w) ++at;  // upper_bound
+    return static_cast<int>(at);
+}
+
+// isValidArea (tcomputeregions.cpp): OpenToonz keeps a traced region when its "quasi area"
+// Σ (y₁ + y₀)(x₀ − x₁) (stage units, y up: twice the signed area, positive counter-clockwise) exceeds
+// 0.1, summed over a coarse outline (computeRegionFeature): per edge its start, then the chain's
+// on-curve control points between its ends — or, when at most 2 control points lie between, the
+// points at 2/3 and then 1/3 of the way from w0 (OpenToonz's order) — then its end. Each edge is a
+// chain of control points in stage units and its [w0, w1]; consecutive edges of one stroke with
+// thickness were merged first (TRegion::addEdge, minimizeEdges).
+struct QuasiEdge {
+    const std::vector<Vec2>* chain;
+    double w0, w1;
+};
+double quasiArea(const std::vector<QuasiEdge>& edges)
+{
+    if (edges.empty()) return 0;
+    double sum = 0;
+    Vec2 old = chainPoint(*edges.back().chain, edges.back().w1);
+    auto to = [&](const Vec2& p) {
+        sum += (p.y() + old.y()) * (old.x() - p.x());
+        old = p;
+    };
+    for (const QuasiEdge& e : edges) {
+        const std::vector<Vec2>& cp = *e.chain;
+        int first = controlPointAfter(cp.size(), e.w0), last = controlPointAfter(cp.size(), e.w1);
+        to(chainPoint(cp, e.w0));
+        auto twoSamples = [&] {
+            to(chainPoint(cp, 0.333333 * e.w0 + 0.666666 * e.w1));
+            to(chainPoint(cp, 0.666666 * e.w0 + 0.333333 * e.w1));
+        };
+        if (first <= last) {
+            if (first & 1) ++first;
+            if (last - first <= 2) twoSamples();
+            else
+                for (int j = first; j < last; j += 2) to(cp[static_cast<size_t>(j)]);
+        } else {
+            --first;
+            --last;
+            if (first & 1) --first;
+            if (first - last <= 2) twoSamples();
+            else
+                for (int j = first; j > last; j -= 2) to(cp[static_cast<size_t>(j)]);
+        }
+        to(chainPoint(cp, e.w1));
+    }
+    return sum;
+}
 
 // A region while the nesting is built: its outline, edges, box and direct sub-regions.
 struct Traced {
@@ -179,6 +253,44 @@ std::vector<PliRegion> fillRegions(const PliFrame& frame)
         const auto& ends = autoclose[from.stroke];
         return (1 - w) * ends.first + w * ends.second;
     };
+    // isValidArea on OpenToonz's own outline of the region: the chains in stage units (autoclose strokes
+    // are TStroke(v) of their two intersections: one straight quadratic, no thickness).
+    std::map<long, std::vector<Vec2>> chains;
+    const double k = frame.pxPerUnit > 0 ? frame.pxPerUnit : 1;
+    auto units = [&](const Vec2& px) { return Vec2((px.x() - frame.pxCentre.x()) / k, -(px.y() - frame.pxCentre.y()) / k); };
+    auto chainOf = [&](long stroke) -> const std::vector<Vec2>& {
+        auto c = chains.find(stroke);
+        if (c != chains.end()) return c->second;
+        std::vector<Vec2> cp;
+        if (stroke >= 0)
+            for (const PliControlPoint& p : frame.controlPoints[static_cast<size_t>(geometry.index(stroke))]) cp.emplace_back(p.x, p.y);
+        else {
+            const auto& ends = autoclose[stroke];
+            cp = {units(ends.first), units(0.5 * (ends.first + ends.second)), units(ends.second)};
+        }
+        return chains.emplace(stroke, std::move(cp)).first->second;
+    };
+    auto thick = [&](long stroke) {
+        if (stroke < 0) return false;
+        for (const PliControlPoint& p : frame.controlPoints[static_cast<size_t>(geometry.index(stroke))])
+            if (p.thickness > 0) return true;
+        return false;
+    };
+    auto validArea = [&](const std::vector<Edge>& edges, double areaPx) {
+        // Without the chains (a frame not read by readPli): the true area against the same 0.1.
+        if (frame.pxPerUnit <= 0 || frame.controlPoints.size() != frame.loadIndex.size()) return 2 * areaPx / (2.25 * 2.25) > 0.1;
+        std::vector<QuasiEdge> merged;
+        long lastStroke = 0;
+        for (const Edge& e : edges) {
+            if (!merged.empty() && lastStroke == e.stroke && thick(e.stroke) && std::abs(merged.back().w1 - e.w0) <= 1e-5) {
+                merged.back().w1 = e.w1;
+                continue;
+            }
+            merged.push_back({&chainOf(e.stroke), e.w0, e.w1});
+            lastStroke = e.stroke;
+        }
+        return quasiArea(merged) > 0.1;
+    };
     // Walks (findRegion).
     std::vector<Traced> traced;
     for (size_t k = 0; k < inters.size(); ++k)
@@ -207,15 +319,13 @@ std::vector<PliRegion> fillRegions(const PliFrame& frame)
                 if (p == start) { closed = true; break; }
             }
             if (!closed || r.polygon.size() < 3) continue;
-            // isValidArea: OpenToonz's "quasi area" Σ (y₁ + y₀)(x₀ − x₁) is twice the signed area, positive
-            // counter-clockwise with y up; on screen (y down) that is clockwise, a negative shoelace sum.
-            double twice = 0;
+            double twice = 0;  // the shoelace sum in px (y down): negative for OpenToonz's positive area
             for (size_t i = 0; i < r.polygon.size(); ++i) {
                 const Vec2 &u = r.polygon[i], &v = r.polygon[(i + 1) % r.polygon.size()];
                 twice += u.x() * v.y() - v.x() * u.y();
             }
             r.area = -0.5 * twice;
-            if (r.area <= 0.25) continue;  // OpenToonz's 0.1 (stage units², doubled) is ≈ 0.25 px²
+            if (!validArea(t.edges, r.area)) continue;
             r.style = style;
             t.output = static_cast<int>(regions.size());
             t.polygon = r.polygon;

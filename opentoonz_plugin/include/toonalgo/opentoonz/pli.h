@@ -72,6 +72,9 @@ struct PliFrame {
     // Per stroke of `drawing` read from a file: its chain's 2m + 1 control points, decoded as OpenToonz
     // decodes them (for checks of exactness; the writer works from the strokes).
     std::vector<std::vector<PliControlPoint>> controlPoints;
+    // The camera map the reader drew `drawing` with: px = pxCentre + pxPerUnit · (x, −y) (0: not read).
+    double pxPerUnit = 0;
+    Vec2 pxCentre = Vec2(0, 0);
 
     // Whether loadIndex, vertexW and quadratics still describe `drawing` stroke for stroke (a frame
     // read from a level whose strokes kept their vertices): its fill data's w then apply to it.
