@@ -690,6 +690,43 @@ private Q_SLOTS:
         QCOMPARE(sourceOff, 0);
     }
 
+    void framesWithoutFillDataAreReadOnTheRegionGrid()
+    {
+        // OpenToonz computes the regions of a frame without fill data on load and first truncates the
+        // control points of its strokes to 1/128 unit (tcomputeregions.cpp roundStroke). Five stock
+        // vector-brush levels have points off that grid; ToonAlgo read them as the file has them, up
+        // to 0.0078 unit away from what OpenToonz shows. thickening.pli's first control point as
+        // OpenToonz loads it (ot_load_pli --points): (−252.9921875, 0.3203125); the file: (−252.997253, 0.327515).
+        const std::string lib = std::string(TOONALGO_TEST_DATA) + "/opentoonz/library/vector_brushes/";
+        int offGrid = 0, points = 0;
+        for (const char* name : {"greek_frieze.pli", "toonz_vector_brushes/branch.pli", "toonz_vector_brushes/simple_trail.pli",
+                                 "toonz_vector_brushes/simple_wave.pli", "toonz_vector_brushes/thickening.pli"})
+            for (const PliFrame& f : readPli(readFile(lib + name)).frames) {
+                QVERIFY(f.fills.empty());
+                for (const auto& chain : f.controlPoints)
+                    for (const PliControlPoint& p : chain) {
+                        ++points;
+                        offGrid += p.x * 128 != std::trunc(p.x * 128) || p.y * 128 != std::trunc(p.y * 128);
+                    }
+            }
+        QCOMPARE(points, 41 + 473 + 137 + 85 + 5);
+        QCOMPARE(offGrid, 3);  // branch.pli's one dot (3 control points), which OpenToonz leaves as it is
+        const PliLevel thickening = readPli(readFile(lib + "toonz_vector_brushes/thickening.pli"));
+        QCOMPARE(thickening.frames[0].controlPoints[0][0].x, -252.9921875);
+        QCOMPARE(thickening.frames[0].controlPoints[0][0].y, 0.3203125);
+        // The drawing is made from the same points: one of its stroke's ends is that point in px.
+        const Stroke& drawn = thickening.frames[0].drawing.stroke(0);
+        const double k = thickening.frames[0].pxPerUnit;
+        const Vec2 expect = thickening.frames[0].pxCentre + k * Vec2(-252.9921875, -0.3203125);
+        QVERIFY((drawn.points.front() - expect).norm() < 1e-9 || (drawn.points.back() - expect).norm() < 1e-9);
+        // A frame with fill data is loaded as written (OpenToonz computes no regions for it).
+        int kept = 0;
+        for (const PliFrame& f : readPli(readFile(std::string(TOONALGO_TEST_DATA) + "/opentoonz/library/custom_styles/pansee.pli")).frames)
+            for (const auto& chain : f.controlPoints)
+                for (const PliControlPoint& p : chain) kept += p.x * 128 != std::trunc(p.x * 128);
+        QVERIFY(kept > 0);
+    }
+
     void slimRegionsAreDroppedAsOpenToonzDropsThem()
     {
         // OpenToonz keeps a traced region when the "quasi area" of a coarse outline (per edge its ends
@@ -747,12 +784,15 @@ private Q_SLOTS:
             u8(0);
             return readPli(b);
         };
-        const PliLevel first = build(0, 100), last = build(100, 0), plain = build(40, 60);
+        // A chord of 100 units; the frame has no fill data, so the nudged point then goes onto the region
+        // grid as OpenToonz's region computation puts it (truncated to 1/128 unit: 0.1 → 12/128).
+        const PliLevel first = build(0, 12800), last = build(12800, 0), plain = build(40, 60);
+        auto onGrid = [](double x) { return std::trunc(x * 128) / 128; };
         QCOMPARE(first.frames[0].controlPoints[0].size(), size_t(3));
-        QCOMPARE(first.frames[0].controlPoints[0][1].x, 0.001 * 100 / 128);
-        QCOMPARE(first.frames[0].controlPoints[0][2].x, 100 / 128.0);
-        QCOMPARE(last.frames[0].controlPoints[0][1].x, 0.999 * 100 / 128);
-        QCOMPARE(last.frames[0].controlPoints[0][2].x, 100 / 128.0);
+        QCOMPARE(first.frames[0].controlPoints[0][1].x, onGrid(0.001 * 100));
+        QCOMPARE(first.frames[0].controlPoints[0][2].x, 100.0);
+        QCOMPARE(last.frames[0].controlPoints[0][1].x, onGrid(0.999 * 100));
+        QCOMPARE(last.frames[0].controlPoints[0][2].x, 100.0);
         QCOMPARE(plain.frames[0].controlPoints[0][1].x, 40 / 128.0);
         // A loop's ends meet at their midpoint, thickness too (TStroke::setSelfLoop on load).
         const PliLevel loop = build(40, 60, 23);
