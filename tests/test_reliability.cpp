@@ -480,9 +480,10 @@ private Q_SLOTS:
             p.start(cli, args(work));
             QVERIFY(p.waitForStarted());
             QThread::msleep(static_cast<unsigned long>(duration * k / 11));
-            ::kill(static_cast<pid_t>(p.processId()), SIGKILL);
+            const qint64 pid = p.processId();  // taken while it runs: QProcess reports 0 once it has ended
+            if (pid > 0) ::kill(static_cast<pid_t>(pid), SIGKILL);  // (kill(0) would signal this whole group)
             p.waitForFinished();
-            const QString killedTag = QStringLiteral(".tmp-%1-").arg(p.processId());
+            const QString killedTag = QStringLiteral(".tmp-%1-").arg(pid);
             for (const auto& [sub, expected] : finished) {
                 for (const QString& f : filesIn(work + sub)) {
                     const QString path = work + sub + "/" + f;
