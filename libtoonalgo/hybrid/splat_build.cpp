@@ -3,6 +3,7 @@
 
 #include "toonalgo/core/error.h"
 
+#include <Eigen/Core>
 #include <opencv2/imgproc.hpp>
 
 #include <array>
@@ -70,10 +71,11 @@ cv::Mat identityKernel(const SplatKernel& k)
 
 // The Gaussian restricted to the splats, as a sparse symmetric matrix. The splats sit on pixels, so one
 // table of offsets (≤ 13 for the default kernel) and a splat index per pixel of the bounding box (padded by
-// the kernel radius, −1 where there is no splat) give every row: 4 bytes per pixel instead of 8 per entry,
-// the same entries in the same order.
+// the kernel radius) give every row: 4 bytes per pixel instead of 8 per entry, the same entries in the same
+// order. A pixel without a splat holds n, the index of a zero value past the last splat, so a row is summed
+// without a test per entry (adding the zero leaves every sum bit for bit as it was).
 struct SplatNeighbourhoods {
-    std::vector<int> at;       // splat index per pixel of the padded box, or −1
+    std::vector<int> at;       // splat index per pixel of the padded box, or n
     std::vector<int> pixel;    // n: each splat's position in `at`
     std::vector<int> delta;    // offset → step in `at`
     std::vector<float> weight; // offset → kernel value
@@ -89,7 +91,7 @@ SplatNeighbourhoods neighbourhoods(const SplatSet& s, const cv::Mat& kernel)
     }
     const int w = x1 - x0 + 1 + 2 * radius, h = y1 - y0 + 1 + 2 * radius;
     SplatNeighbourhoods g;
-    g.at.assign(static_cast<size_t>(w) * h, -1);
+    g.at.assign(static_cast<size_t>(w) * h, n);
     g.pixel.resize(n);
     for (int i = 0; i < n; ++i) {
         g.pixel[i] = (s.py[i] - y0 + radius) * w + (s.px[i] - x0 + radius);
@@ -105,35 +107,31 @@ SplatNeighbourhoods neighbourhoods(const SplatSet& s, const cv::Mat& kernel)
     return g;
 }
 
-using Values = std::vector<std::array<float, 4>>;
+// Premultiplied RGBA of every splat, one SIMD packet each (Eigen), and a zero past the last (see above).
+using Rgba = Eigen::Array4f;
+using Values = std::vector<Rgba, Eigen::aligned_allocator<Rgba>>;
 
 // out = G v, with G the restricted Gaussian; returns vᵀ G v per channel (the step's curvature, in the same pass).
-std::array<double, 4> applyKernel(const SplatNeighbourhoods& g, const Values& v, Values& out)
+Eigen::Array4d applyKernel(const SplatNeighbourhoods& g, const Values& v, Values& out)
 {
-    const int n = static_cast<int>(v.size()), offsets = static_cast<int>(g.delta.size());
+    const int n = static_cast<int>(v.size()) - 1, offsets = static_cast<int>(g.delta.size());
     out.resize(v.size());
-    std::array<double, 4> vgv{0, 0, 0, 0};
+    out[n] = Rgba::Zero();
+    Eigen::Array4d vgv = Eigen::Array4d::Zero();
     for (int i = 0; i < n; ++i) {
-        std::array<float, 4> sum{0, 0, 0, 0};
+        Rgba sum = Rgba::Zero();
         const int* row = g.at.data() + g.pixel[i];
-        for (int o = 0; o < offsets; ++o) {
-            const int j = row[g.delta[o]];
-            if (j < 0) continue;
-            const std::array<float, 4>& u = v[j];
-            const float w = g.weight[o];
-            for (int c = 0; c < 4; ++c) sum[c] += w * u[c];
-        }
+        for (int o = 0; o < offsets; ++o) sum += g.weight[o] * v[row[g.delta[o]]];
         out[i] = sum;
-        for (int c = 0; c < 4; ++c) vgv[c] += static_cast<double>(v[i][c]) * sum[c];
+        vgv += v[i].cast<double>() * sum.cast<double>();
     }
     return vgv;
 }
 
-std::array<double, 4> dot4(const Values& u, const Values& v)
+Eigen::Array4d dot4(const Values& u, const Values& v)
 {
-    std::array<double, 4> s{0, 0, 0, 0};
-    for (size_t i = 0; i < u.size(); ++i)
-        for (int c = 0; c < 4; ++c) s[c] += static_cast<double>(u[i][c]) * v[i][c];
+    Eigen::Array4d s = Eigen::Array4d::Zero();
+    for (size_t i = 0; i < u.size(); ++i) s += u[i].cast<double>() * v[i].cast<double>();
     return s;
 }
 
@@ -156,40 +154,37 @@ void SplatSet::computeValues()
     // The renderer's kernels are densities: amplitude 1 / (2π var) at identity (ewa_render.cpp).
     const double var = kernel.reconstructionSigma * kernel.reconstructionSigma + kernel.prefilterSigma * kernel.prefilterSigma;
     const double amp = 1.0 / (2.0 * 3.14159265358979323846 * var);
-    Values& c = value;  // solved in place, starting from the pixel values
-    Values b(n), r(n), p, gp;
+    // Every vector has n + 1 entries, the last one zero (the value of "no splat").
+    Values c(n + 1, Rgba::Zero()), b(n + 1, Rgba::Zero()), r(n + 1, Rgba::Zero()), p, gp;
     for (int i = 0; i < n; ++i) {
+        c[i] = Rgba(value[i][0], value[i][1], value[i][2], value[i][3]);  // starting from the pixel values
         float w = 0;  // W_i = amp Σ_j ρ_ij over splats
         for (size_t o = 0; o < g.delta.size(); ++o)
-            if (g.at[g.pixel[i] + g.delta[o]] >= 0) w += g.weight[o];
+            if (g.at[g.pixel[i] + g.delta[o]] < n) w += g.weight[o];
         const double d = std::max<double>(w * amp, kernel.coverageFloor);
-        for (int k = 0; k < 4; ++k) b[i][k] = static_cast<float>(value[i][k] * d / amp);
+        b[i] = (c[i].cast<double>() * d / amp).cast<float>();
     }
     applyKernel(g, c, gp);
-    for (int i = 0; i < n; ++i)
-        for (int k = 0; k < 4; ++k) r[i][k] = b[i][k] - gp[i][k];
+    for (int i = 0; i < n; ++i) r[i] = b[i] - gp[i];
     p = r;
-    std::array<double, 4> rr = dot4(r, r);
-    const std::array<double, 4> bb = dot4(b, b);
+    Eigen::Array4d rr = dot4(r, r);
+    const Eigen::Array4d bb = dot4(b, b);
     for (int it = 0; it < kernel.compensationIterations; ++it) {
-        bool done = true;
-        for (int k = 0; k < 4; ++k) done = done && rr[k] <= 1e-9 * std::max(bb[k], 1e-12);  // |r| ≤ 3e-5 |b|: far below 8-bit steps
-        if (done) break;
-        const std::array<double, 4> pgp = applyKernel(g, p, gp);
-        std::array<float, 4> alpha{}, beta{};
-        for (int k = 0; k < 4; ++k) alpha[k] = pgp[k] > 0 ? static_cast<float>(rr[k] / pgp[k]) : 0.0f;
-        std::array<double, 4> rr2{0, 0, 0, 0};
-        for (int i = 0; i < n; ++i)
-            for (int k = 0; k < 4; ++k) {
-                c[i][k] += alpha[k] * p[i][k];
-                r[i][k] -= alpha[k] * gp[i][k];
-                rr2[k] += static_cast<double>(r[i][k]) * r[i][k];
-            }
-        for (int k = 0; k < 4; ++k) beta[k] = rr[k] > 0 ? static_cast<float>(rr2[k] / rr[k]) : 0.0f;
-        for (int i = 0; i < n; ++i)
-            for (int k = 0; k < 4; ++k) p[i][k] = r[i][k] + beta[k] * p[i][k];
+        // |r| ≤ 3e-5 |b| in every channel: far below 8-bit steps.
+        if ((rr <= 1e-9 * bb.max(1e-12)).all()) break;
+        const Eigen::Array4d pgp = applyKernel(g, p, gp);
+        const Rgba alpha = (pgp > 0).select(rr / pgp, 0.0).cast<float>();
+        Eigen::Array4d rr2 = Eigen::Array4d::Zero();
+        for (int i = 0; i < n; ++i) {
+            c[i] += alpha * p[i];
+            r[i] -= alpha * gp[i];
+            rr2 += r[i].cast<double>().square();
+        }
+        const Rgba beta = (rr > 0).select(rr2 / rr, 0.0).cast<float>();
+        for (int i = 0; i < n; ++i) p[i] = r[i] + beta * p[i];
         rr = rr2;
     }
+    for (int i = 0; i < n; ++i) value[i] = {c[i][0], c[i][1], c[i][2], c[i][3]};
 }
 
 SplatSet buildSplats(const cv::Mat& image, const SplatBuildParams& params)
