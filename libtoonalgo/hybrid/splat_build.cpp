@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <vector>
@@ -128,6 +129,31 @@ Eigen::Array4d applyKernel(const SplatNeighbourhoods& g, const Values& v, Values
     return vgv;
 }
 
+// The same G p for the next step, with the previous step's updates of c and p (c += α p, then p = r + β p)
+// made just ahead of the rows that read them: every splat up to the farthest one the current row's
+// neighbourhood reaches. One pass over the vectors instead of three, bit for bit the same arithmetic.
+Eigen::Array4d applyKernelUpdating(const SplatNeighbourhoods& g, std::vector<std::array<float, 4>>& c, Values& p, const Values& r, const Rgba& alpha, const Rgba& beta, Values& gp)
+{
+    const int n = static_cast<int>(p.size()) - 1, offsets = static_cast<int>(g.delta.size());
+    const int reach = *std::max_element(g.delta.begin(), g.delta.end());
+    gp.resize(p.size());
+    gp[n] = Rgba::Zero();
+    Eigen::Array4d pgp = Eigen::Array4d::Zero();
+    int ahead = 0;  // splats [0, ahead) are updated
+    for (int i = 0; i < n; ++i) {
+        for (const int last = g.pixel[i] + reach; ahead < n && g.pixel[ahead] <= last; ++ahead) {
+            Eigen::Map<Rgba>(c[ahead].data()) += alpha * p[ahead];
+            p[ahead] = r[ahead] + beta * p[ahead];
+        }
+        Rgba sum = Rgba::Zero();
+        const int* row = g.at.data() + g.pixel[i];
+        for (int o = 0; o < offsets; ++o) sum += g.weight[o] * p[row[g.delta[o]]];
+        gp[i] = sum;
+        pgp += p[i].cast<double>() * sum.cast<double>();
+    }
+    return pgp;
+}
+
 Eigen::Array4d dot4(const Values& u, const Values& v)
 {
     Eigen::Array4d s = Eigen::Array4d::Zero();
@@ -154,37 +180,43 @@ void SplatSet::computeValues()
     // The renderer's kernels are densities: amplitude 1 / (2π var) at identity (ewa_render.cpp).
     const double var = kernel.reconstructionSigma * kernel.reconstructionSigma + kernel.prefilterSigma * kernel.prefilterSigma;
     const double amp = 1.0 / (2.0 * 3.14159265358979323846 * var);
-    // Every vector has n + 1 entries, the last one zero (the value of "no splat").
-    Values c(n + 1, Rgba::Zero()), b(n + 1, Rgba::Zero()), r(n + 1, Rgba::Zero()), p, gp;
+    // c is solved in place in `value`, starting from the pixel values. The vectors that G reads have n + 1
+    // entries, the last one zero (the value of "no splat"); b lives in r until the first residual (4
+    // vectors of 16 B per splat in all: fewer pages to fault in at 600 k splats).
+    Values p(n + 1, Rgba::Zero()), r(n + 1, Rgba::Zero()), gp;
+    for (int i = 0; i < n; ++i) p[i] = Rgba(value[i][0], value[i][1], value[i][2], value[i][3]);
+    applyKernel(g, p, gp);
+    Eigen::Array4d bb = Eigen::Array4d::Zero();
     for (int i = 0; i < n; ++i) {
-        c[i] = Rgba(value[i][0], value[i][1], value[i][2], value[i][3]);  // starting from the pixel values
         float w = 0;  // W_i = amp Σ_j ρ_ij over splats
         for (size_t o = 0; o < g.delta.size(); ++o)
             if (g.at[g.pixel[i] + g.delta[o]] < n) w += g.weight[o];
         const double d = std::max<double>(w * amp, kernel.coverageFloor);
-        b[i] = (c[i].cast<double>() * d / amp).cast<float>();
+        const Rgba bi = (p[i].cast<double>() * d / amp).cast<float>();
+        bb += bi.cast<double>().square();
+        r[i] = bi - gp[i];
     }
-    applyKernel(g, c, gp);
-    for (int i = 0; i < n; ++i) r[i] = b[i] - gp[i];
-    p = r;
+    std::copy(r.begin(), r.end(), p.begin());
     Eigen::Array4d rr = dot4(r, r);
-    const Eigen::Array4d bb = dot4(b, b);
+    // After the first step, c's and p's updates wait for the next step's pass over G (applyKernelUpdating).
+    Rgba alpha = Rgba::Zero(), beta = Rgba::Zero();
+    bool pending = false;
     for (int it = 0; it < kernel.compensationIterations; ++it) {
         // |r| ≤ 3e-5 |b| in every channel: far below 8-bit steps.
         if ((rr <= 1e-9 * bb.max(1e-12)).all()) break;
-        const Eigen::Array4d pgp = applyKernel(g, p, gp);
-        const Rgba alpha = (pgp > 0).select(rr / pgp, 0.0).cast<float>();
+        const Eigen::Array4d pgp = pending ? applyKernelUpdating(g, value, p, r, alpha, beta, gp) : applyKernel(g, p, gp);
+        alpha = (pgp > 0).select(rr / pgp, 0.0).cast<float>();
         Eigen::Array4d rr2 = Eigen::Array4d::Zero();
         for (int i = 0; i < n; ++i) {
-            c[i] += alpha * p[i];
             r[i] -= alpha * gp[i];
             rr2 += r[i].cast<double>().square();
         }
-        const Rgba beta = (rr > 0).select(rr2 / rr, 0.0).cast<float>();
-        for (int i = 0; i < n; ++i) p[i] = r[i] + beta * p[i];
+        beta = (rr > 0).select(rr2 / rr, 0.0).cast<float>();
         rr = rr2;
+        pending = true;
     }
-    for (int i = 0; i < n; ++i) value[i] = {c[i][0], c[i][1], c[i][2], c[i][3]};
+    if (pending)
+        for (int i = 0; i < n; ++i) Eigen::Map<Rgba>(value[i].data()) += alpha * p[i];
 }
 
 SplatSet buildSplats(const cv::Mat& image, const SplatBuildParams& params)
