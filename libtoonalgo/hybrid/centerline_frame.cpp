@@ -91,7 +91,8 @@ CenterlineFrame::Sample CenterlineFrame::at(double s, int& segment) const
     const int a = seg, b = (seg + 1) % n;
     out.point = points_[a] + u * (points_[b] - points_[a]);
     const Vec2 t = (1 - u) * vertexTangent_[a] + u * vertexTangent_[b];
-    out.tangent = t.norm() > 1e-9 ? Vec2(t.normalized()) : vertexTangent_[a];
+    const double len = t.norm();  // t.normalized() is t / t.norm(): one square root instead of two
+    out.tangent = len > 1e-9 ? Vec2(t / len) : vertexTangent_[a];
     out.width = (1 - u) * width_[a] + u * width_[b];
     return out;
 }

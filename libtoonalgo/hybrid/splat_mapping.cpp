@@ -22,6 +22,10 @@ constexpr int kTile = 8;
 struct Candidate {
     int id;             // segment id in the StrokeIndex
     double fromCentre;  // its distance to the tile's centre, px
+    // The segment itself, copied so that a splat's walk reads one list and nothing else.
+    Vec2 a, ab;         // start and start → end, px
+    double len2;        // |ab|², px²
+    int stroke, segment;
 };
 
 // One stroke's closest segment to a splat.
@@ -46,7 +50,7 @@ void tileCandidates(const StrokeIndex& index, const Vec2& c, double reach, doubl
         const double len2 = ab.squaredNorm();
         const double t = len2 > 0 ? std::clamp((c - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
         const double d = (c - (a + t * ab)).norm();
-        if (d <= radius * (1 + 1e-9)) out.push_back({id, d});
+        if (d <= radius * (1 + 1e-9)) out.push_back({id, d, a, ab, len2, index.segmentStroke(id), index.segmentInStroke(id)});
     }
     std::sort(out.begin(), out.end(), [](const Candidate& x, const Candidate& y) { return x.fromCentre != y.fromCentre ? x.fromCentre < y.fromCentre : x.id < y.id; });
 }
@@ -55,19 +59,19 @@ void tileCandidates(const StrokeIndex& index, const Vec2& c, double reach, doubl
 // stroke): the strokes a nearest query and a clone query of radius (nearest + band) would return. A
 // candidate is skipped once its distance to the tile's centre, less p's, exceeds the current nearest +
 // band: no later one can come within the clone radius.
-void strokesNear(const StrokeIndex& index, const std::vector<Candidate>& candidates, const Vec2& p, double fromCentre, double band,
+void strokesNear(const std::vector<Candidate>& candidates, const Vec2& p, double fromCentre, double band,
                  std::vector<StrokeHit>& hits)
 {
     hits.clear();
     double best = std::numeric_limits<double>::infinity();
     for (const Candidate& cand : candidates) {
         if (cand.fromCentre - fromCentre > (best + band) * (1 + 1e-9) + 1e-9) break;
-        const Vec2& a = index.segmentStart(cand.id);
-        const Vec2 ab = index.segmentEnd(cand.id) - a;
-        const double len2 = ab.squaredNorm();
-        const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-        const double d = std::sqrt((p - (a + t * ab)).squaredNorm());
-        const int stroke = index.segmentStroke(cand.id), segment = index.segmentInStroke(cand.id);
+        const double t = cand.len2 > 0 ? std::clamp((p - cand.a).dot(cand.ab) / cand.len2, 0.0, 1.0) : 0.0;
+        const double d2 = (p - (cand.a + t * cand.ab)).squaredNorm();
+        // Farther than best + band (best only falls): it could not be kept, nor displace a hit that is.
+        if (d2 > (best + band) * (best + band) * (1 + 1e-9)) continue;
+        const double d = std::sqrt(d2);
+        const int stroke = cand.stroke, segment = cand.segment;
         auto it = std::find_if(hits.begin(), hits.end(), [&](const StrokeHit& h) { return h.stroke == stroke; });
         // Two places of one stroke exactly as near (a stroke folding back): the lower arc length wins.
         if (it == hits.end()) hits.push_back({stroke, segment, t, d});
@@ -110,7 +114,9 @@ std::vector<SplatAnchor> mapSplats(const SplatSet& splats, const StrokeGraph& gr
         const int firstBand = static_cast<int>(std::lower_bound(bandStart.begin(), bandStart.end(), begin) - bandStart.begin());
         const int endBand = end >= n ? bands : static_cast<int>(std::lower_bound(bandStart.begin(), bandStart.end(), end) - bandStart.begin());
         std::vector<SplatAnchor>& out = parts[part];
-        out.reserve(static_cast<size_t>((bandStart[endBand] - bandStart[firstBand]) * 1.25));  // clutter has ~1.2 anchors per splat
+        // Clutter has ~1.2 anchors per splat. The first part reserves room for all, so that the others are
+        // appended to it without moving it (pages never written cost nothing).
+        out.reserve(static_cast<size_t>((part == 0 ? n : bandStart[endBand] - bandStart[firstBand]) * 1.25));
         std::vector<std::vector<Candidate>> tiles(tilesX);
         std::vector<char> ready(tilesX);
         std::vector<int> ids;
@@ -126,7 +132,7 @@ std::vector<SplatAnchor> mapSplats(const SplatSet& splats, const StrokeGraph& gr
                     tileCandidates(index, c, reach, params.cloneBandPx, ids, tiles[tx]);
                     ready[tx] = 1;
                 }
-                strokesNear(index, tiles[tx], p, (p - c).norm(), params.cloneBandPx, hits);
+                strokesNear(tiles[tx], p, (p - c).norm(), params.cloneBandPx, hits);
                 if (hits.empty()) continue;
                 const StrokeHit& best = hits.front();
                 const std::string& layer = graph.stroke(best.stroke).layer;
