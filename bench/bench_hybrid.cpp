@@ -66,6 +66,12 @@ void speed(int repeat)
         const cv::Mat scan = drawTextured(g, Medium::Pencil, 42);
         HybridDrawing d;
         const Timing build = medianTiming(repeat, [&] { d = buildHybrid(scan, g); });
+        // The build's two stages apart: pixels → splats with the compensation's solve, then the mapping.
+        SplatSet splats;
+        const Timing solve = medianTiming(repeat, [&] { splats = buildSplats(scan); });
+        const Timing mapping = medianTiming(repeat, [&] { mapSplats(splats, g); });
+        std::printf("   build stages: splats + compensation cpu %.0f ms, wall %.0f ms; mapping cpu %.0f ms, wall %.0f ms\n", 1e3 * solve.cpu,
+                    1e3 * solve.wall, 1e3 * mapping.cpu, 1e3 * mapping.wall);
         const std::vector<PlacedSplat> placed = placeSplats(d);
         for (int threads : {1, 2}) {
             EwaRenderParams p;

@@ -112,46 +112,45 @@ SplatNeighbourhoods neighbourhoods(const SplatSet& s, const cv::Mat& kernel)
 using Rgba = Eigen::Array4f;
 using Values = std::vector<Rgba, Eigen::aligned_allocator<Rgba>>;
 
-// out = G v, with G the restricted Gaussian; returns vᵀ G v per channel (the step's curvature, in the same pass).
-Eigen::Array4d applyKernel(const SplatNeighbourhoods& g, const Values& v, Values& out)
-{
-    const int n = static_cast<int>(v.size()) - 1, offsets = static_cast<int>(g.delta.size());
-    out.resize(v.size());
-    out[n] = Rgba::Zero();
-    Eigen::Array4d vgv = Eigen::Array4d::Zero();
-    for (int i = 0; i < n; ++i) {
-        Rgba sum = Rgba::Zero();
-        const int* row = g.at.data() + g.pixel[i];
-        for (int o = 0; o < offsets; ++o) sum += g.weight[o] * v[row[g.delta[o]]];
-        out[i] = sum;
-        vgv += v[i].cast<double>() * sum.cast<double>();
-    }
-    return vgv;
-}
-
-// The same G p for the next step, with the previous step's updates of c and p (c += α p, then p = r + β p)
-// made just ahead of the rows that read them: every splat up to the farthest one the current row's
+// The previous step's updates of c and p (c += α p, then p = r + β p), made inside the next pass over G
+// just ahead of the rows that read them: every splat up to the farthest one the current row's
 // neighbourhood reaches. One pass over the vectors instead of three, bit for bit the same arithmetic.
-Eigen::Array4d applyKernelUpdating(const SplatNeighbourhoods& g, std::vector<std::array<float, 4>>& c, Values& p, const Values& r, const Rgba& alpha, const Rgba& beta, Values& gp)
+struct PendingUpdate {
+    std::vector<std::array<float, 4>>* c;
+    const Values* r;
+    Rgba alpha, beta;
+};
+
+// gp = G p, with G the restricted Gaussian; returns pᵀ G p per channel (the step's curvature, in the same
+// pass). With `pending`, p (and c) are first brought up to date, row by row. `Offsets` > 0: the offset
+// count known when compiling (the default kernel's 13), so the neighbour loop is unrolled.
+template <int Offsets>
+Eigen::Array4d applyKernel(const SplatNeighbourhoods& g, Values& p, Values& gp, const PendingUpdate* pending)
 {
-    const int n = static_cast<int>(p.size()) - 1, offsets = static_cast<int>(g.delta.size());
+    const int n = static_cast<int>(p.size()) - 1, offsets = Offsets > 0 ? Offsets : static_cast<int>(g.delta.size());
     const int reach = *std::max_element(g.delta.begin(), g.delta.end());
     gp.resize(p.size());
     gp[n] = Rgba::Zero();
     Eigen::Array4d pgp = Eigen::Array4d::Zero();
-    int ahead = 0;  // splats [0, ahead) are updated
+    int ahead = pending ? 0 : n;  // splats [0, ahead) are up to date
     for (int i = 0; i < n; ++i) {
         for (const int last = g.pixel[i] + reach; ahead < n && g.pixel[ahead] <= last; ++ahead) {
-            Eigen::Map<Rgba>(c[ahead].data()) += alpha * p[ahead];
-            p[ahead] = r[ahead] + beta * p[ahead];
+            Eigen::Map<Rgba>((*pending->c)[ahead].data()) += pending->alpha * p[ahead];
+            p[ahead] = (*pending->r)[ahead] + pending->beta * p[ahead];
         }
         Rgba sum = Rgba::Zero();
         const int* row = g.at.data() + g.pixel[i];
+#pragma GCC unroll 16
         for (int o = 0; o < offsets; ++o) sum += g.weight[o] * p[row[g.delta[o]]];
         gp[i] = sum;
         pgp += p[i].cast<double>() * sum.cast<double>();
     }
     return pgp;
+}
+
+Eigen::Array4d applyKernel(const SplatNeighbourhoods& g, Values& p, Values& gp, const PendingUpdate* pending = nullptr)
+{
+    return g.delta.size() == 13 ? applyKernel<13>(g, p, gp, pending) : applyKernel<0>(g, p, gp, pending);
 }
 
 Eigen::Array4d dot4(const Values& u, const Values& v)
@@ -198,13 +197,14 @@ void SplatSet::computeValues()
     }
     std::copy(r.begin(), r.end(), p.begin());
     Eigen::Array4d rr = dot4(r, r);
-    // After the first step, c's and p's updates wait for the next step's pass over G (applyKernelUpdating).
+    // After the first step, c's and p's updates wait for the next step's pass over G (PendingUpdate).
     Rgba alpha = Rgba::Zero(), beta = Rgba::Zero();
     bool pending = false;
     for (int it = 0; it < kernel.compensationIterations; ++it) {
         // |r| ≤ 3e-5 |b| in every channel: far below 8-bit steps.
         if ((rr <= 1e-9 * bb.max(1e-12)).all()) break;
-        const Eigen::Array4d pgp = pending ? applyKernelUpdating(g, value, p, r, alpha, beta, gp) : applyKernel(g, p, gp);
+        const PendingUpdate update{&value, &r, alpha, beta};
+        const Eigen::Array4d pgp = applyKernel(g, p, gp, pending ? &update : nullptr);
         alpha = (pgp > 0).select(rr / pgp, 0.0).cast<float>();
         Eigen::Array4d rr2 = Eigen::Array4d::Zero();
         for (int i = 0; i < n; ++i) {
