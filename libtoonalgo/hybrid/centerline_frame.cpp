@@ -85,16 +85,22 @@ CenterlineFrame::Sample CenterlineFrame::at(double s, int& segment) const
         out.width = width_[0];
         return out;
     }
+    const double u = frameAt(s, segment, out);
+    out.width = (1 - u) * width_[segment] + u * width_[(segment + 1) % n];
+    return out;
+}
+
+double CenterlineFrame::frameAt(double s, int& segment, Sample& out) const
+{
+    const int n = static_cast<int>(points_.size());
     double u = 0;
-    const int seg = segmentOf(s, segment, u);
-    segment = seg;
-    const int a = seg, b = (seg + 1) % n;
+    segment = segmentOf(s, segment, u);
+    const int a = segment, b = (segment + 1) % n;
     out.point = points_[a] + u * (points_[b] - points_[a]);
     const Vec2 t = (1 - u) * vertexTangent_[a] + u * vertexTangent_[b];
     const double len = t.norm();  // t.normalized() is t / t.norm(): one square root instead of two
     out.tangent = len > 1e-9 ? Vec2(t / len) : vertexTangent_[a];
-    out.width = (1 - u) * width_[a] + u * width_[b];
-    return out;
+    return u;
 }
 
 Vec2 CenterlineFrame::position(double u, double n, double normalScale) const
@@ -110,7 +116,15 @@ Vec2 CenterlineFrame::position(double u, double n, double normalScale) const
 
 CenterlineFrame::Local CenterlineFrame::local(const Vec2& p, double s, int segment) const
 {
-    const Sample f = at(s, segment);
+    // The frame alone (no width) when the stroke has a segment; at() handles the degenerate strokes.
+    const bool plain = points_.size() >= 2 && length_ > 0;
+    auto frame = [&](double at_s) {
+        Sample f;
+        if (plain) frameAt(at_s, segment, f);
+        else f = at(at_s, segment);
+        return f;
+    };
+    const Sample f = frame(s);
     const Vec2 d = p - f.point;
     Local l;
     l.s = closed_ ? s - length_ * std::floor(s / std::max(length_, 1e-12)) : std::clamp(s, 0.0, length_);
@@ -123,7 +137,7 @@ CenterlineFrame::Local CenterlineFrame::local(const Vec2& p, double s, int segme
     for (int it = 0; it < 2 && !pastEnd && std::abs(l.tau) > 1e-3; ++it) {
         l.s += l.tau;
         if (!closed_) l.s = std::clamp(l.s, 0.0, length_);
-        const Sample g = at(l.s, segment);
+        const Sample g = frame(l.s);
         l.n = (p - g.point).dot(g.normal());
         l.tau = (p - g.point).dot(g.tangent);
     }

@@ -79,8 +79,8 @@ void strokesNear(const std::vector<Candidate>& candidates, const Vec2& p, double
         best = std::min(best, d);
     }
     // Kept: within nearest + band (inclusive, as StrokeIndex::within).
-    const double limit = std::nextafter(best + band, std::numeric_limits<double>::infinity());
-    hits.erase(std::remove_if(hits.begin(), hits.end(), [&](const StrokeHit& h) { return !(h.distance < limit); }), hits.end());
+    const double limit = best + band;
+    hits.erase(std::remove_if(hits.begin(), hits.end(), [&](const StrokeHit& h) { return !(h.distance <= limit); }), hits.end());
     std::sort(hits.begin(), hits.end(), [](const StrokeHit& x, const StrokeHit& y) {
         return x.distance != y.distance ? x.distance < y.distance : x.stroke < y.stroke;
     });

@@ -47,6 +47,8 @@ public:
 private:
     // The segment of arc length s (wrapped or clamped in place) from the hint, and s's place u ∈ [0, 1] on it.
     int segmentOf(double& s, int hint, double& u) const;
+    // at()'s point and tangent (not the width) for a stroke of ≥ 2 points and positive length; returns u.
+    double frameAt(double s, int& segment, Sample& out) const;
 
     Polyline points_;
     std::vector<Vec2> vertexTangent_;
