@@ -23,17 +23,17 @@ cv::Mat inkRgba(const cv::Mat& image)
     if (image.empty()) throw Error("the image is empty");
     cv::Mat img = image;
     if (img.depth() != CV_8U) img.convertTo(img, CV_8U, img.depth() == CV_16U ? 1.0 / 257.0 : 255.0);
-    cv::Mat bgra;
-    if (img.channels() == 1) cv::cvtColor(img, bgra, cv::COLOR_GRAY2BGRA);
-    else if (img.channels() == 3) cv::cvtColor(img, bgra, cv::COLOR_BGR2BGRA);
-    else if (img.channels() == 4) bgra = img;
-    else throw Error("images of " + std::to_string(img.channels()) + " channels are not supported");
-    cv::Mat out(bgra.size(), CV_8UC4);
-    for (int y = 0; y < bgra.rows; ++y) {
-        const cv::Vec4b* src = bgra.ptr<cv::Vec4b>(y);
+    const int channels = img.channels();
+    if (channels != 1 && channels != 3 && channels != 4)
+        throw Error("images of " + std::to_string(channels) + " channels are not supported");
+    cv::Mat out(img.size(), CV_8UC4);
+    for (int y = 0; y < img.rows; ++y) {
+        const uchar* src = img.ptr<uchar>(y);  // gray, BGR or BGRA, read in place (no converted copy)
         cv::Vec4b* dst = out.ptr<cv::Vec4b>(y);
-        for (int x = 0; x < bgra.cols; ++x) {
-            const cv::Vec4b p = src[x];
+        for (int x = 0; x < img.cols; ++x, src += channels) {
+            const cv::Vec4b p = channels == 1 ? cv::Vec4b(src[0], src[0], src[0], 255)
+                                : channels == 3 ? cv::Vec4b(src[0], src[1], src[2], 255)
+                                                : cv::Vec4b(src[0], src[1], src[2], src[3]);
             if (p[3] < 255) {  // already transparent: keep straight RGBA as it is
                 dst[x] = cv::Vec4b(p[2], p[1], p[0], p[3]);
                 continue;
@@ -45,9 +45,10 @@ cv::Mat inkRgba(const cv::Mat& image)
                 dst[x] = cv::Vec4b(255, 255, 255, 0);
                 continue;
             }
-            auto ink = [&](int c) {  // c = a·ink + (255 − a) → ink = (c − 255 + a) / a · 255
-                return static_cast<uchar>(std::clamp(std::lround((c - 255.0 + a) * 255.0 / a), 0L, 255L));
-            };
+            // c = a·ink + (255 − a) → ink = (c − 255 + a) / a · 255, ≥ 0 since c ≥ lowest; rounded half up,
+            // which for a non-negative value is what lround does (and no half-integer is off by an ulp:
+            // the value is a fraction of denominator a ≤ 255).
+            auto ink = [&](int c) { return static_cast<uchar>(std::min(static_cast<long>((c - 255.0 + a) * 255.0 / a + 0.5), 255L)); };
             dst[x] = cv::Vec4b(ink(p[2]), ink(p[1]), ink(p[0]), static_cast<uchar>(a));
         }
     }
@@ -227,8 +228,11 @@ SplatSet buildSplats(const cv::Mat& image, const SplatBuildParams& params)
     const cv::Mat rgba = inkRgba(image);
     cv::Mat ink(rgba.size(), CV_8U);
     const int threshold = static_cast<int>(std::floor(params.inkThreshold * 255.0));
-    for (int y = 0; y < rgba.rows; ++y)
-        for (int x = 0; x < rgba.cols; ++x) ink.at<uchar>(y, x) = rgba.at<cv::Vec4b>(y, x)[3] > threshold ? 255 : 0;
+    for (int y = 0; y < rgba.rows; ++y) {
+        const cv::Vec4b* src = rgba.ptr<cv::Vec4b>(y);
+        uchar* dst = ink.ptr<uchar>(y);
+        for (int x = 0; x < rgba.cols; ++x) dst[x] = src[x][3] > threshold ? 255 : 0;
+    }
     cv::Mat keep = ink;
     if (params.ringPx > 0)
         cv::dilate(ink, keep, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * params.ringPx + 1, 2 * params.ringPx + 1)));
