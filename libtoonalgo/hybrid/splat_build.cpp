@@ -2,6 +2,7 @@
 #include "toonalgo/hybrid/splat_set.h"
 
 #include "toonalgo/core/error.h"
+#include "hybrid/huge_pages.h"
 
 #include <Eigen/Core>
 #include <opencv2/imgproc.hpp>
@@ -77,7 +78,7 @@ cv::Mat identityKernel(const SplatKernel& k)
 // order. A pixel without a splat holds n, the index of a zero value past the last splat, so a row is summed
 // without a test per entry (adding the zero leaves every sum bit for bit as it was).
 struct SplatNeighbourhoods {
-    std::vector<int> at;       // splat index per pixel of the padded box, or n
+    std::vector<int, HugePageAllocator<int>> at;  // splat index per pixel of the padded box, or n
     std::vector<int> pixel;    // n: each splat's position in `at`
     std::vector<int> delta;    // offset → step in `at`
     std::vector<float> weight; // offset → kernel value
@@ -111,7 +112,7 @@ SplatNeighbourhoods neighbourhoods(const SplatSet& s, const cv::Mat& kernel)
 
 // Premultiplied RGBA of every splat, one SIMD packet each (Eigen), and a zero past the last (see above).
 using Rgba = Eigen::Array4f;
-using Values = std::vector<Rgba, Eigen::aligned_allocator<Rgba>>;
+using Values = std::vector<Rgba, HugePageAllocator<Rgba>>;  // 16-byte aligned, huge pages when large
 
 // The previous step's updates of c and p (c += α p, then p = r + β p), made inside the next pass over G
 // just ahead of the rows that read them: every splat up to the farthest one the current row's
