@@ -2,9 +2,12 @@
 #include "toonalgo/hybrid/splat_set.h"
 
 #include "toonalgo/core/error.h"
+#include "hybrid/huge_pages.h"
 
+#include <Eigen/Core>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <vector>
@@ -21,17 +24,17 @@ cv::Mat inkRgba(const cv::Mat& image)
     if (image.empty()) throw Error("the image is empty");
     cv::Mat img = image;
     if (img.depth() != CV_8U) img.convertTo(img, CV_8U, img.depth() == CV_16U ? 1.0 / 257.0 : 255.0);
-    cv::Mat bgra;
-    if (img.channels() == 1) cv::cvtColor(img, bgra, cv::COLOR_GRAY2BGRA);
-    else if (img.channels() == 3) cv::cvtColor(img, bgra, cv::COLOR_BGR2BGRA);
-    else if (img.channels() == 4) bgra = img;
-    else throw Error("images of " + std::to_string(img.channels()) + " channels are not supported");
-    cv::Mat out(bgra.size(), CV_8UC4);
-    for (int y = 0; y < bgra.rows; ++y) {
-        const cv::Vec4b* src = bgra.ptr<cv::Vec4b>(y);
+    const int channels = img.channels();
+    if (channels != 1 && channels != 3 && channels != 4)
+        throw Error("images of " + std::to_string(channels) + " channels are not supported");
+    cv::Mat out(img.size(), CV_8UC4);
+    for (int y = 0; y < img.rows; ++y) {
+        const uchar* src = img.ptr<uchar>(y);  // gray, BGR or BGRA, read in place (no converted copy)
         cv::Vec4b* dst = out.ptr<cv::Vec4b>(y);
-        for (int x = 0; x < bgra.cols; ++x) {
-            const cv::Vec4b p = src[x];
+        for (int x = 0; x < img.cols; ++x, src += channels) {
+            const cv::Vec4b p = channels == 1 ? cv::Vec4b(src[0], src[0], src[0], 255)
+                                : channels == 3 ? cv::Vec4b(src[0], src[1], src[2], 255)
+                                                : cv::Vec4b(src[0], src[1], src[2], src[3]);
             if (p[3] < 255) {  // already transparent: keep straight RGBA as it is
                 dst[x] = cv::Vec4b(p[2], p[1], p[0], p[3]);
                 continue;
@@ -43,9 +46,10 @@ cv::Mat inkRgba(const cv::Mat& image)
                 dst[x] = cv::Vec4b(255, 255, 255, 0);
                 continue;
             }
-            auto ink = [&](int c) {  // c = a·ink + (255 − a) → ink = (c − 255 + a) / a · 255
-                return static_cast<uchar>(std::clamp(std::lround((c - 255.0 + a) * 255.0 / a), 0L, 255L));
-            };
+            // c = a·ink + (255 − a) → ink = (c − 255 + a) / a · 255, ≥ 0 since c ≥ lowest; rounded half up,
+            // which for a non-negative value is what lround does (and no half-integer is off by an ulp:
+            // the value is a fraction of denominator a ≤ 255).
+            auto ink = [&](int c) { return static_cast<uchar>(std::min(static_cast<long>((c - 255.0 + a) * 255.0 / a + 0.5), 255L)); };
             dst[x] = cv::Vec4b(ink(p[2]), ink(p[1]), ink(p[0]), static_cast<uchar>(a));
         }
     }
@@ -70,10 +74,11 @@ cv::Mat identityKernel(const SplatKernel& k)
 
 // The Gaussian restricted to the splats, as a sparse symmetric matrix. The splats sit on pixels, so one
 // table of offsets (≤ 13 for the default kernel) and a splat index per pixel of the bounding box (padded by
-// the kernel radius, −1 where there is no splat) give every row: 4 bytes per pixel instead of 8 per entry,
-// the same entries in the same order.
+// the kernel radius) give every row: 4 bytes per pixel instead of 8 per entry, the same entries in the same
+// order. A pixel without a splat holds n, the index of a zero value past the last splat, so a row is summed
+// without a test per entry (adding the zero leaves every sum bit for bit as it was).
 struct SplatNeighbourhoods {
-    std::vector<int> at;       // splat index per pixel of the padded box, or −1
+    std::vector<int, HugePageAllocator<int>> at;  // splat index per pixel of the padded box, or n
     std::vector<int> pixel;    // n: each splat's position in `at`
     std::vector<int> delta;    // offset → step in `at`
     std::vector<float> weight; // offset → kernel value
@@ -89,7 +94,7 @@ SplatNeighbourhoods neighbourhoods(const SplatSet& s, const cv::Mat& kernel)
     }
     const int w = x1 - x0 + 1 + 2 * radius, h = y1 - y0 + 1 + 2 * radius;
     SplatNeighbourhoods g;
-    g.at.assign(static_cast<size_t>(w) * h, -1);
+    g.at.assign(static_cast<size_t>(w) * h, n);
     g.pixel.resize(n);
     for (int i = 0; i < n; ++i) {
         g.pixel[i] = (s.py[i] - y0 + radius) * w + (s.px[i] - x0 + radius);
@@ -105,35 +110,55 @@ SplatNeighbourhoods neighbourhoods(const SplatSet& s, const cv::Mat& kernel)
     return g;
 }
 
-using Values = std::vector<std::array<float, 4>>;
+// Premultiplied RGBA of every splat, one SIMD packet each (Eigen), and a zero past the last (see above).
+using Rgba = Eigen::Array4f;
+using Values = std::vector<Rgba, HugePageAllocator<Rgba>>;  // 16-byte aligned, huge pages when large
 
-// out = G v, with G the restricted Gaussian; returns vᵀ G v per channel (the step's curvature, in the same pass).
-std::array<double, 4> applyKernel(const SplatNeighbourhoods& g, const Values& v, Values& out)
+// The previous step's updates of c and p (c += α p, then p = r + β p), made inside the next pass over G
+// just ahead of the rows that read them: every splat up to the farthest one the current row's
+// neighbourhood reaches. One pass over the vectors instead of three, bit for bit the same arithmetic.
+struct PendingUpdate {
+    std::vector<std::array<float, 4>>* c;
+    const Values* r;
+    Rgba alpha, beta;
+};
+
+// gp = G p, with G the restricted Gaussian; returns pᵀ G p per channel (the step's curvature, in the same
+// pass). With `pending`, p (and c) are first brought up to date, row by row. `Offsets` > 0: the offset
+// count known when compiling (the default kernel's 13), so the neighbour loop is unrolled.
+template <int Offsets>
+Eigen::Array4d applyKernel(const SplatNeighbourhoods& g, Values& p, Values& gp, const PendingUpdate* pending)
 {
-    const int n = static_cast<int>(v.size()), offsets = static_cast<int>(g.delta.size());
-    out.resize(v.size());
-    std::array<double, 4> vgv{0, 0, 0, 0};
+    const int n = static_cast<int>(p.size()) - 1, offsets = Offsets > 0 ? Offsets : static_cast<int>(g.delta.size());
+    const int reach = *std::max_element(g.delta.begin(), g.delta.end());
+    gp.resize(p.size());
+    gp[n] = Rgba::Zero();
+    Eigen::Array4d pgp = Eigen::Array4d::Zero();
+    int ahead = pending ? 0 : n;  // splats [0, ahead) are up to date
     for (int i = 0; i < n; ++i) {
-        std::array<float, 4> sum{0, 0, 0, 0};
-        const int* row = g.at.data() + g.pixel[i];
-        for (int o = 0; o < offsets; ++o) {
-            const int j = row[g.delta[o]];
-            if (j < 0) continue;
-            const std::array<float, 4>& u = v[j];
-            const float w = g.weight[o];
-            for (int c = 0; c < 4; ++c) sum[c] += w * u[c];
+        for (const int last = g.pixel[i] + reach; ahead < n && g.pixel[ahead] <= last; ++ahead) {
+            Eigen::Map<Rgba>((*pending->c)[ahead].data()) += pending->alpha * p[ahead];
+            p[ahead] = (*pending->r)[ahead] + pending->beta * p[ahead];
         }
-        out[i] = sum;
-        for (int c = 0; c < 4; ++c) vgv[c] += static_cast<double>(v[i][c]) * sum[c];
+        Rgba sum = Rgba::Zero();
+        const int* row = g.at.data() + g.pixel[i];
+#pragma GCC unroll 16
+        for (int o = 0; o < offsets; ++o) sum += g.weight[o] * p[row[g.delta[o]]];
+        gp[i] = sum;
+        pgp += p[i].cast<double>() * sum.cast<double>();
     }
-    return vgv;
+    return pgp;
 }
 
-std::array<double, 4> dot4(const Values& u, const Values& v)
+Eigen::Array4d applyKernel(const SplatNeighbourhoods& g, Values& p, Values& gp, const PendingUpdate* pending = nullptr)
 {
-    std::array<double, 4> s{0, 0, 0, 0};
-    for (size_t i = 0; i < u.size(); ++i)
-        for (int c = 0; c < 4; ++c) s[c] += static_cast<double>(u[i][c]) * v[i][c];
+    return g.delta.size() == 13 ? applyKernel<13>(g, p, gp, pending) : applyKernel<0>(g, p, gp, pending);
+}
+
+Eigen::Array4d dot4(const Values& u, const Values& v)
+{
+    Eigen::Array4d s = Eigen::Array4d::Zero();
+    for (size_t i = 0; i < u.size(); ++i) s += u[i].cast<double>() * v[i].cast<double>();
     return s;
 }
 
@@ -156,40 +181,44 @@ void SplatSet::computeValues()
     // The renderer's kernels are densities: amplitude 1 / (2π var) at identity (ewa_render.cpp).
     const double var = kernel.reconstructionSigma * kernel.reconstructionSigma + kernel.prefilterSigma * kernel.prefilterSigma;
     const double amp = 1.0 / (2.0 * 3.14159265358979323846 * var);
-    Values& c = value;  // solved in place, starting from the pixel values
-    Values b(n), r(n), p, gp;
+    // c is solved in place in `value`, starting from the pixel values. The vectors that G reads have n + 1
+    // entries, the last one zero (the value of "no splat"); b lives in r until the first residual (4
+    // vectors of 16 B per splat in all: fewer pages to fault in at 600 k splats).
+    Values p(n + 1, Rgba::Zero()), r(n + 1, Rgba::Zero()), gp;
+    for (int i = 0; i < n; ++i) p[i] = Rgba(value[i][0], value[i][1], value[i][2], value[i][3]);
+    applyKernel(g, p, gp);
+    Eigen::Array4d bb = Eigen::Array4d::Zero();
     for (int i = 0; i < n; ++i) {
         float w = 0;  // W_i = amp Σ_j ρ_ij over splats
         for (size_t o = 0; o < g.delta.size(); ++o)
-            if (g.at[g.pixel[i] + g.delta[o]] >= 0) w += g.weight[o];
+            if (g.at[g.pixel[i] + g.delta[o]] < n) w += g.weight[o];
         const double d = std::max<double>(w * amp, kernel.coverageFloor);
-        for (int k = 0; k < 4; ++k) b[i][k] = static_cast<float>(value[i][k] * d / amp);
+        const Rgba bi = (p[i].cast<double>() * d / amp).cast<float>();
+        bb += bi.cast<double>().square();
+        r[i] = bi - gp[i];
     }
-    applyKernel(g, c, gp);
-    for (int i = 0; i < n; ++i)
-        for (int k = 0; k < 4; ++k) r[i][k] = b[i][k] - gp[i][k];
-    p = r;
-    std::array<double, 4> rr = dot4(r, r);
-    const std::array<double, 4> bb = dot4(b, b);
+    std::copy(r.begin(), r.end(), p.begin());
+    Eigen::Array4d rr = dot4(r, r);
+    // After the first step, c's and p's updates wait for the next step's pass over G (PendingUpdate).
+    Rgba alpha = Rgba::Zero(), beta = Rgba::Zero();
+    bool pending = false;
     for (int it = 0; it < kernel.compensationIterations; ++it) {
-        bool done = true;
-        for (int k = 0; k < 4; ++k) done = done && rr[k] <= 1e-9 * std::max(bb[k], 1e-12);  // |r| ≤ 3e-5 |b|: far below 8-bit steps
-        if (done) break;
-        const std::array<double, 4> pgp = applyKernel(g, p, gp);
-        std::array<float, 4> alpha{}, beta{};
-        for (int k = 0; k < 4; ++k) alpha[k] = pgp[k] > 0 ? static_cast<float>(rr[k] / pgp[k]) : 0.0f;
-        std::array<double, 4> rr2{0, 0, 0, 0};
-        for (int i = 0; i < n; ++i)
-            for (int k = 0; k < 4; ++k) {
-                c[i][k] += alpha[k] * p[i][k];
-                r[i][k] -= alpha[k] * gp[i][k];
-                rr2[k] += static_cast<double>(r[i][k]) * r[i][k];
-            }
-        for (int k = 0; k < 4; ++k) beta[k] = rr[k] > 0 ? static_cast<float>(rr2[k] / rr[k]) : 0.0f;
-        for (int i = 0; i < n; ++i)
-            for (int k = 0; k < 4; ++k) p[i][k] = r[i][k] + beta[k] * p[i][k];
+        // |r| ≤ 3e-5 |b| in every channel: far below 8-bit steps.
+        if ((rr <= 1e-9 * bb.max(1e-12)).all()) break;
+        const PendingUpdate update{&value, &r, alpha, beta};
+        const Eigen::Array4d pgp = applyKernel(g, p, gp, pending ? &update : nullptr);
+        alpha = (pgp > 0).select(rr / pgp, 0.0).cast<float>();
+        Eigen::Array4d rr2 = Eigen::Array4d::Zero();
+        for (int i = 0; i < n; ++i) {
+            r[i] -= alpha * gp[i];
+            rr2 += r[i].cast<double>().square();
+        }
+        beta = (rr > 0).select(rr2 / rr, 0.0).cast<float>();
         rr = rr2;
+        pending = true;
     }
+    if (pending)
+        for (int i = 0; i < n; ++i) Eigen::Map<Rgba>(value[i].data()) += alpha * p[i];
 }
 
 SplatSet buildSplats(const cv::Mat& image, const SplatBuildParams& params)
@@ -200,8 +229,11 @@ SplatSet buildSplats(const cv::Mat& image, const SplatBuildParams& params)
     const cv::Mat rgba = inkRgba(image);
     cv::Mat ink(rgba.size(), CV_8U);
     const int threshold = static_cast<int>(std::floor(params.inkThreshold * 255.0));
-    for (int y = 0; y < rgba.rows; ++y)
-        for (int x = 0; x < rgba.cols; ++x) ink.at<uchar>(y, x) = rgba.at<cv::Vec4b>(y, x)[3] > threshold ? 255 : 0;
+    for (int y = 0; y < rgba.rows; ++y) {
+        const cv::Vec4b* src = rgba.ptr<cv::Vec4b>(y);
+        uchar* dst = ink.ptr<uchar>(y);
+        for (int x = 0; x < rgba.cols; ++x) dst[x] = src[x][3] > threshold ? 255 : 0;
+    }
     cv::Mat keep = ink;
     if (params.ringPx > 0)
         cv::dilate(ink, keep, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * params.ringPx + 1, 2 * params.ringPx + 1)));
