@@ -290,6 +290,11 @@ int main(int argc, char** argv)
         else if (std::string(argv[i]) == "--jitter") guideJitter = std::stod(argv[i + 1]);
         else if (std::string(argv[i]) == "--turn-threshold") oursParams.reverse.turnThreshold = std::stod(argv[i + 1]);
         else if (std::string(argv[i]) == "--only") only = argv[i + 1];
+        else if (std::string(argv[i]) == "--join-ends") oursParams.mergedLines.joinEnds = std::stoi(argv[i + 1]) != 0;
+        else if (std::string(argv[i]) == "--collapse-trunks") oursParams.mergedLines.collapseTrunks = std::stoi(argv[i + 1]) != 0;
+        else if (std::string(argv[i]) == "--trunk-cone") oursParams.mergedLines.trunkConeDegrees = std::stod(argv[i + 1]);
+        else if (std::string(argv[i]) == "--trunk-widths") oursParams.mergedLines.trunkWidths = std::stod(argv[i + 1]);
+        else if (std::string(argv[i]) == "--end-reach") oursParams.mergedLines.endReachWidths = std::stod(argv[i + 1]);
         else if (std::string(argv[i]) == "--smoothing") oursParams.centerlines.smoothingIterations = std::stoi(argv[i + 1]);
         else if (std::string(argv[i]) == "--widths") {  // comma-separated, px
             widths.clear();

@@ -66,6 +66,7 @@ add_library(toonalgo STATIC
     vectorize/gradient_clustering.cpp
     vectorize/junction_editing.cpp
     vectorize/junction_guides.cpp
+    vectorize/merged_lines.cpp
     vectorize/reverse_drawing.cpp
     vectorize/topology.cpp
     vectorize/vectorize.cpp

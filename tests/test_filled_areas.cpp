@@ -155,6 +155,7 @@ private Q_SLOTS:
             if (width == 3.0) {
                 AreaParams old;
                 old.minRadius = 3.0;
+                old.depthRatio = old.coreDepth = 0;
                 QCOMPARE(static_cast<int>(separateAreas(gray, old).areas.size()), 1);  // the failure this guards
             }
         }

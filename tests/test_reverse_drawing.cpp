@@ -139,6 +139,7 @@ private Q_SLOTS:
             cut.extendEnds = false;
             VectorizeParams noExtension;
             noExtension.centerlines = cut;
+            noExtension.mergedLines.joinEnds = false;  // which would prolong them over the ink as well
             const VectorizeResult r = vectorizeImage(grayOf(truth)), before = vectorizeImage(grayOf(truth), noExtension);
             QCOMPARE(r.graph.strokeCount(), 1);
             const Stroke& s = r.graph.stroke(0);

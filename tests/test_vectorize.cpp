@@ -230,6 +230,32 @@ private Q_SLOTS:
         QCOMPARE(missed, 0);
     }
 
+    void leavesMeetTheStemWhereTheyTouch()
+    {
+        // The macro icon at 512 px: two leaves leave the stem tangentially at its foot (256, 448), so the
+        // ink is one line for ~40 px and splits into three. At 5 px the topology found junctions, a thin
+        // cycle and a free stem end where the slits open (SPE 279 %); at 6 px the three lines side by side
+        // became a filled area with five free ends around it (361 %). The only salient point near the foot
+        // is now the foot itself, where the leaves, the stem and the bowl meet.
+        for (double width : {5.0, 6.0}) {
+            StrokeGraph truth = loadGraph(std::string(TOONALGO_TEST_DATA) + "/vectorize/macro.svg");
+            transformGraph(truth, Eigen::Affine2d(Eigen::Scaling(512.0 / 24)), false);
+            truth.canvasWidth = truth.canvasHeight = 512;
+            for (int i = 0; i < truth.strokeCount(); ++i)
+                for (double& w : truth.stroke(i).width) w = width;
+            const VectorizeResult r = vectorizeImage(grayOf(truth));
+            QVERIFY2(r.areas.empty(), qPrintable(QString("%1 px: %2 filled areas").arg(width).arg(r.areas.size())));
+            int nearFoot = 0, foot = 0;
+            for (const Node& n : r.graph.nodes()) {
+                if (n.valence() == 2 || std::abs(n.pos.x() - 256) > 40) continue;
+                if ((n.pos - Vec2(256, 448)).norm() < width) foot = std::max(foot, n.valence());
+                else if (n.pos.y() > 360) ++nearFoot;
+            }
+            QVERIFY2(nearFoot == 0, qPrintable(QString("%1 px: %2 salient points above the foot").arg(width).arg(nearFoot)));
+            QVERIFY2(foot >= 4, qPrintable(QString("%1 px: the foot has valence %2").arg(width).arg(foot)));
+        }
+    }
+
     void blankImageGivesNothing()
     {
         const cv::Mat white(50, 50, CV_8U, cv::Scalar(255));

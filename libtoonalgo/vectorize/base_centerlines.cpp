@@ -217,18 +217,20 @@ StrokeGraph baseCenterlines(const PixelCluster& c, const Topology& t, double w, 
     return graphFromStrokes(std::move(strokes), w, h, 1e-6);
 }
 
+double inkDistanceAt(const cv::Mat& dist, double scale, const Vec2& q)
+{
+    const Vec2 p = q * scale;
+    const double fx = std::clamp(p.x() - 0.5, 0.0, dist.cols - 1.0), fy = std::clamp(p.y() - 0.5, 0.0, dist.rows - 1.0);
+    const int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy), x1 = std::min(x0 + 1, dist.cols - 1), y1 = std::min(y0 + 1, dist.rows - 1);
+    const double tx = fx - x0, ty = fy - y0;
+    return (1 - ty) * ((1 - tx) * dist.at<float>(y0, x0) + tx * dist.at<float>(y0, x1)) + ty * ((1 - tx) * dist.at<float>(y1, x0) + tx * dist.at<float>(y1, x1));
+}
+
 void widthsFromInk(StrokeGraph& g, const cv::Mat& dist, double scale)
 {
-    auto at = [&](const Vec2& q) {
-        const Vec2 p = q * scale;
-        const double fx = std::clamp(p.x() - 0.5, 0.0, dist.cols - 1.0), fy = std::clamp(p.y() - 0.5, 0.0, dist.rows - 1.0);
-        const int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy), x1 = std::min(x0 + 1, dist.cols - 1), y1 = std::min(y0 + 1, dist.rows - 1);
-        const double tx = fx - x0, ty = fy - y0;
-        return (1 - ty) * ((1 - tx) * dist.at<float>(y0, x0) + tx * dist.at<float>(y0, x1)) + ty * ((1 - tx) * dist.at<float>(y1, x0) + tx * dist.at<float>(y1, x1));
-    };
     for (int i = 0; i < g.strokeCount(); ++i) {
         Stroke& s = g.stroke(i);
-        for (int k = 0; k < s.size(); ++k) s.width[k] = std::max(0.5, 2 * (at(s.points[k]) - 0.5) / scale);
+        for (int k = 0; k < s.size(); ++k) s.width[k] = std::max(0.5, 2 * (inkDistanceAt(dist, scale, s.points[k]) - 0.5) / scale);
     }
 }
 

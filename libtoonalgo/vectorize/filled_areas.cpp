@@ -102,6 +102,19 @@ AreaSplit separateAreas(const cv::Mat& gray, const AreaParams& p)
     out.coreRadius = std::max(p.minRadius, p.widthRatio * std::min(out.lineRadius, 0.5 * p.widestLine));
     cv::Mat core = dist >= out.coreRadius;
     if (cv::countNonZero(core) == 0) return out;
+    // A blot is deeper than its core radius; lines meeting at a small angle (three side by side where a
+    // leaf leaves a stem, Tabler's macro at 6 px: 3 line radii) only just reach it. Such cores go.
+    cv::Mat labels;
+    const int count = cv::connectedComponents(core, labels, 8, CV_32S);
+    std::vector<float> deepest(count, 0.f);
+    for (int y = 0; y < dist.rows; ++y)
+        for (int x = 0; x < dist.cols; ++x)
+            if (const int l = labels.at<int>(y, x)) deepest[l] = std::max(deepest[l], dist.at<float>(y, x));
+    const double depth = std::min(p.depthRatio * std::min(out.lineRadius, 0.5 * p.widestLine), out.coreRadius + p.coreDepth);
+    for (int y = 0; y < dist.rows; ++y)
+        for (int x = 0; x < dist.cols; ++x)
+            if (const int l = labels.at<int>(y, x); l && deepest[l] < depth) core.at<uchar>(y, x) = 0;
+    if (cv::countNonZero(core) == 0) return out;
     // The union of the inscribed disks of the core radius: within that distance of a core pixel.
     cv::Mat notCore = 255 - core, reach;
     cv::distanceTransform(notCore, reach, cv::DIST_L2, cv::DIST_MASK_PRECISE);

@@ -123,7 +123,10 @@ StrokeGraph finishCenterlines(const VectorizeResult& res, StrokeGraph g)
     for (int i = 0; i < g.strokeCount(); ++i)
         if (strokeLength(g.stroke(i).points, g.stroke(i).closed) <= 0) empty.push_back(i);
     if (!empty.empty()) g.removeStrokes(std::move(empty));
-    if (!res.inkDistance.empty()) widthsFromInk(g, res.inkDistance, res.supersample);
+    if (!res.inkDistance.empty()) {
+        repairMergedLines(g, res.inkDistance, res.supersample, res.mergedLines);
+        widthsFromInk(g, res.inkDistance, res.supersample);
+    }
     addAreaStrokes(g, res.areas);
     return g;
 }
@@ -136,6 +139,7 @@ VectorizeResult vectorizeImage(const cv::Mat& gray, const VectorizeParams& p, co
 {
     using Clock = std::chrono::steady_clock;
     VectorizeResult res;
+    res.mergedLines = p.mergedLines;
     auto t0 = Clock::now();
     std::clock_t c0 = std::clock();
     auto lap = [&](const char* stage) {

@@ -26,6 +26,8 @@ struct CenterlineParams {
 // Sets every vertex width of `graph` from `distance` (CV_32F, the distance transform of the ink at
 // `scale` samples per px of the graph): 2·(d − ½)/scale, bilinearly, at least 0.5 px.
 void widthsFromInk(StrokeGraph& graph, const cv::Mat& distance, double scale = 1);
+// `distance` (as above) at the graph point q, bilinearly between pixel centres: in samples, not px.
+double inkDistanceAt(const cv::Mat& distance, double scale, const Vec2& q);
 
 StrokeGraph baseCenterlines(const PixelCluster& cluster, const Topology& topology, double canvasWidth, double canvasHeight,
                             const CenterlineParams& params = {});

@@ -31,6 +31,11 @@ struct AreaParams {
     // of two 3 px lines at 60° reaches 3.5, and 3 took thin crossings for blots (bench_vectorize widths,
     // the held-out topology-full's X at 3 px; the fit half is the same at 3 and 4).
     double minRadius = 4.0;
+    // An area's deepest point reaches this many line radii (with the same cap), or `coreDepth` px beyond
+    // the core radius (a page of blots alone, whose "line radius" is capped): three lines side by side
+    // reach 3 (bench_vectorize widths, the macro icon at 6 px) and stay lines. 0 turns the test off.
+    double depthRatio = 3.5;
+    double coreDepth = 1.5;
 };
 
 struct FilledArea {

@@ -9,6 +9,7 @@
 #include "toonalgo/vectorize/base_centerlines.h"
 #include "toonalgo/vectorize/filled_areas.h"
 #include "toonalgo/vectorize/gradient_clustering.h"
+#include "toonalgo/vectorize/merged_lines.h"
 #include "toonalgo/vectorize/reverse_drawing.h"
 
 #include <opencv2/core.hpp>
@@ -24,6 +25,7 @@ struct VectorizeParams {
     ClusteringParams clustering;
     CenterlineParams centerlines;
     ReverseDrawingParams reverse;
+    MergedLineParams mergedLines;  // after the centerlines: ends over the ink, tangential meetings
     bool reverseDrawing = true;  // false: the seed's "base method"
     int supersample = 0;         // 1, 2 or 4 samples per pixel along each axis; 0 chooses (see below)
 };
@@ -36,6 +38,7 @@ struct VectorizeResult {
     int supersample = 1;          // the factor used
     cv::Mat inkDistance;          // CV_32F distance transform of the (super-sampled) ink, kept so that a
                                   // re-assembly after junction edits measures the same widths (may be empty)
+    MergedLineParams mergedLines;  // the repair reassembleCenterlines repeats
     int movingPixels = 0, clusteredPixels = 0, endpoints = 0, junctionCount = 0;
     std::vector<std::pair<std::string, double>> stageSeconds;     // wall time per stage
     std::vector<std::pair<std::string, double>> stageCpuSeconds;  // CPU time of the process per stage (all threads)
