@@ -9,6 +9,8 @@
 #include "vectorize_icons.h"
 #include "vectorize_metrics.h"
 
+#include <opencv2/imgcodecs.hpp>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -66,6 +68,8 @@ void scoreBrush(const StrokeGraph& out, const StrokeGraph& truth, double meanWid
         t.tip += inWidths;
         t.worstTip = std::max(t.worstTip, inWidths);
         t.tipsWithin += inWidths <= 1.0;
+        if (std::getenv("BENCH_VERBOSE") && inWidths > 1.0)
+            std::printf("  missed tip (%.1f, %.1f), max width %.0f px: nearest free end %.1f px away\n", tip.x(), tip.y(), maxWidth, d);
         ++t.tips;
     }
     // Width profile: every output vertex against the width of the nearest true point.
@@ -102,6 +106,8 @@ int brushMode(int count, const VectorizeParams& ours)
         if (strokeLength(s) < 6 * maxWidth) { --k; continue; }  // long enough to have a middle
         truth.addStrokeWithNodes(s);
         const cv::Mat gray = grayOf(truth);
+        if (const char* save = std::getenv("BENCH_SAVE")) cv::imwrite(std::string(save) + "/brush-" + std::to_string(k) + ".png", gray);
+        if (std::getenv("BENCH_VERBOSE")) std::printf("stroke %d\n", k);
         const double meanWidth = truth.stroke(0).meanWidth();
         scoreBrush(vectorizeImage(gray, ours).graph, truth, meanWidth, maxWidth, o);
         scoreBrush(vectorizeImage(gray, base).graph, truth, meanWidth, maxWidth, b);
