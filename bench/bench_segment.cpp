@@ -11,6 +11,9 @@
 //       single-parameter sweeps (Fig. 5.15) fitted on the dev half, reported on the test half
 //   bench_segment groups [--drawings N] [--half dev|test|all] [--sizes …] [--seed S]
 //       the containment cue alone: share of stroke length inside an outline and how often it is its own part's
+//   bench_segment causes [--drawings N] [--half dev|test|all] [--sizes …] [--only clutter,…]
+//       the wrong stroke length split by cause: outlines, inner strokes in their own / another outline, loose ones
+//       by the part of the outline of their time run
 //   bench_segment picture FAMILY SEED OUT.png [--size S] [--param …]
 //       one generated drawing: truth, ours, --preset seed, nearest scribble
 //   bench_segment hanzi DIR [--max N]
@@ -391,6 +394,7 @@ int main(int argc, char** argv)
         const std::vector<double> sizes = sizesOption();
         return bench::groups(sizes, std::stoi(option("--drawings", "6")), option("--half", "dev"), ours, std::stoi(option("--seed", "-1")));
     }
+    if (mode == "causes") return bench::causes(sizesOption(), std::stoi(option("--drawings", "6")), option("--half", "dev"), ours, option("--only", ""));
     if (mode == "picture" && argc > 4) {
         for (bench::Family f : bench::allFamilies())
             if (bench::familyName(f) == argv[2])

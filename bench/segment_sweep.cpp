@@ -19,8 +19,6 @@
 #include <map>
 
 namespace toonalgo::bench {
-namespace {
-
 std::vector<std::string> solveLabels(const LabelledCase& c, const ScribbleParams& p)
 {
     SmartScribbles solver(c.drawing, p);
@@ -30,6 +28,8 @@ std::vector<std::string> solveLabels(const LabelledCase& c, const ScribbleParams
     for (int l : lab.strokeLabel) out.push_back(lab.labels[l]);
     return out;
 }
+
+namespace {
 
 struct Tally {
     double sum = 0, worst = 1;

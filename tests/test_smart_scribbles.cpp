@@ -382,6 +382,7 @@ private Q_SLOTS:
         qInfo("clutter: ours %.3f, without containment %.3f, nearest scribble %.3f", ours, without, nearest);
         QVERIFY2(ours >= nearest + 0.05, qPrintable(QString("%1 vs %2").arg(ours).arg(nearest)));
         QVERIFY(without < nearest + 0.05);
+        QVERIFY(ours >= 0.88);  // ties to every pass of the outline (fifth session; 0.831 with the longest stroke's)
     }
 
     void hatchingStaysWithItsPartNotTheNextOneDrawn()
@@ -477,6 +478,59 @@ private Q_SLOTS:
         QCOMPARE(groups.containerOf[groups.chainOf[6]], -1);  // an outline is no one's inner chain
         QCOMPARE(groups.chains[groups.chainOf[12]].session, 1);
         QCOMPARE(containerStrokes(12), (std::vector<int>{0, 1}));  // the most recent (B) would be wrong
+    }
+
+    void passesOfOneOutlineAreOneOutline()
+    {
+        // An outline drawn in two passes (the first broken in two halves, the second one stroke 3 px off), hatching
+        // inside it, then another outline of the same size 150 px to the right: the two passes are one outline's,
+        // the shifted outline is another even though it overlaps the first and has the same area.
+        std::vector<Stroke> s;
+        std::vector<StrokeTiming> timing;
+        double t = 0;
+        auto add = [&](std::vector<Vec2> pts, double duration, double pause) {
+            Stroke st;
+            st.points = std::move(pts);
+            st.fillAttributes(2);
+            s.push_back(st);
+            timing.push_back({t, t + duration});
+            t += duration + pause;
+        };
+        auto circle = [&](double cx, double r, double a0, double a1) {
+            std::vector<Vec2> pts;
+            for (int k = 0; k <= 90; ++k) {
+                const double a = a0 + (a1 - a0) * k / 90.0;
+                pts.emplace_back(cx + r * std::cos(a), 600 + r * std::sin(a));
+            }
+            return pts;
+        };
+        add(circle(400, 200, 0, M_PI), 400, 50);          // 0, 1: first pass in two halves
+        add(circle(400, 200, M_PI, 2 * M_PI), 400, 500);
+        add(circle(400, 203, 0.3, 2 * M_PI + 0.5), 600, 500);  // 2: second pass, overshooting
+        for (int k = 0; k < 4; ++k) add({{340.0 + 30 * k, 520}, {340.0 + 30 * k, 680}}, 200, 300);  // 3–6
+        add(circle(550, 200, 0, 2 * M_PI + 0.3), 600, 500);  // 7: another outline
+        const StrokeGroups groups = groupStrokes(drawing(s), timing, GroupOptions{});
+        const int a = groups.chainOf[0], b = groups.chainOf[2], other = groups.chainOf[7];
+        QVERIFY(groups.chains[a].closed && groups.chains[b].closed && groups.chains[other].closed);
+        QVERIFY(groups.passesOf[a] >= 0);
+        QCOMPARE(groups.passesOf[b], groups.passesOf[a]);
+        QCOMPARE(groups.passes[groups.passesOf[a]], (std::vector<int>{a, b}));
+        QVERIFY(groups.passesOf[other] >= 0 && groups.passesOf[other] != groups.passesOf[a]);
+        QCOMPARE(groups.passesOf[groups.chainOf[3]], -1);  // hatching is no outline
+        QCOMPARE(groups.containerOf[groups.chainOf[3]], b);   // inside the last pass drawn
+    }
+
+    void blockFollowsEveryPassOfItsOutline()
+    {
+        // Generated clutter, dev seed 8 at 512 px: with the containment tie at three points of the outline's longest
+        // stroke (the fourth session), a block crossed along its lines by another part's scribble took that stroke's
+        // middle with it, and the rest of the outline kept its label (0.465; nearest scribble 0.244). Tied to three
+        // points of every stroke of every pass of its outline, the block has to take the whole outline or stay.
+        const bench::LabelledCase c = bench::makeCase(bench::Family::Clutter, 512, 8);
+        const double ours = caseAccuracy(c, ScribbleParams::calibrated()), nearest = nearestAccuracy(c);
+        qInfo("clutter 512 px seed 8: ours %.3f, nearest scribble %.3f", ours, nearest);
+        QVERIFY(ours >= 0.75);
+        QVERIFY(ours >= nearest + 0.3);
     }
 
     void severalScribblesPerLabelBeatTheBaseline()

@@ -72,7 +72,7 @@ void ScribbleParams::set(const std::string& name, double v)
         {"min_weight", &minWeight}, {"reference_artboard", &referenceArtboard}, {"time_floor", &timeFloor},
         {"fallback", &fallback}, {"sigma_time_data", &sigmaTimeData}, {"window_weight", &windowWeight},
         {"sigma_centroid", &sigmaCentroid}, {"coverage_full", &coverageFull}, {"sigma_order_tie", &sigmaOrderTie}, {"sigma_window_time", &sigmaWindowTime},
-        {"contain_weight", &containWeight}, {"chain_gap", &chainGap}, {"close_gap", &closeGap}, {"session_jump", &sessionJump}, {"contain_share", &containShare}, {"contain_apart", &containApart},
+        {"contain_weight", &containWeight}, {"chain_gap", &chainGap}, {"close_gap", &closeGap}, {"session_jump", &sessionJump}, {"contain_share", &containShare}, {"contain_apart", &containApart}, {"pass_gap", &passGap},
     };
     if (!(v >= 0) || !std::isfinite(v)) throw Error("segmentation parameter '" + name + "' must be a non-negative number");
     if (name == "max_neighbours") { maxNeighbours = static_cast<int>(v); }
@@ -100,7 +100,7 @@ std::vector<std::string> ScribbleParams::names()
             "speed_alpha", "speed_beta", "max_neighbours", "min_weight", "use_time", "reference_artboard", "normalised",
             "time_floor", "always_background", "drawing_order_ties", "fallback", "sigma_time_data", "stroke_window", "window_weight",
             "sigma_centroid", "sigma_window_time", "scribble_direction_window", "scribble_offset", "expansion_cycles", "coverage_full", "sigma_order_tie",
-            "contain_weight", "chain_gap", "close_gap", "session_jump", "contain_share", "contain_apart"};
+            "contain_weight", "chain_gap", "close_gap", "session_jump", "contain_share", "contain_apart", "pass_gap"};
 }
 
 }  // namespace toonalgo

@@ -59,12 +59,13 @@ struct SmartScribbles::Impl {
         go.closeGap = p.closeGap;
         go.jump = p.sessionJump;
         go.enclosedShare = p.containShare;
+        go.passGap = p.passGap;
         const StrokeGroups groups = groupStrokes(drawing, timing, go);
         if (p.containApart < 1) {
             // Inner strokes of different outlines are different parts: their smoothness ties are weakened.
             auto outlineOf = [&](int segment) {
                 const int chain = groups.chainOf[segments[segment].stroke];
-                return chain < 0 ? -1 : groups.containerOf[chain];
+                return chain < 0 || groups.containerOf[chain] < 0 ? -1 : groups.passesOf[groups.containerOf[chain]];
             };
             for (CutEdge& e : edges) {
                 const int a = outlineOf(e.a), b = outlineOf(e.b);
@@ -74,15 +75,24 @@ struct SmartScribbles::Impl {
         for (size_t x = 0; x < groups.chains.size(); ++x) {
             const int c = groups.containerOf[x];
             if (c < 0) continue;
-            int outline = -1;  // the outline's longest stroke
-            for (int s : groups.chains[c].strokes)
-                if (first[s] >= 0 && (outline < 0 || last[s] - first[s] > last[outline] - first[outline])) outline = s;
-            if (outline < 0) continue;
+            // Tied to every stroke of every pass of the outline (one point each, the weight split between them): a
+            // piece of one pass that goes to another label (an outline crossing it) cannot take the block with it.
+            std::vector<int> outline;
+            for (int chain : groups.passes[groups.passesOf[c]])
+                for (int s : groups.chains[chain].strokes)
+                    if (first[s] >= 0) outline.push_back(s);
+            if (outline.empty()) continue;
+            // Three points on each outline stroke: a block pulled by another scribble cannot take the piece of the
+            // outline next to it along either (the outline would be cut at each of them).
+            const double ties = 3.0 * static_cast<double>(outline.size());
             for (int s : groups.chains[x].strokes) {
                 if (first[s] < 0) continue;
-                const double w = p.containWeight * (last[s] - first[s] + 1) * groups.insideShare[x] / 3;
-                for (double f : {1.0 / 6, 0.5, 5.0 / 6})
-                    edges.push_back({first[s] + static_cast<int>(f * (last[s] - first[s])), first[outline] + static_cast<int>(f * (last[outline] - first[outline])), w});
+                const double w = p.containWeight * (last[s] - first[s] + 1) * groups.insideShare[x] / ties;
+                for (size_t k = 0; k < 3 * outline.size(); ++k) {
+                    const double f = (k + 0.5) / ties, g = (1.0 + 2.0 * static_cast<double>(k % 3)) / 6.0;
+                    const int o = outline[k / 3];
+                    edges.push_back({first[s] + static_cast<int>(f * (last[s] - first[s])), first[o] + static_cast<int>(g * (last[o] - first[o])), w});
+                }
             }
         }
     }
@@ -108,7 +118,7 @@ SmartScribbles::SmartScribbles(const StrokeGraph& drawing, ScribbleParams params
 {
     if (artboard <= 0) artboard = std::max({drawing.canvasWidth, drawing.canvasHeight, 1.0});
     d_->scale = artboard / params.referenceArtboard;
-    for (double* px : {&params.sigmaProxSmooth, &params.sigmaProxLocal, &params.sigmaProxGlobal, &params.segmentLength, &params.sigmaCentroid, &params.sigmaOrderTie, &params.chainGap, &params.closeGap})
+    for (double* px : {&params.sigmaProxSmooth, &params.sigmaProxLocal, &params.sigmaProxGlobal, &params.segmentLength, &params.sigmaCentroid, &params.sigmaOrderTie, &params.chainGap, &params.closeGap, &params.passGap})
         *px *= d_->scale;
     if (params.sigmaProxLocal > params.sigmaProxGlobal) std::swap(params.sigmaProxLocal, params.sigmaProxGlobal);
     d_->p = params;

@@ -28,6 +28,22 @@ double shoelace(const std::vector<Vec2>& poly)
     return 0.5 * std::abs(a);
 }
 
+// Mean distance (px) from the samples of a to the closed polyline b.
+double meanDistance(const std::vector<Vec2>& a, const std::vector<Vec2>& b)
+{
+    double sum = 0;
+    for (const Vec2& q : a) {
+        double best = 1e300;
+        for (size_t i = 0, j = b.size() - 1; i < b.size(); j = i++) {
+            const Vec2 e = b[i] - b[j];
+            const double t = std::clamp((q - b[j]).dot(e) / std::max(e.squaredNorm(), 1e-12), 0.0, 1.0);
+            best = std::min(best, (q - b[j] - t * e).squaredNorm());
+        }
+        sum += std::sqrt(best);
+    }
+    return a.empty() ? 0.0 : sum / static_cast<double>(a.size());
+}
+
 }  // namespace
 
 StrokeGroups groupStrokes(const StrokeGraph& g, const std::vector<StrokeTiming>& timing, const GroupOptions& opt)
@@ -145,6 +161,27 @@ StrokeGroups groupStrokes(const StrokeGraph& g, const std::vector<StrokeTiming>&
         }
         out.containerOf[x] = best;
         out.insideShare[x] = bestShare;
+    }
+
+    // Passes of one outline: the next outline of the session drawn over the previous one (its samples on average
+    // within passGap of it) joins that one's passes (chains in between, drawn inside it, do not break the run).
+    out.passesOf.assign(m, -1);
+    int lastOutline = -1;
+    for (int c : closed) {
+        if (out.containerOf[c] >= 0) continue;
+        const PenChain& C = out.chains[c];
+        if (lastOutline >= 0) {
+            const PenChain& P = out.chains[lastOutline];
+            if (P.session == C.session && C.area <= 2 * P.area && P.area <= 2 * C.area && meanDistance(C.polygon, P.polygon) <= opt.passGap) {
+                out.passesOf[c] = out.passesOf[lastOutline];
+                out.passes[out.passesOf[c]].push_back(c);
+                lastOutline = c;
+                continue;
+            }
+        }
+        out.passesOf[c] = static_cast<int>(out.passes.size());
+        out.passes.push_back({c});
+        lastOutline = c;
     }
     return out;
 }

@@ -25,6 +25,7 @@ struct GroupOptions {
     double jumpFactor = 6;
     double enclosedShare = 0.6;  // a chain lies inside an outline when at least this share of its samples do
     double innerArea = 0.35;     // a closed chain counts as inner only when its area is below this share of the outline's
+    double passGap = 8;          // px: an outline whose samples lie on average this close to the previous outline is another pass of it
 };
 
 struct PenChain {
@@ -43,6 +44,10 @@ struct StrokeGroups {
     std::vector<int> chainOf;       // per stroke
     std::vector<int> containerOf;   // per chain: the closed chain it lies inside (−1: none)
     std::vector<double> insideShare;  // per chain: the share of its samples inside that container
+    // Passes of one outline: consecutive outlines (closed chains inside none) of the same session drawn over each
+    // other (mean distance ≤ passGap, areas within a factor 2) — one line drawn over 2–3 times.
+    std::vector<int> passesOf;                 // per chain: index into `passes` (−1: not an outline)
+    std::vector<std::vector<int>> passes;      // chains of each outline, in drawing order
 };
 
 // Container rule: among the closed chains drawn before X that enclose it (and are not themselves X or
