@@ -382,7 +382,7 @@ private Q_SLOTS:
         qInfo("clutter: ours %.3f, without containment %.3f, nearest scribble %.3f", ours, without, nearest);
         QVERIFY2(ours >= nearest + 0.05, qPrintable(QString("%1 vs %2").arg(ours).arg(nearest)));
         QVERIFY(without < nearest + 0.05);
-        QVERIFY(ours >= 0.88);  // ties to every pass of the outline (fifth session; 0.831 with the longest stroke's)
+        QVERIFY(ours >= 0.93);  // fifth session: ties to every pass of the outline and scribble_focus (before: 0.831)
     }
 
     void hatchingStaysWithItsPartNotTheNextOneDrawn()
@@ -531,6 +531,21 @@ private Q_SLOTS:
         qInfo("clutter 512 px seed 8: ours %.3f, nearest scribble %.3f", ours, nearest);
         QVERIFY(ours >= 0.75);
         QVERIFY(ours >= nearest + 0.3);
+    }
+
+    void aScribbleSpeaksForThePartItWasDrawnOver()
+    {
+        // Generated clutter, dev seed 4 at 512 px: one part's scribble runs along the lines of another part's hatching
+        // block; summed over the block its affinity outweighed the block's own part's scribble on its outline, and the
+        // whole part (outline and block, tied together) went to the scribble passing over it (0.775 without
+        // scribble_focus). Scaled by scribble_focus where it crosses another part's inner strokes, it no longer does.
+        const bench::LabelledCase c = bench::makeCase(bench::Family::Clutter, 512, 4);
+        ScribbleParams unfocused = ScribbleParams::calibrated();
+        unfocused.scribbleFocus = 1;
+        const double ours = caseAccuracy(c, ScribbleParams::calibrated()), without = caseAccuracy(c, unfocused);
+        qInfo("clutter 512 px seed 4: ours %.3f, without scribble_focus %.3f, nearest scribble %.3f", ours, without, nearestAccuracy(c));
+        QVERIFY(ours >= 0.99);
+        QVERIFY(without <= 0.85);
     }
 
     void severalScribblesPerLabelBeatTheBaseline()

@@ -47,6 +47,9 @@ ScribbleParams ScribbleParams::calibrated()
     // Smoothness × 0.05 between inner strokes of different outlines (dev half: several 0.947 → 0.956, two-moments
     // 0.784 → 0.824 — two parts' hatching blocks side by side, alike in direction, no longer merge; 0.3: 0.806).
     p.containApart = 0.05;
+    // Fifth session (issue 13): a scribble's affinity on another part's inner strokes × 0.1 (dev half, with the ties to
+    // every pass: clutter 0.961 → 0.997, several 0.964 → 0.986; 0.3: 0.997 / 0.975; 0: as 0.1).
+    p.scribbleFocus = 0.1;
     // Not in the default (issue 13, third session; manuals/segmentation.md): coverage_full 0.15 and
     // sigma_order_tie 250 gain dev clutter (0.600 → 0.625) but on the held-out half put simple at 2048 px
     // below the nearest scribble (0.973 vs 1.000) and waiter's legs at 1024 px to 0.959; α-expansion
@@ -72,7 +75,7 @@ void ScribbleParams::set(const std::string& name, double v)
         {"min_weight", &minWeight}, {"reference_artboard", &referenceArtboard}, {"time_floor", &timeFloor},
         {"fallback", &fallback}, {"sigma_time_data", &sigmaTimeData}, {"window_weight", &windowWeight},
         {"sigma_centroid", &sigmaCentroid}, {"coverage_full", &coverageFull}, {"sigma_order_tie", &sigmaOrderTie}, {"sigma_window_time", &sigmaWindowTime},
-        {"contain_weight", &containWeight}, {"chain_gap", &chainGap}, {"close_gap", &closeGap}, {"session_jump", &sessionJump}, {"contain_share", &containShare}, {"contain_apart", &containApart}, {"pass_gap", &passGap},
+        {"contain_weight", &containWeight}, {"chain_gap", &chainGap}, {"close_gap", &closeGap}, {"session_jump", &sessionJump}, {"contain_share", &containShare}, {"contain_apart", &containApart}, {"pass_gap", &passGap}, {"scribble_focus", &scribbleFocus},
     };
     if (!(v >= 0) || !std::isfinite(v)) throw Error("segmentation parameter '" + name + "' must be a non-negative number");
     if (name == "max_neighbours") { maxNeighbours = static_cast<int>(v); }
@@ -100,7 +103,7 @@ std::vector<std::string> ScribbleParams::names()
             "speed_alpha", "speed_beta", "max_neighbours", "min_weight", "use_time", "reference_artboard", "normalised",
             "time_floor", "always_background", "drawing_order_ties", "fallback", "sigma_time_data", "stroke_window", "window_weight",
             "sigma_centroid", "sigma_window_time", "scribble_direction_window", "scribble_offset", "expansion_cycles", "coverage_full", "sigma_order_tie",
-            "contain_weight", "chain_gap", "close_gap", "session_jump", "contain_share", "contain_apart", "pass_gap"};
+            "contain_weight", "chain_gap", "close_gap", "session_jump", "contain_share", "contain_apart", "pass_gap", "scribble_focus"};
 }
 
 }  // namespace toonalgo

@@ -39,6 +39,10 @@ struct SmartScribbles::Impl {
     };
     std::map<int, Scribble> scribbles;
     int nextHandle = 0;
+    // Per segment: the outline (pass group, stroke_groups.h) whose part it is — its own when it is on an outline,
+    // its container's when inside one (−1: neither) — and whether it is an inner stroke's.
+    std::vector<int> unitOf;
+    std::vector<char> inner;
 
     // Containment (stroke_groups.h): each stroke of a chain lying inside a closed outline — a hatching block, a
     // detail — is tied to that outline, in proportion to its length and the share of it inside, so a block
@@ -72,6 +76,18 @@ struct SmartScribbles::Impl {
                 if (a >= 0 && b >= 0 && a != b) e.weight *= p.containApart;
             }
         }
+        unitOf.assign(segments.size(), -1);
+        inner.assign(segments.size(), 0);
+        for (size_t i = 0; i < segments.size(); ++i) {
+            const int chain = groups.chainOf[segments[i].stroke];
+            if (chain < 0) continue;
+            if (groups.passesOf[chain] >= 0) unitOf[i] = groups.passesOf[chain];
+            else if (groups.containerOf[chain] >= 0) {
+                unitOf[i] = groups.passesOf[groups.containerOf[chain]];
+                inner[i] = 1;
+            }
+        }
+        std::vector<double> tied(strokeCount, 0.0);  // per outline stroke: the weight of the ties to it
         for (size_t x = 0; x < groups.chains.size(); ++x) {
             const int c = groups.containerOf[x];
             if (c < 0) continue;
@@ -92,9 +108,16 @@ struct SmartScribbles::Impl {
                     const double f = (k + 0.5) / ties, g = (1.0 + 2.0 * static_cast<double>(k % 3)) / 6.0;
                     const int o = outline[k / 3];
                     edges.push_back({first[s] + static_cast<int>(f * (last[s] - first[s])), first[o] + static_cast<int>(g * (last[o] - first[o])), w});
+                    tied[o] += w;
                 }
             }
         }
+        // An outline stroke holds together with the weight of the ties to it: otherwise a block pulled by another
+        // scribble flips just the few outline segments it is tied at (cutting their ~1 of smoothness) and keeps
+        // every tie. Cutting the stroke anywhere now costs more than all its ties, so the block takes the whole
+        // outline or stays with it.
+        for (int o = 0; o < strokeCount; ++o)
+            for (int i = first[o]; tied[o] > 0 && i < last[o]; ++i) edges.push_back({i, i + 1, tied[o]});
     }
     // The tie between the end of a stroke and the start of the next one drawn: the pen's travel and pause.
     double orderTie(const Segment& a, const Segment& b) const
@@ -299,6 +322,7 @@ int SmartScribbles::addScribble(const Stroke& scribble, const std::string& label
     }
     std::vector<std::pair<size_t, double>> found;
     std::vector<double> a;
+    std::map<int, int> votes;  // per outline unit + 1: the scribble segments whose best match lies in it
     for (const Segment& r : rs) {
         d_->tree->within(r.p, reach + offset, found);
         a.resize(found.size());
@@ -313,12 +337,23 @@ int SmartScribbles::addScribble(const Stroke& scribble, const std::string& label
         // A scribble has no time of its own (5.3.1); it borrows the time of the stroke it matches best, so
         // that another part's strokes under it, drawn at another moment, get less of its affinity.
         const double t = found.empty() ? 0.0 : d_->segments[found[bestMatch].first].time;
+        if (!found.empty() && !d_->unitOf.empty() && a[bestMatch] > 0) ++votes[d_->unitOf[found[bestMatch].first] + 1];
         for (size_t k = 0; k < found.size(); ++k) {
             double v = a[k];
             if (p.sigmaTimeData > 0) v *= falloff(d_->segments[found[k].first].time - t, p.sigmaTimeData);
             double& best = s.affinity[found[k].first];
             best = std::max(best, v);
         }
+    }
+    if (p.scribbleFocus < 1 && !votes.empty()) {
+        // A scribble speaks for the part it was drawn over — the outline unit most of its segments match best. Where
+        // it crosses the inner strokes of another part (another part's hatching lying under it, along its lines),
+        // its affinity is scaled by scribbleFocus: that block follows its own outline, not a scribble passing over it.
+        int main = -1, most = 0;
+        for (const auto& [u, count] : votes)
+            if (count > most) { most = count; main = u - 1; }
+        for (size_t i = 0; i < d_->segments.size(); ++i)
+            if (d_->inner[i] && d_->unitOf[i] != main) s.affinity[i] *= p.scribbleFocus;
     }
     if (p.coverageFull > 0) {
         // A scribble drawn along a stroke covers much of its length; one crossing it or passing by covers
