@@ -29,6 +29,7 @@ StrokeGroups groupsOf(const LabelledCase& c, double size, const ScribbleParams& 
     go.jump = params.sessionJump;
     go.enclosedShare = params.containShare;
     go.passGap = params.passGap * scale;
+    go.preferEmpty = params.preferEmpty;
     return groupStrokes(c.drawing, timing, go);
 }
 

@@ -520,6 +520,41 @@ private Q_SLOTS:
         QCOMPARE(groups.containerOf[groups.chainOf[3]], b);   // inside the last pass drawn
     }
 
+    void lateDetailsGoBackToTheOutlineLeftEmpty()
+    {
+        // Outline A (x 200–600) drawn alone, then outline B (x 400–800) with its hatching; after a 10 s pause a detail
+        // inside both, nearer B's centre: a part finished at another moment (seed 5.5). A was left empty, waiting for
+        // its details — the detail is A's (the nearest centroid alone, prefer_empty off, names B).
+        std::vector<Stroke> s;
+        std::vector<StrokeTiming> timing;
+        double t = 0;
+        auto add = [&](std::vector<Vec2> pts, double duration) {
+            Stroke st;
+            st.points = std::move(pts);
+            st.fillAttributes(2);
+            s.push_back(st);
+            timing.push_back({t, t + duration});
+            t += duration + 300;
+        };
+        auto outline = [&](double cx) {
+            std::vector<Vec2> pts;
+            for (int k = 0; k <= 180; ++k) pts.emplace_back(cx + 200 * std::cos(2.1 * M_PI * k / 180), 600 + 200 * std::sin(2.1 * M_PI * k / 180));
+            add(pts, 800);
+        };
+        outline(400);  // 0: A
+        outline(600);  // 1: B
+        for (int k = 0; k < 4; ++k) add({{560.0 + 20 * k, 520}, {560.0 + 20 * k, 680}}, 200);  // 2–5: B's hatching
+        t += 10000;
+        add({{520, 580}, {540, 600}, {520, 620}}, 200);  // 6: nearer B's centre, inside both
+        const StrokeGraph g = drawing(s);
+        GroupOptions opt;
+        const StrokeGroups groups = groupStrokes(g, timing, opt);
+        QCOMPARE(groups.containerOf[groups.chainOf[2]], groups.chainOf[1]);
+        QCOMPARE(groups.containerOf[groups.chainOf[6]], groups.chainOf[0]);
+        opt.preferEmpty = false;
+        QCOMPARE(groupStrokes(g, timing, opt).containerOf[groups.chainOf[6]], groups.chainOf[1]);
+    }
+
     void blockFollowsEveryPassOfItsOutline()
     {
         // Generated clutter, dev seed 8 at 512 px: with the containment tie at three points of the outline's longest

@@ -88,6 +88,7 @@ void ScribbleParams::set(const std::string& name, double v)
     else if (name == "normalised") { normalised = v != 0; }
     else if (name == "always_background") { alwaysBackground = v != 0; }
     else if (name == "drawing_order_ties") { drawingOrderTies = v != 0; }
+    else if (name == "prefer_empty") { preferEmpty = v != 0; }
     else {
         auto it = table.find(name);
         if (it == table.end()) throw Error("unknown segmentation parameter '" + name + "'");
@@ -103,7 +104,7 @@ std::vector<std::string> ScribbleParams::names()
             "speed_alpha", "speed_beta", "max_neighbours", "min_weight", "use_time", "reference_artboard", "normalised",
             "time_floor", "always_background", "drawing_order_ties", "fallback", "sigma_time_data", "stroke_window", "window_weight",
             "sigma_centroid", "sigma_window_time", "scribble_direction_window", "scribble_offset", "expansion_cycles", "coverage_full", "sigma_order_tie",
-            "contain_weight", "chain_gap", "close_gap", "session_jump", "contain_share", "contain_apart", "pass_gap", "scribble_focus"};
+            "contain_weight", "chain_gap", "close_gap", "session_jump", "contain_share", "contain_apart", "pass_gap", "scribble_focus", "prefer_empty"};
 }
 
 }  // namespace toonalgo

@@ -64,6 +64,7 @@ struct SmartScribbles::Impl {
         go.jump = p.sessionJump;
         go.enclosedShare = p.containShare;
         go.passGap = p.passGap;
+        go.preferEmpty = p.preferEmpty;
         const StrokeGroups groups = groupStrokes(drawing, timing, go);
         if (p.containApart < 1) {
             // Inner strokes of different outlines are different parts: their smoothness ties are weakened.

@@ -117,6 +117,15 @@ StrokeGroups groupStrokes(const StrokeGraph& g, const std::vector<StrokeTiming>&
     std::vector<int> closed;
     for (int i = 0; i < m; ++i)
         if (out.chains[i].closed && out.chains[i].area > 0) closed.push_back(i);
+    std::vector<char> late(m, 0);  // the container was looked for in other sessions
+    auto shareOf = [&](const PenChain& X, const PenChain& C) {
+        if (X.lo.x() > C.hi.x() || X.lo.y() > C.hi.y() || X.hi.x() < C.lo.x() || X.hi.y() < C.lo.y()) return 0.0;
+        if (X.closed && X.area >= opt.innerArea * C.area) return 0.0;
+        int in = 0, all = 0;
+        const size_t step = std::max<size_t>(1, X.polygon.size() / 12);
+        for (size_t i = 0; i < X.polygon.size(); i += step, ++all) in += inside(C.polygon, X.polygon[i]);
+        return all ? static_cast<double>(in) / all : 0.0;
+    };
     for (int x = 0; x < m; ++x) {
         const PenChain& X = out.chains[x];
         auto share = [&](const PenChain& C) {
@@ -147,6 +156,7 @@ StrokeGroups groupStrokes(const StrokeGraph& g, const std::vector<StrokeTiming>&
         // Otherwise (nothing in its session encloses it: a part finished at another moment): the enclosing
         // outline of another session with the nearest centroid.
         if (best < 0) {
+            late[x] = 1;
             double bestDistance = 1e300;
             for (int c : closed) {
                 if (out.chains[c].session == X.session || out.containerOf[c] >= 0) continue;
@@ -182,6 +192,34 @@ StrokeGroups groupStrokes(const StrokeGraph& g, const std::vector<StrokeTiming>&
         out.passesOf[c] = static_cast<int>(out.passes.size());
         out.passes.push_back({c});
         lastOutline = c;
+    }
+
+    // A chain drawn at another moment (seed 5.5: a part finished later) goes back to an outline left empty — one with no
+    // inner chain drawn in its own session, waiting for its details — when one encloses it; the nearest such by centroid.
+    if (opt.preferEmpty) {
+        std::vector<char> filled(out.passes.size(), 0);
+        for (int x = 0; x < m; ++x)
+            if (out.containerOf[x] >= 0 && !late[x]) filled[out.passesOf[out.containerOf[x]]] = 1;
+        for (int x = 0; x < m; ++x) {
+            if (!late[x]) continue;
+            const PenChain& X = out.chains[x];
+            int best = -1;
+            double bestShare = 0, bestDistance = 1e300;
+            for (int c : closed) {
+                const PenChain& C = out.chains[c];
+                if (C.session == X.session || out.containerOf[c] >= 0 || filled[out.passesOf[c]]) continue;
+                const double f = shareOf(X, C), d = (C.centroid - X.centroid).norm();
+                if (f >= opt.enclosedShare && d < bestDistance) {
+                    bestDistance = d;
+                    best = c;
+                    bestShare = f;
+                }
+            }
+            if (best >= 0) {
+                out.containerOf[x] = best;
+                out.insideShare[x] = bestShare;
+            }
+        }
     }
     return out;
 }

@@ -86,6 +86,8 @@ struct ScribbleParams {
     double containShare = 0.6; // a chain lies inside an outline when at least this share of its samples do
     double scribbleFocus = 1;  // a scribble's affinity on the inner strokes of a part other than the one it was drawn
                                // over (the outline unit most of its segments match best) × this (1: off)
+    bool preferEmpty = true;   // a chain of another session (a part finished later) goes back to an enclosing outline
+                               // left empty in its own session before the nearest other one (stroke_groups.h)
     double passGap = 10;       // px: an outline drawn on average this close over the previous one is another pass of it
     double sessionJump = 3000; // ms: the shortest pause that starts a new drawing session (and ≥ 6 × the median pause)
     double fallback = 0;       // affinity floor f·σ_g/(σ_g + d) to each label's nearest scribble (d px):

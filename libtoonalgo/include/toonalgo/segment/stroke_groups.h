@@ -25,6 +25,7 @@ struct GroupOptions {
     double jumpFactor = 6;
     double enclosedShare = 0.6;  // a chain lies inside an outline when at least this share of its samples do
     double innerArea = 0.35;     // a closed chain counts as inner only when its area is below this share of the outline's
+    bool preferEmpty = true;     // a chain of another session goes back to an enclosing outline left empty when there is one
     double passGap = 8;          // px: an outline whose samples lie on average this close to the previous outline is another pass of it
 };
 
