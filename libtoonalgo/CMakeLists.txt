@@ -55,6 +55,7 @@ add_library(toonalgo STATIC
     render/raster.cpp
     render/render.cpp
     segment/binary_cut.cpp
+    segment/containment_ties.cpp
     segment/lazybrush.cpp
     segment/multilabel_cut.cpp
     segment/scribble_params.cpp

@@ -63,6 +63,22 @@ double caseAccuracy(const bench::LabelledCase& c, const ScribbleParams& p = Scri
 
 double nearestAccuracy(const bench::LabelledCase& c) { return bench::lengthAccuracy(c.drawing, bench::nearestScribbleLabels(c.drawing, c.scribbles), c.truth); }
 
+// Strokes drawn one after another with their start/end times (ms), for the grouping tests.
+struct TimedStrokes {
+    std::vector<Stroke> strokes;
+    std::vector<StrokeTiming> timing;
+    double t = 0;
+    void add(std::vector<Vec2> points, double duration, double pause)
+    {
+        Stroke st;
+        st.points = std::move(points);
+        st.fillAttributes(2);
+        strokes.push_back(std::move(st));
+        timing.push_back({t, t + duration});
+        t += duration + pause;
+    }
+};
+
 }  // namespace
 
 class TestSmartScribbles : public QObject {
@@ -430,17 +446,11 @@ private Q_SLOTS:
         // Two overlapping outlines, each a closed pass broken into two strokes, each followed by hatching inside
         // it; A's hatching (x 330–390) lies inside A only, B's (x 470–530) inside both A and B. Then, after a
         // 10 s pause, a detail inside both, nearer A's centre: a part finished at another moment (seed 5.5).
-        std::vector<Stroke> s;
-        std::vector<StrokeTiming> timing;
-        double t = 0;
-        auto add = [&](std::vector<Vec2> pts, double duration) {
-            Stroke st;
-            st.points = std::move(pts);
-            st.fillAttributes(2);
-            s.push_back(st);
-            timing.push_back({t, t + duration});
-            t += duration + 300;
-        };
+        TimedStrokes drawn;
+        std::vector<Stroke>& s = drawn.strokes;
+        std::vector<StrokeTiming>& timing = drawn.timing;
+        double& t = drawn.t;
+        auto add = [&](std::vector<Vec2> pts, double duration) { drawn.add(std::move(pts), duration, 300); };
         auto outline = [&](double cx) {  // one pass: two halves, the second starting where the first ended
             for (int half = 0; half < 2; ++half) {
                 std::vector<Vec2> pts;
@@ -485,17 +495,10 @@ private Q_SLOTS:
         // An outline drawn in two passes (the first broken in two halves, the second one stroke 3 px off), hatching
         // inside it, then another outline of the same size 150 px to the right: the two passes are one outline's,
         // the shifted outline is another even though it overlaps the first and has the same area.
-        std::vector<Stroke> s;
-        std::vector<StrokeTiming> timing;
-        double t = 0;
-        auto add = [&](std::vector<Vec2> pts, double duration, double pause) {
-            Stroke st;
-            st.points = std::move(pts);
-            st.fillAttributes(2);
-            s.push_back(st);
-            timing.push_back({t, t + duration});
-            t += duration + pause;
-        };
+        TimedStrokes drawn;
+        std::vector<Stroke>& s = drawn.strokes;
+        std::vector<StrokeTiming>& timing = drawn.timing;
+        auto add = [&](std::vector<Vec2> pts, double duration, double pause) { drawn.add(std::move(pts), duration, pause); };
         auto circle = [&](double cx, double r, double a0, double a1) {
             std::vector<Vec2> pts;
             for (int k = 0; k <= 90; ++k) {
@@ -525,17 +528,11 @@ private Q_SLOTS:
         // Outline A (x 200–600) drawn alone, then outline B (x 400–800) with its hatching; after a 10 s pause a detail
         // inside both, nearer B's centre: a part finished at another moment (seed 5.5). A was left empty, waiting for
         // its details — the detail is A's (the nearest centroid alone, prefer_empty off, names B).
-        std::vector<Stroke> s;
-        std::vector<StrokeTiming> timing;
-        double t = 0;
-        auto add = [&](std::vector<Vec2> pts, double duration) {
-            Stroke st;
-            st.points = std::move(pts);
-            st.fillAttributes(2);
-            s.push_back(st);
-            timing.push_back({t, t + duration});
-            t += duration + 300;
-        };
+        TimedStrokes drawn;
+        std::vector<Stroke>& s = drawn.strokes;
+        std::vector<StrokeTiming>& timing = drawn.timing;
+        double& t = drawn.t;
+        auto add = [&](std::vector<Vec2> pts, double duration) { drawn.add(std::move(pts), duration, 300); };
         auto outline = [&](double cx) {
             std::vector<Vec2> pts;
             for (int k = 0; k <= 180; ++k) pts.emplace_back(cx + 200 * std::cos(2.1 * M_PI * k / 180), 600 + 200 * std::sin(2.1 * M_PI * k / 180));

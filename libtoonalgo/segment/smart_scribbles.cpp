@@ -7,7 +7,7 @@
 #include "toonalgo/core/point_kdtree.h"
 #include "toonalgo/segment/binary_cut.h"
 #include "toonalgo/segment/multilabel_cut.h"
-#include "toonalgo/segment/stroke_groups.h"
+#include "containment_ties.h"
 
 
 #include <algorithm>
@@ -39,87 +39,8 @@ struct SmartScribbles::Impl {
     };
     std::map<int, Scribble> scribbles;
     int nextHandle = 0;
-    // Per segment: the outline (pass group, stroke_groups.h) whose part it is — its own when it is on an outline,
-    // its container's when inside one (−1: neither) — and whether it is an inner stroke's.
-    std::vector<int> unitOf;
-    std::vector<char> inner;
+    ContainmentUnits units;  // per segment: its part's outline unit and whether it is inner (containment_ties.h)
 
-    // Containment (stroke_groups.h): each stroke of a chain lying inside a closed outline — a hatching block, a
-    // detail — is tied to that outline, in proportion to its length and the share of it inside, so a block
-    // with no scribble of its own takes its outline's label rather than that of a scribble passing over it.
-    void addContainmentTies(const StrokeGraph& drawing)
-    {
-        std::vector<int> first(strokeCount, -1), last(strokeCount, -1);
-        for (size_t i = 0; i < segments.size(); ++i) {
-            const int s = segments[i].stroke;
-            if (first[s] < 0) first[s] = static_cast<int>(i);
-            last[s] = static_cast<int>(i);
-        }
-        std::vector<StrokeTiming> timing(strokeCount);
-        for (int s = 0; s < strokeCount; ++s)
-            if (first[s] >= 0) timing[s] = {segments[first[s]].time, segments[last[s]].time};
-        GroupOptions go;
-        go.chainGap = p.chainGap;
-        go.closeGap = p.closeGap;
-        go.jump = p.sessionJump;
-        go.enclosedShare = p.containShare;
-        go.passGap = p.passGap;
-        go.preferEmpty = p.preferEmpty;
-        const StrokeGroups groups = groupStrokes(drawing, timing, go);
-        if (p.containApart < 1) {
-            // Inner strokes of different outlines are different parts: their smoothness ties are weakened.
-            auto outlineOf = [&](int segment) {
-                const int chain = groups.chainOf[segments[segment].stroke];
-                return chain < 0 || groups.containerOf[chain] < 0 ? -1 : groups.passesOf[groups.containerOf[chain]];
-            };
-            for (CutEdge& e : edges) {
-                const int a = outlineOf(e.a), b = outlineOf(e.b);
-                if (a >= 0 && b >= 0 && a != b) e.weight *= p.containApart;
-            }
-        }
-        unitOf.assign(segments.size(), -1);
-        inner.assign(segments.size(), 0);
-        for (size_t i = 0; i < segments.size(); ++i) {
-            const int chain = groups.chainOf[segments[i].stroke];
-            if (chain < 0) continue;
-            if (groups.passesOf[chain] >= 0) unitOf[i] = groups.passesOf[chain];
-            else if (groups.containerOf[chain] >= 0) {
-                unitOf[i] = groups.passesOf[groups.containerOf[chain]];
-                inner[i] = 1;
-            }
-        }
-        std::vector<double> tied(strokeCount, 0.0);  // per outline stroke: the weight of the ties to it
-        for (size_t x = 0; x < groups.chains.size(); ++x) {
-            const int c = groups.containerOf[x];
-            if (c < 0) continue;
-            // Tied to every stroke of every pass of the outline (one point each, the weight split between them): a
-            // piece of one pass that goes to another label (an outline crossing it) cannot take the block with it.
-            std::vector<int> outline;
-            for (int chain : groups.passes[groups.passesOf[c]])
-                for (int s : groups.chains[chain].strokes)
-                    if (first[s] >= 0) outline.push_back(s);
-            if (outline.empty()) continue;
-            // Three points on each outline stroke: a block pulled by another scribble cannot take the piece of the
-            // outline next to it along either (the outline would be cut at each of them).
-            const double ties = 3.0 * static_cast<double>(outline.size());
-            for (int s : groups.chains[x].strokes) {
-                if (first[s] < 0) continue;
-                const double w = p.containWeight * (last[s] - first[s] + 1) * groups.insideShare[x] / ties;
-                for (size_t k = 0; k < 3 * outline.size(); ++k) {
-                    const double f = (k + 0.5) / ties, g = (1.0 + 2.0 * static_cast<double>(k % 3)) / 6.0;
-                    const int o = outline[k / 3];
-                    edges.push_back({first[s] + static_cast<int>(f * (last[s] - first[s])), first[o] + static_cast<int>(g * (last[o] - first[o])), w});
-                    tied[o] += w;
-                }
-            }
-        }
-        // An outline stroke holds together with the weight of the ties to it: otherwise a block pulled by another
-        // scribble flips just the few outline segments it is tied at (cutting their ~1 of smoothness) and keeps
-        // every tie. Cutting the stroke anywhere now costs more than all its ties, so the block takes the whole
-        // outline or stays with it.
-        for (int o = 0; o < strokeCount; ++o)
-            for (int i = first[o]; tied[o] > 0 && i < last[o]; ++i) edges.push_back({i, i + 1, tied[o]});
-    }
     // The tie between the end of a stroke and the start of the next one drawn: the pen's travel and pause.
     double orderTie(const Segment& a, const Segment& b) const
     {
@@ -253,7 +174,7 @@ SmartScribbles::SmartScribbles(const StrokeGraph& drawing, ScribbleParams params
                     d_->edges.push_back({x.first + static_cast<int>(f * (x.last - x.first)), y.first + static_cast<int>(f * (y.last - y.first)), w});
             }
     }
-    if (params.containWeight > 0) d_->addContainmentTies(drawing);
+    if (params.containWeight > 0) d_->units = addContainmentTies(drawing, d_->segments, d_->p, d_->edges);
     d_->graph = std::make_unique<CutGraph>(static_cast<int>(n), d_->edges);
     reportProgress(progress, 1.0, "neighbourhood");
 }
@@ -338,7 +259,7 @@ int SmartScribbles::addScribble(const Stroke& scribble, const std::string& label
         // A scribble has no time of its own (5.3.1); it borrows the time of the stroke it matches best, so
         // that another part's strokes under it, drawn at another moment, get less of its affinity.
         const double t = found.empty() ? 0.0 : d_->segments[found[bestMatch].first].time;
-        if (!found.empty() && !d_->unitOf.empty() && a[bestMatch] > 0) ++votes[d_->unitOf[found[bestMatch].first] + 1];
+        if (!found.empty() && !d_->units.unitOf.empty() && a[bestMatch] > 0) ++votes[d_->units.unitOf[found[bestMatch].first] + 1];
         for (size_t k = 0; k < found.size(); ++k) {
             double v = a[k];
             if (p.sigmaTimeData > 0) v *= falloff(d_->segments[found[k].first].time - t, p.sigmaTimeData);
@@ -354,7 +275,7 @@ int SmartScribbles::addScribble(const Stroke& scribble, const std::string& label
         for (const auto& [u, count] : votes)
             if (count > most) { most = count; main = u - 1; }
         for (size_t i = 0; i < d_->segments.size(); ++i)
-            if (d_->inner[i] && d_->unitOf[i] != main) s.affinity[i] *= p.scribbleFocus;
+            if (d_->units.inner[i] && d_->units.unitOf[i] != main) s.affinity[i] *= p.scribbleFocus;
     }
     if (p.coverageFull > 0) {
         // A scribble drawn along a stroke covers much of its length; one crossing it or passing by covers

@@ -128,14 +128,7 @@ StrokeGroups groupStrokes(const StrokeGraph& g, const std::vector<StrokeTiming>&
     };
     for (int x = 0; x < m; ++x) {
         const PenChain& X = out.chains[x];
-        auto share = [&](const PenChain& C) {
-            if (X.lo.x() > C.hi.x() || X.lo.y() > C.hi.y() || X.hi.x() < C.lo.x() || X.hi.y() < C.lo.y()) return 0.0;
-            if (X.closed && X.area >= opt.innerArea * C.area) return 0.0;
-            int in = 0, all = 0;
-            const size_t step = std::max<size_t>(1, X.polygon.size() / 12);
-            for (size_t i = 0; i < X.polygon.size(); i += step, ++all) in += inside(C.polygon, X.polygon[i]);
-            return all ? static_cast<double>(in) / all : 0.0;
-        };
+        auto share = [&](const PenChain& C) { return shareOf(X, C); };
         int best = -1;
         double bestShare = 0;
         // The most recent outline (a closed chain inside no other) drawn before X in its session over X's box:

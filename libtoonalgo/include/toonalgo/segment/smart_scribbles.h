@@ -11,7 +11,9 @@
 //   D_i(l) = 1 − max_{r ∈ R(l)} A(i, r), A = δ'(prox)·δ(dir)·δ(curv_oriented)  (eq. 5.4, 5.5)
 //   δ'(prox) = exp(−prox²/σ_prox²) / σ_prox (locality control, eq. 5.6), A(i, b) = B (background).
 // ScribbleParams::seed() is that energy literally; the default normalises it (see ScribbleParams) and adds
-// containment ties (stroke_groups.h): C_x·[φ_x ≠ φ_outline] from each inner stroke x to the outline it lies in.
+// containment ties (stroke_groups.h): C_x·[φ_x ≠ φ_outline] from each inner stroke x to three points of every stroke of
+// every pass of the outline it lies in, each outline stroke held together by the weight of its ties, and a scribble's
+// affinity on another part's inner strokes × scribbleFocus (manuals/segmentation.md, fifth session).
 #pragma once
 
 #include "toonalgo/core/progress.h"

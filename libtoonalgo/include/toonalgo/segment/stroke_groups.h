@@ -54,7 +54,8 @@ struct StrokeGroups {
 // Container rule: among the closed chains drawn before X that enclose it (and are not themselves X or
 // comparable in size when X is closed), the most recent one in X's own session — a part is drawn
 // outline first, then what lies inside it; when none (a part finished at another moment, seed 5.5)
-// the enclosing outline of another session whose centroid is nearest X's.
+// the enclosing outline of another session whose centroid is nearest X's — preferring (preferEmpty) outlines
+// with no inner chain of their own session, left empty for the details drawn later.
 StrokeGroups groupStrokes(const StrokeGraph& drawing, const std::vector<StrokeTiming>& timing, const GroupOptions& options);
 
 }  // namespace toonalgo
