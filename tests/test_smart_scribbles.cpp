@@ -63,6 +63,22 @@ double caseAccuracy(const bench::LabelledCase& c, const ScribbleParams& p = Scri
 
 double nearestAccuracy(const bench::LabelledCase& c) { return bench::lengthAccuracy(c.drawing, bench::nearestScribbleLabels(c.drawing, c.scribbles), c.truth); }
 
+// Strokes drawn one after another with their start/end times (ms), for the grouping tests.
+struct TimedStrokes {
+    std::vector<Stroke> strokes;
+    std::vector<StrokeTiming> timing;
+    double t = 0;
+    void add(std::vector<Vec2> points, double duration, double pause)
+    {
+        Stroke st;
+        st.points = std::move(points);
+        st.fillAttributes(2);
+        strokes.push_back(std::move(st));
+        timing.push_back({t, t + duration});
+        t += duration + pause;
+    }
+};
+
 }  // namespace
 
 class TestSmartScribbles : public QObject {
@@ -382,6 +398,7 @@ private Q_SLOTS:
         qInfo("clutter: ours %.3f, without containment %.3f, nearest scribble %.3f", ours, without, nearest);
         QVERIFY2(ours >= nearest + 0.05, qPrintable(QString("%1 vs %2").arg(ours).arg(nearest)));
         QVERIFY(without < nearest + 0.05);
+        QVERIFY(ours >= 0.93);  // fifth session: ties to every pass of the outline and scribble_focus (before: 0.831)
     }
 
     void hatchingStaysWithItsPartNotTheNextOneDrawn()
@@ -429,17 +446,11 @@ private Q_SLOTS:
         // Two overlapping outlines, each a closed pass broken into two strokes, each followed by hatching inside
         // it; A's hatching (x 330–390) lies inside A only, B's (x 470–530) inside both A and B. Then, after a
         // 10 s pause, a detail inside both, nearer A's centre: a part finished at another moment (seed 5.5).
-        std::vector<Stroke> s;
-        std::vector<StrokeTiming> timing;
-        double t = 0;
-        auto add = [&](std::vector<Vec2> pts, double duration) {
-            Stroke st;
-            st.points = std::move(pts);
-            st.fillAttributes(2);
-            s.push_back(st);
-            timing.push_back({t, t + duration});
-            t += duration + 300;
-        };
+        TimedStrokes drawn;
+        std::vector<Stroke>& s = drawn.strokes;
+        std::vector<StrokeTiming>& timing = drawn.timing;
+        double& t = drawn.t;
+        auto add = [&](std::vector<Vec2> pts, double duration) { drawn.add(std::move(pts), duration, 300); };
         auto outline = [&](double cx) {  // one pass: two halves, the second starting where the first ended
             for (int half = 0; half < 2; ++half) {
                 std::vector<Vec2> pts;
@@ -477,6 +488,96 @@ private Q_SLOTS:
         QCOMPARE(groups.containerOf[groups.chainOf[6]], -1);  // an outline is no one's inner chain
         QCOMPARE(groups.chains[groups.chainOf[12]].session, 1);
         QCOMPARE(containerStrokes(12), (std::vector<int>{0, 1}));  // the most recent (B) would be wrong
+    }
+
+    void passesOfOneOutlineAreOneOutline()
+    {
+        // An outline drawn in two passes (the first broken in two halves, the second one stroke 3 px off), hatching
+        // inside it, then another outline of the same size 150 px to the right: the two passes are one outline's,
+        // the shifted outline is another even though it overlaps the first and has the same area.
+        TimedStrokes drawn;
+        std::vector<Stroke>& s = drawn.strokes;
+        std::vector<StrokeTiming>& timing = drawn.timing;
+        auto add = [&](std::vector<Vec2> pts, double duration, double pause) { drawn.add(std::move(pts), duration, pause); };
+        auto circle = [&](double cx, double r, double a0, double a1) {
+            std::vector<Vec2> pts;
+            for (int k = 0; k <= 90; ++k) {
+                const double a = a0 + (a1 - a0) * k / 90.0;
+                pts.emplace_back(cx + r * std::cos(a), 600 + r * std::sin(a));
+            }
+            return pts;
+        };
+        add(circle(400, 200, 0, M_PI), 400, 50);          // 0, 1: first pass in two halves
+        add(circle(400, 200, M_PI, 2 * M_PI), 400, 500);
+        add(circle(400, 203, 0.3, 2 * M_PI + 0.5), 600, 500);  // 2: second pass, overshooting
+        for (int k = 0; k < 4; ++k) add({{340.0 + 30 * k, 520}, {340.0 + 30 * k, 680}}, 200, 300);  // 3–6
+        add(circle(550, 200, 0, 2 * M_PI + 0.3), 600, 500);  // 7: another outline
+        const StrokeGroups groups = groupStrokes(drawing(s), timing, GroupOptions{});
+        const int a = groups.chainOf[0], b = groups.chainOf[2], other = groups.chainOf[7];
+        QVERIFY(groups.chains[a].closed && groups.chains[b].closed && groups.chains[other].closed);
+        QVERIFY(groups.passesOf[a] >= 0);
+        QCOMPARE(groups.passesOf[b], groups.passesOf[a]);
+        QCOMPARE(groups.passes[groups.passesOf[a]], (std::vector<int>{a, b}));
+        QVERIFY(groups.passesOf[other] >= 0 && groups.passesOf[other] != groups.passesOf[a]);
+        QCOMPARE(groups.passesOf[groups.chainOf[3]], -1);  // hatching is no outline
+        QCOMPARE(groups.containerOf[groups.chainOf[3]], b);   // inside the last pass drawn
+    }
+
+    void lateDetailsGoBackToTheOutlineLeftEmpty()
+    {
+        // Outline A (x 200–600) drawn alone, then outline B (x 400–800) with its hatching; after a 10 s pause a detail
+        // inside both, nearer B's centre: a part finished at another moment (seed 5.5). A was left empty, waiting for
+        // its details — the detail is A's (the nearest centroid alone, prefer_empty off, names B).
+        TimedStrokes drawn;
+        std::vector<Stroke>& s = drawn.strokes;
+        std::vector<StrokeTiming>& timing = drawn.timing;
+        double& t = drawn.t;
+        auto add = [&](std::vector<Vec2> pts, double duration) { drawn.add(std::move(pts), duration, 300); };
+        auto outline = [&](double cx) {
+            std::vector<Vec2> pts;
+            for (int k = 0; k <= 180; ++k) pts.emplace_back(cx + 200 * std::cos(2.1 * M_PI * k / 180), 600 + 200 * std::sin(2.1 * M_PI * k / 180));
+            add(pts, 800);
+        };
+        outline(400);  // 0: A
+        outline(600);  // 1: B
+        for (int k = 0; k < 4; ++k) add({{560.0 + 20 * k, 520}, {560.0 + 20 * k, 680}}, 200);  // 2–5: B's hatching
+        t += 10000;
+        add({{520, 580}, {540, 600}, {520, 620}}, 200);  // 6: nearer B's centre, inside both
+        const StrokeGraph g = drawing(s);
+        GroupOptions opt;
+        const StrokeGroups groups = groupStrokes(g, timing, opt);
+        QCOMPARE(groups.containerOf[groups.chainOf[2]], groups.chainOf[1]);
+        QCOMPARE(groups.containerOf[groups.chainOf[6]], groups.chainOf[0]);
+        opt.preferEmpty = false;
+        QCOMPARE(groupStrokes(g, timing, opt).containerOf[groups.chainOf[6]], groups.chainOf[1]);
+    }
+
+    void blockFollowsEveryPassOfItsOutline()
+    {
+        // Generated clutter, dev seed 8 at 512 px: with the containment tie at three points of the outline's longest
+        // stroke (the fourth session), a block crossed along its lines by another part's scribble took that stroke's
+        // middle with it, and the rest of the outline kept its label (0.465; nearest scribble 0.244). Tied to three
+        // points of every stroke of every pass of its outline, the block has to take the whole outline or stay.
+        const bench::LabelledCase c = bench::makeCase(bench::Family::Clutter, 512, 8);
+        const double ours = caseAccuracy(c, ScribbleParams::calibrated()), nearest = nearestAccuracy(c);
+        qInfo("clutter 512 px seed 8: ours %.3f, nearest scribble %.3f", ours, nearest);
+        QVERIFY(ours >= 0.75);
+        QVERIFY(ours >= nearest + 0.3);
+    }
+
+    void aScribbleSpeaksForThePartItWasDrawnOver()
+    {
+        // Generated clutter, dev seed 4 at 512 px: one part's scribble runs along the lines of another part's hatching
+        // block; summed over the block its affinity outweighed the block's own part's scribble on its outline, and the
+        // whole part (outline and block, tied together) went to the scribble passing over it (0.775 without
+        // scribble_focus). Scaled by scribble_focus where it crosses another part's inner strokes, it no longer does.
+        const bench::LabelledCase c = bench::makeCase(bench::Family::Clutter, 512, 4);
+        ScribbleParams unfocused = ScribbleParams::calibrated();
+        unfocused.scribbleFocus = 1;
+        const double ours = caseAccuracy(c, ScribbleParams::calibrated()), without = caseAccuracy(c, unfocused);
+        qInfo("clutter 512 px seed 4: ours %.3f, without scribble_focus %.3f, nearest scribble %.3f", ours, without, nearestAccuracy(c));
+        QVERIFY(ours >= 0.99);
+        QVERIFY(without <= 0.85);
     }
 
     void severalScribblesPerLabelBeatTheBaseline()

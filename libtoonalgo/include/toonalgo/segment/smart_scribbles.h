@@ -11,7 +11,9 @@
 //   D_i(l) = 1 − max_{r ∈ R(l)} A(i, r), A = δ'(prox)·δ(dir)·δ(curv_oriented)  (eq. 5.4, 5.5)
 //   δ'(prox) = exp(−prox²/σ_prox²) / σ_prox (locality control, eq. 5.6), A(i, b) = B (background).
 // ScribbleParams::seed() is that energy literally; the default normalises it (see ScribbleParams) and adds
-// containment ties (stroke_groups.h): C_x·[φ_x ≠ φ_outline] from each inner stroke x to the outline it lies in.
+// containment ties (stroke_groups.h): C_x·[φ_x ≠ φ_outline] from each inner stroke x to three points of every stroke of
+// every pass of the outline it lies in, each outline stroke held together by the weight of its ties, and a scribble's
+// affinity on another part's inner strokes × scribbleFocus (manuals/segmentation.md, fifth session).
 #pragma once
 
 #include "toonalgo/core/progress.h"
@@ -84,6 +86,11 @@ struct ScribbleParams {
     double chainGap = 12;      // px: pen chains (stroke_groups.h): a stroke continuing the previous one starts this close
     double closeGap = 20;      // px: a pen chain is closed when its end comes back this close to its first quarter
     double containShare = 0.6; // a chain lies inside an outline when at least this share of its samples do
+    double scribbleFocus = 1;  // a scribble's affinity on the inner strokes of a part other than the one it was drawn
+                               // over (the outline unit most of its segments match best) × this (1: off)
+    bool preferEmpty = true;   // a chain of another session (a part finished later) goes back to an enclosing outline
+                               // left empty in its own session before the nearest other one (stroke_groups.h)
+    double passGap = 10;       // px: an outline drawn on average this close over the previous one is another pass of it
     double sessionJump = 3000; // ms: the shortest pause that starts a new drawing session (and ≥ 6 × the median pause)
     double fallback = 0;       // affinity floor f·σ_g/(σ_g + d) to each label's nearest scribble (d px):
                                // strokes no scribble reaches take the label of the nearest one

@@ -25,6 +25,8 @@ struct GroupOptions {
     double jumpFactor = 6;
     double enclosedShare = 0.6;  // a chain lies inside an outline when at least this share of its samples do
     double innerArea = 0.35;     // a closed chain counts as inner only when its area is below this share of the outline's
+    bool preferEmpty = true;     // a chain of another session goes back to an enclosing outline left empty when there is one
+    double passGap = 8;          // px: an outline whose samples lie on average this close to the previous outline is another pass of it
 };
 
 struct PenChain {
@@ -43,12 +45,17 @@ struct StrokeGroups {
     std::vector<int> chainOf;       // per stroke
     std::vector<int> containerOf;   // per chain: the closed chain it lies inside (−1: none)
     std::vector<double> insideShare;  // per chain: the share of its samples inside that container
+    // Passes of one outline: consecutive outlines (closed chains inside none) of the same session drawn over each
+    // other (mean distance ≤ passGap, areas within a factor 2) — one line drawn over 2–3 times.
+    std::vector<int> passesOf;                 // per chain: index into `passes` (−1: not an outline)
+    std::vector<std::vector<int>> passes;      // chains of each outline, in drawing order
 };
 
 // Container rule: among the closed chains drawn before X that enclose it (and are not themselves X or
 // comparable in size when X is closed), the most recent one in X's own session — a part is drawn
 // outline first, then what lies inside it; when none (a part finished at another moment, seed 5.5)
-// the enclosing outline of another session whose centroid is nearest X's.
+// the enclosing outline of another session whose centroid is nearest X's — preferring (preferEmpty) outlines
+// with no inner chain of their own session, left empty for the details drawn later.
 StrokeGroups groupStrokes(const StrokeGraph& drawing, const std::vector<StrokeTiming>& timing, const GroupOptions& options);
 
 }  // namespace toonalgo
