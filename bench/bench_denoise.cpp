@@ -6,7 +6,10 @@
 //       with fresh noise; flicker and fidelity of the input, the neighbourhood-averaging baseline and ours
 //       at L = 0.25 … 1 (uniform sampling w = 7, and keyframes), plus the registration's end-point error.
 //   bench_denoise families ICON_DIR [--frames F] [--split dev|test|all] [--pictures DIR] [--quick] [--only NAME]
-//                 [--blend uniform|staggered] [--crossing X] [--wavelength PX]
+//                 [--blend uniform|staggered] [--crossing X] [--wavelength PX] [--seed-keys] [--mean-inbetweens X]
+//                 [--pull-smoothing FRAMES] [--pick-offset X] [--seed-base N]
+//       (--pick-offset 0 --seed-base 9001: the fifth session's fresh held-out drawings and noise, used
+//       for no choice; the defaults 0.5 and 1 are the sets sessions 1–4 ran)
 //       issue 15's sequences: drawings with closed outlines, re-sketched roughly (2–3 passes, broken and
 //       merged strokes changing per frame, loops started anywhere), larger motions; every sequence
 //       reported (bench/denoise_families.cpp).
@@ -259,12 +262,16 @@ int main(int argc, char** argv)
         if (a == "--mean-smoothing") fo.windowMean.smoothing = std::atof(argv[i + 1]);
         if (a == "--mean-inbetweens") fo.inbetweenPull = std::atof(argv[i + 1]);
         if (a == "--mean-motion") fo.windowMean.motionScale = std::atof(argv[i + 1]);
+        if (a == "--pull-smoothing") fo.pullSmoothing = std::atof(argv[i + 1]);
+        if (a == "--pick-offset") fo.pickOffset = std::atof(argv[i + 1]);
+        if (a == "--seed-base") fo.seedBase = static_cast<unsigned>(std::atol(argv[i + 1]));
     }
     if (mode == "families" && argc > 2) return runDenoiseFamilies(argv[2], fo);
     if (mode == "quality" && argc > 2) return quality(argv[2], max > 0 ? max : 5, std::max(3, frames));
     if (mode == "speed" && argc > 2) return speed(argv[2]);
     std::fprintf(stderr, "usage: bench_denoise quality ICON_DIR [--max N] [--frames F] | families ICON_DIR [--frames F] [--split dev|test|all]"
                          " [--pictures DIR] [--spiral] [--quick] [--only NAME] [--blend uniform|staggered] [--crossing X] [--wavelength PX]"
-                         " [--seed-keys] [--mean-half H] [--mean-radius X] [--mean-smoothing PX] [--mean-motion PX] [--mean-inbetweens X] | speed ICON_DIR\n");
+                         " [--seed-keys] [--mean-half H] [--mean-radius X] [--mean-smoothing PX] [--mean-motion PX] [--mean-inbetweens X]"
+                         " [--pull-smoothing FRAMES] [--pick-offset X] [--seed-base N] | speed ICON_DIR\n");
     return 2;
 }

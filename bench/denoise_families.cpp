@@ -89,7 +89,7 @@ StrokeGraph withClosedOutlines(const StrokeGraph& g)
     return graphFromStrokes(std::move(strokes), g.canvasWidth, g.canvasHeight, 1e-9);
 }
 
-std::vector<fs::path> familyIcons(const std::string& dir)
+std::vector<fs::path> familyIcons(const std::string& dir, double pickOffset)
 {
     std::vector<fs::path> all;
     for (const auto& e : fs::directory_iterator(dir))
@@ -106,7 +106,8 @@ std::vector<fs::path> familyIcons(const std::string& dir)
         }
     }
     std::vector<fs::path> chosen;  // 12 spread over the alphabet
-    for (int k = 0; k < 12 && !fit.empty(); ++k) chosen.push_back(fit[(k * fit.size()) / 12 + fit.size() / 24]);
+    for (int k = 0; k < 12 && !fit.empty(); ++k)
+        chosen.push_back(fit[std::min(fit.size() - 1, (k * fit.size()) / 12 + static_cast<size_t>(pickOffset * fit.size() / 12))]);
     return chosen;
 }
 
@@ -130,7 +131,8 @@ int runDenoiseFamilies(const std::string& dir, const FamilyOptions& fo)
     oursParams.meanRepresentatives = !fo.seedKeys;
     oursParams.windowMean = fo.windowMean;
     oursParams.inbetweenPull = fo.inbetweenPull;
-    std::vector<fs::path> icons = familyIcons(dir);
+    oursParams.pullSmoothing = fo.pullSmoothing;
+    std::vector<fs::path> icons = familyIcons(dir, fo.pickOffset);
     if (fo.maxIcons > 0 && static_cast<int>(icons.size()) > fo.maxIcons) icons.resize(fo.maxIcons);
     const std::map<std::string, Rigid> motions = {{"turn", {0.6, Vec2(80, 30)}}, {"large", {1.2, Vec2(160, 60)}}};
     const std::vector<double> levels = {0.25, 0.5, 0.75, 1.0};
@@ -142,7 +144,7 @@ int runDenoiseFamilies(const std::string& dir, const FamilyOptions& fo)
     std::map<std::string, std::vector<Measure>> all;
     int index = 0, worstSeq = -1, notMonotonic = 0, notStrict = 0;
     double worstRatio = -1;
-    unsigned seed = 1;
+    unsigned seed = fo.seedBase;
     std::vector<std::vector<StrokeGraph>> worstRows;
     for (const fs::path& icon : icons) {
         const bool dev = index++ % 2 == 0;

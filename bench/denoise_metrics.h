@@ -46,5 +46,10 @@ struct FamilyOptions {
     double inbetweenPull = toonalgo::NoiseParams{}.inbetweenPull;  // --mean-inbetweens X
     bool seedKeys = false;             // --seed-keys: representative frames as they are (NoiseParams::meanRepresentatives = false)
     toonalgo::WindowMeanParams windowMean;  // --mean-half H, --mean-radius X (× σ), --mean-smoothing PX
+    double pullSmoothing = toonalgo::NoiseParams{}.pullSmoothing;  // --pull-smoothing FRAMES
+    // Which drawings and noise: --pick-offset X takes the icon X of the way into each twelfth of the fitting
+    // icons (0.5: the sets of sessions 1–4), --seed-base N the re-sketching seeds (1: those sessions').
+    double pickOffset = 0.5;
+    unsigned seedBase = 1;
 };
 int runDenoiseFamilies(const std::string& iconDir, const FamilyOptions& options);

@@ -107,9 +107,6 @@ int runDenoise(const Argv& argv)
     if (np.window < 1) throw UsageError{"--window must be at least 1"};
     if (a.has("--keys")) np.keys = a.integers("--keys", 0);
     np.inbetween.literal = a.has("--literal");
-    // A level's fill regions hang on its strokes; the window means (issue 15, for sketchy frames) lost
-    // one of bubb2.pli's 10 fills (test_cli, cause not found yet): levels keep the seed's noise-free frames.
-    if (levelMode) np.meanRepresentatives = false, np.inbetweenPull = 0;
     LevelParams lp;
     lp.inbetween = np.inbetween;
     if (a.has("--staggered-levels")) lp.blend.mode = LevelBlend::staggered;

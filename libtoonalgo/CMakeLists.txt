@@ -21,6 +21,7 @@ add_library(toonalgo STATIC
     core/transform.cpp
     core/validate.cpp
     denoise/arap_registration.cpp
+    denoise/inbetween_pull.cpp
     denoise/level_blend.cpp
     denoise/noise_guard.cpp
     denoise/resketch.cpp

@@ -5,6 +5,7 @@
 #include "toonalgo/core/build_nodes.h"
 #include "toonalgo/core/resample.h"
 #include "toonalgo/core/transform.h"
+#include "toonalgo/denoise/inbetween_pull.h"
 #include "toonalgo/denoise/resketch.h"
 #include "toonalgo/denoise/temporal_noise.h"
 #include "toonalgo/io/graph_file.h"
@@ -280,6 +281,43 @@ private Q_SLOTS:
         const StrokeGraph back = deformFrameBack(m, deformFrame(m, frame));
         for (int i = 0; i < frame.strokeCount(); ++i)
             for (int k = 0; k < frame.stroke(i).size(); ++k) QVERIFY((back.stroke(i).points[k] - frame.stroke(i).points[k]).norm() < 1e-6);
+    }
+
+    void pullIsAveragedOverTimeExactly()
+    {
+        // Representative frames 0 and 4, inbetweens 1–3 showing one track, a horizontal line at y = 0,
+        // whose own corrections (the pulled frames) are 3, 0 and 6 px down; frame 2 shows a second track
+        // too (only there). σ = 1 frame: each inbetween's move is the Gaussian mean of the track's
+        // corrections in its interval, the representative frames counting as 0 (inbetween_pull.h).
+        auto line = [](double y, double x0) {
+            Stroke s;
+            s.points = {Vec2(x0, y), Vec2(x0 + 10, y), Vec2(x0 + 20, y)};
+            s.width = {2, 2, 2};
+            return s;
+        };
+        auto frameOf = [&](std::vector<Stroke> strokes) { return graphFromStrokes(std::move(strokes), 100, 100, 1e-9); };
+        const double d[] = {0, 3, 0, 6, 0};
+        std::vector<StrokeGraph> frames, pulled;
+        for (int c = 0; c < 5; ++c) {
+            std::vector<Stroke> f = {line(0, 0)}, q = {line(d[c], 0)};
+            if (c == 2) f.push_back(line(50, 40)), q.push_back(line(54, 40));
+            frames.push_back(frameOf(f));
+            pulled.push_back(frameOf(q));
+        }
+        const std::vector<std::vector<int>> trackOf = {{}, {0}, {0, 1}, {0}, {}};
+        const std::vector<int> interval = {-1, 0, 0, 0, -1};
+        const auto out = pullOverTime(frames, pulled, trackOf, interval, 1.0, 1.0);
+        const double a = std::exp(-0.5), b = std::exp(-2.0), c = std::exp(-4.5);
+        const double expected[] = {0, (3 + 6 * b) / (1 + 2 * a + b + c), (3 * a + 6 * a) / (1 + 2 * a + 2 * b), (6 + 3 * b) / (1 + 2 * a + b + c), 0};
+        for (int k = 0; k < 5; ++k)
+            for (const Vec2& p : out[k].stroke(0).points) QVERIFY2(std::abs(p.y() - expected[k]) < 1e-9, qPrintable(QString::number(p.y())));
+        // The second track is in frame 2 only: its own correction (4 px) and the representative frames'
+        // zeros 2 frames away, the frames between that lack it skipped.
+        for (const Vec2& p : out[2].stroke(1).points) QVERIFY2(std::abs(p.y() - (50 + 4 / (1 + 2 * b))) < 1e-9, qPrintable(QString::number(p.y())));
+        // Half the pull: half the averaged move; x never moves.
+        const auto half = pullOverTime(frames, pulled, trackOf, interval, 0.5, 1.0);
+        QVERIFY(std::abs(half[3].stroke(0).points[1].y() - 0.5 * expected[3]) < 1e-9);
+        QCOMPARE(half[3].stroke(0).points[1].x(), 10.0);
     }
 
     void closedShapeDrawnInPassesThatChangeCount()
@@ -574,9 +612,20 @@ private Q_SLOTS:
         // noise-free frames interpolate representative frames denoised by their window, so L = 1 is nearer
         // the clean drawing than any blend of it with the input. (With the representative frames as
         // drawn, the seed's, it was best halfway: 0.714, 0.655, 0.620, 0.630, 0.668 px.)
-        const double tolerance = 0.01 * uFid.front();
-        for (size_t k = 1; k < uFid.size(); ++k) QVERIFY2(uFid[k] <= uFid[k - 1] + tolerance, qPrintable(text(uFid)));
-        QVERIFY2(uFid.back() < uFid[2], qPrintable(text(uFid)));
+        // Strictly since the fifth session: the inbetweens pulled fully onto their windows, the corrections
+        // averaged over time (inbetween_pull.h), L = 1 is the best level (0.714, 0.590, 0.409, 0.336, 0.312
+        // px), and both its fidelity and its flicker beat the fourth session's default (each frame its own
+        // correction, half the pull).
+        QVERIFY2(monotonic(uFid), qPrintable(text(uFid)));
+        QVERIFY2(uFid.back() < uFid[3], qPrintable(text(uFid)));
+        NoiseParams fourth;
+        fourth.inbetweenPull = 0.5;
+        fourth.pullSmoothing = 0;
+        LevelParams lp4;
+        const auto one4 = reduceNoise(frames, noiseFree(frames, fourth, {}, &lp4.jitter), std::vector<double>(n, 1.0), lp4);
+        const double fid4 = fidelity(one4, clean), flick4 = flicker(one4, trueMotion);
+        qInfo("L = 1: fidelity %.3f (fourth session %.3f), flicker %.3f (%.3f)", uFid.back(), fid4, uFlick.back(), flick4);
+        QVERIFY2(uFid.back() < fid4 && uFlick.back() < flick4, qPrintable(text(uFid)));
         // The ends are the same frames under both blends: the input and the noise-free sequence.
         QCOMPARE(fid.front(), uFid.front());
         QCOMPARE(fid.back(), uFid.back());

@@ -340,15 +340,21 @@ Stroke trackStrokeAt(const StrokeTrack& tr, double t, Vec2 bulge)
     return s;
 }
 
+std::vector<int> shownTracks(const StrokeTracks& tracks, double t)
+{
+    std::vector<int> shown;
+    for (size_t i = 0; i < tracks.tracks.size(); ++i) {
+        const StrokeTrack& tr = tracks.tracks[i];
+        if (t >= tr.shownFrom && (t < tr.shownTo || (tr.shownTo >= 1 && t >= 1)) && tr.start.size() >= 2) shown.push_back(static_cast<int>(i));
+    }
+    return shown;
+}
+
 StrokeGraph trackFrame(const StrokeTracks& tracks, double t, double canvasWidth, double canvasHeight, const std::vector<Vec2>* bulges)
 {
     std::vector<Stroke> strokes;
-    for (size_t i = 0; i < tracks.tracks.size(); ++i) {
-        const StrokeTrack& tr = tracks.tracks[i];
-        const bool shown = t >= tr.shownFrom && (t < tr.shownTo || (tr.shownTo >= 1 && t >= 1));
-        if (!shown || tr.start.size() < 2) continue;
-        strokes.push_back(trackStrokeAt(tr, t, bulges && i < bulges->size() ? (*bulges)[i] : Vec2(Vec2::Zero())));
-    }
+    for (const int i : shownTracks(tracks, t))
+        strokes.push_back(trackStrokeAt(tracks.tracks[i], t, bulges && i < static_cast<int>(bulges->size()) ? (*bulges)[i] : Vec2(Vec2::Zero())));
     return graphFromStrokes(std::move(strokes), canvasWidth, canvasHeight, 1e-9);
 }
 

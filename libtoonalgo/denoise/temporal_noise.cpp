@@ -1,6 +1,7 @@
 // Temporal noise control for sketchy animation (seed chapter 7).
 #include "toonalgo/denoise/temporal_noise.h"
 
+#include "toonalgo/denoise/inbetween_pull.h"
 #include "toonalgo/denoise/window_mean.h"
 
 #include "toonalgo/core/error.h"
@@ -194,6 +195,9 @@ std::vector<StrokeGraph> noiseFree(const std::vector<StrokeGraph>& frames, const
         });
     for (int r : reps) out[r] = keys[r];
     std::vector<double> pairNoise(reps.size(), 0.0);
+    // Per inbetween: its interval and the track each of its strokes shows (for the pull's smoothing over time).
+    std::vector<int> intervalOf(n, -1);
+    std::vector<std::vector<int>> trackOf(n);
     // The composed motion carries every step's registration error; registering the representative
     // frames once more, after it, leaves only one step's.
     auto refinedChain = [&](int ra, int rb) {
@@ -233,6 +237,8 @@ std::vector<StrokeGraph> noiseFree(const std::vector<StrokeGraph>& frames, const
         for (int k = ra + 1; k < rb; ++k) {
             const double tk = std::clamp(t[k - ra - 1], 0.0, 1.0);
             out[k] = alongPath ? trackFrame(pair.tracks, tk, W, H, &bulges) : createInbetween(pair, tk);
+            intervalOf[k] = static_cast<int>(r);
+            if (!pair.literal) trackOf[k] = shownTracks(pair.tracks, tk);
         }
         pairNoise[r] = pair.literal ? 0.0 : pair.tracks.noise;
     });
@@ -244,7 +250,8 @@ std::vector<StrokeGraph> noiseFree(const std::vector<StrokeGraph>& frames, const
     }
     if (meanKeys && p.inbetweenPull > 0 && stepJitter > 0) {
         WindowMeanParams pull = p.windowMean;
-        pull.strength = p.inbetweenPull;
+        // Smoothed over time (inbetween_pull.h): each frame's full correction, then their average per track.
+        pull.strength = p.pullSmoothing > 0 ? 1.0 : p.inbetweenPull;
         // Every inbetween pulled onto the mode of its own window's ink (the input frames around it moved
         // onto it): where the spiral and the timing leave it off the drawing's path, by what the window's
         // sketches agree on; its strokes (the representatives') and their coherence are kept.
@@ -255,7 +262,7 @@ std::vector<StrokeGraph> noiseFree(const std::vector<StrokeGraph>& frames, const
             around.push_back(frames[c]);
             refined[c] = windowMean(out[c], around, stepJitter, pull, false);
         });
-        out = std::move(refined);
+        out = p.pullSmoothing > 0 ? pullOverTime(out, refined, trackOf, intervalOf, p.inbetweenPull, p.pullSmoothing) : std::move(refined);
     }
     reportProgress(progress, 1.0, "noise-free sequence");
     return out;

@@ -1,6 +1,8 @@
 // The representative frames denoised by their window (issue 15). See window_mean.h.
 #include "toonalgo/denoise/window_mean.h"
 
+#include "toonalgo/denoise/inbetween_pull.h"
+
 #include "toonalgo/core/spatial_index.h"
 
 #include <algorithm>
@@ -123,24 +125,7 @@ StrokeGraph windowMean(const StrokeGraph& frame, const std::vector<StrokeGraph>&
         for (int i = 0; i < n; ++i) o.points[i] += p.strength * smooth[i];
         if (endsMeet) o.points.back() = o.points.front() = 0.5 * (o.points.front() + o.points.back());  // an outline stays shut
     }
-    // Strokes that meet keep meeting: each node at the mean of its strokes' moved ends, and the ends on it
-    // (a drawing's joins and its fill regions' outlines stay closed).
-    std::vector<Vec2> sum(out.nodeCount(), Vec2::Zero());
-    std::vector<int> count(out.nodeCount(), 0);
-    for (const Stroke& s : out.strokes())
-        if (!s.points.empty()) {
-            if (s.from >= 0) sum[s.from] += s.points.front(), ++count[s.from];
-            if (s.to >= 0 && !s.closed) sum[s.to] += s.points.back(), ++count[s.to];
-        }
-    for (int k = 0; k < out.nodeCount(); ++k)
-        if (count[k]) out.node(k).pos = sum[k] / count[k];
-    for (int si = 0; si < out.strokeCount(); ++si) {
-        Stroke& s = out.stroke(si);
-        if (s.points.empty()) continue;
-        if (s.from >= 0) s.points.front() = out.node(s.from).pos;
-        if (s.to >= 0 && !s.closed) s.points.back() = out.node(s.to).pos;
-    }
-    out.sortAllEnds();
+    rejoinEnds(out);  // strokes that meet keep meeting (a drawing's joins and its fill regions' outlines stay closed)
     return out;
 }
 

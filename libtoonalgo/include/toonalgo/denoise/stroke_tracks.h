@@ -55,6 +55,9 @@ StrokeTracks buildTracks(const StrokeGraph& first, const StrokeGraph& second, co
 // × t(1 − t) besides; colour, label and closedness from the track.
 Stroke trackStrokeAt(const StrokeTrack& track, double t, Vec2 bulge = Vec2::Zero());
 
+// The tracks shown at t, in the order trackFrame draws them (its stroke s is track shownTracks(…)[s]).
+std::vector<int> shownTracks(const StrokeTracks& tracks, double t);
+
 // The frame at t ∈ [0, 1]: the shown tracks, each along its spiral; with `bulges` (one per track, px),
 // track i moved by t(1 − t)·bulges[i] besides (pathBulges).
 StrokeGraph trackFrame(const StrokeTracks& tracks, double t, double canvasWidth, double canvasHeight,

@@ -70,9 +70,12 @@ struct NoiseParams {
     bool meanRepresentatives = true;
     // With it, every inbetween pulled this share of the way onto the mode of the ink of the input frames
     // around it (windowMean without its own ink): the spiral's and the timing's departures from the
-    // drawing's path corrected, at a price in flicker (1: 0.46× the input's on chisel large, past the
-    // target; 0.5: ≤ 0.39×; manuals/denoising.md). 0: off.
-    double inbetweenPull = 0.5;
+    // drawing's path corrected. Each frame's correction is first averaged over time per track vertex
+    // (pullSmoothing frames, inbetween_pull.h), so the full pull costs no flicker (fifth session, chosen on
+    // the development split: manuals/denoising.md). 0: off; pullSmoothing 0: each frame its own correction
+    // (fourth session: pull 0.5, as a full pull of separate corrections missed flicker ≤ 0.5×).
+    double inbetweenPull = 1;
+    double pullSmoothing = 2;  // frames: σ of the Gaussian over time; the representative frames count as no correction
     WindowMeanParams windowMean;
     RegistrationParams registration;
     InbetweenOptions inbetween;
