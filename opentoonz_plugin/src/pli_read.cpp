@@ -1,5 +1,6 @@
 // .pli reader (see pli.h and ../shared/docs/opentoonz-pli.md; section numbers refer to those notes).
 #include "toonalgo/opentoonz/pli.h"
+#include "pli_chain.h"
 
 #include "toonalgo/core/build_nodes.h"
 #include "toonalgo/core/error.h"
@@ -20,65 +21,6 @@ enum Tag {
     STYLE = 20, INTERSECTION_DATA = 21, IMAGE_BEGIN = 22, THICK_QUADRATIC_CHAIN = 10, THICK_QUADRATIC_LOOP = 23,
     OUTLINE_OPTIONS = 24, PRECISION_SCALE = 25, AUTOCLOSE_TOLERANCE = 26,
 };
-
-struct Quadratic {
-    Vec2 p[3];    // stage units
-    double t[3];  // thickness (half width), stage units
-};
-
-struct ChainTag {
-    std::vector<Quadratic> quads;
-    bool loop = false;
-};
-
-// A frame without fill data gets its regions computed on load, and OpenToonz first moves the control
-// points of every stroke that is no dot onto its region grid (tcomputeregions.cpp: roundStroke, called
-// where the strokes are new for fill and not m_isPoint): each coordinate truncated towards zero to
-// 1/128 unit (REGION_COMPUTING_PRECISION), then a degenerate first or last quadratic (three equal
-// control points) mended from the next control point. A dot: the stroke's box, grown by its thickness
-// (the outline's box), within 2.1 × its first thickness both ways.
-ChainTag onRegionGrid(const ChainTag& c)
-{
-    std::vector<Vec2> p;
-    std::vector<double> t;
-    for (const Quadratic& q : c.quads)
-        for (int j = p.empty() ? 0 : 1; j < 3; ++j) {
-            p.push_back(q.p[j]);
-            t.push_back(q.t[j]);
-        }
-    Vec2 lo = p.front(), hi = p.front();
-    double thickest = 0;
-    for (size_t i = 0; i < p.size(); ++i) {
-        lo = lo.cwiseMin(p[i]);
-        hi = hi.cwiseMax(p[i]);
-        thickest = std::max(thickest, t[i]);
-    }
-    const Vec2 size = hi - lo + Vec2::Constant(2 * thickest);
-    const double dot = 2.1 * t.front();
-    if (size.x() <= dot && size.y() <= dot) return c;
-    constexpr double grid = 128.0;
-    for (Vec2& v : p)
-        for (int a = 0; a < 2; ++a) v[a] = (1.0 / grid) * static_cast<double>(static_cast<std::int32_t>(v[a] * grid));
-    const size_t n = p.size();
-    auto same = [&](size_t i, size_t j) { return p[i] == p[j] && t[i] == t[j]; };
-    if (n > 3) {
-        if (same(0, 1) && same(0, 2)) {
-            p[2] = p[1] = p[3];
-            t[2] = t[1] = t[3];
-        }
-        if (same(n - 1, n - 2) && same(n - 1, n - 3)) {
-            p[n - 2] = p[n - 3] = p[n - 4];
-            t[n - 2] = t[n - 3] = t[n - 4];
-        }
-    }
-    ChainTag out = c;
-    for (size_t qi = 0; qi < out.quads.size(); ++qi)
-        for (int j = 0; j < 3; ++j) {
-            out.quads[qi].p[j] = p[2 * qi + static_cast<size_t>(j)];
-            out.quads[qi].t[j] = t[2 * qi + static_cast<size_t>(j)];
-        }
-    return out;
-}
 
 const char* tagName(unsigned type)
 {
