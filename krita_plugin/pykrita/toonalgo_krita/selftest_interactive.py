@@ -174,12 +174,22 @@ def reload_junctions(job, app, window, doc, docker, result, wait, trace):
     path = doc.fileName()
     result["junctions_file"] = path + "." + job["ink"] + ".toonalgo-junctions.json"
     result["junctions_file_saved"] = os.path.exists(result["junctions_file"])
-    docker.junction_editor.finish()
-    trace(job, "close")  # each step traced: a run hung here twice in nine (2026-12-17), cause not found
-    doc.close()
-    wait(500)
+    docker.junction_editor.finish()  # removes the marker layer and refreshes the projection
+    doc.waitForDone()
+    # Reopened as a copy of the saved file and its junction choices, the first document left open:
+    # Document.close() right after the marker layer's removal hung in Krita 4 times in about 25 runs
+    # (the trace's last step was "close"; 2026-12-17), and reading the file back is what is tested.
+    import shutil
+
+    from .junction_choices import junctions_path
+
+    stem, ext = os.path.splitext(path)
+    copy = stem + "-reopened" + ext
+    shutil.copyfile(path, copy)
+    if result["junctions_file_saved"]:
+        shutil.copyfile(result["junctions_file"], junctions_path(copy, job["ink"]))
     trace(job, "reopen")
-    again = app.openDocument(path)
+    again = app.openDocument(copy)
     trace(job, "view")
     window.addView(again)
     app.setActiveDocument(again)
