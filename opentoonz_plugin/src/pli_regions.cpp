@@ -81,6 +81,20 @@ struct Edge {
     }
 };
 
+// The first of n control points (w = i / (n − 1), increasing) whose w satisfies `past`, n if none: a
+// binary search, as OpenToonz's std::lower_bound / upper_bound over m_parameterValueAtControlPoint.
+template <class Past>
+size_t firstControlPoint(size_t n, Past past)
+{
+    size_t lo = 0, hi = n;
+    while (lo < hi) {
+        const size_t mid = (lo + hi) / 2;
+        if (past(static_cast<double>(mid) / static_cast<double>(n - 1))) hi = mid;
+        else lo = mid + 1;
+    }
+    return lo;
+}
+
 // TStroke::getPoint(w) on a chain of n control points, control point i at w = i / (n − 1)
 // (tstroke.cpp computeParameterInControlPoint, retrieveChunkAndItsParamameter): the quadratic of the
 // first control point at or after w, t linear in w within it.
@@ -89,8 +103,7 @@ Vec2 chainPoint(const std::vector<Vec2>& cp, double w)
     const size_t n = cp.size();
     if (w < 0) return cp.front();
     if (w > 1) return cp.back();
-    size_t at = 0;
-    while (at < n && static_cast<double>(at) / static_cast<double>(n - 1) < w) ++at;  // lower_bound
+    const size_t at = firstControlPoint(n, [&](double wi) { return wi >= w; });  // lower_bound
     size_t c = at + (at & 1);
     c >>= 1;
     c = c ? c - 1 : 0;
@@ -102,9 +115,7 @@ Vec2 chainPoint(const std::vector<Vec2>& cp, double w)
 // TStroke::getControlPointIndexAfterParameter: the first control point whose w exceeds w (n if none).
 int controlPointAfter(size_t n, double w)
 {
-    size_t at = 0;
-    while (at < n && static_cast<double>(at) / static_cast<double>(n - 1) <= w) ++at;  // upper_bound
-    return static_cast<int>(at);
+    return static_cast<int>(firstControlPoint(n, [&](double wi) { return wi > w; }));  // upper_bound
 }
 
 // isValidArea (tcomputeregions.cpp): OpenToonz keeps a traced region when its "quasi area"
