@@ -110,10 +110,11 @@ void redrawLevelFrame(PliFrame& frame, StrokeGraph drawing, const PliLevel& sour
     if (!from && !own.fills.empty()) {
         StrokeGraph trial = drawing;
         best = fillsForRedrawn(own, trial, 4.0);  // computed fills, if any, on the drawing they name
-        // Carried, yet OpenToonz would trace little of the frame's filled area on it (bubb2.pli's frame 2
-        // denoised with the window means: the bubble's style lands on the outer side of its loop and the
-        // loop's own region comes out unfilled): the closed shapes filled from the areas they lie in
-        // instead (no stroke descends within a negative distance, so nothing is carried).
+        // Carried, yet OpenToonz would trace little of the frame's filled area on it: the same area check
+        // the other candidates pass, so a carry that went wrong is never written; the closed shapes are
+        // filled from the areas they lie in instead (no stroke descends within a negative distance, so
+        // nothing is carried). bubb2.pli's frame 2 once came here, its bubble judged reversed
+        // (fillsForRedrawn now takes a stroke's way from its steps; test_pli_fills aRedrawnLoopKeepsItsFillInside).
         if (best.carried && filledAreaWritten(source, trial, best.fills) < 0.5 * ownArea) {
             trial = drawing;
             best = fillsForRedrawn(own, trial, -1.0);

@@ -14,6 +14,7 @@
 #include "toonalgo/inbetween/session.h"
 #include "toonalgo/opentoonz/pli.h"
 #include "toonalgo/opentoonz/pli_fills.h"
+#include "toonalgo/opentoonz/pli_shape_fills.h"
 
 #include <QTest>
 
@@ -441,6 +442,35 @@ private Q_SLOTS:
         for (Vec2& p : apart.stroke(0).points) p += Vec2(40, 0);
         for (Node& n : {std::ref(apart.node(apart.stroke(0).from)), std::ref(apart.node(apart.stroke(0).to))}) n.pos += Vec2(40, 0);
         QCOMPARE(keepContacts(A, apart, sameStrokes(A.drawing)).moved, 0);
+    }
+
+    void aRedrawnLoopKeepsItsFillInside()
+    {
+        // bubb2.pli frame 2: the bubble is one open stroke whose ends lie 5 px apart, closed by OpenToonz's
+        // autoclose. Redrawn with its start running on past its end (as the denoiser's window mean drew
+        // it), both ends lie nearest the source's end: judged by its ends it ran backwards, its branches
+        // were flipped, and the bubble's style landed on the outer side of the loop (a filled area of 0).
+        const PliLevel l = level("bubb2.pli");
+        const PliFrame& A = l.frames[1];
+        const Stroke& bubble = A.drawing.stroke(0);
+        QVERIFY((bubble.points.front() - bubble.points.back()).norm() > 3);  // the case: a loop left open
+        StrokeGraph redrawn = A.drawing;
+        Stroke& s = redrawn.stroke(0);
+        const size_t n = bubble.points.size();
+        s.points.insert(s.points.begin(), bubble.points[n - 3]);
+        s.points.push_back(bubble.points[2]);
+        s.width.insert(s.width.begin(), bubble.width[n - 3]);
+        s.width.push_back(bubble.width[2]);
+        redrawn.node(s.from).pos = s.points.front();
+        redrawn.node(s.to).pos = s.points.back();
+        double keyFilled = 0;
+        for (const PliRegion& r : fillRegions(A)) keyFilled += r.style ? r.area : 0;
+        QVERIFY(keyFilled > 1e5);
+        const RedrawnFills carried = fillsForRedrawn(A, redrawn);
+        QVERIFY2(carried.carried, carried.problem.c_str());
+        double filled = 0;
+        for (const PliRegion& r : regionsWritten(l, redrawn, carried.fills)) filled += r.style ? r.area : 0;
+        QVERIFY2(std::abs(filled - keyFilled) < 0.02 * keyFilled, qPrintable(QString("%1 vs %2").arg(filled).arg(keyFilled)));
     }
 
     void refusesWhereStrokesNoLongerMeet()

@@ -165,9 +165,14 @@ RedrawnFills fillsForRedrawn(const PliFrame& source, StrokeGraph& target, double
             const double mean = sum / static_cast<double>(ts.points.size());
             if (mean <= bestMean) {
                 // Ends stay ends: a redrawn open stroke runs from end to end of the one it follows (either
-                // way, without going back); a loop keeps its start.
+                // way, without going back); a loop keeps its start. The way is the one most of its steps
+                // go, not the ends' order: the ends of a stroke drawn round (bubb2.pli's bubble, its ends
+                // 5 px apart) may each lie nearest the other end of the stroke it follows.
                 if (!ts.closed && fraction.size() >= 2) {
-                    const bool forward = fraction.back() >= fraction.front();
+                    double along = 0;
+                    for (size_t k = 1; k < fraction.size(); ++k)
+                        if (std::abs(fraction[k] - fraction[k - 1]) < 0.5) along += fraction[k] - fraction[k - 1];
+                    const bool forward = along >= 0;
                     fraction.front() = forward ? 0.0 : 1.0;
                     fraction.back() = forward ? 1.0 : 0.0;
                     for (size_t k = 1; k < fraction.size(); ++k)
