@@ -739,6 +739,8 @@ private Q_SLOTS:
         const QString bubb2 = data + "/opentoonz/library/custom_styles/bubb2.pli";
         const auto r = run(cli, {"denoise", bubb2, "-o", dir.path() + "/calm.pli", "--window", "3"});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        // Every frame's own regions are carried: none falls back to fills computed for closed shapes.
+        QVERIFY2(!r.err.contains("could not be carried"), qPrintable(r.err));
         const toonalgo::PliLevel in = toonalgo::readPli(toonalgo::readFile(bubb2.toStdString()));
         const toonalgo::PliLevel calm = toonalgo::readPli(toonalgo::readFile((dir.path() + "/calm.pli").toStdString()));
         QCOMPARE(calm.frames.size(), in.frames.size());
