@@ -2,7 +2,9 @@
 // before anyone sees it.
 #pragma once
 
+#include "toonalgo/core/stroke_graph.h"
 #include "toonalgo/core/types.h"
+#include "toonalgo/opentoonz/pli.h"
 
 #include <vector>
 
@@ -25,5 +27,11 @@ struct ChainTag {
 // control points) mended from the next control point. A dot: the stroke's box, grown by its thickness
 // (the outline's box), within 2.1 × its first thickness both ways.
 ChainTag onRegionGrid(const ChainTag& c);
+
+// Thick quadratics (stage units) → a polyline in camera pixels with a full width per vertex, adaptively
+// (opt.tolerance px of flatness). `vertexW` receives each vertex's stroke parameter w, as OpenToonz's
+// TStroke has it (control point i of a chain of m quads at w = i / 2m, linear in t within a quad). A
+// loop whose ends meet comes back closed; a dot as a 0.01 px segment.
+Stroke flattenChain(const ChainTag& c, const PliReadOptions& opt, std::vector<double>& vertexW);
 
 }  // namespace toonalgo
