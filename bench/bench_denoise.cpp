@@ -7,7 +7,8 @@
 //       at L = 0.25 … 1 (uniform sampling w = 7, and keyframes), plus the registration's end-point error.
 //   bench_denoise families ICON_DIR [--frames F] [--split dev|test|all] [--pictures DIR] [--quick] [--only NAME]
 //                 [--blend uniform|staggered] [--crossing X] [--wavelength PX] [--seed-keys] [--mean-inbetweens X]
-//                 [--pull-smoothing FRAMES] [--pick-offset X] [--seed-base N]
+//                 [--pull-smoothing FRAMES] [--pick-offset X] [--seed-base N] [--icons A,B,…] [--motion turn|large] [--diagnose]
+//       (--icons: those drawings, all as dev data; --diagnose: per frame, where L = 1 is worse than .75)
 //       (--pick-offset 0 --seed-base 9001: the fifth session's fresh held-out drawings and noise, used
 //       for no choice; the defaults 0.5 and 1 are the sets sessions 1–4 ran)
 //       issue 15's sequences: drawings with closed outlines, re-sketched roughly (2–3 passes, broken and
@@ -252,8 +253,16 @@ int main(int argc, char** argv)
         fo.quick = fo.quick || a == "--quick";
         fo.why = fo.why || a == "--why";
         fo.seedKeys = fo.seedKeys || a == "--seed-keys";
+        fo.diagnose = fo.diagnose || a == "--diagnose";
         if (i + 1 >= argc) continue;
         if (a == "--only") fo.only = argv[i + 1];
+        if (a == "--motion") fo.motion = argv[i + 1];
+        if (a == "--icons")
+            for (std::string rest = argv[i + 1]; !rest.empty();) {
+                const size_t comma = rest.find(',');
+                fo.icons.push_back(rest.substr(0, comma));
+                rest = comma == std::string::npos ? "" : rest.substr(comma + 1);
+            }
         if (a == "--blend") fo.blend.mode = std::string(argv[i + 1]) == "staggered" ? LevelBlend::staggered : LevelBlend::uniform;
         if (a == "--crossing") fo.blend.crossing = std::atof(argv[i + 1]);
         if (a == "--wavelength") fo.blend.wavelength = std::atof(argv[i + 1]);
@@ -262,7 +271,10 @@ int main(int argc, char** argv)
         if (a == "--mean-smoothing") fo.windowMean.smoothing = std::atof(argv[i + 1]);
         if (a == "--mean-inbetweens") fo.inbetweenPull = std::atof(argv[i + 1]);
         if (a == "--mean-motion") fo.windowMean.motionScale = std::atof(argv[i + 1]);
+        if (a == "--motion-fit") fo.windowMean.acrossInk = std::string(argv[i + 1]) == "across";
+        if (a == "--along-share") fo.windowMean.alongInkShare = std::atof(argv[i + 1]);
         if (a == "--pull-smoothing") fo.pullSmoothing = std::atof(argv[i + 1]);
+        if (a == "--pull-motion") fo.pullMotionScale = std::atof(argv[i + 1]);
         if (a == "--pick-offset") fo.pickOffset = std::atof(argv[i + 1]);
         if (a == "--seed-base") fo.seedBase = static_cast<unsigned>(std::atol(argv[i + 1]));
     }
@@ -272,6 +284,6 @@ int main(int argc, char** argv)
     std::fprintf(stderr, "usage: bench_denoise quality ICON_DIR [--max N] [--frames F] | families ICON_DIR [--frames F] [--split dev|test|all]"
                          " [--pictures DIR] [--spiral] [--quick] [--only NAME] [--blend uniform|staggered] [--crossing X] [--wavelength PX]"
                          " [--seed-keys] [--mean-half H] [--mean-radius X] [--mean-smoothing PX] [--mean-motion PX] [--mean-inbetweens X]"
-                         " [--pull-smoothing FRAMES] [--pick-offset X] [--seed-base N] | speed ICON_DIR\n");
+                         " [--pull-smoothing FRAMES] [--pick-offset X] [--seed-base N] [--icons A,B] [--motion turn|large] [--diagnose] [--motion-fit across|plain] [--along-share X] [--pull-motion PX] | speed ICON_DIR\n");
     return 2;
 }

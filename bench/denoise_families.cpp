@@ -13,6 +13,7 @@
 
 #include "toonalgo/core/arc_length.h"
 #include "toonalgo/core/build_nodes.h"
+#include "toonalgo/core/resample.h"
 #include "toonalgo/core/spatial_index.h"
 #include "toonalgo/core/transform.h"
 #include "toonalgo/denoise/resketch.h"
@@ -123,6 +124,71 @@ bool monotonic(const std::vector<double>& v, double tolerance = 0)
     return true;
 }
 
+// Mean distance (px) of 1-px samples of `from`'s stroke (all strokes when stroke < 0) to `to`'s ink.
+double directed(const StrokeGraph& from, const StrokeGraph& to, int stroke = -1)
+{
+    const StrokeIndex ink(to);
+    double sum = 0;
+    long n = 0;
+    for (int s = 0; s < from.strokeCount(); ++s)
+        if (stroke < 0 || s == stroke)
+            for (const Vec2& p : resampleSpacing(from.stroke(s), 1.0).points) sum += ink.nearest(p).distance, ++n;
+    return n ? sum / n : 0.0;
+}
+
+std::vector<int> reps(int n, const NoiseParams& p) { return representativeFrames(n, p); }
+
+// Where fidelity at L = 1 is worse than at .75: per frame, both directions of the chamfer (the output's
+// samples to the clean drawing: off the line; the clean drawing's to the output: not covered), and for
+// the frames that lost most, the noise-free strokes farthest from the clean drawing.
+void diagnoseLevels(const std::vector<StrokeGraph>& frames, const std::vector<StrokeGraph>& nf, const std::vector<StrokeGraph>& clean,
+                    const LevelParams& lp, const std::vector<int>& representatives)
+{
+    const int n = static_cast<int>(frames.size());
+    const auto at75 = reduceNoise(frames, nf, std::vector<double>(n, 0.75), lp);
+    const auto at1 = reduceNoise(frames, nf, std::vector<double>(n, 1.0), lp);
+    std::vector<std::pair<double, int>> loss;
+    double offSum[3] = {0, 0, 0}, coverSum[3] = {0, 0, 0};
+    std::printf("    diagnose: frame (r = representative): off-line / uncovered at L = 0, .75, 1 (px)\n");
+    for (int f = 0; f < n; ++f) {
+        const StrokeGraph* seq[3] = {&frames[f], &at75[f], &at1[f]};
+        double off[3], cover[3];
+        for (int k = 0; k < 3; ++k) {
+            off[k] = directed(*seq[k], clean[f]);
+            cover[k] = directed(clean[f], *seq[k]);
+            offSum[k] += off[k] / n;
+            coverSum[k] += cover[k] / n;
+        }
+        const double d = 0.5 * (off[2] + cover[2]) - 0.5 * (off[1] + cover[1]);
+        loss.push_back({d, f});
+        std::printf("      %2d%s %.3f / %.3f  %.3f / %.3f  %.3f / %.3f  (1 − .75: %+.3f)\n", f,
+                    std::binary_search(representatives.begin(), representatives.end(), f) ? "r" : " ", off[0], cover[0], off[1], cover[1], off[2],
+                    cover[2], d);
+    }
+    std::printf("    diagnose: mean off-line / uncovered: input %.3f / %.3f, L = .75 %.3f / %.3f, L = 1 %.3f / %.3f\n", offSum[0], coverSum[0],
+                offSum[1], coverSum[1], offSum[2], coverSum[2]);
+    std::sort(loss.rbegin(), loss.rend());
+    for (int k = 0; k < 3 && k < n; ++k) {
+        const int f = loss[k].second;
+        std::printf("    diagnose: frame %d, noise-free strokes off the line (px, vertices):", f);
+        std::vector<std::pair<double, int>> worst;
+        for (int s = 0; s < nf[f].strokeCount(); ++s) worst.push_back({directed(nf[f], clean[f], s), s});
+        std::sort(worst.rbegin(), worst.rend());
+        for (int j = 0; j < 6 && j < static_cast<int>(worst.size()); ++j) {
+            const Stroke& st = nf[f].stroke(worst[j].second);
+            const Vec2 mid = st.points[st.size() / 2];
+            // Which line of the clean drawing it sketches (the clean stroke nearest its middle) and how long that is.
+            const NearestHit near = StrokeIndex(clean[f]).nearest(mid);
+            std::printf(" s%d %.2f (%d v, %.0f px, on clean stroke %d of %.0f px)", worst[j].second, worst[j].first, st.size(), strokeLength(st),
+                        near.stroke, near.stroke >= 0 ? strokeLength(clean[f].stroke(near.stroke)) : 0.0);
+        }
+        std::printf("\n    diagnose: frame %d, clean strokes uncovered at L = .75 → 1 (px):", f);
+        for (int c = 0; c < clean[f].strokeCount(); ++c)
+            std::printf(" c%d %.2f → %.2f", c, directed(clean[f], at75[f], c), directed(clean[f], at1[f], c));
+        std::printf("\n");
+    }
+}
+
 int runDenoiseFamilies(const std::string& dir, const FamilyOptions& fo)
 {
     const int frameCount = fo.frames;
@@ -132,7 +198,13 @@ int runDenoiseFamilies(const std::string& dir, const FamilyOptions& fo)
     oursParams.windowMean = fo.windowMean;
     oursParams.inbetweenPull = fo.inbetweenPull;
     oursParams.pullSmoothing = fo.pullSmoothing;
+    oursParams.pullMotionScale = fo.pullMotionScale;
     std::vector<fs::path> icons = familyIcons(dir, fo.pickOffset);
+    if (!fo.icons.empty()) {
+        // Named drawings, every one development data (so each is run, with seeds from --seed-base).
+        icons.clear();
+        for (const std::string& name : fo.icons) icons.push_back(fs::path(dir) / (name + ".svg")), icons.push_back({});
+    }
     if (fo.maxIcons > 0 && static_cast<int>(icons.size()) > fo.maxIcons) icons.resize(fo.maxIcons);
     const std::map<std::string, Rigid> motions = {{"turn", {0.6, Vec2(80, 30)}}, {"large", {1.2, Vec2(160, 60)}}};
     const std::vector<double> levels = {0.25, 0.5, 0.75, 1.0};
@@ -148,6 +220,7 @@ int runDenoiseFamilies(const std::string& dir, const FamilyOptions& fo)
     std::vector<std::vector<StrokeGraph>> worstRows;
     for (const fs::path& icon : icons) {
         const bool dev = index++ % 2 == 0;
+        if (icon.empty()) continue;  // --icons: the held-out place beside each named drawing
         if ((fo.split == "dev" && !dev) || (fo.split == "test" && dev)) { seed += 100; continue; }
         if (!fo.only.empty() && icon.stem().string() != fo.only) { seed += 2 * frameCount; continue; }
         StrokeGraph drawing = withClosedOutlines(loadGraph(icon.string()));
@@ -156,6 +229,7 @@ int runDenoiseFamilies(const std::string& dir, const FamilyOptions& fo)
         for (int i = 0; i < drawing.strokeCount(); ++i)
             for (double& w : drawing.stroke(i).width) w = 2.5;
         for (const auto& [name, motion] : motions) {
+            if (!fo.motion.empty() && name != fo.motion) { seed += frameCount; continue; }
             std::vector<StrokeGraph> frames, clean;
             std::vector<double> tau;
             for (int f = 0; f < frameCount; ++f) {
@@ -214,6 +288,7 @@ int runDenoiseFamilies(const std::string& dir, const FamilyOptions& fo)
                                 report.levelUsed[wf], report.pulledVertices[wf], StrokeIndex(clean[wf]).nearest(s.points[wv]).distance);
                 }
             }
+            if (fo.diagnose) diagnoseLevels(frames, nf, clean, lp, reps(frameCount, oursParams));
             Measure o = ours.back();
             std::vector<double> flickers = {in.flicker}, fidelities = {in.fidelity};
             for (const Measure& m : ours) {

@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace toonalgo::bench {
 
@@ -47,9 +48,13 @@ struct FamilyOptions {
     bool seedKeys = false;             // --seed-keys: representative frames as they are (NoiseParams::meanRepresentatives = false)
     toonalgo::WindowMeanParams windowMean;  // --mean-half H, --mean-radius X (× σ), --mean-smoothing PX
     double pullSmoothing = toonalgo::NoiseParams{}.pullSmoothing;  // --pull-smoothing FRAMES
+    double pullMotionScale = toonalgo::NoiseParams{}.pullMotionScale;  // --pull-motion PX
     // Which drawings and noise: --pick-offset X takes the icon X of the way into each twelfth of the fitting
     // icons (0.5: the sets of sessions 1–4), --seed-base N the re-sketching seeds (1: those sessions').
     double pickOffset = 0.5;
     unsigned seedBase = 1;
+    std::vector<std::string> icons;  // --icons A,B,…: these drawings (by file stem) instead of the pick, all reported as dev data
+    std::string motion;              // --motion turn|large: that motion alone ("": both)
+    bool diagnose = false;           // --diagnose: per frame, fidelity at L = .75 and 1 split into its two directions, and the strokes that got worse
 };
 int runDenoiseFamilies(const std::string& iconDir, const FamilyOptions& options);

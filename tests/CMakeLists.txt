@@ -55,6 +55,8 @@ ecm_add_tests(test_hybrid_areas.cpp LINK_LIBRARIES toonalgo_testsupport)  # line
 add_dependencies(test_hybrid_areas toonalgo_cli)
 # Dozens of real commands per case (and a Slurm cluster's queue): longer than QtTest's 5-minute watchdog.
 set_tests_properties(test_batch PROPERTIES TIMEOUT 1800 ENVIRONMENT "QTEST_FUNCTION_TIMEOUT=1800000")
+# The re-sketched sequences of test_denoise take minutes each on a loaded machine (QtTest's default is 300 s).
+set_tests_properties(test_denoise PROPERTIES ENVIRONMENT "QTEST_FUNCTION_TIMEOUT=900000")
 # Junction choices by guide stroke (core and `vectorize --guides`).
 ecm_add_tests(test_junction_guides.cpp LINK_LIBRARIES toonalgo_testsupport)
 add_dependencies(test_junction_guides toonalgo_cli)

@@ -4,6 +4,7 @@
 #include "toonalgo/core/arc_length.h"
 #include "toonalgo/core/build_nodes.h"
 #include "toonalgo/core/resample.h"
+#include "toonalgo/core/spatial_index.h"
 #include "toonalgo/core/transform.h"
 #include "toonalgo/denoise/inbetween_pull.h"
 #include "toonalgo/denoise/resketch.h"
@@ -71,6 +72,27 @@ std::vector<StrokeGraph> slidingBike(int count, double step, unsigned seed)
         frames.push_back(sketch(moved, rng));
     }
     return frames;
+}
+
+// A tabler icon's strokes (file `path`) 10× at `offset`, width 2.5, paths that end where they start made
+// closed outlines (within `tolerance` px, plus `perLength` of the stroke's length).
+std::vector<Stroke> iconStrokes(const std::string& path, const Vec2& offset, double tolerance, double perLength = 0)
+{
+    const StrokeGraph drawing = loadGraph(path);
+    std::vector<Stroke> strokes;
+    for (Stroke st : drawing.strokes()) {
+        if (st.size() > 3 && (st.points.front() - st.points.back()).norm() < tolerance + perLength * strokeLength(st)) {
+            st.points.pop_back();
+            st.width.pop_back();
+            st.time.clear();
+            st.pressure.clear();
+            st.closed = true;
+        }
+        for (Vec2& p : st.points) p = offset + 10.0 * p;
+        for (double& w : st.width) w = 2.5;
+        strokes.push_back(st);
+    }
+    return strokes;
 }
 
 // Flicker: mean chamfer distance between frame i moved by the true motion and frame i + 1 (px).
@@ -281,6 +303,61 @@ private Q_SLOTS:
         const StrokeGraph back = deformFrameBack(m, deformFrame(m, frame));
         for (int i = 0; i < frame.strokeCount(); ++i)
             for (int k = 0; k < frame.stroke(i).size(); ++k) QVERIFY((back.stroke(i).points[k] - frame.stroke(i).points[k]).norm() < 1e-6);
+    }
+
+    void motionSmoothingIsBlindAlongTheInk()
+    {
+        // A 200 px square outline and a field that is a rigid motion (0.02 rad about the square's centre
+        // and (5, 3) px) plus a 3 px error *along* the moved square's edges: +x on the horizontal edges, +y
+        // on the vertical ones (the aperture problem: a registration cannot see motion along a straight line).
+        // Unsmoothed the error leaves the ink on its lines; fit as one similarity per neighbourhood, the
+        // horizontal edges' error becomes part of the vertical edges' translation, across their line. The
+        // fit across the ink (smoothMotionAcrossInk) keeps the ink on its lines; on the rigid field alone
+        // both fits are the rigid motion exactly.
+        const Vec2 centre(200, 200);
+        auto rigid = [&](const Vec2& p) { return Vec2(centre + Eigen::Rotation2Dd(0.02) * (p - centre) + Vec2(5, 3)); };
+        std::vector<Vec2> corners = {Vec2(100, 100), Vec2(300, 100), Vec2(300, 300), Vec2(100, 300)};
+        Stroke square;
+        for (int e = 0; e < 4; ++e)
+            for (int k = 0; k < 40; ++k) square.points.push_back(corners[e] + (k / 40.0) * (corners[(e + 1) % 4] - corners[e]));
+        square.closed = true;
+        square.fillAttributes(2);
+        const StrokeGraph ink = graphFromStrokes({square}, 400, 400, 1e-9);
+        MotionField m = registerFrames(ink, ink);
+        std::fill(m.active.begin(), m.active.end(), 1);
+        MotionField exact = m;
+        for (int j = 0; j < m.rows; ++j)
+            for (int i = 0; i < m.cols; ++i) {
+                const Vec2 p = m.controlPoint(i, j), d = p - centre;
+                // Along the nearest edge, only near the outline and not at its corners (where a registration sees
+                // the motion both ways).
+                const bool horizontal = std::abs(d.y()) > std::abs(d.x());
+                const Vec2 along = Eigen::Rotation2Dd(0.02) * (horizontal ? Vec2(1, 0) : Vec2(0, 1));
+                const double nearOutline =
+                    std::abs(std::max(std::abs(d.x()), std::abs(d.y())) - 100) < 24 && std::min(std::abs(d.x()), std::abs(d.y())) < 70 ? 1 : 0;
+                exact.displacement[j * m.cols + i] = rigid(p) - p;
+                m.displacement[j * m.cols + i] = rigid(p) - p + 3.0 * nearOutline * along;
+            }
+        Stroke moved = square;
+        for (Vec2& p : moved.points) p = rigid(p);
+        const StrokeIndex truth(graphFromStrokes({moved}, 400, 400, 1e-9));
+        // Mean distance of the deformed square's vertices (away from the corners) to the truly moved square.
+        auto across = [&](const MotionField& field) {
+            double sum = 0;
+            int n = 0;
+            for (int k = 0; k < square.size(); ++k)
+                if (k % 40 >= 6 && k % 40 <= 34) sum += truth.nearest(square.points[k] + field.at(square.points[k])).distance, ++n;
+            return sum / n;
+        };
+        const double raw = across(m), plain = across(smoothMotion(m, 96)), fit = across(smoothMotionAcrossInk(m, 96, ink)),
+                     fine = across(smoothMotionAcrossInk(m, 96, ink, 0.01));
+        qInfo("across the ink: unsmoothed %.3f px, similarity fit %.3f px, fit across the ink %.3f px (along share 0.01: %.3f px)", raw, plain, fit,
+              fine);
+        // Measured: 0, 0.226, 0.073 px (0.037 with the along share at 0.01: what leaks is that share).
+        QVERIFY2(raw < 1e-6 && plain > 0.2, qPrintable(QString("%1 %2").arg(raw).arg(plain)));
+        QVERIFY2(fit < 0.4 * plain && fine < fit, qPrintable(QString("%1 %2").arg(fit).arg(fine)));
+        for (const MotionField& f : {smoothMotion(exact, 96), smoothMotionAcrossInk(exact, 96, ink)})
+            for (size_t k = 0; k < f.displacement.size(); ++k) QVERIFY((f.displacement[k] - exact.displacement[k]).norm() < 1e-6);
     }
 
     void pullIsAveragedOverTimeExactly()
@@ -549,20 +626,7 @@ private Q_SLOTS:
         // re-sketched roughly; flicker and fidelity at L = 0, .25, .5, .75, 1, both blends (level_blend.h).
         // Flicker falls monotonically from the input's to the noise-free sequence's, and no level's
         // fidelity is worse than the worse end's.
-        StrokeGraph drawing = loadGraph(std::string(TOONALGO_SAMPLES) + "/tabler/bike.svg");
-        std::vector<Stroke> strokes;
-        for (Stroke st : drawing.strokes()) {
-            if (st.size() > 3 && (st.points.front() - st.points.back()).norm() < 1e-3) {
-                st.points.pop_back();
-                st.width.pop_back();
-                st.time.clear();
-                st.pressure.clear();
-                st.closed = true;
-            }
-            for (Vec2& p : st.points) p = Vec2(40, 40) + 10.0 * p;
-            for (double& w : st.width) w = 2.5;
-            strokes.push_back(st);
-        }
+        const std::vector<Stroke> strokes = iconStrokes(std::string(TOONALGO_SAMPLES) + "/tabler/bike.svg", Vec2(40, 40), 1e-3);
         const Vec2 centre(160, 160);
         auto motion = [&](const Vec2& p, double tau) { return Vec2(centre + Eigen::Rotation2Dd(0.3 * tau) * (p - centre) + Vec2(40 * tau, 15 * tau)); };
         const int n = 15;
@@ -621,6 +685,8 @@ private Q_SLOTS:
         NoiseParams fourth;
         fourth.inbetweenPull = 0.5;
         fourth.pullSmoothing = 0;
+        fourth.pullMotionScale = 96;
+        fourth.windowMean.acrossInk = false;
         LevelParams lp4;
         const auto one4 = reduceNoise(frames, noiseFree(frames, fourth, {}, &lp4.jitter), std::vector<double>(n, 1.0), lp4);
         const double fid4 = fidelity(one4, clean), flick4 = flicker(one4, trueMotion);
@@ -630,6 +696,51 @@ private Q_SLOTS:
         QCOMPARE(fid.front(), uFid.front());
         QCOMPARE(fid.back(), uFid.back());
         QCOMPARE(flick.back(), uFlick.back());
+    }
+
+    void levelsMonotonicOnAnOutlineWithLettersUnderALargeMotion()
+    {
+        // The development drawing of the sixth session's diagnosis (manuals/denoising.md): tabler's
+        // brand-adobe-illustrator (a rounded square of long straight sides, the letters "Ai" inside) 10×,
+        // under the benchmark's large motion (1.2 rad about (180, 180) and (160, 60) px over 30 frames,
+        // eased), its first 22 frames re-sketched roughly. Fidelity at L = .75 and 1 with the default and
+        // with the fifth session's smoothing (every window's motion smoothed as one similarity per 96 px,
+        // the inbetweens' too).
+        const std::vector<Stroke> strokes = iconStrokes(std::string(TOONALGO_TEST_DATA) + "/denoise/brand-adobe-illustrator.svg", Vec2(60, 60), 1e-3, 1e-3);
+        const Vec2 centre(180, 180);
+        auto motion = [&](const Vec2& p, double tau) {
+            const double s = tau * tau * (3 - 2 * tau);
+            return Vec2(centre + Eigen::Rotation2Dd(1.2 * s) * (p - centre) + s * Vec2(160, 60));
+        };
+        const int n = 22;
+        std::vector<StrokeGraph> frames, clean;
+        for (int f = 0; f < n; ++f) {
+            std::vector<Stroke> moved = strokes;
+            for (Stroke& st : moved)
+                for (Vec2& p : st.points) p = motion(p, f / 29.0);
+            clean.push_back(graphFromStrokes(moved, 512, 512, 1e-9));
+            frames.push_back(resketch(clean.back(), roughResketch(7001 + f)));
+        }
+        auto curve = [&](const NoiseParams& np) {
+            LevelParams lp;
+            const std::vector<StrokeGraph> nf = noiseFree(frames, np, {}, &lp.jitter);
+            std::vector<double> fid;
+            for (double L : {0.0, 0.5, 0.75, 1.0}) fid.push_back(fidelity(reduceNoise(frames, nf, std::vector<double>(n, L), lp), clean));
+            return fid;
+        };
+        NoiseParams fifth;
+        fifth.pullMotionScale = 96;
+        fifth.windowMean.acrossInk = false;
+        const std::vector<double> ours = curve(NoiseParams{}), before = curve(fifth);
+        qInfo("fidelity at L = 0, .5, .75, 1: default %.3f %.3f %.3f %.3f, fifth session %.3f %.3f %.3f %.3f", ours[0], ours[1], ours[2], ours[3],
+              before[0], before[1], before[2], before[3]);
+        // Measured: default 0.743, 0.457, 0.421, 0.441 px; fifth session 0.743, 0.482, 0.482, 0.545. Cut at
+        // 22 frames (its last interval ends in the fastest part of the motion) even the default still rises
+        // from .75 to 1, by a third of what it did: L = 1 is 0.10 px nearer the clean drawing.
+        QCOMPARE(ours[0], before[0]);
+        QVERIFY2(ours[3] < before[3] - 0.08, qPrintable(QString("%1 %2").arg(ours[3]).arg(before[3])));
+        QVERIFY2(ours[3] - ours[2] < 0.5 * (before[3] - before[2]), qPrintable(QString("%1 %2").arg(ours[3] - ours[2]).arg(before[3] - before[2])));
+        for (double f : ours) QVERIFY(f <= std::max(ours.front(), ours.back()));
     }
 
     void levelCurves()

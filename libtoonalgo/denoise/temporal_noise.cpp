@@ -176,21 +176,23 @@ std::vector<StrokeGraph> noiseFree(const std::vector<StrokeGraph>& frames, const
     std::vector<StrokeGraph> keys(frames.size());
     for (int r : reps) keys[r] = frames[r];
     // The input frames of c's window (c itself excluded), each moved onto frame c.
-    auto windowAround = [&](int c) {
+    auto windowAround = [&](int c, double motionScale) {
         const int h = std::max(0, p.windowMean.halfWindow);
         std::vector<StrokeGraph> around;
+        // Each composed field smoothed at motionScale (window_mean.h), across the ink of the frame it starts from.
+        auto smoothed = [&](const MotionField& m, const StrokeGraph& from) {
+            return p.windowMean.acrossInk ? smoothMotionAcrossInk(m, motionScale, from, p.windowMean.alongInkShare) : smoothMotion(m, motionScale);
+        };
         for (int k = c - 1; k >= std::max(0, c - h) && haveStep[k]; --k)
-            around.push_back(deformFrame(smoothMotion(composeMotions(std::vector<MotionField>(step.begin() + k, step.begin() + c)), p.windowMean.motionScale),
-                                         frames[k]));
+            around.push_back(deformFrame(smoothed(composeMotions(std::vector<MotionField>(step.begin() + k, step.begin() + c)), frames[k]), frames[k]));
         for (int k = c + 1; k <= std::min(n - 1, c + h) && haveStep[k - 1]; ++k)
-            around.push_back(deformFrameBack(smoothMotion(composeMotions(std::vector<MotionField>(step.begin() + c, step.begin() + k)), p.windowMean.motionScale),
-                                             frames[k]));
+            around.push_back(deformFrameBack(smoothed(composeMotions(std::vector<MotionField>(step.begin() + c, step.begin() + k)), frames[c]), frames[k]));
         return around;
     };
     if (meanKeys && stepJitter > 0)
         parallelFor(static_cast<int>(reps.size()), [&](int ri) {
             const int c = reps[ri];
-            const std::vector<StrokeGraph> around = windowAround(c);
+            const std::vector<StrokeGraph> around = windowAround(c, p.windowMean.motionScale);
             if (!around.empty()) keys[c] = windowMean(frames[c], around, stepJitter, p.windowMean);
         });
     for (int r : reps) out[r] = keys[r];
@@ -258,7 +260,7 @@ std::vector<StrokeGraph> noiseFree(const std::vector<StrokeGraph>& frames, const
         std::vector<StrokeGraph> refined(out);
         parallelFor(n, [&](int c) {
             if (std::binary_search(reps.begin(), reps.end(), c)) return;
-            std::vector<StrokeGraph> around = windowAround(c);
+            std::vector<StrokeGraph> around = windowAround(c, p.pullMotionScale);
             around.push_back(frames[c]);
             refined[c] = windowMean(out[c], around, stepJitter, pull, false);
         });

@@ -173,6 +173,69 @@ MotionField smoothMotion(const MotionField& m, double scale)
     return out;
 }
 
+MotionField smoothMotionAcrossInk(const MotionField& m, double scale, const StrokeGraph& ink, double alongShare)
+{
+    if (scale <= 0 || m.displacement.empty()) return m;
+    const int count = m.cols * m.rows;
+    // Per control point: Σ length · n nᵀ of the ink's segments, shared bilinearly among the four control
+    // points around each segment's middle.
+    std::vector<Eigen::Matrix2d> tensor(count, Eigen::Matrix2d::Zero());
+    std::vector<double> length(count, 0.0);
+    for (const Stroke& s : ink.strokes()) {
+        const int segments = s.closed ? s.size() : s.size() - 1;
+        for (int k = 0; k < segments; ++k) {
+            const Vec2 a = s.points[k], b = s.points[(k + 1) % s.size()], d = b - a;
+            const double len = d.norm();
+            if (len < 1e-9) continue;
+            const Vec2 n(-d.y() / len, d.x() / len);
+            const Vec2 g = (0.5 * (a + b) - m.origin) / m.spacing;
+            const int i0 = static_cast<int>(std::floor(g.x())), j0 = static_cast<int>(std::floor(g.y()));
+            const double fx = g.x() - i0, fy = g.y() - j0;
+            for (int dj = 0; dj < 2; ++dj)
+                for (int di = 0; di < 2; ++di) {
+                    const int i = i0 + di, j = j0 + dj;
+                    if (i < 0 || j < 0 || i >= m.cols || j >= m.rows) continue;
+                    const double w = len * (di ? fx : 1 - fx) * (dj ? fy : 1 - fy);
+                    tensor[j * m.cols + i] += w * n * n.transpose();
+                    length[j * m.cols + i] += w;
+                }
+        }
+    }
+    for (int k = 0; k < count; ++k)
+        // A control point with no ink around carries the registration's extrapolation, not a measure: it
+        // counts as little as a residual along a line.
+        tensor[k] = (length[k] > 1e-9 ? Eigen::Matrix2d(tensor[k] / length[k]) : Eigen::Matrix2d::Zero()) + alongShare * Eigen::Matrix2d::Identity();
+    MotionField out = m;
+    const int reach = static_cast<int>(std::ceil(2 * scale / m.spacing));
+    const bool anyActive = std::find(m.active.begin(), m.active.end(), 1) != m.active.end();
+    for (int j = 0; j < m.rows; ++j)
+        for (int i = 0; i < m.cols; ++i) {
+            // The similarity y ≈ A·(x − c) + t (A = [[p, −q], [q, p]], c this control point) minimising
+            // Σ w (residual)ᵀ T (residual): normal equations in (p, q, tx, ty).
+            Eigen::Matrix4d normal = Eigen::Matrix4d::Zero();
+            Eigen::Vector4d rhs = Eigen::Vector4d::Zero();
+            const Vec2 c = m.controlPoint(i, j);
+            for (int jj = std::max(0, j - reach); jj <= std::min(m.rows - 1, j + reach); ++jj)
+                for (int ii = std::max(0, i - reach); ii <= std::min(m.cols - 1, i + reach); ++ii) {
+                    const int k = jj * m.cols + ii;
+                    if (anyActive && !m.active[k]) continue;
+                    const double d2 = m.spacing * m.spacing * ((ii - i) * (ii - i) + (jj - j) * (jj - j));
+                    const double w = std::exp(-0.5 * d2 / (scale * scale));
+                    const Vec2 x = m.controlPoint(ii, jj) - c, y = m.controlPoint(ii, jj) + m.displacement[k];
+                    Eigen::Matrix<double, 2, 4> J;
+                    J << x.x(), -x.y(), 1, 0, x.y(), x.x(), 0, 1;
+                    const Eigen::Matrix<double, 4, 2> JtT = J.transpose() * tensor[k];
+                    normal += w * JtT * J;
+                    rhs += w * JtT * y;
+                }
+            if (normal(2, 2) + normal(3, 3) <= 1e-9) continue;
+            const Eigen::Vector4d theta = normal.ldlt().solve(rhs);
+            if (!theta.allFinite()) continue;
+            out.displacement[j * m.cols + i] = Vec2(theta(2), theta(3)) - c;
+        }
+    return out;
+}
+
 StrokeGraph deformFrameBack(const MotionField& m, const StrokeGraph& frame)
 {
     auto back = [&](const Vec2& q) {

@@ -76,6 +76,14 @@ struct NoiseParams {
     // (fourth session: pull 0.5, as a full pull of separate corrections missed flicker ≤ 0.5×).
     double inbetweenPull = 1;
     double pullSmoothing = 2;  // frames: σ of the Gaussian over time; the representative frames count as no correction
+    // px: the scale at which the motions carrying the inbetweens' windows onto them are smoothed
+    // (smoothMotion; the representative frames' windows use windowMean.motionScale). 0: as registered —
+    // sixth session, chosen on development data: the pull's corrections are averaged over time anyway
+    // (pullSmoothing), which is what the smoothing's protection against a registration following the
+    // sketches' noise was for, and the smoothing's own error (a similarity of a neighbourhood fit to a
+    // field that is not one) kept the noise-free frames of drawings with long straight outlines above the
+    // level curve's turning point (fidelity rose from L = .75 to 1; manuals/denoising.md).
+    double pullMotionScale = 0;
     WindowMeanParams windowMean;
     RegistrationParams registration;
     InbetweenOptions inbetween;

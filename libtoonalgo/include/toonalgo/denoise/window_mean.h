@@ -31,6 +31,14 @@ struct WindowMeanParams {
     // onto the representative frame: a registration of two sketches follows part of their noise (its
     // cells are smaller than a stroke's offset), which would pull the mean back onto the frame's own noise.
     double motionScale = 96;
+    // The smoothing's similarity fit weighs each control point's residual across the ink's lines there,
+    // not along them (structure tensor of the frame's segments, plus `alongInkShare` of the isotropic
+    // residual): along a straight line a registration cannot see the motion (the aperture problem), and
+    // its error there, harmless unsmoothed (ink moved along its own line), became a rotation error of the
+    // whole neighbourhood once fit as a similarity — the sixth session's diagnosis of the non-monotonic
+    // levels on drawings with long straight outlines (manuals/denoising.md). false: every point alike.
+    bool acrossInk = true;
+    double alongInkShare = 0.05;
     double strength = 1;  // share of the (smoothed) move applied: 1 onto the mode
 };
 
@@ -43,6 +51,11 @@ StrokeGraph windowMean(const StrokeGraph& frame, const std::vector<StrokeGraph>&
 // control points around it (Gaussian weights, σ = scale px, out to 2σ) onto their displaced places: the
 // motion's shape at that scale, without the finer detail (0: the field as it is).
 MotionField smoothMotion(const MotionField& motion, double scale);
+// The same fit weighing each control point's residual by the structure tensor of `ink`'s segments in
+// the cells around it (their unit normals' outer products, by length, normalised, plus alongShare × the
+// identity; control points with no ink there: alongShare × the identity): a similarity that lines the ink up across
+// its lines, blind to the registration's error along them. `ink` is the frame the field starts from.
+MotionField smoothMotionAcrossInk(const MotionField& motion, double scale, const StrokeGraph& ink, double alongShare = 0.05);
 
 // D(M⁻¹, F): every vertex q (and node) moved to the p with p + M(p) = q (fixed point, for the small,
 // smooth motions of a few consecutive frames).
