@@ -242,6 +242,7 @@ int speedMode(const std::string& dir, int threads, const std::vector<int>& sizes
         // process's CPU time (std::clock, all threads) and the median run is reported, with the fastest.
         VectorizeParams params = oursParams;
         params.clustering.threads = threads;
+        params.centerlines.threads = threads;
         std::vector<std::tuple<double, double, VectorizeResult>> runs;
         for (int rep = 0; rep < std::max(1, reps); ++rep) {
             const auto t0 = std::chrono::steady_clock::now();

@@ -13,6 +13,7 @@ add_library(toonalgo STATIC
     core/png_codec.cpp
     core/limits.cpp
     core/polygon.cpp
+    core/point_grid.cpp
     core/point_kdtree.cpp
     core/resample.cpp
     core/smooth.cpp

@@ -2,6 +2,8 @@
 #include "test_support.h"
 
 #include "toonalgo/core/build_nodes.h"
+#include "toonalgo/core/point_grid.h"
+#include "toonalgo/core/point_kdtree.h"
 #include "toonalgo/core/spatial_index.h"
 
 #include <QTest>
@@ -68,6 +70,48 @@ private Q_SLOTS:
         QCOMPARE(hits[1].distance, 4.0);
         QCOMPARE(index.nearest(Vec2(10, 40), 5).stroke, -1);  // nothing within 5 px
         QCOMPARE(index.nearest(Vec2(10, 40)).stroke, 2);
+    }
+
+    // The grid's radius queries give exactly the k-d tree's answers (same points, same squared distances),
+    // for dense points on lines, duplicates, a far outlier, queries outside the points' box and radii
+    // from below a cell to the whole set; and nothing on an empty grid or a zero radius.
+    void pointGridAnswersAsTheKdTree()
+    {
+        std::mt19937 rng(7);
+        std::uniform_real_distribution<double> pos(0, 300), unit(0, 1), rad(0.2, 12);
+        std::vector<Vec2> pts;
+        for (int line = 0; line < 200; ++line) {
+            const Vec2 a(pos(rng), pos(rng)), b(pos(rng), pos(rng));
+            for (int k = 0; k < 100; ++k) pts.push_back(a + unit(rng) * (b - a));
+        }
+        for (int k = 0; k < 50; ++k) pts.emplace_back(10, 10);  // one spot many times
+        pts.emplace_back(1e5, -3e4);
+        const PointKdTree tree(pts);
+        std::vector<std::pair<size_t, double>> a, b;
+        size_t hits = 0;
+        for (double cell : {0.5, 2.0, 7.0}) {
+            const PointGrid grid(pts, cell);
+            QCOMPARE(grid.size(), pts.size());
+            for (int q = 0; q < 3000; ++q) {
+                const Vec2 p(pos(rng) * 1.2 - 30, pos(rng) * 1.2 - 30);
+                const double r = q % 500 == 0 ? 2e5 : rad(rng);
+                tree.within(p, r, a);
+                grid.within(p, r, b);
+                std::sort(a.begin(), a.end());
+                std::sort(b.begin(), b.end());
+                QCOMPARE(b, a);
+                hits += b.size();
+            }
+            grid.within(Vec2(10, 10), 0.0, b);
+            QVERIFY(b.empty());
+        }
+        QVERIFY(hits > 100000);  // the queries did find points
+        const PointGrid none({}, 1.0);
+        none.within(Vec2(0, 0), 5, b);
+        QVERIFY(b.empty());
+        const PointGrid one(std::vector<Vec2>(3, Vec2(4, 4)), 1.0);
+        one.within(Vec2(4.5, 4), 1, b);
+        QCOMPARE(b.size(), size_t(3));
     }
 };
 

@@ -296,6 +296,48 @@ private Q_SLOTS:
         QCOMPARE(QString::number(sr, 'f', 6), QStringLiteral("5990.800000"));
     }
 
+    void clusterGraphHasEveryPairWithinReach()
+    {
+        // The topology's cluster graph (radius queries on a grid of cells) against all pairs: i–j is an
+        // edge exactly when d < max(1, r_i) or d < max(1, r_j), each pair once, on a real page.
+        const PixelCluster c = clusterPixels(grayOf(bridgeAt6px()));
+        const Topology t = extractTopology(c);
+        std::vector<std::pair<int, int>> truth, got(t.clusterEdges);
+        const int n = static_cast<int>(c.points.size());
+        for (int i = 0; i < n; ++i)
+            for (int j = i + 1; j < n; ++j) {
+                const double d2 = (c.points[i] - c.points[j]).squaredNorm(), ri = std::max(1.0, c.radius[i]), rj = std::max(1.0, c.radius[j]);
+                if (d2 < ri * ri || d2 < rj * rj) truth.emplace_back(i, j);
+            }
+        std::sort(got.begin(), got.end());
+        QVERIFY(truth.size() > 3000);
+        QCOMPARE(got.size(), truth.size());
+        QVERIFY(got == truth);
+    }
+
+    void centerlinesTheSameOnEitherThreadCount()
+    {
+        // 4×4 bridges (960 px, 15 000 segment points: two threads split the segments from 8 000): one
+        // thread and two give the same strokes, point for point.
+        cv::Mat page;
+        cv::repeat(grayOf(bridgeAt6px()), 4, 4, page);
+        const PixelCluster c = clusterPixels(page);
+        const Topology t = extractTopology(c);
+        size_t points = 0;
+        for (const TopologySegment& seg : t.segments) points += seg.points.size();
+        QVERIFY(points > 8000);
+        CenterlineParams one, two;
+        one.threads = 1;
+        two.threads = 2;
+        const StrokeGraph a = baseCenterlines(c, t, page.cols, page.rows, one), b = baseCenterlines(c, t, page.cols, page.rows, two);
+        QVERIFY(a.strokeCount() > 16 * 10);
+        QCOMPARE(b.strokeCount(), a.strokeCount());
+        for (int i = 0; i < a.strokeCount(); ++i) {
+            QVERIFY(a.stroke(i).points == b.stroke(i).points);
+            QVERIFY(a.stroke(i).width == b.stroke(i).width);
+        }
+    }
+
     void leavesMeetTheStemWhereTheyTouch()
     {
         // The macro icon at 512 px: two leaves leave the stem tangentially at its foot (256, 448), so the

@@ -3,13 +3,14 @@
 
 #include "toonalgo/core/arc_length.h"
 #include "toonalgo/core/build_nodes.h"
-#include "toonalgo/core/point_kdtree.h"
+#include "toonalgo/core/point_grid.h"
 #include "toonalgo/core/resample.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <queue>
+#include <thread>
 
 namespace toonalgo {
 namespace {
@@ -80,18 +81,15 @@ std::vector<int> shortestPath(const Graph& g, int from, int to, std::vector<int>
     return path;
 }
 
-}  // namespace
-
-StrokeGraph baseCenterlines(const PixelCluster& c, const Topology& t, double w, double h, const CenterlineParams& p)
+// The centerlines of segments [begin, end) of t, in order: each on its own (threads may share the rest).
+std::vector<Stroke> segmentCenterlines(const PixelCluster& c, const Topology& t, const Graph& g, const PointGrid& tree, const CenterlineParams& p, size_t begin, size_t end)
 {
-    const int n = static_cast<int>(c.points.size());
-    const Graph g(n, t.clusterEdges, c.points);
-    const PointKdTree tree(c.points);
     std::vector<Stroke> strokes;
     std::vector<std::pair<size_t, double>> found;
     std::vector<int> pred;
     std::vector<double> dist;
-    for (const TopologySegment& seg : t.segments) {
+    for (size_t segment = begin; segment < end; ++segment) {
+        const TopologySegment& seg = t.segments[segment];
         if (seg.points.size() < 2) continue;
         // Waypoints on the segment force the path along it (the seed's dummy valence-2 nodes): at least its
         // thirds, which separate repeated edges, loops and cycles through two junctions next to each other,
@@ -154,14 +152,13 @@ StrokeGraph baseCenterlines(const PixelCluster& c, const Topology& t, double w, 
                 tangent.normalize();
                 const Vec2 normal(-tangent.y(), tangent.x());
                 const double sigma = std::max(0.5, 0.5 * s.width[i]);
-                tree.within(s.points[i], 3 * sigma, found);
                 Vec2 sum(0, 0);
                 double wsum = 0;
-                for (const auto& [j, d2] : found) {
+                tree.forEachWithin(s.points[i], 3 * sigma, [&](size_t j, double d2) {
                     const double wgt = std::exp(-d2 / (2 * sigma * sigma)) * (c.weight.empty() ? 1 : c.weight[j]);
                     sum += wgt * c.points[j];
                     wsum += wgt;
-                }
+                });
                 if (wsum <= 0) continue;
                 const Vec2 centre = sum / wsum;
                 next[i] = s.points[i] + (centre - s.points[i]).dot(normal) * normal;
@@ -214,6 +211,38 @@ StrokeGraph baseCenterlines(const PixelCluster& c, const Topology& t, double w, 
             }
         strokes.push_back(std::move(s));
     }
+    return strokes;
+}
+
+}  // namespace
+
+StrokeGraph baseCenterlines(const PixelCluster& c, const Topology& t, double w, double h, const CenterlineParams& p)
+{
+    const int n = static_cast<int>(c.points.size());
+    const Graph g(n, t.clusterEdges, c.points);
+    // Cells half the typical smoothing radius (3σ ≈ 3r below): each query scans about twice its disk.
+    std::vector<double> radii(c.radius);
+    if (n) std::nth_element(radii.begin(), radii.begin() + n / 2, radii.end());
+    const PointGrid tree(c.points, n ? 1.5 * std::max(0.5, radii[n / 2]) : 1.0);
+    // The segments split into runs of about equal point counts, one per thread, concatenated in order:
+    // the same strokes whatever the thread count.
+    const size_t segments = t.segments.size();
+    size_t total = 0;
+    for (const TopologySegment& seg : t.segments) total += seg.points.size();
+    const int threads = total < 8000 ? 1 : std::clamp(p.threads, 1, 8);  // a thread costs ~0.1 ms
+    std::vector<size_t> cut = {0};
+    for (size_t k = 0, sum = 0; k < segments && static_cast<int>(cut.size()) < threads; ++k)
+        if ((sum += t.segments[k].points.size()) * threads >= total * cut.size()) cut.push_back(k + 1);
+    cut.push_back(segments);
+    std::vector<std::vector<Stroke>> parts(cut.size() - 1);
+    std::vector<std::thread> pool;
+    for (size_t k = 1; k < parts.size(); ++k)
+        pool.emplace_back([&, k] { parts[k] = segmentCenterlines(c, t, g, tree, p, cut[k], cut[k + 1]); });
+    parts[0] = segmentCenterlines(c, t, g, tree, p, cut[0], cut[1]);
+    for (std::thread& th : pool) th.join();
+    std::vector<Stroke> strokes;
+    for (std::vector<Stroke>& part : parts)
+        for (Stroke& s : part) strokes.push_back(std::move(s));
     return graphFromStrokes(std::move(strokes), w, h, 1e-6);
 }
 

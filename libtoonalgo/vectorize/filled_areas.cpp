@@ -100,6 +100,7 @@ AreaSplit separateAreas(const cv::Mat& gray, const AreaParams& p)
     std::nth_element(ridge.begin(), ridge.begin() + ridge.size() / 2, ridge.end());
     out.lineRadius = ridge[ridge.size() / 2];
     out.coreRadius = std::max(p.minRadius, p.widthRatio * std::min(out.lineRadius, 0.5 * p.widestLine));
+    out.inkDistance = dist;  // until an area is cut out of the lines
     cv::Mat core = dist >= out.coreRadius;
     if (cv::countNonZero(core) == 0) return out;
     // A blot is deeper than its core radius; lines meeting at a small angle (three side by side where a
@@ -115,6 +116,7 @@ AreaSplit separateAreas(const cv::Mat& gray, const AreaParams& p)
         for (int x = 0; x < dist.cols; ++x)
             if (const int l = labels.at<int>(y, x); l && deepest[l] < depth) core.at<uchar>(y, x) = 0;
     if (cv::countNonZero(core) == 0) return out;
+    out.inkDistance.release();
     // The union of the inscribed disks of the core radius: within that distance of a core pixel.
     cv::Mat notCore = 255 - core, reach;
     cv::distanceTransform(notCore, reach, cv::DIST_L2, cv::DIST_MASK_PRECISE);

@@ -1,7 +1,7 @@
 // Topology extraction and loop fixing (seed 4.4.2).
 #include "toonalgo/vectorize/topology.h"
 
-#include "toonalgo/core/point_kdtree.h"
+#include "toonalgo/core/point_grid.h"
 
 #include <boost/pending/disjoint_sets.hpp>
 
@@ -147,7 +147,10 @@ Topology extractTopology(const PixelCluster& c)
     Topology out;
     const int n = static_cast<int>(c.points.size());
     if (n == 0) return out;
-    const PointKdTree tree(c.points);
+    // Cells half the typical query radius: the radius queries below scan about twice their disk.
+    std::vector<double> radii(c.radius);
+    std::nth_element(radii.begin(), radii.begin() + n / 2, radii.end());
+    const PointGrid tree(c.points, 0.5 * std::max(1.0, radii[n / 2]));
     // Cluster graph: each point to its neighbours within the local stroke thickness, symmetric — i–j is
     // an edge when either point's radius reaches the other (the loop-fixing rule below is the same).
     std::vector<Edge> edges;
@@ -155,6 +158,7 @@ Topology extractTopology(const PixelCluster& c)
     for (int i = 0; i < n; ++i) {
         const double ri = std::max(1.0, c.radius[i]);
         tree.within(c.points[i], ri, found);
+        std::sort(found.begin(), found.end());  // by index: the edges' order (it breaks MST ties) is not the cells'
         for (const auto& [jj, d2] : found) {
             const int j = static_cast<int>(jj);
             // Each pair once: from the lower index, or from the higher one when only its radius reaches.
@@ -174,19 +178,24 @@ Topology extractTopology(const PixelCluster& c)
     std::vector<uint64_t> inGlobal;
     for (auto [a, b] : global) inGlobal.push_back(edgeKey(a, b));
     std::sort(inGlobal.begin(), inGlobal.end());
-    std::vector<Edge> extra;
+    std::vector<Edge> extra, le;
+    std::vector<int> local;
+    std::vector<double> lw;
     for (int leaf = 0; leaf < n; ++leaf) {
         if (adj[leaf].size() != 1) continue;
         tree.within(c.points[leaf], 4.0 * std::max(1.0, c.radius[leaf]), found);
-        std::vector<int> local;
+        std::sort(found.begin(), found.end());
+        local.clear();
+        le.clear();
+        lw.clear();
         for (const auto& [j, d2] : found) local.push_back(static_cast<int>(j));
-        std::vector<Edge> le;
-        std::vector<double> lw;
         for (size_t a = 0; a < local.size(); ++a)
             for (size_t b = a + 1; b < local.size(); ++b) {
                 const int i = local[a], j = local[b];
-                const double d = (c.points[i] - c.points[j]).norm();
-                if (d > std::max(1.0, std::max(c.radius[i], c.radius[j]))) continue;
+                const double reach = std::max(1.0, std::max(c.radius[i], c.radius[j])), d2 = (c.points[i] - c.points[j]).squaredNorm();
+                if (d2 > reach * reach * (1 + 1e-9)) continue;  // surely beyond: no square root (most pairs)
+                const double d = std::sqrt(d2);
+                if (d > reach) continue;
                 le.emplace_back(static_cast<int>(a), static_cast<int>(b));
                 lw.push_back(std::binary_search(inGlobal.begin(), inGlobal.end(), edgeKey(i, j)) ? 0.0 : d);
             }

@@ -37,6 +37,12 @@ cv::Mat lineArtOnWhite(const cv::Mat& image)
     return gray;
 }
 
+namespace {
+
+int supersamplingForWidth(double width) { return width < 1.5 ? 4 : width < 3.0 ? 2 : 1; }
+
+}  // namespace
+
 int chooseSupersampling(const cv::Mat& gray)
 {
     cv::Mat ink;
@@ -54,8 +60,7 @@ int chooseSupersampling(const cv::Mat& gray)
             if (d > 0 && d >= dilated.at<float>(y, x)) ridge.push_back(d);
         }
     std::nth_element(ridge.begin(), ridge.begin() + ridge.size() / 2, ridge.end());
-    const double width = 2.0 * ridge[ridge.size() / 2];
-    return width < 1.5 ? 4 : width < 3.0 ? 2 : 1;
+    return supersamplingForWidth(2.0 * ridge[ridge.size() / 2]);
 }
 
 namespace {
@@ -154,7 +159,10 @@ VectorizeResult vectorizeImage(const cv::Mat& gray, const VectorizeParams& p, co
     res.areas = std::move(split.areas);
     lap("areas");
     const cv::Mat& lines = split.lines;
-    res.supersample = p.supersample > 0 ? p.supersample : chooseSupersampling(lines);
+    // With no area cut out, the areas' distance transform is the lines' (the same ink), and its ridge
+    // median the radius chooseSupersampling would find again.
+    const bool sameInk = !split.inkDistance.empty();
+    res.supersample = p.supersample > 0 ? p.supersample : sameInk ? supersamplingForWidth(2.0 * split.lineRadius) : chooseSupersampling(lines);
     cv::Mat work = lines;
     if (res.supersample > 1) {  // bicubic super-sampling for thin strokes (seed 4.5)
         cv::resize(lines, work, cv::Size(), res.supersample, res.supersample, cv::INTER_CUBIC);
@@ -180,7 +188,9 @@ VectorizeResult vectorizeImage(const cv::Mat& gray, const VectorizeParams& p, co
     lap("centerlines");
     // The output's widths from the ink (CenterlineParams::inkWidths); the stages keep the clustering's
     // conservative radius, which sizes the ambiguous regions better (bench_vectorize widths).
-    if (p.centerlines.inkWidths) {
+    if (p.centerlines.inkWidths && sameInk && res.supersample == 1) {
+        res.inkDistance = split.inkDistance;
+    } else if (p.centerlines.inkWidths) {
         cv::Mat ink;
         cv::threshold(work, ink, 127, 255, cv::THRESH_BINARY_INV);
         cv::distanceTransform(ink, res.inkDistance, cv::DIST_L2, cv::DIST_MASK_PRECISE);

@@ -21,6 +21,7 @@ struct CenterlineParams {
     // centre) instead of 2·r of the clustering, whose conservative r counts the outer pixels of the
     // gradient band (≈ 1 px more than the line's half width) — brush widths kept to their profile.
     bool inkWidths = true;
+    int threads = 2;  // the segments are independent: split over this many threads (the same strokes)
 };
 
 // Sets every vertex width of `graph` from `distance` (CV_32F, the distance transform of the ink at

@@ -50,6 +50,9 @@ struct AreaSplit {
     cv::Mat lines;            // CV_8U: `gray` with the areas (and a 1.5 px rim) turned to paper
     double lineRadius = 0;    // px: the typical line radius found
     double coreRadius = 0;    // px: the inscribed radius from which a region is an area (0: none looked for)
+    // CV_32F, px: the precise distance transform of the ink of `lines` (threshold 127), kept when no area
+    // was cut out (`lines` is `gray`) so that the later stages need not compute it again; else empty.
+    cv::Mat inkDistance;
 };
 
 AreaSplit separateAreas(const cv::Mat& gray, const AreaParams& params = {});
