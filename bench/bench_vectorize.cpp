@@ -18,8 +18,9 @@
 //   bench_vectorize widths ICON_DIR [--max N] [--half fit|test|all] [--widths 3,5,8] [--only ICON]
 //       icons with ≥ 2 junctions at 512 px, lines 2–16 px wide: CE, SPE and count error per width
 //       (vectorize_widths.cpp).
-//   bench_vectorize brush - [--max N]
-//       N pressure-varying strokes (tapered ends, swells): CE, tip distance, width error (vectorize_brush.cpp).
+//   bench_vectorize brush - [--max N] [--half fit|test]
+//       N pressure-varying strokes (tapered ends, swells): CE, tip distance, width error (vectorize_brush.cpp);
+//       fit (and all): the strokes parameters were chosen on; test: fresh strokes of another seed.
 // ICON_DIR: @tabler/icons' icons/outline (scripts/fetch-datasets.sh) or samples/tabler.
 #include "toonalgo/core/arc_length.h"
 #include "toonalgo/core/atomic_file.h"
@@ -97,7 +98,7 @@ int selectionMode(const std::string& dir, int max);  // vectorize_selection.cpp
 int widthsMode(const std::string& dir, int max, const std::string& half, const VectorizeParams& ours, const std::vector<double>& widths,
                const std::string& only);  // vectorize_widths.cpp
 int guidesMode(const std::string& dir, int max, const std::string& half, double width, double offsetShare, double jitterPx);  // vectorize_guides.cpp
-int brushMode(int count, const VectorizeParams& ours);  // vectorize_brush.cpp
+int brushMode(int count, const std::string& half, const VectorizeParams& ours);  // vectorize_brush.cpp
 }
 
 namespace {
@@ -302,8 +303,12 @@ int main(int argc, char** argv)
         else if (std::string(argv[i]) == "--collapse-trunks") oursParams.mergedLines.collapseTrunks = std::stoi(argv[i + 1]) != 0;
         else if (std::string(argv[i]) == "--trunk-cone") oursParams.mergedLines.trunkConeDegrees = std::stod(argv[i + 1]);
         else if (std::string(argv[i]) == "--trunk-widths") oursParams.mergedLines.trunkWidths = std::stod(argv[i + 1]);
+        else if (std::string(argv[i]) == "--follow-clusters") oursParams.centerlines.followClusters = std::stoi(argv[i + 1]) != 0;
+        else if (std::string(argv[i]) == "--follow-ridge") oursParams.mergedLines.followRidge = std::stoi(argv[i + 1]) != 0;
         else if (std::string(argv[i]) == "--end-reach") oursParams.mergedLines.endReachWidths = std::stod(argv[i + 1]);
         else if (std::string(argv[i]) == "--smoothing") oursParams.centerlines.smoothingIterations = std::stoi(argv[i + 1]);
+        else if (std::string(argv[i]) == "--junction-smoothing") oursParams.centerlines.junctionSmoothingRadii = std::stod(argv[i + 1]);
+        else if (std::string(argv[i]) == "--smoothing-sigma") oursParams.centerlines.smoothingSigma = std::stod(argv[i + 1]);
         else if (std::string(argv[i]) == "--widths") {  // comma-separated, px
             widths.clear();
             for (size_t at = 0, next; at < std::string(argv[i + 1]).size(); at = next + 1) {
@@ -318,7 +323,7 @@ int main(int argc, char** argv)
         if (mode == "hanzi") return hanziMode(dir, max);
         if (mode == "selection") return selectionMode(dir, max);
         if (mode == "widths") return widthsMode(dir, max, half, oursParams, widths, only);
-        if (mode == "brush") return brushMode(max, oursParams);
+        if (mode == "brush") return brushMode(max, half, oursParams);
         if (mode == "guides") return guidesMode(dir, max, half, guideWidth, guideOffset, guideJitter);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());

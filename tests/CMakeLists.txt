@@ -55,6 +55,7 @@ ecm_add_tests(test_hybrid_areas.cpp LINK_LIBRARIES toonalgo_testsupport)  # line
 add_dependencies(test_hybrid_areas toonalgo_cli)
 # Dozens of real commands per case (and a Slurm cluster's queue): longer than QtTest's 5-minute watchdog.
 set_tests_properties(test_batch PROPERTIES TIMEOUT 1800 ENVIRONMENT "QTEST_FUNCTION_TIMEOUT=1800000")
+ecm_add_tests(test_brush_strokes.cpp LINK_LIBRARIES toonalgo_testsupport)  # thick and tapered ink (issue 16)
 # Junction choices by guide stroke (core and `vectorize --guides`).
 ecm_add_tests(test_junction_guides.cpp LINK_LIBRARIES toonalgo_testsupport)
 add_dependencies(test_junction_guides toonalgo_cli)

@@ -142,7 +142,20 @@ StrokeGraph baseCenterlines(const PixelCluster& c, const Topology& t, double w, 
         }
         if (s.size() < (s.closed ? 3 : 2)) continue;
         s = resampleSpacing(s, p.spacing);
-        // Eq. 4.1/4.2: p ← p + ((c − p)·n) n, c the Gaussian-weighted mean of the cluster pixels (σ = r).
+        // Eq. 4.1/4.2: p ← p + ((c − p)·n) n, c the Gaussian-weighted mean of the cluster pixels, σ = r
+        // within J·r of a junction (where the branches' pixels mix and the reverse drawing reads the
+        // tangents; J = CenterlineParams::junctionSmoothingRadii), s·r (smoothingSigma) from 2J·r on, linearly between.
+        const bool junctionAtStart = !s.closed && std::find(t.junctions.begin(), t.junctions.end(), seg.points.front()) != t.junctions.end();
+        const bool junctionAtEnd = !s.closed && std::find(t.junctions.begin(), t.junctions.end(), seg.points.back()) != t.junctions.end();
+        std::vector<double> sigmaShare(s.size(), p.smoothingSigma);
+        if (p.smoothingSigma < 1 && (junctionAtStart || junctionAtEnd)) {
+            const std::vector<double> arc = cumulativeArcLength(s.points, false);
+            for (int i = 0; i < s.size(); ++i) {
+                const double toJunction = std::min(junctionAtStart ? arc[i] : 1e300, junctionAtEnd ? arc.back() - arc[i] : 1e300);
+                const double r = std::max(0.5, 0.5 * s.width[i]), near = p.junctionSmoothingRadii * r, ramp = std::clamp((toJunction - near) / near, 0.0, 1.0);
+                sigmaShare[i] = 1 + ramp * (p.smoothingSigma - 1);
+            }
+        }
         for (int it = 0; it < p.smoothingIterations; ++it) {
             Polyline next = s.points;
             const int m = s.size();
@@ -153,7 +166,7 @@ StrokeGraph baseCenterlines(const PixelCluster& c, const Topology& t, double w, 
                 if (tangent.norm() < 1e-12) continue;
                 tangent.normalize();
                 const Vec2 normal(-tangent.y(), tangent.x());
-                const double sigma = std::max(0.5, 0.5 * s.width[i]);
+                const double sigma = std::max(0.5, sigmaShare[i] * 0.5 * s.width[i]);
                 tree.within(s.points[i], 3 * sigma, found);
                 Vec2 sum(0, 0);
                 double wsum = 0;
@@ -181,16 +194,28 @@ StrokeGraph baseCenterlines(const PixelCluster& c, const Topology& t, double w, 
                 const double L = cum.back(), probe = std::min(2 * r, L);
                 const Vec2 back = sampleStroke(s, cum, last ? L - probe : probe).point;
                 if ((tip - back).norm() < 1e-9) continue;
-                const Vec2 dir = (tip - back).normalized();
+                Vec2 dir = (tip - back).normalized();
                 const double near = 0.5 * std::max(1.0, 0.5 * r);  // how close a cluster point must be
                 double reach = 0;
                 std::vector<std::pair<double, double>> radiusAt;  // (distance, largest cluster radius there)
+                // The run follows the cluster points: each ½ px step moves across onto their centre, half
+                // the turn kept (a straight run leaves a curved end's ridge by ≈ L²/2R).
+                Polyline run = {tip};
                 for (double step = 0.5; step <= 3 * r; step += 0.5) {
-                    tree.within(tip + step * dir, near, found);
+                    Vec2 q = run.back() + 0.5 * dir;
+                    tree.within(q, near, found);
                     if (found.empty()) break;
                     reach = step;
                     double rr = 0;
-                    for (const auto& f : found) rr = std::max(rr, c.radius[f.first]);
+                    Vec2 centre(0, 0);
+                    for (const auto& f : found) rr = std::max(rr, c.radius[f.first]), centre += c.points[f.first];
+                    centre /= static_cast<double>(found.size());
+                    if (p.followClusters) {
+                        const Vec2 normal(-dir.y(), dir.x());
+                        q += (centre - q).dot(normal) * normal;
+                        dir = (dir + (q - run.back()).normalized()).normalized();
+                    }
+                    run.push_back(q);
                     radiusAt.emplace_back(step, rr);
                 }
                 reach -= near;  // the last ray point seen lies up to `near` beyond the last cluster point
@@ -207,7 +232,8 @@ StrokeGraph baseCenterlines(const PixelCluster& c, const Topology& t, double w, 
                 const int steps = static_cast<int>(std::ceil(reach - 1e-9));  // 1 px apart, the last at `reach`
                 for (int k = 1; k <= steps; ++k) {
                     const double u = std::min<double>(k, reach);
-                    const Vec2 q = tip + u * dir;
+                    const size_t at = std::min(run.size() - 1, static_cast<size_t>(std::ceil(2 * u)));  // run points are ½ px apart
+                    const Vec2 q = run[at - 1] + (2 * u - (at - 1)) * (run[at] - run[at - 1]);
                     if (last) s.points.push_back(q), s.width.push_back(widthAt(u));
                     else s.points.insert(s.points.begin(), q), s.width.insert(s.width.begin(), widthAt(u));
                 }

@@ -85,6 +85,62 @@ std::optional<RayHit> firstCrossing(const StrokeGraph& g, const Vec2& o, const V
     return best;
 }
 
+// How far the ink goes on from q along the unit direction d (px, to 0.05 px; at most `limit`).
+double inkAhead(const Ink& ink, const Vec2& q, const Vec2& d, double limit)
+{
+    double u = 0;
+    while (u < limit && ink.inside(q + (u + 0.25) * d)) u += 0.25;
+    double lo = u, hi = u + 0.25;
+    for (int k = 0; k < 3; ++k) (ink.inside(q + 0.5 * (lo + hi) * d) ? lo : hi) = 0.5 * (lo + hi);
+    return std::min(limit, lo);
+}
+
+// A tip's run over its ink along the ridge (MergedLineParams::followRidge): ½ px steps from `tip`
+// leaving along `out`, each re-centred across the step on the deepest ink within ±1 px, the direction
+// turning at most kMaxTurn a step; it stops where the ink ahead is no deeper than the ink's depth there
+// (the centre of a round cap, the point of a taper: the rule of the straight run below), or after
+// `reach` px. A straight run leaves the ridge of a curved end (a hook, the tail of a brush stroke) by
+// about L²/2R over the L px it runs on.
+template <class Explained>
+Polyline ridgeRun(const Ink& ink, const Vec2& tip, Vec2 out, double reach, const Explained& explained)
+{
+    constexpr double kStep = 0.5, kMaxTurn = 20.0 * kPi / 180.0, kMaxTotalTurn = 135.0 * kPi / 180.0;
+    Polyline run;
+    Vec2 q = tip;
+    const Vec2 start = out;
+    for (double walked = 0; walked < reach;) {
+        const double depth = ink.at(q);
+        if (inkAhead(ink, q, out, depth + kStep + 1.0) <= depth) break;
+        // No run winds round a blob: a hook turns back at most 135°, and the run never comes back
+        // within the ink's depth of where it has been.
+        if (std::acos(std::clamp(start.dot(out), -1.0, 1.0)) > kMaxTotalTurn) break;
+        bool back = false;
+        for (size_t k = 0; k + 4 < run.size() && !back; ++k) back = (run[k] - q).norm() < std::max(kStep, depth);
+        if (back || explained(q, depth)) break;  // nor runs onto ink another centerline already explains
+        const Vec2 c = q + kStep * out, normal(-out.y(), out.x());
+        Vec2 best = c;
+        double deepest = -1;
+        for (double o = -1.0; o <= 1.0 + 1e-9; o += 0.125)
+            if (const double dd = ink.at(c + o * normal); dd > deepest + 1e-6 || (std::abs(dd - deepest) <= 1e-6 && std::abs(o) < (best - c).norm())) deepest = dd, best = c + o * normal;
+        if (!ink.inside(best)) break;
+        Vec2 dir = (out + (best - q).normalized()).normalized();  // half the measured turn: the ridge's sampling noise damped
+        const double turn = std::atan2(out.x() * dir.y() - out.y() * dir.x(), out.dot(dir));
+        if (std::abs(turn) > kMaxTurn) {
+            const double a = std::copysign(kMaxTurn, turn);
+            dir = Vec2(std::cos(a) * out.x() - std::sin(a) * out.y(), std::sin(a) * out.x() + std::cos(a) * out.y());
+        }
+        q = q + kStep * dir;
+        out = dir;
+        run.push_back(q);
+        walked += kStep;
+    }
+    // every other point: 1 px apart, the last where the run stopped
+    Polyline thinned;
+    for (size_t k = 1; k < run.size(); k += 2) thinned.push_back(run[k]);
+    if (!run.empty() && (thinned.empty() || thinned.back() != run.back())) thinned.push_back(run.back());
+    return thinned;
+}
+
 // Free ends whose ink goes on (merged_lines.h). Returns whether anything changed.
 bool joinEndsAlongInk(StrokeGraph& g, const Ink& ink, const MergedLineParams& p)
 {
@@ -111,6 +167,18 @@ bool joinEndsAlongInk(StrokeGraph& g, const Ink& ink, const MergedLineParams& p)
                 inkEnds = hi;
                 break;
             }
+        // Ink that another centerline (or the stroke's own part beyond 2w of the end) runs through
+        // within its depth is explained: no run goes onto it.
+        auto explained = [&](const Vec2& q, double depth) {
+            const double near = std::max(1.0, depth);
+            for (int si = 0; si < n; ++si) {
+                const Stroke& o = g.stroke(si);
+                const int from = si != e.stroke ? 0 : e.last ? 0 : static_cast<int>(2 * w), to = si != e.stroke ? o.size() : e.last ? o.size() - static_cast<int>(2 * w) : o.size();
+                for (int k = std::max(0, from); k < std::min(o.size(), to); ++k)
+                    if ((o.points[k] - q).squaredNorm() < near * near) return true;
+            }
+            return false;
+        };
         double length = 0;
         if (!inkEnds && hit && ink.inside(hit->point)) {
             length = hit->t;
@@ -126,8 +194,13 @@ bool joinEndsAlongInk(StrokeGraph& g, const Ink& ink, const MergedLineParams& p)
             continue;
         }
         Polyline ext;
-        const int steps = std::max(1, static_cast<int>(std::ceil(length)));
-        for (int k = 1; k <= steps; ++k) ext.push_back(k == steps && hit && !inkEnds ? hit->point : Vec2(tip + (length * k / steps) * out));
+        if (inkEnds && p.followRidge) {
+            ext = ridgeRun(ink, tip, out, reach, explained);
+            if (ext.empty() || strokeLength(ext, false) + (ext.front() - tip).norm() <= 1.0) continue;
+        } else {
+            const int steps = std::max(1, static_cast<int>(std::ceil(length)));
+            for (int k = 1; k <= steps; ++k) ext.push_back(k == steps && hit && !inkEnds ? hit->point : Vec2(tip + (length * k / steps) * out));
+        }
         if (e.last) suffix[e.stroke] = ext;
         else prefix[e.stroke] = Polyline(ext.rbegin(), ext.rend());
         changed = true;

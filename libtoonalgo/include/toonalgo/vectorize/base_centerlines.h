@@ -15,8 +15,16 @@ namespace toonalgo {
 
 struct CenterlineParams {
     int smoothingIterations = 3;
+    // σ of eq. 4.1/4.2 in local radii r_i. The seed's σ = r_i (1, kept as a preset) averages the cluster
+    // pixels over 3r: on a curve of radius R the mean sits ≈ σ²/2R inside the ridge, and a hairpin's or a
+    // loop's other arm within 3r pulls the line across the paper. The cluster centres lie on the ridge
+    // to a fraction of a px already: r/4 measures best (bench_vectorize brush CE 5.54 → 1.37 %, widths
+    // fit half CE 1.8–3.9 → 0.5–1.2 % at 2–16 px, SPE no worse at any width).
+    double smoothingSigma = 0.25;
+    double junctionSmoothingRadii = 6;  // the seed's σ = r kept within this many r of a junction
     double spacing = 1.0;  // px between the vertices of the result
     bool extendEnds = true;  // prolong free ends over the clustered pixels the leaf pruning cut off
+    bool followClusters = true;  // ... re-centred on them each ½ px (false: straight along the end's tangent)
     // Widths from the ink's distance transform at each vertex (2·(d − ½), d to the nearest paper pixel
     // centre) instead of 2·r of the clustering, whose conservative r counts the outer pixels of the
     // gradient band (≈ 1 px more than the line's half width) — brush widths kept to their profile.

@@ -20,6 +20,7 @@ namespace toonalgo {
 struct MergedLineParams {
     bool joinEnds = true;           // prolong free ends over the ink (see above)
     double endReachWidths = 12.0;   // how far, in line widths (at 8 the 3 px macro's stem stopped 22 px short of its foot)
+    bool followRidge = true;        // an end that runs on to a tip follows the ink's ridge, not its tangent
     bool collapseTrunks = true;     // tangential meetings (see above)
     double trunkWidths = 12.0;      // longest trunk, in line widths
     double trunkConeDegrees = 35.0; // every other branch within this of the trunk's continuation
