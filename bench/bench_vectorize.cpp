@@ -15,9 +15,11 @@
 //   bench_vectorize selection ICON_DIR [--max N]
 //       Algorithm 1's selection accuracy against continuations labelled from the exact centerlines, and
 //       its misclassification as a function of t (the seed's Fig. 4.13), in vectorize_selection.cpp.
-//   bench_vectorize widths ICON_DIR [--max N] [--half fit|test|all] [--widths 3,5,8] [--only ICON]
+//   bench_vectorize widths ICON_DIR [--max N] [--half fit|test|all] [--widths 3,5,8] [--only ICON,ICON] [--pick-offset K]
 //       icons with ≥ 2 junctions at 512 px, lines 2–16 px wide: CE, SPE and count error per width
-//       (vectorize_widths.cpp).
+//       (vectorize_widths.cpp); --pick-offset K takes the K-th icon after each of the usual picks (fresh drawings);
+//       --arc-tolerance PX flattens the icons' arcs to PX at the drawing's scale (default 0.1 icon units,
+//       2.1 px at 512 px: a circle of radius 2 is a decagon, in the truth and in the ink).
 //   bench_vectorize brush - [--max N]
 //       N pressure-varying strokes (tapered ends, swells): CE, tip distance, width error (vectorize_brush.cpp).
 // ICON_DIR: @tabler/icons' icons/outline (scripts/fetch-datasets.sh) or samples/tabler.
@@ -78,9 +80,13 @@ cv::Mat grayOf(const StrokeGraph& g)
     return gray;
 }
 
+double arcTolerance = 0;  // px of the drawing; 0: the reader's 0.1 icon units (see vectorize_icons.h)
+
 StrokeGraph iconAt(const fs::path& file, double scale, double width)
 {
-    StrokeGraph g = loadGraph(file.string());
+    SvgReadOptions svg;
+    if (arcTolerance > 0) svg.tolerance = arcTolerance / scale;
+    StrokeGraph g = loadGraph(file.string(), svg);
     transformGraph(g, Eigen::Affine2d(Eigen::Scaling(scale)), false);
     g.canvasWidth = g.canvasHeight = 24 * scale;
     for (int i = 0; i < g.strokeCount(); ++i)
@@ -95,7 +101,7 @@ using namespace toonalgo::bench;
 namespace toonalgo {
 int selectionMode(const std::string& dir, int max);  // vectorize_selection.cpp
 int widthsMode(const std::string& dir, int max, const std::string& half, const VectorizeParams& ours, const std::vector<double>& widths,
-               const std::string& only);  // vectorize_widths.cpp
+               const std::string& only, int pickOffset);  // vectorize_widths.cpp
 int guidesMode(const std::string& dir, int max, const std::string& half, double width, double offsetShare, double jitterPx);  // vectorize_guides.cpp
 int brushMode(int count, const VectorizeParams& ours);  // vectorize_brush.cpp
 }
@@ -280,6 +286,7 @@ int main(int argc, char** argv)
     double lineWidth = 4, guideWidth = 6, guideOffset = 0.5, guideJitter = 1.0;
     std::vector<int> sizes = {1024, 2048};
     std::string half = "all", only;
+    int pickOffset = 0;
     std::vector<double> widths = {2, 3, 4, 5, 6, 8, 10, 12, 16};
     for (int i = 3; i + 1 < argc; ++i)
         if (std::string(argv[i]) == "--max") max = std::stoi(argv[i + 1]);
@@ -297,6 +304,12 @@ int main(int argc, char** argv)
         else if (std::string(argv[i]) == "--offset") guideOffset = std::stod(argv[i + 1]);
         else if (std::string(argv[i]) == "--jitter") guideJitter = std::stod(argv[i + 1]);
         else if (std::string(argv[i]) == "--turn-threshold") oursParams.reverse.turnThreshold = std::stod(argv[i + 1]);
+        else if (std::string(argv[i]) == "--drawn-tangents") oursParams.reverse.drawnTangentScale = std::stod(argv[i + 1]);
+        else if (std::string(argv[i]) == "--smoothing-along") oursParams.centerlines.smoothingAlong = std::stod(argv[i + 1]);
+        else if (std::string(argv[i]) == "--curved-prolongation") oursParams.reverse.curvedProlongation = std::stoi(argv[i + 1]) != 0;
+        else if (std::string(argv[i]) == "--smoothing-along-min") oursParams.centerlines.smoothingAlongMin = std::stod(argv[i + 1]);
+        else if (std::string(argv[i]) == "--arc-tolerance") arcTolerance = std::stod(argv[i + 1]);
+        else if (std::string(argv[i]) == "--pick-offset") pickOffset = std::stoi(argv[i + 1]);
         else if (std::string(argv[i]) == "--only") only = argv[i + 1];
         else if (std::string(argv[i]) == "--join-ends") oursParams.mergedLines.joinEnds = std::stoi(argv[i + 1]) != 0;
         else if (std::string(argv[i]) == "--collapse-trunks") oursParams.mergedLines.collapseTrunks = std::stoi(argv[i + 1]) != 0;
@@ -317,7 +330,7 @@ int main(int argc, char** argv)
         if (mode == "speed") return speedMode(dir, threads, sizes, lineWidth, reps);
         if (mode == "hanzi") return hanziMode(dir, max);
         if (mode == "selection") return selectionMode(dir, max);
-        if (mode == "widths") return widthsMode(dir, max, half, oursParams, widths, only);
+        if (mode == "widths") return widthsMode(dir, max, half, oursParams, widths, only, pickOffset);
         if (mode == "brush") return brushMode(max, oursParams);
         if (mode == "guides") return guidesMode(dir, max, half, guideWidth, guideOffset, guideJitter);
     } catch (const std::exception& e) {

@@ -14,6 +14,9 @@ namespace toonalgo::bench {
 // The .svg files of `dir`, at most `max` of them spread evenly over the alphabet.
 std::vector<std::filesystem::path> icons(const std::string& dir, int max);
 
+// How finely iconAt flattens arcs, px of the scaled drawing; 0 keeps the SVG reader's 0.1 px of the
+// 24-unit box (every earlier figure: a radius-2 circle is a decagon).
+extern double arcTolerance;
 // An icon (24-unit box) scaled to `scale` px per unit with every stroke `width` px wide: exact centerlines.
 StrokeGraph iconAt(const std::filesystem::path& file, double scale, double width);
 

@@ -70,6 +70,7 @@ add_library(toonalgo STATIC
     vectorize/junction_guides.cpp
     vectorize/merged_lines.cpp
     vectorize/reverse_drawing.cpp
+    vectorize/junction_assembly.cpp
     vectorize/topology.cpp
     vectorize/vectorize.cpp
 )

@@ -219,6 +219,41 @@ private Q_SLOTS:
         QCOMPARE(knots, 0);
     }
 
+    void cornersKeepTheirCenterline()
+    {
+        // Eq. 4.2's round window (σ = r) averages both arms at a corner and pulls the centerline inwards:
+        // at 12 px lines most of the CE came from within 1.5 widths of corners (bench_vectorize widths,
+        // fit half). A window a third as long along the line (CenterlineParams::smoothingAlong, not the
+        // default: see manuals/vectorization.md) keeps the corner.
+        const double w = 12;
+        const StrokeGraph truth = graphFromStrokes({makeStroke({Vec2(40, 200), Vec2(40, 40), Vec2(200, 40), Vec2(280, 150)}, w)}, 320, 240, 1e-9);
+        const cv::Mat gray = grayOf(truth);
+        const StrokeIndex gt(truth);
+        auto nearCorners = [&](double along, double* mean) {
+            VectorizeParams p;
+            p.centerlines.smoothingAlong = along;
+            const StrokeGraph g = vectorizeImage(gray, p).graph;
+            double worst = 0, sum = 0;
+            int n = 0;
+            for (const Stroke& s : g.strokes())
+                for (const Vec2& q : resampleSpacing(s, 0.5).points)
+                    if ((q - Vec2(40, 40)).norm() < 1.5 * w || (q - Vec2(200, 40)).norm() < 1.5 * w) {
+                        const double d = gt.nearest(q).distance;
+                        worst = std::max(worst, d);
+                        sum += d;
+                        ++n;
+                    }
+            *mean = n ? sum / n : 1e9;
+            return worst;
+        };
+        double meanSeed = 0, meanNow = 0;
+        const double seed = nearCorners(1.0, &meanSeed), now = nearCorners(0.35, &meanNow);
+        qInfo("12 px corners (90°, 54°): farthest from the true centerline %.2f px, mean %.3f px (the seed's round window %.2f, %.3f px)", now, meanNow, seed,
+              meanSeed);
+        QVERIFY2(now < 0.6 * seed, qPrintable(QString("%1 vs %2").arg(now).arg(seed)));
+        QVERIFY2(meanNow < 0.4 * meanSeed, qPrintable(QString("%1 vs %2").arg(meanNow).arg(meanSeed)));
+    }
+
     void aStemTheClusterGraphBreaksKeepsItsCenterline()
     {
         // The macro icon at 512 px with 3 px lines: the stem's topology segment runs over a gap that

@@ -157,8 +157,13 @@ StrokeGraph baseCenterlines(const PixelCluster& c, const Topology& t, double w, 
                 tree.within(s.points[i], 3 * sigma, found);
                 Vec2 sum(0, 0);
                 double wsum = 0;
+                // The window is σ across the line and σ·smoothingAlong along it, at least smoothingAlongMin
+                // px (CenterlineParams).
+                const double sigmaAlong = std::min(sigma, std::max(p.smoothingAlong * sigma, p.smoothingAlongMin));
+                const double alongShrink = sigma * sigma / (sigmaAlong * sigmaAlong) - 1.0;
                 for (const auto& [j, d2] : found) {
-                    const double wgt = std::exp(-d2 / (2 * sigma * sigma)) * (c.weight.empty() ? 1 : c.weight[j]);
+                    const double along = alongShrink > 0 ? (c.points[j] - s.points[i]).dot(tangent) : 0.0;
+                    const double wgt = std::exp(-(d2 + alongShrink * along * along) / (2 * sigma * sigma)) * (c.weight.empty() ? 1 : c.weight[j]);
                     sum += wgt * c.points[j];
                     wsum += wgt;
                 }

@@ -1,5 +1,5 @@
 // Reverse drawing at junctions (seed 4.4.3: ambiguous regions, Hermite candidates, stroke-curvature,
-// Algorithm 1).
+// Algorithm 1); the assembly of the final graph is junction_assembly.cpp.
 #include "toonalgo/vectorize/reverse_drawing.h"
 
 #include "toonalgo/core/arc_length.h"
@@ -68,12 +68,27 @@ int find(std::vector<int>& parent, int i)
     return i;
 }
 
-// Cubic Hermite from p0 (tangent t0) to p1 (tangent t1), tangents normalised and scaled to one third of
-// the distance between the points (4.4.3, "Continuous centerline construction").
-Polyline hermite(const Vec2& p0, const Vec2& t0, const Vec2& p1, const Vec2& t1, int samples)
+// Cubic Hermite from p0 (tangent t0) to p1 (tangent t1), tangents normalised and scaled to `scale` × the
+// distance between the points (4.4.3, "Continuous centerline construction": one third).
+// With `clampAtCrossing`, neither tangent reaches past three times the distance to where the two
+// tangent lines cross ahead of the points (a Bézier control point never past that corner): a candidate
+// between lines that meet near one entry keeps to them instead of bulging out of the ink.
+Polyline hermite(const Vec2& p0, const Vec2& t0, const Vec2& p1, const Vec2& t1, int samples, double scale, bool clampAtCrossing = false)
 {
     const double d = (p1 - p0).norm();
-    const Vec2 m0 = t0 * (d / 3.0), m1 = t1 * (d / 3.0);
+    double l0 = d * scale, l1 = d * scale;
+    if (clampAtCrossing) {  // p0 + a·t0 = p1 − b·t1
+        const double den = t0.x() * t1.y() - t0.y() * t1.x();
+        if (std::abs(den) > 1e-9) {
+            const Vec2 w = p1 - p0;
+            const double a = (w.x() * t1.y() - w.y() * t1.x()) / den, b = (t0.x() * w.y() - t0.y() * w.x()) / den;
+            if (a > 0 && b > 0) {
+                l0 = std::min(l0, 3 * a);
+                l1 = std::min(l1, 3 * b);
+            }
+        }
+    }
+    const Vec2 m0 = t0 * l0, m1 = t1 * l1;
     Polyline out;
     for (int i = 0; i <= samples; ++i) {
         const double s = static_cast<double>(i) / samples, s2 = s * s, s3 = s2 * s;
@@ -252,6 +267,9 @@ ReverseDrawing analyseJunctions(const StrokeGraph& g, const ReverseDrawingParams
                     const double sides = (m - a).norm() * (z - m).norm() * (z - a).norm();
                     const double area2 = std::abs((m - a).x() * (z - a).y() - (m - a).y() * (z - a).x());
                     je.curvature = sides > 1e-12 ? 2 * area2 / sides : 0.0;
+                    // Signed along `inward`: the stroke runs z → m → a into the region; + turns left.
+                    const double cross = (m - z).x() * (a - m).y() - (m - z).y() * (a - m).x();
+                    je.bend = cross < 0 ? -je.curvature : je.curvature;
                 }
                 if (dir.norm() < 1e-9) dir = centre - je.point;
                 je.inward = dir.norm() > 1e-9 ? Vec2(dir.normalized()) : Vec2(1, 0);
@@ -274,7 +292,14 @@ ReverseDrawing analyseJunctions(const StrokeGraph& g, const ReverseDrawingParams
                 cc.a = a;
                 cc.b = b;
                 const double spacing = std::min(p.spacing, std::max(0.25, (eb.point - ea.point).norm() / 4));
-                cc.points = resamplePolyline(hermite(ea.point, ea.inward, eb.point, -eb.inward, 64), spacing);
+                const Polyline seedCurve = resamplePolyline(hermite(ea.point, ea.inward, eb.point, -eb.inward, 64, 1.0 / 3.0), spacing);
+                // The drawn curve is as round as the strokes it joins: between the seed's third (two
+                // straight lines meeting, a corner) and drawnTangentScale (entries on one circle, whose
+                // curvature accounts for the whole turn between their tangents).
+                const double turn = std::acos(std::clamp(ea.inward.dot(eb.inward) * -1.0, -1.0, 1.0));
+                const double curved = turn > 1e-3 ? std::clamp(0.5 * (ea.curvature + eb.curvature) * (eb.point - ea.point).norm() / turn, 0.0, 1.0) : 0.0;
+                const double scale = 1.0 / 3.0 + curved * (p.drawnTangentScale - 1.0 / 3.0);
+                cc.points = scale == 1.0 / 3.0 ? seedCurve : resamplePolyline(hermite(ea.point, ea.inward, eb.point, -eb.inward, 64, scale, true), spacing);
                 const std::vector<double> cum = cumulativeArcLength(cc.points, false);
                 for (double s : cum) {
                     const double f = cum.back() > 0 ? s / cum.back() : 0.0;
@@ -285,9 +310,9 @@ ReverseDrawing analyseJunctions(const StrokeGraph& g, const ReverseDrawingParams
                 // bends near the entries, so α reads about half the turn between the entry tangents: a
                 // right angle scores ≈ 40°. Hence t is calibrated for this α (reverse_drawing.h).
                 const double rr = std::max(1.0, 0.5 * (ea.radius + eb.radius));
-                Polyline ext;
+                Polyline ext;  // α on the seed's curve, whatever the drawn one (t is calibrated on it)
                 ext.push_back(ea.point - rr * ea.inward);
-                ext.insert(ext.end(), cc.points.begin(), cc.points.end());
+                ext.insert(ext.end(), seedCurve.begin(), seedCurve.end());
                 ext.push_back(eb.point - rr * eb.inward);
                 cc.strokeCurvature = maxStrokeCurvature(ext, rr);
                 reg.candidates.push_back(std::move(cc));
@@ -295,270 +320,6 @@ ReverseDrawing analyseJunctions(const StrokeGraph& g, const ReverseDrawingParams
         reg.automatic = reg.chosen = selectCenterlines(reg, p.turnThreshold);
     }
     return rd;
-}
-
-namespace {
-
-struct Piece {
-    Polyline points;
-    std::vector<double> width;
-    std::vector<std::pair<double, Vec2>> splits;  // arc length, point: where a prolonged entry meets it
-};
-
-// Nearest crossing of the ray (o, d) with a polyline, beyond `minT` along the ray.
-std::optional<std::pair<double, double>> rayHit(const Vec2& o, const Vec2& d, const Polyline& pl, double minT)
-{
-    std::optional<std::pair<double, double>> best;  // ray t, arc length along pl
-    double arc = 0;
-    for (size_t i = 0; i + 1 < pl.size(); ++i) {
-        const Vec2 a = pl[i], e = pl[i + 1] - pl[i];
-        const double den = d.x() * e.y() - d.y() * e.x();
-        const double len = e.norm();
-        if (std::abs(den) > 1e-12) {
-            const Vec2 w = a - o;
-            const double t = (w.x() * e.y() - w.y() * e.x()) / den;
-            const double u = (w.x() * d.y() - w.y() * d.x()) / den;
-            if (t > minT && u >= 0 && u <= 1 && (!best || t < best->first)) best = std::make_pair(t, arc + u * len);
-        }
-        arc += len;
-    }
-    return best;
-}
-
-std::pair<double, double> nearestOnPolyline(const Vec2& q, const Polyline& pl)  // distance, arc length
-{
-    double bestD = 1e300, bestS = 0, arc = 0;
-    for (size_t i = 0; i + 1 < pl.size(); ++i) {
-        const Vec2 e = pl[i + 1] - pl[i];
-        const double len2 = e.squaredNorm();
-        const double t = len2 > 0 ? std::clamp((q - pl[i]).dot(e) / len2, 0.0, 1.0) : 0.0;
-        const double dd = (pl[i] + t * e - q).norm();
-        if (dd < bestD) {
-            bestD = dd;
-            bestS = arc + t * std::sqrt(len2);
-        }
-        arc += std::sqrt(len2);
-    }
-    return {bestD, bestS};
-}
-
-Vec2 pointAt(const Polyline& pl, double s)
-{
-    double arc = 0;
-    for (size_t i = 0; i + 1 < pl.size(); ++i) {
-        const double len = (pl[i + 1] - pl[i]).norm();
-        if (arc + len >= s) return pl[i] + (len > 0 ? (s - arc) / len : 0.0) * (pl[i + 1] - pl[i]);
-        arc += len;
-    }
-    return pl.back();
-}
-
-// Splits a piece at its recorded split points into several pieces (widths interpolated).
-std::vector<Piece> splitPiece(const Piece& pc)
-{
-    if (pc.splits.empty()) return {pc};
-    std::vector<std::pair<double, Vec2>> cuts = pc.splits;
-    std::sort(cuts.begin(), cuts.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-    const std::vector<double> cum = cumulativeArcLength(pc.points, false);
-    std::vector<Piece> out(1);
-    size_t k = 0;
-    auto widthAt = [&](size_t i, double s) {
-        const double len = cum[i + 1] - cum[i];
-        const double t = len > 0 ? (s - cum[i]) / len : 0.0;
-        return (1 - t) * pc.width[i] + t * pc.width[i + 1];
-    };
-    for (size_t i = 0; i < pc.points.size(); ++i) {
-        out.back().points.push_back(pc.points[i]);
-        out.back().width.push_back(pc.width[i]);
-        if (i + 1 == pc.points.size()) break;
-        while (k < cuts.size() && cuts[k].first < cum[i + 1]) {
-            const double s = cuts[k].first;
-            if (s > cum[i] + 1e-9) {
-                const double w = widthAt(i, s);
-                out.back().points.push_back(cuts[k].second);
-                out.back().width.push_back(w);
-                out.emplace_back();
-                out.back().points.push_back(cuts[k].second);
-                out.back().width.push_back(w);
-            } else if (out.back().points.size() > 1) {
-                out.emplace_back();
-                out.back().points.push_back(pc.points[i]);
-                out.back().width.push_back(pc.width[i]);
-            }
-            ++k;
-        }
-    }
-    std::vector<Piece> kept;
-    for (Piece& q : out)
-        if (q.points.size() >= 2) kept.push_back(std::move(q));
-    return kept;
-}
-
-}  // namespace
-
-StrokeGraph assembleCenterlines(const ReverseDrawing& rd)
-{
-    const StrokeGraph& g = rd.base;
-    // How much of each stroke end the regions remove.
-    std::vector<double> cutFirst(g.strokeCount(), 0), cutLast(g.strokeCount(), 0);
-    std::vector<bool> dropped(g.strokeCount(), false);
-    for (const AmbiguousRegion& reg : rd.regions) {
-        for (int s : reg.innerStrokes) dropped[s] = true;
-        for (const JunctionEntry& e : reg.entries) (e.end.last ? cutLast : cutFirst)[e.end.stroke] = e.cut;
-    }
-    std::vector<Piece> pieces;
-    std::vector<int> trimmedPiece(g.strokeCount(), -1);
-    std::vector<Stroke> untouched;  // strokes no region touches keep all their attributes
-    for (int s = 0; s < g.strokeCount(); ++s) {
-        if (dropped[s]) continue;
-        const Stroke& st = g.stroke(s);
-        if (cutFirst[s] == 0 && cutLast[s] == 0) {
-            Stroke copy = st;
-            copy.from = copy.to = -1;
-            untouched.push_back(std::move(copy));
-            continue;
-        }
-        // Open the loop at its node, then trim both ends.
-        Stroke open = st;
-        if (open.closed) {
-            open.points.push_back(open.points.front());
-            open.width.push_back(open.width.front());
-            open.closed = false;
-            open.time.clear();
-            open.pressure.clear();
-        }
-        const std::vector<double> cum = cumulativeArcLength(open.points, false);
-        const double L = cum.back(), s0 = cutFirst[s], s1 = L - cutLast[s];
-        if (s1 - s0 < 1e-6) continue;  // a tip branch wholly inside its region
-        Piece pc;
-        const StrokeSample a = sampleStroke(open, cum, s0), b = sampleStroke(open, cum, s1);
-        pc.points.push_back(a.point);
-        pc.width.push_back(a.width);
-        for (size_t i = 0; i < open.points.size(); ++i)
-            if (cum[i] > s0 + 1e-6 && cum[i] < s1 - 1e-6) {
-                pc.points.push_back(open.points[i]);
-                pc.width.push_back(open.width[i]);
-            }
-        pc.points.push_back(b.point);
-        pc.width.push_back(b.width);
-        trimmedPiece[s] = static_cast<int>(pieces.size());
-        pieces.push_back(std::move(pc));
-    }
-    for (const AmbiguousRegion& reg : rd.regions) {
-        std::vector<int> accepted;  // piece indices of the accepted centerlines inside this region
-        for (int ci : reg.chosen.centerlines) {
-            const ContinuousCenterline& cc = reg.candidates.at(ci);
-            accepted.push_back(static_cast<int>(pieces.size()));
-            pieces.push_back({cc.points, cc.width, {}});
-        }
-        // Prolonged entries: linearly until they cross an accepted centerline (Algorithm 1, last loop).
-        // With none accepted, they all meet at the point nearest to their lines (Fig. 4.6a).
-        std::optional<Vec2> meeting;
-        if (accepted.empty() && !reg.chosen.extended.empty()) {
-            Eigen::Matrix2d A = Eigen::Matrix2d::Zero();
-            Eigen::Vector2d bb = Eigen::Vector2d::Zero();
-            for (int ei : reg.chosen.extended) {
-                const JunctionEntry& e = reg.entries.at(ei);
-                const Eigen::Matrix2d P = Eigen::Matrix2d::Identity() - e.inward * e.inward.transpose();
-                A += P;
-                bb += P * e.point;
-            }
-            Vec2 q = reg.centre;
-            if (std::abs(A.determinant()) > 1e-6) q = A.ldlt().solve(bb);
-            // Meet at the base junction instead where straight prolongations cannot say where the strokes
-            // meet: lines that do not pass near one point, near-parallel ones, or a stroke curving so much
-            // that its line leaves it by more than half its radius before the meeting point (a line on a
-            // small circle: the circle's tangents cross outside it).
-            double spreadSq = 0, radius = 0;
-            bool curved = false;
-            for (int ei : reg.chosen.extended) {
-                const JunctionEntry& e = reg.entries.at(ei);
-                const Vec2 off = q - e.point;
-                spreadSq += (off - off.dot(e.inward) * e.inward).squaredNorm();
-                radius += e.radius;
-                curved = curved || 0.5 * e.curvature * off.squaredNorm() > 0.5 * e.radius;
-            }
-            const double k = static_cast<double>(reg.chosen.extended.size());
-            if (curved || (q - reg.centre).norm() > reg.radius || std::sqrt(spreadSq / k) > radius / k) q = reg.centre;
-            meeting = q;
-        }
-        for (int ei : reg.chosen.extended) {
-            const JunctionEntry& e = reg.entries.at(ei);
-            Vec2 end;
-            if (meeting) {
-                end = *meeting;
-            } else {
-                double bestT = 1e300;
-                int hitPiece = -1;
-                double hitArc = 0;
-                for (int pi : accepted) {
-                    const auto hit = rayHit(e.point, e.inward, pieces[pi].points, 1e-6);
-                    if (hit && hit->first < bestT && hit->first < 3 * reg.radius + 2 * e.radius) {
-                        bestT = hit->first;
-                        hitPiece = pi;
-                        hitArc = hit->second;
-                    }
-                }
-                if (hitPiece < 0) {  // a ray grazing an accepted centerline (a line tangent to a circle) meets it where it passes closest
-                    double bestGap = e.radius;
-                    for (int pi : accepted) {
-                        const Polyline& pl = pieces[pi].points;
-                        double arc = 0;
-                        for (size_t i = 0; i < pl.size(); ++i) {
-                            if (i) arc += (pl[i] - pl[i - 1]).norm();
-                            const Vec2 off = pl[i] - e.point;
-                            const double along = off.dot(e.inward), gap = std::abs(off.x() * e.inward.y() - off.y() * e.inward.x());
-                            if (along > 0 && along < 3 * reg.radius + 2 * e.radius && gap < bestGap) {
-                                bestGap = gap;
-                                hitPiece = pi;
-                                hitArc = arc;
-                            }
-                        }
-                    }
-                }
-                if (hitPiece < 0) {  // the ray misses: join the nearest accepted centerline
-                    double bestD = 1e300;
-                    for (int pi : accepted) {
-                        const auto [dd, arc] = nearestOnPolyline(e.point, pieces[pi].points);
-                        if (dd < bestD) {
-                            bestD = dd;
-                            hitPiece = pi;
-                            hitArc = arc;
-                        }
-                    }
-                }
-                end = pointAt(pieces[hitPiece].points, hitArc);
-                const double L = strokeLength(pieces[hitPiece].points, false);
-                if (hitArc > 1e-6 && hitArc < L - 1e-6) pieces[hitPiece].splits.emplace_back(hitArc, end);
-            }
-            Piece ext;
-            ext.points = {e.point, end};
-            ext.width = {2 * e.radius, 2 * e.radius};
-            if ((end - e.point).norm() < 1e-6) continue;
-            accepted.push_back(static_cast<int>(pieces.size()));
-            pieces.push_back(std::move(ext));
-        }
-    }
-    std::vector<Stroke> strokes = std::move(untouched);
-    for (const Piece& pc : pieces)
-        for (Piece& q : splitPiece(pc)) {
-            Stroke s;
-            s.points = std::move(q.points);
-            s.width = std::move(q.width);
-            strokes.push_back(std::move(s));
-        }
-    StrokeGraph out = graphFromStrokes(std::move(strokes), g.canvasWidth, g.canvasHeight, 1e-4);
-    // Join trimmed base centerlines and their accepted candidates into continuous strokes.
-    for (int v = 0; v < out.nodeCount();) {
-        const Node& nd = out.node(v);
-        if (nd.valence() == 2 && nd.ends[0].stroke != nd.ends[1].stroke && !nd.salient) {
-            mergeAtNode(out, v);  // removes node v: the next node now has index v
-            continue;
-        }
-        ++v;
-    }
-    out.removeIsolatedNodes();
-    return out;
 }
 
 }  // namespace toonalgo

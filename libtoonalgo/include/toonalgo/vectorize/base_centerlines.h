@@ -15,6 +15,10 @@ namespace toonalgo {
 
 struct CenterlineParams {
     int smoothingIterations = 3;
+    // The Gaussian window of eq. 4.2 along the line, as a share of σ = r_i (across it stays σ). 1 is the
+    // seed's round window, which at a corner averages both arms and pulls the centerline off it.
+    double smoothingAlong = 1.0;
+    double smoothingAlongMin = 0.0;  // px
     double spacing = 1.0;  // px between the vertices of the result
     bool extendEnds = true;  // prolong free ends over the clustered pixels the leaf pruning cut off
     // Widths from the ink's distance transform at each vertex (2·(d − ½), d to the nearest paper pixel

@@ -25,6 +25,17 @@ struct ReverseDrawingParams {
     double growStep = 0.25;       // px added to the region's radius per growth step
     double maxGrowth = 6.0;       // the region's radius stays below this × the largest stroke radius there
     double spacing = 1.0;         // px between the vertices of the continuous centerlines
+    // The shape of the centerline drawn for an accepted candidate: Hermite tangents of up to this × the
+    // distance between its entries, as round as the strokes it joins (the seed's third where two
+    // straight lines meet, this where the entries' curvature accounts for the whole turn), never past
+    // the crossing of the entry tangents. The seed's 1/3 (default) keeps a candidate near its chord; 1
+    // follows a circular arc. 1 won on the bench's decagon "circles" (fit 8 px SPE 24.3 → 23.4 %) and
+    // lost on true circles (14.5 → 16.2 %, `--arc-tolerance 0.1`): a preset, not the default.
+    double drawnTangentScale = 1.0 / 3.0;
+    // Entries Algorithm 1 prolongs follow the circle of their curvature (the higher-order extrapolation
+    // of the seed's Fig. 4.21c) instead of their tangent. Off (the seed's linear prolongation): a
+    // decagon's straight edge gives it nothing to follow, and on macro it cost 37 → 64 % at 5 px.
+    bool curvedProlongation = false;
 };
 
 // Where a base centerline enters an ambiguous region.
@@ -35,6 +46,7 @@ struct JunctionEntry {
     double radius = 0;          // local stroke radius r at the point (px; half the width)
     double cut = 0;             // arc length of the base centerline removed inside the region (px)
     double curvature = 0;       // of the base centerline over the 4r outside the region (1/px, unsigned)
+    double bend = 0;            // the same, signed: > 0 where the centerline turns left going inwards
     bool tip = false;           // the whole branch lies inside the region: the entry is its endpoint
 };
 
