@@ -167,8 +167,13 @@ std::vector<Stroke> segmentCenterlines(const PixelCluster& c, const Topology& t,
                 const double sigma = std::max(0.5, sigmaShare[i] * 0.5 * s.width[i]);
                 Vec2 sum(0, 0);
                 double wsum = 0;
+                // The window is σ across the line and σ·smoothingAlong along it, at least smoothingAlongMin
+                // px (CenterlineParams).
+                const double sigmaAlong = std::min(sigma, std::max(p.smoothingAlong * sigma, p.smoothingAlongMin));
+                const double alongShrink = sigma * sigma / (sigmaAlong * sigmaAlong) - 1.0;
                 tree.forEachWithin(s.points[i], 3 * sigma, [&](size_t j, double d2) {
-                    const double wgt = std::exp(-d2 / (2 * sigma * sigma)) * (c.weight.empty() ? 1 : c.weight[j]);
+                    const double along = alongShrink > 0 ? (c.points[j] - s.points[i]).dot(tangent) : 0.0;
+                    const double wgt = std::exp(-(d2 + alongShrink * along * along) / (2 * sigma * sigma)) * (c.weight.empty() ? 1 : c.weight[j]);
                     sum += wgt * c.points[j];
                     wsum += wgt;
                 });

@@ -22,6 +22,10 @@ struct CenterlineParams {
     // fit half CE 1.8–3.9 → 0.5–1.2 % at 2–16 px, SPE no worse at any width).
     double smoothingSigma = 0.25;
     double junctionSmoothingRadii = 6;  // the seed's σ = r kept within this many r of a junction
+    // The Gaussian window of eq. 4.2 along the line, as a share of σ = r_i (across it stays σ). 1 is the
+    // seed's round window, which at a corner averages both arms and pulls the centerline off it.
+    double smoothingAlong = 1.0;
+    double smoothingAlongMin = 0.0;  // px
     double spacing = 1.0;  // px between the vertices of the result
     bool extendEnds = true;  // prolong free ends over the clustered pixels the leaf pruning cut off
     bool followClusters = true;  // ... re-centred on them each ½ px (false: straight along the end's tangent)
