@@ -224,13 +224,14 @@ private Q_SLOTS:
         // Eq. 4.2's round window (σ = r) averages both arms at a corner and pulls the centerline inwards:
         // at 12 px lines most of the CE came from within 1.5 widths of corners (bench_vectorize widths,
         // fit half). A window a third as long along the line (CenterlineParams::smoothingAlong, not the
-        // default: see manuals/vectorization.md) keeps the corner.
+        // default: see manuals/vectorization.md) keeps the corner; so does the default σ = r/4 (brush ink).
         const double w = 12;
         const StrokeGraph truth = graphFromStrokes({makeStroke({Vec2(40, 200), Vec2(40, 40), Vec2(200, 40), Vec2(280, 150)}, w)}, 320, 240, 1e-9);
         const cv::Mat gray = grayOf(truth);
         const StrokeIndex gt(truth);
-        auto nearCorners = [&](double along, double* mean) {
+        auto nearCorners = [&](double along, double* mean, double sigma = 1.0) {
             VectorizeParams p;
+            p.centerlines.smoothingSigma = sigma;  // the seed's σ = r (the default is r/4: see below)
             p.centerlines.smoothingAlong = along;
             const StrokeGraph g = vectorizeImage(gray, p).graph;
             double worst = 0, sum = 0;
@@ -252,6 +253,12 @@ private Q_SLOTS:
               meanSeed);
         QVERIFY2(now < 0.6 * seed, qPrintable(QString("%1 vs %2").arg(now).arg(seed)));
         QVERIFY2(meanNow < 0.4 * meanSeed, qPrintable(QString("%1 vs %2").arg(meanNow).arg(meanSeed)));
+        // The default's smaller σ (r/4 away from junctions) keeps the corners too, with the round window.
+        double meanDefault = 0;
+        const double byDefault = nearCorners(1.0, &meanDefault, CenterlineParams{}.smoothingSigma);
+        qInfo("the default σ = r/4: farthest %.2f px, mean %.3f px", byDefault, meanDefault);
+        QVERIFY2(byDefault < 0.6 * seed, qPrintable(QString("%1 vs %2").arg(byDefault).arg(seed)));
+        QVERIFY2(meanDefault < 0.4 * meanSeed, qPrintable(QString("%1 vs %2").arg(meanDefault).arg(meanSeed)));
     }
 
     void aStemTheClusterGraphBreaksKeepsItsCenterline()
