@@ -3,7 +3,7 @@
 // the drawing lacks. Two repairs, both on the finished centerlines (px, full widths):
 //  - a free end whose ink goes on along its tangent is no end: it is prolonged over the ink and joins
 //    the centerline it runs into (a T the topology broke, a branch that left a tangential meeting), or
-//    it runs on to where the ink ends (a tapered brush tip, seed 4.5.5);
+//    it runs on to where the ink ends (a tapered brush tip, seed 4.5.5), along the ink's ridge;
 //  - tangential meetings (lines that touch at a small angle and part some way on, like a leaf growing
 //    out of a stem: Tabler's macro icon) leave a short "trunk" between two junctions and, at its upper
 //    junction, branches that all go on in the trunk's direction. Each branch takes the trunk over (the
