@@ -109,6 +109,9 @@ private Q_SLOTS:
         const PointGrid none({}, 1.0);
         none.within(Vec2(0, 0), 5, b);
         QVERIFY(b.empty());
+        const PointGrid odd({Vec2(1, 1), Vec2(std::nan(""), 2), Vec2(2, 1)}, 1.0);  // no crash, no NaN answer
+        odd.within(Vec2(1.5, 1), 2, b);
+        QCOMPARE(b.size(), size_t(2));
         const PointGrid one(std::vector<Vec2>(3, Vec2(4, 4)), 1.0);
         one.within(Vec2(4.5, 4), 1, b);
         QCOMPARE(b.size(), size_t(3));

@@ -10,7 +10,9 @@ PointGrid::PointGrid(const std::vector<Vec2>& points, double cell)
         return;
     }
     Box2 box;
-    for (const Vec2& q : points) box.add(q);
+    for (const Vec2& q : points)
+        if (q.allFinite()) box.add(q);  // a non-finite point goes to cell 0 and is never within reach
+    if (box.empty()) box.add(Vec2(0, 0));
     const Vec2 extent = box.size();
     // Cells of `cell` px, grown until there are at most ~4 per point (memory and the empty-cell scan).
     double size = std::max(cell, 1e-6);
