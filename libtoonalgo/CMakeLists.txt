@@ -13,6 +13,7 @@ add_library(toonalgo STATIC
     core/png_codec.cpp
     core/limits.cpp
     core/polygon.cpp
+    core/point_grid.cpp
     core/point_kdtree.cpp
     core/resample.cpp
     core/smooth.cpp
@@ -70,6 +71,7 @@ add_library(toonalgo STATIC
     vectorize/junction_guides.cpp
     vectorize/merged_lines.cpp
     vectorize/reverse_drawing.cpp
+    vectorize/junction_assembly.cpp
     vectorize/topology.cpp
     vectorize/vectorize.cpp
 )

@@ -57,6 +57,7 @@ add_dependencies(test_hybrid_areas toonalgo_cli)
 set_tests_properties(test_batch PROPERTIES TIMEOUT 1800 ENVIRONMENT "QTEST_FUNCTION_TIMEOUT=1800000")
 # The re-sketched sequences of test_denoise take minutes each on a loaded machine (QtTest's default is 300 s).
 set_tests_properties(test_denoise PROPERTIES ENVIRONMENT "QTEST_FUNCTION_TIMEOUT=900000")
+ecm_add_tests(test_brush_strokes.cpp LINK_LIBRARIES toonalgo_testsupport)  # thick and tapered ink (issue 16)
 # Junction choices by guide stroke (core and `vectorize --guides`).
 ecm_add_tests(test_junction_guides.cpp LINK_LIBRARIES toonalgo_testsupport)
 add_dependencies(test_junction_guides toonalgo_cli)

@@ -219,6 +219,48 @@ private Q_SLOTS:
         QCOMPARE(knots, 0);
     }
 
+    void cornersKeepTheirCenterline()
+    {
+        // Eq. 4.2's round window (σ = r) averages both arms at a corner and pulls the centerline inwards:
+        // at 12 px lines most of the CE came from within 1.5 widths of corners (bench_vectorize widths,
+        // fit half). A window a third as long along the line (CenterlineParams::smoothingAlong, not the
+        // default: see manuals/vectorization.md) keeps the corner; so does the default σ = r/4 (brush ink).
+        const double w = 12;
+        const StrokeGraph truth = graphFromStrokes({makeStroke({Vec2(40, 200), Vec2(40, 40), Vec2(200, 40), Vec2(280, 150)}, w)}, 320, 240, 1e-9);
+        const cv::Mat gray = grayOf(truth);
+        const StrokeIndex gt(truth);
+        auto nearCorners = [&](double along, double* mean, double sigma = 1.0) {
+            VectorizeParams p;
+            p.centerlines.smoothingSigma = sigma;  // the seed's σ = r (the default is r/4: see below)
+            p.centerlines.smoothingAlong = along;
+            const StrokeGraph g = vectorizeImage(gray, p).graph;
+            double worst = 0, sum = 0;
+            int n = 0;
+            for (const Stroke& s : g.strokes())
+                for (const Vec2& q : resampleSpacing(s, 0.5).points)
+                    if ((q - Vec2(40, 40)).norm() < 1.5 * w || (q - Vec2(200, 40)).norm() < 1.5 * w) {
+                        const double d = gt.nearest(q).distance;
+                        worst = std::max(worst, d);
+                        sum += d;
+                        ++n;
+                    }
+            *mean = n ? sum / n : 1e9;
+            return worst;
+        };
+        double meanSeed = 0, meanNow = 0;
+        const double seed = nearCorners(1.0, &meanSeed), now = nearCorners(0.35, &meanNow);
+        qInfo("12 px corners (90°, 54°): farthest from the true centerline %.2f px, mean %.3f px (the seed's round window %.2f, %.3f px)", now, meanNow, seed,
+              meanSeed);
+        QVERIFY2(now < 0.6 * seed, qPrintable(QString("%1 vs %2").arg(now).arg(seed)));
+        QVERIFY2(meanNow < 0.4 * meanSeed, qPrintable(QString("%1 vs %2").arg(meanNow).arg(meanSeed)));
+        // The default's smaller σ (r/4 away from junctions) keeps the corners too, with the round window.
+        double meanDefault = 0;
+        const double byDefault = nearCorners(1.0, &meanDefault, CenterlineParams{}.smoothingSigma);
+        qInfo("the default σ = r/4: farthest %.2f px, mean %.3f px", byDefault, meanDefault);
+        QVERIFY2(byDefault < 0.6 * seed, qPrintable(QString("%1 vs %2").arg(byDefault).arg(seed)));
+        QVERIFY2(meanDefault < 0.4 * meanSeed, qPrintable(QString("%1 vs %2").arg(meanDefault).arg(meanSeed)));
+    }
+
     void aStemTheClusterGraphBreaksKeepsItsCenterline()
     {
         // The macro icon at 512 px with 3 px lines: the stem's topology segment runs over a gap that
@@ -294,6 +336,48 @@ private Q_SLOTS:
         QCOMPARE(QString::number(sx, 'f', 6), QStringLiteral("185328.492120"));
         QCOMPARE(QString::number(sy, 'f', 6), QStringLiteral("177944.310611"));
         QCOMPARE(QString::number(sr, 'f', 6), QStringLiteral("5990.800000"));
+    }
+
+    void clusterGraphHasEveryPairWithinReach()
+    {
+        // The topology's cluster graph (radius queries on a grid of cells) against all pairs: i–j is an
+        // edge exactly when d < max(1, r_i) or d < max(1, r_j), each pair once, on a real page.
+        const PixelCluster c = clusterPixels(grayOf(bridgeAt6px()));
+        const Topology t = extractTopology(c);
+        std::vector<std::pair<int, int>> truth, got(t.clusterEdges);
+        const int n = static_cast<int>(c.points.size());
+        for (int i = 0; i < n; ++i)
+            for (int j = i + 1; j < n; ++j) {
+                const double d2 = (c.points[i] - c.points[j]).squaredNorm(), ri = std::max(1.0, c.radius[i]), rj = std::max(1.0, c.radius[j]);
+                if (d2 < ri * ri || d2 < rj * rj) truth.emplace_back(i, j);
+            }
+        std::sort(got.begin(), got.end());
+        QVERIFY(truth.size() > 3000);
+        QCOMPARE(got.size(), truth.size());
+        QVERIFY(got == truth);
+    }
+
+    void centerlinesTheSameOnEitherThreadCount()
+    {
+        // 4×4 bridges (960 px, 15 000 segment points: two threads split the segments from 8 000): one
+        // thread and two give the same strokes, point for point.
+        cv::Mat page;
+        cv::repeat(grayOf(bridgeAt6px()), 4, 4, page);
+        const PixelCluster c = clusterPixels(page);
+        const Topology t = extractTopology(c);
+        size_t points = 0;
+        for (const TopologySegment& seg : t.segments) points += seg.points.size();
+        QVERIFY(points > 8000);
+        CenterlineParams one, two;
+        one.threads = 1;
+        two.threads = 2;
+        const StrokeGraph a = baseCenterlines(c, t, page.cols, page.rows, one), b = baseCenterlines(c, t, page.cols, page.rows, two);
+        QVERIFY(a.strokeCount() > 16 * 10);
+        QCOMPARE(b.strokeCount(), a.strokeCount());
+        for (int i = 0; i < a.strokeCount(); ++i) {
+            QVERIFY(a.stroke(i).points == b.stroke(i).points);
+            QVERIFY(a.stroke(i).width == b.stroke(i).width);
+        }
     }
 
     void leavesMeetTheStemWhereTheyTouch()

@@ -3,13 +3,14 @@
 
 #include "toonalgo/core/arc_length.h"
 #include "toonalgo/core/build_nodes.h"
-#include "toonalgo/core/point_kdtree.h"
+#include "toonalgo/core/point_grid.h"
 #include "toonalgo/core/resample.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <queue>
+#include <thread>
 
 namespace toonalgo {
 namespace {
@@ -80,18 +81,15 @@ std::vector<int> shortestPath(const Graph& g, int from, int to, std::vector<int>
     return path;
 }
 
-}  // namespace
-
-StrokeGraph baseCenterlines(const PixelCluster& c, const Topology& t, double w, double h, const CenterlineParams& p)
+// The centerlines of segments [begin, end) of t, in order: each on its own (threads may share the rest).
+std::vector<Stroke> segmentCenterlines(const PixelCluster& c, const Topology& t, const Graph& g, const PointGrid& tree, const CenterlineParams& p, size_t begin, size_t end)
 {
-    const int n = static_cast<int>(c.points.size());
-    const Graph g(n, t.clusterEdges, c.points);
-    const PointKdTree tree(c.points);
     std::vector<Stroke> strokes;
     std::vector<std::pair<size_t, double>> found;
     std::vector<int> pred;
     std::vector<double> dist;
-    for (const TopologySegment& seg : t.segments) {
+    for (size_t segment = begin; segment < end; ++segment) {
+        const TopologySegment& seg = t.segments[segment];
         if (seg.points.size() < 2) continue;
         // Waypoints on the segment force the path along it (the seed's dummy valence-2 nodes): at least its
         // thirds, which separate repeated edges, loops and cycles through two junctions next to each other,
@@ -142,7 +140,20 @@ StrokeGraph baseCenterlines(const PixelCluster& c, const Topology& t, double w, 
         }
         if (s.size() < (s.closed ? 3 : 2)) continue;
         s = resampleSpacing(s, p.spacing);
-        // Eq. 4.1/4.2: p ← p + ((c − p)·n) n, c the Gaussian-weighted mean of the cluster pixels (σ = r).
+        // Eq. 4.1/4.2: p ← p + ((c − p)·n) n, c the Gaussian-weighted mean of the cluster pixels, σ = r
+        // within J·r of a junction (where the branches' pixels mix and the reverse drawing reads the
+        // tangents; J = CenterlineParams::junctionSmoothingRadii), s·r (smoothingSigma) from 2J·r on, linearly between.
+        const bool junctionAtStart = !s.closed && std::find(t.junctions.begin(), t.junctions.end(), seg.points.front()) != t.junctions.end();
+        const bool junctionAtEnd = !s.closed && std::find(t.junctions.begin(), t.junctions.end(), seg.points.back()) != t.junctions.end();
+        std::vector<double> sigmaShare(s.size(), p.smoothingSigma);
+        if (p.smoothingSigma < 1 && (junctionAtStart || junctionAtEnd)) {
+            const std::vector<double> arc = cumulativeArcLength(s.points, false);
+            for (int i = 0; i < s.size(); ++i) {
+                const double toJunction = std::min(junctionAtStart ? arc[i] : 1e300, junctionAtEnd ? arc.back() - arc[i] : 1e300);
+                const double r = std::max(0.5, 0.5 * s.width[i]), near = p.junctionSmoothingRadii * r, ramp = std::clamp((toJunction - near) / near, 0.0, 1.0);
+                sigmaShare[i] = 1 + ramp * (p.smoothingSigma - 1);
+            }
+        }
         for (int it = 0; it < p.smoothingIterations; ++it) {
             Polyline next = s.points;
             const int m = s.size();
@@ -153,15 +164,19 @@ StrokeGraph baseCenterlines(const PixelCluster& c, const Topology& t, double w, 
                 if (tangent.norm() < 1e-12) continue;
                 tangent.normalize();
                 const Vec2 normal(-tangent.y(), tangent.x());
-                const double sigma = std::max(0.5, 0.5 * s.width[i]);
-                tree.within(s.points[i], 3 * sigma, found);
+                const double sigma = std::max(0.5, sigmaShare[i] * 0.5 * s.width[i]);
                 Vec2 sum(0, 0);
                 double wsum = 0;
-                for (const auto& [j, d2] : found) {
-                    const double wgt = std::exp(-d2 / (2 * sigma * sigma)) * (c.weight.empty() ? 1 : c.weight[j]);
+                // The window is σ across the line and σ·smoothingAlong along it, at least smoothingAlongMin
+                // px (CenterlineParams).
+                const double sigmaAlong = std::min(sigma, std::max(p.smoothingAlong * sigma, p.smoothingAlongMin));
+                const double alongShrink = sigma * sigma / (sigmaAlong * sigmaAlong) - 1.0;
+                tree.forEachWithin(s.points[i], 3 * sigma, [&](size_t j, double d2) {
+                    const double along = alongShrink > 0 ? (c.points[j] - s.points[i]).dot(tangent) : 0.0;
+                    const double wgt = std::exp(-(d2 + alongShrink * along * along) / (2 * sigma * sigma)) * (c.weight.empty() ? 1 : c.weight[j]);
                     sum += wgt * c.points[j];
                     wsum += wgt;
-                }
+                });
                 if (wsum <= 0) continue;
                 const Vec2 centre = sum / wsum;
                 next[i] = s.points[i] + (centre - s.points[i]).dot(normal) * normal;
@@ -181,16 +196,28 @@ StrokeGraph baseCenterlines(const PixelCluster& c, const Topology& t, double w, 
                 const double L = cum.back(), probe = std::min(2 * r, L);
                 const Vec2 back = sampleStroke(s, cum, last ? L - probe : probe).point;
                 if ((tip - back).norm() < 1e-9) continue;
-                const Vec2 dir = (tip - back).normalized();
+                Vec2 dir = (tip - back).normalized();
                 const double near = 0.5 * std::max(1.0, 0.5 * r);  // how close a cluster point must be
                 double reach = 0;
                 std::vector<std::pair<double, double>> radiusAt;  // (distance, largest cluster radius there)
+                // The run follows the cluster points: each ½ px step moves across onto their centre, half
+                // the turn kept (a straight run leaves a curved end's ridge by ≈ L²/2R).
+                Polyline run = {tip};
                 for (double step = 0.5; step <= 3 * r; step += 0.5) {
-                    tree.within(tip + step * dir, near, found);
+                    Vec2 q = run.back() + 0.5 * dir;
+                    tree.within(q, near, found);
                     if (found.empty()) break;
                     reach = step;
                     double rr = 0;
-                    for (const auto& f : found) rr = std::max(rr, c.radius[f.first]);
+                    Vec2 centre(0, 0);
+                    for (const auto& f : found) rr = std::max(rr, c.radius[f.first]), centre += c.points[f.first];
+                    centre /= static_cast<double>(found.size());
+                    if (p.followClusters) {
+                        const Vec2 normal(-dir.y(), dir.x());
+                        q += (centre - q).dot(normal) * normal;
+                        dir = (dir + (q - run.back()).normalized()).normalized();
+                    }
+                    run.push_back(q);
                     radiusAt.emplace_back(step, rr);
                 }
                 reach -= near;  // the last ray point seen lies up to `near` beyond the last cluster point
@@ -207,13 +234,46 @@ StrokeGraph baseCenterlines(const PixelCluster& c, const Topology& t, double w, 
                 const int steps = static_cast<int>(std::ceil(reach - 1e-9));  // 1 px apart, the last at `reach`
                 for (int k = 1; k <= steps; ++k) {
                     const double u = std::min<double>(k, reach);
-                    const Vec2 q = tip + u * dir;
+                    const size_t at = std::min(run.size() - 1, static_cast<size_t>(std::ceil(2 * u)));  // run points are ½ px apart
+                    const Vec2 q = run[at - 1] + (2 * u - (at - 1)) * (run[at] - run[at - 1]);
                     if (last) s.points.push_back(q), s.width.push_back(widthAt(u));
                     else s.points.insert(s.points.begin(), q), s.width.insert(s.width.begin(), widthAt(u));
                 }
             }
         strokes.push_back(std::move(s));
     }
+    return strokes;
+}
+
+}  // namespace
+
+StrokeGraph baseCenterlines(const PixelCluster& c, const Topology& t, double w, double h, const CenterlineParams& p)
+{
+    const int n = static_cast<int>(c.points.size());
+    const Graph g(n, t.clusterEdges, c.points);
+    // Cells half the typical smoothing radius (3σ ≈ 3r below): each query scans about twice its disk.
+    std::vector<double> radii(c.radius);
+    if (n) std::nth_element(radii.begin(), radii.begin() + n / 2, radii.end());
+    const PointGrid tree(c.points, n ? 1.5 * std::max(0.5, radii[n / 2]) : 1.0);
+    // The segments split into runs of about equal point counts, one per thread, concatenated in order:
+    // the same strokes whatever the thread count.
+    const size_t segments = t.segments.size();
+    size_t total = 0;
+    for (const TopologySegment& seg : t.segments) total += seg.points.size();
+    const int threads = total < 8000 ? 1 : std::clamp(p.threads, 1, 8);  // a thread costs ~0.1 ms
+    std::vector<size_t> cut = {0};
+    for (size_t k = 0, sum = 0; k < segments && static_cast<int>(cut.size()) < threads; ++k)
+        if ((sum += t.segments[k].points.size()) * threads >= total * cut.size()) cut.push_back(k + 1);
+    cut.push_back(segments);
+    std::vector<std::vector<Stroke>> parts(cut.size() - 1);
+    std::vector<std::thread> pool;
+    for (size_t k = 1; k < parts.size(); ++k)
+        pool.emplace_back([&, k] { parts[k] = segmentCenterlines(c, t, g, tree, p, cut[k], cut[k + 1]); });
+    parts[0] = segmentCenterlines(c, t, g, tree, p, cut[0], cut[1]);
+    for (std::thread& th : pool) th.join();
+    std::vector<Stroke> strokes;
+    for (std::vector<Stroke>& part : parts)
+        for (Stroke& s : part) strokes.push_back(std::move(s));
     return graphFromStrokes(std::move(strokes), w, h, 1e-6);
 }
 
