@@ -1,5 +1,6 @@
 // Vectorization of thick and brush ink (issue 16): curved thick lines keep their ridge, tapered ends
 // reach their tips.
+#include "render_support.h"
 #include "test_support.h"
 
 #include "toonalgo/core/resample.h"
@@ -18,15 +19,6 @@ using namespace toonalgo;
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-cv::Mat grayOf(const StrokeGraph& g)
-{
-    RenderOptions o;
-    o.ink = {0, 0, 0, 1};
-    cv::Mat gray;
-    cv::cvtColor(renderGraph(g, o).toBgra8(), gray, cv::COLOR_BGRA2GRAY);
-    return gray;
-}
 
 StrokeGraph drawing(const Stroke& s)
 {

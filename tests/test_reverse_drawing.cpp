@@ -1,5 +1,6 @@
 // Vectorization, stage 4 (seed 4.4.3): reverse drawing at the junction configurations of Fig. 4.6 —
 // T, X, a smooth fork, a spike, a loop — on synthetic line art whose strokes are known.
+#include "render_support.h"
 #include "test_support.h"
 
 #include "toonalgo/core/build_nodes.h"
@@ -18,15 +19,6 @@ using namespace toonalgo;
 using toonalgo::test::makeStroke;
 
 namespace {
-
-cv::Mat grayOf(const StrokeGraph& g)
-{
-    RenderOptions o;
-    o.ink = {0, 0, 0, 1};
-    cv::Mat gray;
-    cv::cvtColor(renderGraph(g, o).toBgra8(), gray, cv::COLOR_BGRA2GRAY);
-    return gray;
-}
 
 StrokeGraph drawing(std::vector<Stroke> strokes, double w = 200, double h = 160) { return graphFromStrokes(std::move(strokes), w, h, 1e-9); }
 
