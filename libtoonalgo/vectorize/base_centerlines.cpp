@@ -252,9 +252,7 @@ StrokeGraph baseCenterlines(const PixelCluster& c, const Topology& t, double w, 
     const int n = static_cast<int>(c.points.size());
     const Graph g(n, t.clusterEdges, c.points);
     // Cells half the typical smoothing radius (3σ ≈ 3r below): each query scans about twice its disk.
-    std::vector<double> radii(c.radius);
-    if (n) std::nth_element(radii.begin(), radii.begin() + n / 2, radii.end());
-    const PointGrid tree(c.points, n ? 1.5 * std::max(0.5, radii[n / 2]) : 1.0);
+    const PointGrid tree(c.points, 1.5 * std::max(0.5, c.medianRadius()));
     // The segments split into runs of about equal point counts, one per thread, concatenated in order:
     // the same strokes whatever the thread count.
     const size_t segments = t.segments.size();

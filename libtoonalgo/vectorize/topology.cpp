@@ -148,9 +148,7 @@ Topology extractTopology(const PixelCluster& c)
     const int n = static_cast<int>(c.points.size());
     if (n == 0) return out;
     // Cells half the typical query radius: the radius queries below scan about twice their disk.
-    std::vector<double> radii(c.radius);
-    std::nth_element(radii.begin(), radii.begin() + n / 2, radii.end());
-    const PointGrid tree(c.points, 0.5 * std::max(1.0, radii[n / 2]));
+    const PointGrid tree(c.points, 0.5 * std::max(1.0, c.medianRadius()));
     // Cluster graph: each point to its neighbours within the local stroke thickness, symmetric — i–j is
     // an edge when either point's radius reaches the other (the loop-fixing rule below is the same).
     std::vector<Edge> edges;

@@ -8,6 +8,8 @@
 #include "toonalgo/core/types.h"
 
 #include <opencv2/core.hpp>
+
+#include <algorithm>
 #include <vector>
 
 namespace toonalgo {
@@ -48,6 +50,16 @@ struct PixelCluster {
     std::vector<int> weight;    // pixels merged into each point (ClusteringParams::mergeCell); empty: 1 each
     int iterations = 0;         // Simulated: steps taken; Rays: 1
     int movingAtStart = 0;
+
+    // The middle r_i (the upper median; 0 with no points): the typical query radius the later stages
+    // size their point grids by.
+    double medianRadius() const
+    {
+        if (radius.empty()) return 0;
+        std::vector<double> r(radius);
+        std::nth_element(r.begin(), r.begin() + r.size() / 2, r.end());
+        return r[r.size() / 2];
+    }
 };
 
 // `gray`: CV_8U or CV_32F, dark lines on light paper. Pixels that never moved, and pixels with fewer than
